@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.16)
+project(agm VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Adaptive 2D occupancy grid maps on a multiway tree")
+
+# Options default to ON only when agm is the top-level project, so a parent
+# project that adds agm with add_subdirectory() builds the library alone.
+set(AGM_MASTER_PROJECT OFF)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(AGM_MASTER_PROJECT ON)
+endif()
+option(AGM_BUILD_TESTS "Build the agm tests" ${AGM_MASTER_PROJECT})
+option(AGM_BUILD_BENCH "Build the agm benchmarks" ${AGM_MASTER_PROJECT})
+option(AGM_BUILD_TOOLS "Build the agm command-line mapper" ${AGM_MASTER_PROJECT})
+option(AGM_BUILD_SIM "Build agm::sim (Box2D simulator)" ON)
+option(AGM_BUILD_IO "Build agm::io (files, images, OctoMap export)" ON)
+option(AGM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(AGM_INSTALL "Generate the install target" ${AGM_MASTER_PROJECT})
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# Warnings apply to agm's own targets only, never to its consumers.
+add_library(agm_warnings INTERFACE)
+target_compile_options(agm_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${AGM_WARNINGS_AS_ERRORS}>:-Werror>)
+
+# agm::core: the tree, codes and log-odds. Header-only; standard library and Eigen.
+add_library(agm_core INTERFACE)
+add_library(agm::core ALIAS agm_core)
+set_target_properties(agm_core PROPERTIES EXPORT_NAME core)
+target_include_directories(agm_core INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(agm_core INTERFACE Eigen3::Eigen)
+target_compile_features(agm_core INTERFACE cxx_std_17)
+
+# agm::sensor: scans, inverse sensor models, ray traversal. Header-only, on agm::core.
+add_library(agm_sensor INTERFACE)
+add_library(agm::sensor ALIAS agm_sensor)
+set_target_properties(agm_sensor PROPERTIES EXPORT_NAME sensor)
+target_link_libraries(agm_sensor INTERFACE agm_core)
+
+set(AGM_EXPORTED_TARGETS agm_core agm_sensor)
+if(AGM_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/CMakeLists.txt)
+  add_subdirectory(src/sim)
+  list(APPEND AGM_EXPORTED_TARGETS agm_sim)
+endif()
+if(AGM_BUILD_IO AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/CMakeLists.txt)
+  add_subdirectory(src/io)
+  list(APPEND AGM_EXPORTED_TARGETS agm_io)
+endif()
+if(AGM_BUILD_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
+  add_subdirectory(tools)
+endif()
+if(AGM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AGM_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+if(AGM_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(AGM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/agm)
+  install(DIRECTORY include/agm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS ${AGM_EXPORTED_TARGETS} EXPORT agmTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT agmTargets NAMESPACE agm:: DESTINATION ${AGM_CMAKE_DIR})
+  configure_package_config_file(cmake/agmConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/agmConfig.cmake INSTALL_DESTINATION ${AGM_CMAKE_DIR})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/agmConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/agmConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/agmConfigVersion.cmake
+          DESTINATION ${AGM_CMAKE_DIR})
+endif()

@@ -1,0 +1,81 @@
+#pragma once
+// What a map covers and how finely: the input of every map's constructor.
+
+#include "agm/core/branching.hpp"
+#include "agm/core/error.hpp"
+#include "agm/core/log_odds.hpp"
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+namespace agm {
+
+struct GridConfig {
+  Eigen::Vector2d origin{0.0, 0.0};  // Minimum corner of the map, metres.
+  Eigen::Vector2d size{50.0, 50.0};  // The map's a x b, metres.
+  // Side of the finest cells, metres. When 0, it follows from 'robot_size' (the paper's rule).
+  double resolution = 0.0;
+  // Robot diameter, metres. Used only when 'resolution' is 0: cells stop splitting at half the
+  // robot's size, so the finest cells are the largest root / k^d that is <= robot_size / 2.
+  double robot_size = 0.0;
+  OccupancyParams occupancy;
+  // A tree grows its root (by a factor k per step) to take points outside it, up to
+  // 'max_depth' levels; with growth off, such points are an error.
+  bool allow_growth = true;
+  int max_depth = 0;  // 0: the deepest the keys allow (maxDepthForSide(k)).
+  // The most nodes a tree may allocate; an update past it throws rather than exhausting memory.
+  std::size_t max_nodes = std::size_t{1} << 28;
+
+  // A config for 'robot_size' with the paper's rule applied for branching side 'k'.
+  [[nodiscard]] static GridConfig forRobot(Eigen::Vector2d origin, Eigen::Vector2d size,
+                                           double robot_size, int k = 3) {
+    GridConfig config;
+    config.origin = origin;
+    config.size = size;
+    config.robot_size = robot_size;
+    config.resolution = config.resolvedResolution(k);
+    return config;
+  }
+
+  // Throws agm::Error naming the field and value when the config cannot make a map.
+  void validate() const {
+    auto bad = [](const std::string& field, const std::string& expected, double value) {
+      return Error("GridConfig." + field + ": expected " + expected + ", got " +
+                   std::to_string(value));
+    };
+    if (!std::isfinite(origin.x()) || !std::isfinite(origin.y())) {
+      throw bad("origin", "finite coordinates", std::isfinite(origin.x()) ? origin.y() : origin.x());
+    }
+    for (int i = 0; i < 2; ++i) {
+      if (!(size[i] > 0.0) || !std::isfinite(size[i])) {
+        throw bad(i == 0 ? "size.x" : "size.y", "a positive finite size in metres", size[i]);
+      }
+    }
+    if (!(resolution >= 0.0) || !std::isfinite(resolution)) {
+      throw bad("resolution", "a positive finite cell size in metres (or 0 to use robot_size)",
+                resolution);
+    }
+    if (resolution == 0.0 && !(robot_size > 0.0 && std::isfinite(robot_size))) {
+      throw bad("robot_size", "a positive robot size in metres when resolution is 0", robot_size);
+    }
+    if (max_depth < 0) throw bad("max_depth", "0 (no limit) or a positive depth", max_depth);
+    if (max_nodes == 0) throw bad("max_nodes", "a positive node budget", 0.0);
+    occupancy.validate();
+  }
+
+  // The finest cell size for a tree of branching side 'k' (the resolution if set, else the
+  // paper's rule: the largest side / k^d not above robot_size / 2, side = max(a, b)).
+  [[nodiscard]] double resolvedResolution(int k) const {
+    if (resolution > 0.0) return resolution;
+    const double side = std::max(size.x(), size.y());
+    double cell = side;
+    // A relative tolerance, so 50 / 3^5 = 0.2058 counts as below 0.21 despite rounding.
+    while (cell > robot_size / 2.0 * (1.0 + 1e-12)) cell /= k;
+    return cell;
+  }
+};
+
+}  // namespace agm

@@ -1,0 +1,195 @@
+#pragma once
+// Quantised log-odds: the value every cell of every agm map stores.
+//
+// Why quantised: a tree node is 4 bytes (see node.hpp), so a leaf has 16 bits for its value.
+// Like Cartographer's probability_values.h we reserve one code for "never observed", and
+// unlike it we quantise the log-odds rather than the probability, so an update is one integer
+// addition and a clamp, and a sequence of updates gives the same value in every map type
+// (the flat UniformGrid holds the same quantised numbers in floats, exactly).
+// The quantum, 1/1024, is far below the sensor model's own resolution (a hit adds 868 steps).
+
+#include "agm/core/error.hpp"
+#include "agm/core/occupancy.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+namespace agm {
+namespace detail {
+
+// std::log is not constexpr in C++17; this is, so defaults can be computed at compile time.
+// Range reduction to [1, 2) by powers of two, then ln(x) = 2 atanh((x - 1) / (x + 1)).
+constexpr double constexprLog(double x) {
+  if (!(x > 0.0) || x == std::numeric_limits<double>::infinity()) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  constexpr double kLn2 = 0.693147180559945309417232121458;
+  int exponent = 0;
+  while (x >= 2.0) { x *= 0.5; ++exponent; }
+  while (x < 1.0) { x *= 2.0; --exponent; }
+  const double z = (x - 1.0) / (x + 1.0);  // |z| <= 1/3: the series converges fast.
+  const double z2 = z * z;
+  double term = z, sum = 0.0;
+  for (int n = 0; n < 40; ++n) {
+    sum += term / (2.0 * n + 1.0);
+    term *= z2;
+  }
+  return 2.0 * sum + exponent * kLn2;
+}
+
+// log(p / (1 - p)) for p in (0, 1).
+constexpr double logit(double probability) {
+  return constexprLog(probability / (1.0 - probability));
+}
+
+constexpr long roundToLong(double value) {
+  return value >= 0.0 ? static_cast<long>(value + 0.5) : -static_cast<long>(-value + 0.5);
+}
+
+}  // namespace detail
+
+// A cell's occupancy belief in quantised log-odds, or "unknown" (never observed).
+class LogOdds {
+ public:
+  using Steps = std::int16_t;
+  static constexpr double kQuantum = 1.0 / 1024.0;  // Log-odds per step.
+  static constexpr Steps kUnknownSteps = std::numeric_limits<Steps>::min();
+  static constexpr Steps kMaxSteps = std::numeric_limits<Steps>::max();  // About +-32 log-odds.
+
+  // The default value is unknown.
+  constexpr LogOdds() = default;
+
+  [[nodiscard]] static constexpr LogOdds fromSteps(int steps) {
+    return LogOdds(static_cast<Steps>(steps > kMaxSteps ? kMaxSteps
+                                      : steps < -kMaxSteps ? -kMaxSteps : steps));
+  }
+  // Rounds 'log_odds' to the nearest step, saturating at +-kMaxSteps.
+  [[nodiscard]] static constexpr LogOdds fromValue(double log_odds) {
+    const double steps = log_odds / kQuantum;
+    if (steps >= kMaxSteps) return fromSteps(kMaxSteps);
+    if (steps <= -kMaxSteps) return fromSteps(-kMaxSteps);
+    return fromSteps(static_cast<int>(detail::roundToLong(steps)));
+  }
+  // 'probability' must be in (0, 1); 0 and 1 saturate.
+  [[nodiscard]] static constexpr LogOdds fromProbability(double probability) {
+    if (probability <= 0.0) return fromSteps(-kMaxSteps);
+    if (probability >= 1.0) return fromSteps(kMaxSteps);
+    return fromValue(detail::logit(probability));
+  }
+  [[nodiscard]] static constexpr LogOdds unknown() { return LogOdds(); }
+  // Any int16 including kUnknownSteps: for decoding stored values.
+  [[nodiscard]] static constexpr LogOdds fromStepsUnchecked(Steps steps) { return LogOdds(steps); }
+
+  [[nodiscard]] constexpr bool isUnknown() const { return steps_ == kUnknownSteps; }
+  [[nodiscard]] constexpr Steps steps() const { return steps_; }
+  // The log-odds; 0 (the prior, p = 0.5) for an unknown cell.
+  [[nodiscard]] constexpr double value() const { return isUnknown() ? 0.0 : steps_ * kQuantum; }
+  // The occupancy probability; 0.5 for an unknown cell.
+  [[nodiscard]] double probability() const { return 1.0 / (1.0 + std::exp(-value())); }
+
+  constexpr bool operator==(LogOdds other) const { return steps_ == other.steps_; }
+  constexpr bool operator!=(LogOdds other) const { return steps_ != other.steps_; }
+
+ private:
+  constexpr explicit LogOdds(Steps steps) : steps_(steps) {}
+  Steps steps_ = kUnknownSteps;
+};
+
+// The change one observation makes to a cell, quantised once so that every map applies
+// exactly the same integer update.
+struct LogOddsDelta {
+  int steps = 0;
+
+  [[nodiscard]] static constexpr LogOddsDelta fromValue(double log_odds) {
+    return {static_cast<int>(detail::roundToLong(log_odds / LogOdds::kQuantum))};
+  }
+  // The update of an inverse sensor model that says 'probability' (e.g. 0.7 for a hit).
+  [[nodiscard]] static constexpr LogOddsDelta fromProbability(double probability) {
+    return fromValue(detail::logit(probability));
+  }
+  [[nodiscard]] constexpr double value() const { return steps * LogOdds::kQuantum; }
+  constexpr bool operator==(LogOddsDelta other) const { return steps == other.steps; }
+};
+
+// OctoMap's defaults for a laser beam's endpoint and the cells it crosses.
+inline constexpr double kDefaultHitProbability = 0.7;
+inline constexpr double kDefaultMissProbability = 0.4;
+
+// How a map clamps and classifies its cells. Probabilities, validated on construction of a map.
+struct OccupancyParams {
+  double clamp_min = 0.1192;          // OctoMap's default clamping range.
+  double clamp_max = 0.971;
+  double free_threshold = 0.25;       // The paper's p_min: free at or below (ROS map_server: 0.25).
+  double occupied_threshold = 0.65;   // The paper's p_max: occupied at or above.
+
+  // Throws agm::Error naming the field when a value is outside (0, 1) or out of order.
+  void validate() const {
+    auto check = [](const char* name, double value) {
+      if (!(value > 0.0 && value < 1.0)) {
+        throw Error(std::string("OccupancyParams.") + name +
+                    ": expected a probability in (0, 1), got " + std::to_string(value));
+      }
+    };
+    check("clamp_min", clamp_min);
+    check("clamp_max", clamp_max);
+    check("free_threshold", free_threshold);
+    check("occupied_threshold", occupied_threshold);
+    if (!(clamp_min < clamp_max)) {
+      throw Error("OccupancyParams: expected clamp_min < clamp_max, got " +
+                  std::to_string(clamp_min) + " >= " + std::to_string(clamp_max));
+    }
+    if (!(free_threshold < occupied_threshold)) {
+      throw Error("OccupancyParams: expected free_threshold < occupied_threshold, got " +
+                  std::to_string(free_threshold) + " >= " + std::to_string(occupied_threshold));
+    }
+  }
+};
+
+// OccupancyParams in quantised form: the arithmetic of every update and query.
+class OccupancyRules {
+ public:
+  constexpr OccupancyRules() : OccupancyRules(OccupancyParams{}) {}
+  constexpr explicit OccupancyRules(const OccupancyParams& params)
+      : clamp_min_(LogOdds::fromProbability(params.clamp_min).steps()),
+        clamp_max_(LogOdds::fromProbability(params.clamp_max).steps()),
+        free_at_most_(floorSteps(detail::logit(params.free_threshold))),
+        occupied_at_least_(ceilSteps(detail::logit(params.occupied_threshold))) {}
+
+  // The value of a cell holding 'cell' after the observation 'delta': an unknown cell starts
+  // from the prior (0), and the result is clamped.
+  [[nodiscard]] constexpr LogOdds apply(LogOdds cell, LogOddsDelta delta) const {
+    const int base = cell.isUnknown() ? 0 : cell.steps();
+    int next = base + delta.steps;
+    if (next < clamp_min_) next = clamp_min_;
+    if (next > clamp_max_) next = clamp_max_;
+    return LogOdds::fromSteps(next);
+  }
+
+  // Free at or below the free threshold, occupied at or above the occupied one, compared on
+  // the quantised value so that every map type classifies a value the same way.
+  [[nodiscard]] constexpr Occupancy classify(LogOdds cell) const {
+    if (cell.isUnknown()) return Occupancy::Unknown;
+    if (cell.steps() <= free_at_most_) return Occupancy::Free;
+    if (cell.steps() >= occupied_at_least_) return Occupancy::Occupied;
+    return Occupancy::Unknown;
+  }
+
+  [[nodiscard]] constexpr LogOdds clampMin() const { return LogOdds::fromSteps(clamp_min_); }
+  [[nodiscard]] constexpr LogOdds clampMax() const { return LogOdds::fromSteps(clamp_max_); }
+
+ private:
+  static constexpr int floorSteps(double log_odds) {
+    const long rounded = detail::roundToLong(log_odds / LogOdds::kQuantum);
+    return static_cast<int>(rounded * LogOdds::kQuantum > log_odds ? rounded - 1 : rounded);
+  }
+  static constexpr int ceilSteps(double log_odds) {
+    const long rounded = detail::roundToLong(log_odds / LogOdds::kQuantum);
+    return static_cast<int>(rounded * LogOdds::kQuantum < log_odds ? rounded + 1 : rounded);
+  }
+
+  int clamp_min_, clamp_max_, free_at_most_, occupied_at_least_;
+};
+
+}  // namespace agm

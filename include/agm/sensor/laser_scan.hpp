@@ -1,0 +1,40 @@
+#pragma once
+// One sweep of a planar laser range finder, shaped like ROS sensor_msgs/LaserScan.
+
+#include "agm/sensor/pose2d.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace agm {
+
+struct LaserScan {
+  double angle_min = 0.0;        // Bearing of beam 0 in the sensor frame, radians.
+  double angle_increment = 0.0;  // Bearing step between consecutive beams, radians.
+  double range_min = 0.0;        // Readings below this are invalid, metres.
+  double range_max = 0.0;        // Readings at or above this mean "no return", metres.
+  std::vector<float> ranges;     // One reading per beam, metres.
+  // Optional per-beam bearings for sensors that are not evenly spaced. When not empty it
+  // must have the size of 'ranges', and it overrides angle_min / angle_increment.
+  std::vector<float> angles;
+  // Where the sensor sits on the robot (in the robot's frame).
+  Pose2D mounting;
+
+  [[nodiscard]] std::size_t size() const { return ranges.size(); }
+
+  // Bearing of beam 'i' in the sensor frame.
+  [[nodiscard]] double angle(std::size_t i) const {
+    return angles.empty() ? angle_min + static_cast<double>(i) * angle_increment
+                          : static_cast<double>(angles[i]);
+  }
+};
+
+// One step of a recorded or simulated run: the scan and the poses it was taken at.
+struct ScanRecord {
+  double time = 0.0;     // Seconds since the start of the run.
+  Pose2D true_pose;      // Ground truth (simulation) or the best pose known (logs).
+  Pose2D odometry_pose;  // Dead-reckoned pose as the robot believed it.
+  LaserScan scan;
+};
+
+}  // namespace agm

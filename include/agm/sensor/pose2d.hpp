@@ -1,0 +1,42 @@
+#pragma once
+// A planar pose: position in metres and heading in radians, in the map frame.
+
+#include <Eigen/Core>
+
+#include <cmath>
+
+namespace agm {
+
+struct Pose2D {
+  double x = 0.0;
+  double y = 0.0;
+  double theta = 0.0;  // Heading, radians, counter-clockwise from the map's +x axis.
+
+  [[nodiscard]] Eigen::Vector2d position() const { return {x, y}; }
+
+  // Maps 'local' (a point in this pose's frame) into the parent frame.
+  [[nodiscard]] Eigen::Vector2d transform(const Eigen::Vector2d& local) const {
+    const double c = std::cos(theta), s = std::sin(theta);
+    return {x + c * local.x() - s * local.y(), y + s * local.x() + c * local.y()};
+  }
+
+  // Composition: the pose 'child', given in this pose's frame, expressed in the parent frame.
+  [[nodiscard]] Pose2D compose(const Pose2D& child) const {
+    const Eigen::Vector2d p = transform(child.position());
+    return {p.x(), p.y(), normalizeAngle(theta + child.theta)};
+  }
+
+  [[nodiscard]] bool isFinite() const {
+    return std::isfinite(x) && std::isfinite(y) && std::isfinite(theta);
+  }
+
+  // Wraps 'angle' into [-pi, pi).
+  [[nodiscard]] static double normalizeAngle(double angle) {
+    constexpr double kPi = 3.14159265358979323846;
+    angle = std::fmod(angle + kPi, 2.0 * kPi);
+    if (angle < 0.0) angle += 2.0 * kPi;
+    return angle - kPi;
+  }
+};
+
+}  // namespace agm

@@ -1,0 +1,312 @@
+#include "agm/core/adaptive_grid.hpp"
+#include "tree_checks.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+namespace agm {
+namespace {
+
+const LogOddsDelta kHit = LogOddsDelta::fromProbability(0.7);
+const LogOddsDelta kMiss = LogOddsDelta::fromProbability(0.4);
+
+GridConfig config(double side, double resolution) {
+  GridConfig c;
+  c.size = {side, side};
+  c.resolution = resolution;
+  return c;
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(AdaptiveGrid, PaperRuleGivesDepthFiveFor50MetresAndTurtlebot) {
+  GridConfig c;
+  c.size = {50.0, 50.0};
+  c.robot_size = 0.42;
+  const AdaptiveGrid<9> grid(c);
+  EXPECT_EQ(grid.depth(), 5);
+  EXPECT_NEAR(grid.resolution(), 50.0 / 243.0, 1e-12);  // 0.206 m <= 0.21 m.
+  // The quadtree's own rule: 50 / 2^8 = 0.195 m.
+  const AdaptiveGrid<4> quad(c);
+  EXPECT_EQ(quad.depth(), 8);
+  EXPECT_NEAR(quad.resolution(), 50.0 / 256.0, 1e-12);
+}
+
+TEST(AdaptiveGrid, RootIsSmallestSquareCoveringTheMap) {
+  GridConfig c;
+  c.size = {50.0, 20.0};
+  c.resolution = 0.05;  // 1000 cells: 3^7 = 2187 >= 1000 > 3^6 = 729.
+  const AdaptiveGrid<9> grid(c);
+  EXPECT_EQ(grid.depth(), 7);
+  EXPECT_EQ(grid.rootCells(), 2187);
+  EXPECT_DOUBLE_EQ(grid.bounds().sizes().x(), 2187 * 0.05);
+  const AdaptiveGrid<4> quad(c);
+  EXPECT_EQ(quad.depth(), 10);  // 2^10 = 1024.
+  // A fresh map is one unknown leaf.
+  EXPECT_EQ(grid.nodeCount(), 1u);
+  EXPECT_EQ(grid.occupancy(Eigen::Vector2d(1, 1)), Occupancy::Unknown);
+}
+
+TEST(AdaptiveGrid, OneUpdateSplitsDownOnePathAndMergesBack) {
+  AdaptiveGrid<9> grid(config(2.7, 0.1));  // Depth 3.
+  ASSERT_EQ(grid.depth(), 3);
+  EXPECT_TRUE(grid.update(CellKey{4, 4}, kHit));
+  EXPECT_EQ(grid.nodeCount(), 1u + 3u * 9u);  // One block per level.
+  EXPECT_EQ(grid.leafCount(), 1u + 3u * 8u);
+  EXPECT_EQ(grid.occupancy(CellKey{4, 4}), Occupancy::Occupied);
+  EXPECT_EQ(grid.occupancy(CellKey{4, 5}), Occupancy::Unknown);
+  const auto leaf = grid.leafAt(CellKey{4, 4});
+  ASSERT_TRUE(leaf);
+  // Key (4, 4): col 4 -> digits (0, 1, 1), row 4 -> (0, 1, 1): codes 0, 4, 4.
+  EXPECT_EQ(leaf->code.toString(), "044");
+  EXPECT_EQ(leaf->cells, 1);
+  // Setting the cell back to unknown merges the whole tree back into the root.
+  EXPECT_TRUE(grid.set(CellKey{4, 4}, LogOdds::unknown()));
+  EXPECT_EQ(grid.nodeCount(), 1u);
+  EXPECT_EQ(grid.freeBlocks(), 3u);  // Kept for reuse, not returned to the heap.
+  EXPECT_TRUE(grid.update(CellKey{20, 20}, kMiss));
+  EXPECT_EQ(grid.freeBlocks(), 0u);  // ... and reused.
+}
+
+TEST(AdaptiveGrid, NoOpUpdateOfClampedLeafDoesNotSplit) {
+  AdaptiveGrid<9> grid(config(2.7, 0.1));
+  // Clamp the whole map free.
+  for (int i = 0; i < 10; ++i) {
+    for (std::int32_t y = 0; y < 27; ++y) {
+      for (std::int32_t x = 0; x < 27; ++x) grid.update(CellKey{x, y}, kMiss);
+    }
+  }
+  EXPECT_EQ(grid.nodeCount(), 1u);  // All equal: merged into the root.
+  EXPECT_EQ(grid.logOdds(CellKey{3, 3}), grid.rules().clampMin());
+  EXPECT_FALSE(grid.update(CellKey{3, 3}, kMiss));
+  EXPECT_EQ(grid.nodeCount(), 1u);
+  EXPECT_TRUE(grid.update(CellKey{3, 3}, kHit));
+  EXPECT_EQ(grid.nodeCount(), 28u);
+}
+
+TEST(AdaptiveGrid, LeavesCoverTheRootExactlyOnce) {
+  AdaptiveGrid<9> grid(config(8.1, 0.1));  // 81 x 81 cells, depth 4.
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> cell(0, 80);
+  for (int i = 0; i < 300; ++i) grid.update(CellKey{cell(rng), cell(rng)}, i % 3 ? kMiss : kHit);
+  std::int64_t area = 0;
+  std::size_t leaves = 0;
+  std::map<int, int> per_depth;
+  grid.forEachLeaf([&](const LeafInfo<9>& leaf) {
+    area += leaf.cells * leaf.cells;
+    ++leaves;
+    ++per_depth[leaf.depth()];
+    // Every finest cell inside the leaf reads the leaf's value.
+    EXPECT_EQ(grid.logOdds(leaf.min_key), leaf.value);
+    const CellKey last{static_cast<std::int32_t>(leaf.min_key.x + leaf.cells - 1),
+                       static_cast<std::int32_t>(leaf.min_key.y + leaf.cells - 1)};
+    EXPECT_EQ(grid.logOdds(last), leaf.value);
+    EXPECT_EQ(leaf.cells, power(3, grid.depth() - leaf.depth()));
+    // Root corner is key (0, 0) here, so min_key is also the local key.
+    EXPECT_EQ(leaf.code, CellCode<9>::fromLocalKey(leaf.min_key, grid.depth(), leaf.depth()));
+  });
+  EXPECT_EQ(area, 81 * 81);
+  EXPECT_EQ(leaves, grid.leafCount());
+}
+
+TEST(AdaptiveGrid, ForEachLeafInVisitsOnlyOverlappingLeaves) {
+  AdaptiveGrid<9> grid(config(8.1, 0.1));
+  std::mt19937 rng(4);
+  std::uniform_int_distribution<int> cell(0, 80);
+  for (int i = 0; i < 300; ++i) grid.update(CellKey{cell(rng), cell(rng)}, kHit);
+  const Eigen::AlignedBox2d box(Eigen::Vector2d(1.05, 2.0), Eigen::Vector2d(3.3, 2.6));
+  std::size_t inside = 0, expected = 0;
+  grid.forEachLeafIn(box, [&](const LeafInfo<9>& leaf) {
+    EXPECT_TRUE(leaf.bounds.intersects(box));
+    ++inside;
+  });
+  grid.forEachLeaf([&](const LeafInfo<9>& leaf) { expected += leaf.bounds.intersects(box); });
+  EXPECT_EQ(inside, expected);
+  EXPECT_GT(inside, 0u);
+}
+
+TEST(AdaptiveGrid, AnyInAgreesWithBruteForce) {
+  AdaptiveGrid<9> grid(config(8.1, 0.1));
+  std::mt19937 rng(8);
+  std::uniform_int_distribution<int> cell(0, 80);
+  for (int i = 0; i < 40; ++i) grid.update(CellKey{cell(rng), cell(rng)}, kHit);
+  for (int i = 0; i < 2000; ++i) {
+    grid.update(CellKey{cell(rng), cell(rng)}, kMiss);
+  }
+  std::uniform_real_distribution<double> coord(-0.5, 8.6);
+  for (int q = 0; q < 300; ++q) {
+    Eigen::Vector2d a(coord(rng), coord(rng)), b(coord(rng), coord(rng));
+    const Eigen::AlignedBox2d box(a.cwiseMin(b), a.cwiseMax(b));
+    for (Occupancy kind : {Occupancy::Occupied, Occupancy::Free, Occupancy::Unknown}) {
+      bool brute = false;
+      grid.forEachLeafIn(box, [&](const LeafInfo<9>& leaf) { brute = brute || leaf.occupancy == kind; });
+      EXPECT_EQ(grid.anyIn(box, kind), brute) << toString(kind);
+    }
+  }
+}
+
+TEST(AdaptiveGrid, MemoryBytesMatchesAnIndependentCount) {
+  AdaptiveGrid<9> grid(config(24.3, 0.1));
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> cell(0, 242);
+  for (int i = 0; i < 5000; ++i) grid.update(CellKey{cell(rng), cell(rng)}, kHit);
+  // Count the blocks from the pre-order stream: one block of 9 nodes per inner node.
+  std::size_t inner = 0, leaves = 0;
+  grid.visitPreorder([&](bool is_inner, LogOdds) { (is_inner ? inner : leaves)++; });
+  EXPECT_EQ(grid.nodeCount(), inner + leaves);
+  EXPECT_EQ(grid.leafCount(), leaves);
+  EXPECT_EQ(leaves, 1 + 8 * inner);
+  const std::size_t block_bytes = 9 * sizeof(std::uint32_t);
+  EXPECT_GE(grid.memoryBytes(), sizeof(grid) + inner * block_bytes);
+  // After compaction there is neither spare capacity nor a free block.
+  grid.compact();
+  EXPECT_EQ(grid.memoryBytes(), sizeof(grid) + inner * block_bytes);
+  EXPECT_EQ(grid.freeBlocks(), 0u);
+  EXPECT_TRUE(test::isFullyMerged(grid));
+}
+
+TEST(AdaptiveGrid, CompactKeepsEveryValue) {
+  AdaptiveGrid<4> grid(config(6.4, 0.1));
+  std::mt19937 rng(10);
+  std::uniform_int_distribution<int> cell(0, 63);
+  for (int i = 0; i < 3000; ++i) grid.update(CellKey{cell(rng), cell(rng)}, i % 2 ? kHit : kMiss);
+  for (int i = 0; i < 1000; ++i) grid.set(CellKey{cell(rng), cell(rng)}, LogOdds::unknown());
+  std::vector<LogOdds> before;
+  for (std::int32_t y = 0; y < 64; ++y)
+    for (std::int32_t x = 0; x < 64; ++x) before.push_back(grid.logOdds(CellKey{x, y}));
+  grid.compact();
+  std::size_t i = 0;
+  for (std::int32_t y = 0; y < 64; ++y)
+    for (std::int32_t x = 0; x < 64; ++x) EXPECT_EQ(grid.logOdds(CellKey{x, y}), before[i++]);
+}
+
+TEST(AdaptiveGrid, PreorderRoundTripRebuildsTheSameTree) {
+  AdaptiveGrid<9> grid(config(8.1, 0.1));
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> cell(0, 80);
+  for (int i = 0; i < 800; ++i) grid.update(CellKey{cell(rng), cell(rng)}, i % 4 ? kMiss : kHit);
+  grid.update(Eigen::Vector2d(-20.0, 30.0), kHit);  // Grown, so the root corner moved.
+  const auto stream = test::preorderOf(grid);
+  std::size_t at = 0;
+  const auto copy = AdaptiveGrid<9>::fromPreorder(grid.config(), grid.depth(), grid.rootMinKey(), [&] {
+    const auto node = stream.at(at++);
+    return std::make_pair(node.inner, node.value);
+  });
+  EXPECT_EQ(at, stream.size());
+  EXPECT_EQ(copy.nodeCount(), grid.nodeCount());
+  grid.forEachLeaf([&](const LeafInfo<9>& leaf) {
+    const auto other = copy.leafAt(leaf.min_key);
+    ASSERT_TRUE(other);
+    EXPECT_EQ(other->code, leaf.code);
+    EXPECT_EQ(other->value, leaf.value);
+  });
+}
+
+TEST(AdaptiveGrid, FromPreorderMergesAndRejectsTooDeepStreams) {
+  GridConfig c = config(0.3, 0.1);  // Depth 1.
+  // An inner root whose nine children are all equal leaves collapses to one leaf.
+  int calls = 0;
+  const auto merged = AdaptiveGrid<9>::fromPreorder(c, 1, CellKey{0, 0}, [&] {
+    return std::make_pair(calls++ == 0, LogOdds::fromSteps(5));
+  });
+  EXPECT_EQ(merged.nodeCount(), 1u);
+  EXPECT_EQ(merged.logOdds(CellKey{2, 2}), LogOdds::fromSteps(5));
+  // Inner nodes all the way down pass the finest depth.
+  const std::string message = errorOf([&] {
+    (void)AdaptiveGrid<9>::fromPreorder(c, 1, CellKey{0, 0},
+                                        [] { return std::make_pair(true, LogOdds()); });
+  });
+  EXPECT_NE(message.find("inner node at depth 1"), std::string::npos) << message;
+}
+
+TEST(AdaptiveGrid, GrowthPutsOldRootInTheCentre) {
+  AdaptiveGrid<9> grid(config(2.7, 0.1));
+  grid.update(CellKey{0, 0}, kHit);
+  const auto before = grid.codeOf(CellKey{0, 0}).toString();
+  grid.update(Eigen::Vector2d(-1.0, 1.0), kHit);  // Just outside: one growth step.
+  EXPECT_EQ(grid.depth(), 4);
+  EXPECT_EQ(grid.rootMinKey(), (CellKey{-27, -27}));
+  EXPECT_EQ(grid.codeOf(CellKey{0, 0}).toString(), "4" + before);  // Digit 4 prepended.
+  EXPECT_EQ(grid.occupancy(CellKey{0, 0}), Occupancy::Occupied);
+  // The quadtree grows towards the point.
+  AdaptiveGrid<4> quad(config(3.2, 0.1));  // 32 cells, depth 5.
+  quad.update(CellKey{1, 1}, kHit);
+  quad.update(Eigen::Vector2d(-0.5, 5.0), kHit);
+  EXPECT_EQ(quad.depth(), 6);
+  EXPECT_EQ(quad.rootMinKey(), (CellKey{-32, 0}));
+  EXPECT_EQ(quad.occupancy(CellKey{1, 1}), Occupancy::Occupied);
+}
+
+TEST(AdaptiveGrid, BadInputGivesClearErrorsAndChangesNothing) {
+  GridConfig c = config(2.7, 0.1);
+  c.max_depth = 4;
+  AdaptiveGrid<9> grid(c);
+  grid.update(CellKey{5, 5}, kHit);
+  const std::size_t nodes = grid.nodeCount();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::string m = errorOf([&] { grid.update(Eigen::Vector2d(nan, 1.0), kHit); });
+  EXPECT_NE(m.find("not finite"), std::string::npos) << m;
+  m = errorOf([&] { grid.update(Eigen::Vector2d(1e4, 1.0), kHit); });
+  EXPECT_NE(m.find("depth limit 4"), std::string::npos) << m;
+  EXPECT_NE(m.find("10000"), std::string::npos) << m;
+  EXPECT_EQ(grid.nodeCount(), nodes);
+  EXPECT_EQ(grid.depth(), 3);
+  EXPECT_EQ(grid.occupancy(CellKey{5, 5}), Occupancy::Occupied);
+
+  GridConfig no_growth = config(2.7, 0.1);
+  no_growth.allow_growth = false;
+  AdaptiveGrid<9> fixed(no_growth);
+  m = errorOf([&] { fixed.update(Eigen::Vector2d(-0.5, 0.5), kHit); });
+  EXPECT_NE(m.find("growth is off"), std::string::npos) << m;
+
+  GridConfig bad = config(2.7, 0.1);
+  bad.resolution = -0.1;
+  m = errorOf([&] { AdaptiveGrid<9> g(bad); });
+  EXPECT_NE(m.find("resolution"), std::string::npos) << m;
+  EXPECT_NE(m.find("-0.1"), std::string::npos) << m;
+  bad = config(0.0, 0.1);
+  m = errorOf([&] { AdaptiveGrid<9> g(bad); });
+  EXPECT_NE(m.find("size.x"), std::string::npos) << m;
+  bad = config(1e9, 1e-3);  // 1e12 cells: past the key range.
+  m = errorOf([&] { AdaptiveGrid<9> g(bad); });
+  EXPECT_NE(m.find("past the limit"), std::string::npos) << m;
+}
+
+TEST(AdaptiveGrid, NodeBudgetStopsRunawayAllocation) {
+  GridConfig c = config(24.3, 0.1);
+  c.max_nodes = 100;
+  AdaptiveGrid<9> grid(c);
+  std::string m;
+  for (std::int32_t i = 0; i < 243 && m.empty(); i += 7) {
+    m = errorOf([&] { grid.update(CellKey{i, (i * 13) % 243}, kHit); });
+    if (m == "(no error)") m.clear();
+  }
+  EXPECT_NE(m.find("node budget"), std::string::npos) << m;
+  EXPECT_LE(grid.nodeCount(), 100u);
+}
+
+TEST(AdaptiveGridAccessor, MatchesDirectQueriesAlongAScan) {
+  AdaptiveGrid<9> grid(config(8.1, 0.1));
+  std::mt19937 rng(12);
+  std::uniform_int_distribution<int> cell(0, 80);
+  for (int i = 0; i < 2000; ++i) grid.update(CellKey{cell(rng), cell(rng)}, i % 5 ? kMiss : kHit);
+  auto accessor = grid.accessor();
+  for (std::int32_t y = -2; y < 83; ++y) {
+    for (std::int32_t x = -2; x < 83; ++x) {
+      const CellKey key{(y % 2) ? x : 80 - x, y};
+      ASSERT_EQ(accessor.logOdds(key), grid.logOdds(key));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace agm

@@ -1,0 +1,70 @@
+#include "agm/core/uniform_grid.hpp"
+
+#include <gtest/gtest.h>
+
+namespace agm {
+namespace {
+
+TEST(UniformGrid, SizeFollowsConfig) {
+  GridConfig c;
+  c.origin = {-2.0, 1.0};
+  c.size = {5.0, 2.0};
+  c.resolution = 0.05;
+  const UniformGrid grid(c);
+  EXPECT_EQ(grid.width(), 100);
+  EXPECT_EQ(grid.height(), 40);
+  EXPECT_EQ(grid.cellCount(), 4000u);
+  EXPECT_EQ(grid.memoryBytes(), sizeof(grid) + 4000 * sizeof(float));
+  // The paper's rule for a 0.42 m robot on 50 m: 243 cells of 0.206 m.
+  GridConfig paper;
+  paper.size = {50.0, 50.0};
+  paper.robot_size = 0.42;
+  EXPECT_EQ(UniformGrid(paper).width(), 243);
+}
+
+TEST(UniformGrid, PointsMapToHalfOpenCells) {
+  GridConfig c;
+  c.size = {1.0, 1.0};
+  c.resolution = 0.25;
+  UniformGrid grid(c);
+  EXPECT_EQ(grid.lattice().keyAt({0.0, 0.0}), (CellKey{0, 0}));
+  EXPECT_EQ(grid.lattice().keyAt({0.2499, 0.5}), (CellKey{0, 2}));
+  EXPECT_EQ(grid.lattice().keyAt({0.25, 0.75}), (CellKey{1, 3}));
+  EXPECT_EQ(grid.lattice().keyAt({-0.01, 0.0}), (CellKey{-1, 0}));
+  EXPECT_FALSE(grid.contains(Eigen::Vector2d(1.0, 0.5)));
+  EXPECT_TRUE(grid.update(Eigen::Vector2d(0.3, 0.3), LogOddsDelta::fromProbability(0.7)));
+  EXPECT_EQ(grid.occupancy(CellKey{1, 1}), Occupancy::Occupied);
+  EXPECT_NEAR(grid.probability(CellKey{1, 1}), 0.7, 1e-3);
+  // The float cell holds the log-odds itself.
+  EXPECT_FLOAT_EQ(grid.cells()[5], 868.0f / 1024.0f);
+}
+
+TEST(UniformGrid, OutsidePointsAreErrorsNotClamped) {
+  GridConfig c;
+  c.size = {1.0, 1.0};
+  c.resolution = 0.25;
+  UniformGrid grid(c);
+  try {
+    grid.update(Eigen::Vector2d(1.5, 0.5), LogOddsDelta{100});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the grid"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(grid.occupancy(CellKey{3, 2}), Occupancy::Unknown);  // The edge cell is untouched.
+  EXPECT_EQ(grid.logOdds(Eigen::Vector2d(7.0, 7.0)), LogOdds::unknown());
+}
+
+TEST(UniformGrid, RefusesGridsPastTheBudget) {
+  GridConfig c;
+  c.size = {1000.0, 1000.0};
+  c.resolution = 0.001;
+  try {
+    UniformGrid grid(c);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("max_nodes"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace agm

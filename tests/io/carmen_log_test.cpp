@@ -1,0 +1,450 @@
+// Tests for agm/io/carmen_log.hpp. The shared logs are checked against datasets/SOURCES.md
+// (line counts, beam counts, pose bounding boxes, no-return values and counts, worked out
+// independently of agm by check_datasets.py); the rest uses small logs written here.
+
+#include "agm/io/carmen_log.hpp"
+
+#include "io_test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace agm::io {
+namespace {
+
+using test::errorOf;
+using test::expectContains;
+using test::TempDir;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+struct Box {
+  double x0, x1, y0, y1;
+};
+
+struct SharedLog {
+  const char* path;  // Relative to the datasets folder.
+  CarmenLineCounts lines;
+  std::size_t beams;
+  Box box;
+  double ceiling;
+  double ceiling_tolerance;
+  std::size_t no_returns_min;  // A range, for Killian Court's smeared ceiling only.
+  std::size_t no_returns_max;
+  double first_time;
+  double last_time;
+};
+
+CarmenLineCounts lines(std::size_t flaser, std::size_t odom, std::size_t neff, std::size_t param,
+                       std::size_t comment) {
+  CarmenLineCounts counts;
+  counts.flaser = flaser;
+  counts.odom = odom;
+  counts.neff = neff;
+  counts.param = param;
+  counts.comment = comment;
+  return counts;
+}
+
+// From SOURCES.md. Killian Court: 4,684 readings are >= 50 m, and the ceiling smear is
+// 51.05-51.16 m, so a few dozen long real echoes below it (50.7-51.01 m) stay returns.
+// Freiburg campus has two ceilings, 81.83 (x2,704) and 81.91 (x184,330); both are no-return.
+// Times are the logger timestamps (the last field); Killian Court's are broken (2^32).
+const std::vector<SharedLog> kSharedLogs = {
+    {"intel_research_lab/intel.gfs.log", lines(910, 14541, 910, 0, 0), 180,
+     {-9.23, 16.55, -22.13, 3.90}, 81.83, 1e-4, 4172, 4172, 32.9068, 2683.77},
+    {"freiburg_079/freiburg-079-corrected.log", lines(4791, 9725, 4791, 187, 2), 360,
+     {-23.66, 12.36, -7.50, 7.29}, 81.91, 1e-4, 36004, 36004, 0.227623, 1061.5},
+    {"mit_csail/csail.corrected.log", lines(406, 2394, 406, 0, 0), 361,
+     {-6.45, 36.67, -15.78, 41.91}, 81.91, 1e-4, 3907, 3907, 1.13486e+09, 1.13487e+09},
+    {"mit_csail/mit-csail.clf", lines(1988, 0, 0, 0, 3), 361, {555.30, 606.61, -35.44, 7.75},
+     81.91, 1e-4, 23711, 23711, 0.086295, 424.077432},
+    {"aces3_austin/aces-corrected.log", lines(440, 7814, 440, 4, 2), 180,
+     {-21.06, 23.88, -39.98, 0.22}, 50.0, 1e-4, 620, 620, 21.0199, 1339.08},
+    {"freiburg_campus/freiburg-campus-corrected.log", lines(2008, 17691, 2008, 245, 5), 360,
+     {-11.94, 204.51, -147.41, 32.81}, 81.83, 1e-4, 187034, 187034, 0.0, 0.0},
+    {"mit_killian_court/infinite-corridor-corrected.log", lines(1941, 18191, 1941, 0, 0), 180,
+     {-210.65, 21.03, -64.53, 133.21}, 51.1, 0.1, 4600, 4684, -0.445999, 4.29497e+09},
+};
+
+std::string sharedPath(const char* path) { return (test::datasets() / path).string(); }
+
+TEST(CarmenShared, EveryLogMatchesSources) {
+  for (const SharedLog& expected : kSharedLogs) {
+    SCOPED_TRACE(expected.path);
+    const CarmenLog log = readCarmenLog(sharedPath(expected.path));
+    EXPECT_EQ(log.lines.flaser, expected.lines.flaser);
+    EXPECT_EQ(log.lines.robotlaser1, 0u);
+    EXPECT_EQ(log.lines.odom, expected.lines.odom);
+    EXPECT_EQ(log.lines.neff, expected.lines.neff);
+    EXPECT_EQ(log.lines.param, expected.lines.param);
+    EXPECT_EQ(log.lines.comment, expected.lines.comment);
+    EXPECT_EQ(log.lines.blank, 0u);
+    EXPECT_EQ(log.lines.other, 0u);
+    ASSERT_EQ(log.records.size(), expected.lines.flaser);
+
+    Box box{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+            std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    std::size_t wrong_beams = 0, pose_differs_from_odometry = 0;
+    for (const ScanRecord& record : log.records) {
+      wrong_beams += record.scan.size() != expected.beams ? 1 : 0;
+      box = {std::min(box.x0, record.true_pose.x), std::max(box.x1, record.true_pose.x),
+             std::min(box.y0, record.true_pose.y), std::max(box.y1, record.true_pose.y)};
+      // SOURCES.md: in all of these logs the pose and odometry triples are identical.
+      pose_differs_from_odometry += (record.true_pose.x != record.odometry_pose.x ||
+                                     record.true_pose.y != record.odometry_pose.y ||
+                                     record.true_pose.theta != record.odometry_pose.theta)
+                                        ? 1
+                                        : 0;
+    }
+    EXPECT_EQ(wrong_beams, 0u);
+    EXPECT_EQ(pose_differs_from_odometry, 0u);
+    // SOURCES.md rounds to centimetres.
+    EXPECT_NEAR(box.x0, expected.box.x0, 0.006);
+    EXPECT_NEAR(box.x1, expected.box.x1, 0.006);
+    EXPECT_NEAR(box.y0, expected.box.y0, 0.006);
+    EXPECT_NEAR(box.y1, expected.box.y1, 0.006);
+
+    ASSERT_TRUE(log.detected_max_range.has_value());
+    EXPECT_NEAR(*log.detected_max_range, expected.ceiling, expected.ceiling_tolerance);
+    EXPECT_DOUBLE_EQ(log.range_max, *log.detected_max_range);
+    EXPECT_DOUBLE_EQ(log.records.front().scan.range_max, log.range_max);
+    EXPECT_GE(log.no_return_readings, expected.no_returns_min);
+    EXPECT_LE(log.no_return_readings, expected.no_returns_max);
+
+    EXPECT_NEAR(log.first_time, expected.first_time, 1e-6 * std::abs(expected.first_time) + 1e-9);
+    EXPECT_NEAR(log.last_time, expected.last_time, 1e-6 * std::abs(expected.last_time) + 1e-9);
+  }
+}
+
+TEST(CarmenShared, FlaserGeometryFollowsTheSourcesConvention) {
+  // 180 beams: 1 degree steps from -90 to +89 degrees.
+  const CarmenLog intel = readCarmenLog(sharedPath("intel_research_lab/intel.gfs.log"));
+  const LaserScan& s180 = intel.records.front().scan;
+  EXPECT_DOUBLE_EQ(s180.angle_min, -90 * kDeg);
+  EXPECT_NEAR(s180.angle_increment, 1 * kDeg, 1e-15);
+  EXPECT_NEAR(s180.angle(179), 89 * kDeg, 1e-12);
+  // 361 beams: 0.5 degree steps from -90 to +90 degrees.
+  const CarmenLog csail = readCarmenLog(sharedPath("mit_csail/csail.corrected.log"));
+  const LaserScan& s361 = csail.records.front().scan;
+  EXPECT_NEAR(s361.angle_increment, 0.5 * kDeg, 1e-15);
+  EXPECT_NEAR(s361.angle(0), -90 * kDeg, 1e-12);
+  EXPECT_NEAR(s361.angle(180), 0.0, 1e-12);
+  EXPECT_NEAR(s361.angle(360), 90 * kDeg, 1e-12);
+  EXPECT_DOUBLE_EQ(s361.range_min, CarmenOptions{}.min_range);
+  EXPECT_EQ(s361.mounting.x, 0.0);
+  EXPECT_EQ(s361.mounting.theta, 0.0);
+}
+
+TEST(CarmenShared, RawCsailTimesAndFirstScan) {
+  CarmenOptions options;
+  options.time = CarmenTime::Ipc;
+  const CarmenLog log = readCarmenLog(sharedPath("mit_csail/mit-csail.clf"), options);
+  // SOURCES.md: absolute ipc times 1134864629.9-1134865053.9 (424 s).
+  EXPECT_NEAR(log.first_time, 1134864629.895182, 1e-6);
+  EXPECT_NEAR(log.last_time, 1134865053.892206, 1e-6);
+  const ScanRecord& first = log.records.front();
+  EXPECT_DOUBLE_EQ(first.true_pose.x, 576.536523);
+  EXPECT_DOUBLE_EQ(first.true_pose.y, 0.106594);
+  EXPECT_DOUBLE_EQ(first.true_pose.theta, -2.255213);
+}
+
+TEST(CarmenShared, FreiburgParsesFast) {
+  const std::string path = sharedPath("freiburg_079/freiburg-079-corrected.log");
+  const auto start = std::chrono::steady_clock::now();
+  const CarmenLog log = readCarmenLog(path);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ::testing::Test::RecordProperty("parse_seconds", std::to_string(seconds));
+  std::printf("freiburg-079-corrected.log (9.5 MB, %zu scans) parsed in %.3f s\n",
+              log.records.size(), seconds);
+#ifdef NDEBUG
+  // Well under a second on one core; the bound leaves room for a busy shared machine.
+  EXPECT_LT(seconds, 2.0);
+#endif
+}
+
+// A FLASER line with 'n' beams whose ranges come from 'range(i)'.
+template <typename Range>
+std::string flaser(std::size_t n, Range range, double x = 1.0, double y = 2.0, double t = 10.0) {
+  std::ostringstream line;
+  line.precision(10);
+  line << "FLASER " << n;
+  for (std::size_t i = 0; i < n; ++i) line << ' ' << range(i);
+  line << ' ' << x << ' ' << y << " 0.5 " << x + 0.25 << ' ' << y - 0.25 << " 0.75 " << t + 100
+       << " host " << t << '\n';
+  return line.str();
+}
+
+std::string flaser(std::size_t n) {
+  return flaser(n, [](std::size_t i) { return 1.0 + 0.01 * static_cast<double>(i); });
+}
+
+TEST(CarmenParse, FlaserFieldsAndGeometry) {
+  const CarmenLog log = parseCarmenLog(flaser(3) + flaser(4), "mem");
+  ASSERT_EQ(log.records.size(), 2u);
+  const ScanRecord& odd = log.records[0];
+  EXPECT_DOUBLE_EQ(odd.time, 10.0);  // logger_timestamp.
+  EXPECT_DOUBLE_EQ(odd.true_pose.x, 1.0);
+  EXPECT_DOUBLE_EQ(odd.true_pose.y, 2.0);
+  EXPECT_DOUBLE_EQ(odd.true_pose.theta, 0.5);
+  EXPECT_DOUBLE_EQ(odd.odometry_pose.x, 1.25);
+  EXPECT_DOUBLE_EQ(odd.odometry_pose.y, 1.75);
+  EXPECT_DOUBLE_EQ(odd.odometry_pose.theta, 0.75);
+  EXPECT_EQ(odd.scan.ranges, (std::vector<float>{1.0f, 1.01f, 1.02f}));
+  // Odd n spans -90..+90 degrees in n - 1 steps; even n takes pi / n steps.
+  EXPECT_DOUBLE_EQ(odd.scan.angle_min, -kPi / 2);
+  EXPECT_DOUBLE_EQ(odd.scan.angle_increment, kPi / 2);
+  EXPECT_DOUBLE_EQ(log.records[1].scan.angle_increment, kPi / 4);
+}
+
+TEST(CarmenParse, GeometryOptions) {
+  CarmenOptions options;
+  options.angle_min = -2.0;
+  options.fov = 4.0;
+  const CarmenLog by_fov = parseCarmenLog(flaser(5) + flaser(4), "mem", options);
+  EXPECT_DOUBLE_EQ(by_fov.records[0].scan.angle_min, -2.0);
+  EXPECT_DOUBLE_EQ(by_fov.records[0].scan.angle_increment, 1.0);  // 4 / (5 - 1).
+  EXPECT_DOUBLE_EQ(by_fov.records[1].scan.angle_increment, 1.0);  // 4 / 4.
+  options.angle_increment = 0.125;
+  const CarmenLog by_step = parseCarmenLog(flaser(5), "mem", options);
+  EXPECT_DOUBLE_EQ(by_step.records[0].scan.angle_increment, 0.125);
+  options.time = CarmenTime::Ipc;
+  EXPECT_DOUBLE_EQ(parseCarmenLog(flaser(5), "mem", options).records[0].time, 110.0);
+}
+
+TEST(CarmenParse, BadOptionsAreRejected) {
+  CarmenOptions options;
+  options.max_range = -1.0;
+  expectContains(errorOf([&] { (void)parseCarmenLog(flaser(3), "mem", options); }),
+                 {"mem", "max_range", "positive"});
+  options = {};
+  options.fov = std::numeric_limits<double>::quiet_NaN();
+  expectContains(errorOf([&] { (void)parseCarmenLog(flaser(3), "mem", options); }), {"fov"});
+}
+
+TEST(CarmenParse, SkippedLinesAreCountedByType) {
+  const std::string text =
+      "# a comment\n"
+      "## another\n"
+      "PARAM robot_frontlaser_offset 0.0 nohost 0\n"
+      "\n"
+      "   \t \n" +
+      flaser(3) +
+      "ODOM 1 2 3 0 0 0 1.0 host 1.0\n"
+      "NEFF 30\n"
+      "RLASER 1 2.0 0 0 0 0 0 0 1 host 1\n"
+      "TRUEPOS 1 2 3 1 2 3 1 host 1\n"
+      "RLASER whatever\n" +
+      flaser(3);
+  const CarmenLog log = parseCarmenLog(text, "mem");
+  EXPECT_EQ(log.lines.flaser, 2u);
+  EXPECT_EQ(log.lines.comment, 2u);
+  EXPECT_EQ(log.lines.param, 1u);
+  EXPECT_EQ(log.lines.blank, 2u);
+  EXPECT_EQ(log.lines.odom, 1u);
+  EXPECT_EQ(log.lines.neff, 1u);
+  EXPECT_EQ(log.lines.other, 3u);
+  EXPECT_EQ(log.lines.total(), 12u);
+  EXPECT_EQ(log.other_types, (std::map<std::string, std::size_t>{{"RLASER", 2}, {"TRUEPOS", 1}}));
+}
+
+TEST(CarmenParse, WindowsLineEndingsAndNoFinalNewline) {
+  std::string text = flaser(3);
+  text.insert(text.size() - 1, "\r");
+  text += flaser(3);
+  text.pop_back();
+  const CarmenLog log = parseCarmenLog(text, "mem");
+  ASSERT_EQ(log.records.size(), 2u);
+  EXPECT_DOUBLE_EQ(log.records[0].time, 10.0);
+  EXPECT_DOUBLE_EQ(log.records[1].time, 10.0);
+}
+
+// ROBOTLASER1 with a laser 0.3 m ahead of the robot and turned by 0.1 rad; robot at
+// (2, 1) facing +y, so the laser sits at (2, 1.3) facing pi/2 + 0.1.
+std::string robotlaser1() {
+  return "ROBOTLASER1 0 -1.5 3.0 0.75 20.0 0.01 0 5 1 2 3 4 20 2 0.5 0.6 "
+         "2 1.3 1.6707963267948966 2 1 1.5707963267948966 0.1 0.2 1 0.5 0.3 "
+         "1234.5 host 12.5\n";
+}
+
+TEST(CarmenParse, Robotlaser1CarriesItsOwnGeometry) {
+  const CarmenLog log = parseCarmenLog("# log\n" + robotlaser1(), "mem");
+  EXPECT_EQ(log.lines.robotlaser1, 1u);
+  ASSERT_EQ(log.records.size(), 1u);
+  const ScanRecord& record = log.records[0];
+  EXPECT_EQ(record.scan.ranges, (std::vector<float>{1, 2, 3, 4, 20}));
+  EXPECT_DOUBLE_EQ(record.scan.angle_min, -1.5);
+  EXPECT_DOUBLE_EQ(record.scan.angle_increment, 0.75);
+  EXPECT_DOUBLE_EQ(record.time, 12.5);
+  EXPECT_DOUBLE_EQ(record.true_pose.x, 2.0);
+  EXPECT_DOUBLE_EQ(record.true_pose.y, 1.0);
+  EXPECT_DOUBLE_EQ(record.odometry_pose.theta, kPi / 2);
+  // The laser pose relative to the robot: 0.3 m straight ahead, turned 0.1 rad.
+  EXPECT_NEAR(record.scan.mounting.x, 0.3, 1e-12);
+  EXPECT_NEAR(record.scan.mounting.y, 0.0, 1e-12);
+  EXPECT_NEAR(record.scan.mounting.theta, 0.1, 1e-12);
+  const Pose2D laser = record.true_pose.compose(record.scan.mounting);
+  EXPECT_NEAR(laser.x, 2.0, 1e-12);
+  EXPECT_NEAR(laser.y, 1.3, 1e-12);
+  // One scan of five readings has no ceiling to detect, so the line's maximum_range is used
+  // and the 20 m reading counts as no return.
+  EXPECT_FALSE(log.detected_max_range.has_value());
+  EXPECT_DOUBLE_EQ(record.scan.range_max, 20.0);
+  EXPECT_EQ(log.no_return_readings, 1u);
+}
+
+TEST(CarmenDetect, NoCeilingInSpreadReadings) {
+  std::string text;
+  for (int k = 0; k < 50; ++k) {
+    text += flaser(180, [k](std::size_t i) { return 0.5 + 0.001 * static_cast<double>(i * 50 + k); });
+  }
+  const CarmenLog log = parseCarmenLog(text, "mem");
+  EXPECT_FALSE(log.detected_max_range.has_value());
+  EXPECT_EQ(log.no_return_readings, 0u);
+  EXPECT_GT(log.range_max, 0.5 + 0.001 * (179 * 50 + 49));
+}
+
+TEST(CarmenDetect, PileAtAnUnusualValueIsACeiling) {
+  // A 30 m scanner in the open: real echoes reach 29.95 m, every tenth reading is 30.0.
+  std::string text;
+  for (int k = 0; k < 20; ++k) {
+    text += flaser(100, [](std::size_t i) {
+      return i % 10 == 0 ? 30.0 : 29.95 * static_cast<double>(i) / 99.0;
+    });
+  }
+  const CarmenLog log = parseCarmenLog(text, "mem");
+  ASSERT_TRUE(log.detected_max_range.has_value());
+  EXPECT_DOUBLE_EQ(*log.detected_max_range, 30.0);
+  EXPECT_EQ(log.no_return_readings, 200u);
+}
+
+TEST(CarmenDetect, SmearedCeilingStartsAtItsDenseSlice) {
+  // Like Killian Court: no-returns spread over 51.05-51.16 m, one real echo at 51.01 m and
+  // long returns up to 50.9 m.
+  std::string text;
+  for (int k = 0; k < 20; ++k) {
+    text += flaser(100, [k](std::size_t i) {
+      if (i < 5) return 51.05 + 0.02 * static_cast<double>(i) + 0.001 * k;  // Up to 51.149.
+      if (i == 5 && k == 0) return 51.01;
+      return 0.5 + 0.5 * static_cast<double>(i);  // Up to 50 m.
+    });
+  }
+  const CarmenLog log = parseCarmenLog(text, "mem");
+  ASSERT_TRUE(log.detected_max_range.has_value());
+  EXPECT_NEAR(*log.detected_max_range, 51.05, 1e-5);
+  EXPECT_EQ(log.no_return_readings, 100u);
+}
+
+TEST(CarmenDetect, OptionOverridesTheDetectedCeiling) {
+  CarmenOptions options;
+  options.max_range = 40.0;
+  const CarmenLog log =
+      readCarmenLog(sharedPath("aces3_austin/aces-corrected.log"), options);
+  ASSERT_TRUE(log.detected_max_range.has_value());
+  EXPECT_DOUBLE_EQ(*log.detected_max_range, static_cast<double>(50.0f));
+  EXPECT_DOUBLE_EQ(log.range_max, 40.0);
+  EXPECT_DOUBLE_EQ(log.records.back().scan.range_max, 40.0);
+  EXPECT_GT(log.no_return_readings, 620u);
+}
+
+TEST(CarmenDetect, EmptyRecordsHaveNoCeiling) {
+  EXPECT_FALSE(detectMaxRange({}).has_value());
+}
+
+// Error cases: each names the file, the 1-based line, the field and what was expected.
+class CarmenErrors : public ::testing::Test {
+ protected:
+  std::string errorFor(const std::string& text) {
+    const std::string path = dir.write("bad.log", text);
+    return errorOf([&] { (void)readCarmenLog(path); });
+  }
+  std::string file() const { return dir / "bad.log"; }
+  TempDir dir;
+};
+
+TEST_F(CarmenErrors, MissingFile) {
+  const std::string path = dir / "absent.log";
+  expectContains(errorOf([&] { (void)readCarmenLog(path); }),
+                 {path, "cannot open", "No such file"});
+}
+
+TEST_F(CarmenErrors, NoLaserLines) {
+  expectContains(errorFor("# only a comment\nODOM 1 2 3 0 0 0 1 host 1\n"),
+                 {file(), "no FLASER or ROBOTLASER1 line in 2 lines"});
+  expectContains(errorFor(""), {file(), "no FLASER or ROBOTLASER1 line in 0 lines"});
+}
+
+TEST_F(CarmenErrors, NonNumericRangeNamesTheBeam) {
+  std::string bad = flaser(180);
+  // Replace range 17 (the 19th field) with a word.
+  std::size_t at = 0;
+  for (int i = 0; i < 18; ++i) at = bad.find(' ', at) + 1;
+  bad.replace(at, bad.find(' ', at) - at, "abc");
+  expectContains(errorFor("# header\n" + flaser(180) + bad),
+                 {file() + ":3: FLASER range 17 of 180: expected a number, got 'abc'"});
+}
+
+TEST_F(CarmenErrors, ShortAndLongLines) {
+  std::string shorter = flaser(10);
+  shorter.erase(shorter.rfind(" host"));  // Drops ipc_hostname and logger_timestamp.
+  expectContains(errorFor(flaser(10) + shorter + "\n"),
+                 {file() + ":2: FLASER line: has 19 fields; n = 10", "needs exactly 21"});
+  std::string longer = flaser(10);
+  longer.insert(longer.size() - 1, " 7");
+  expectContains(errorFor(longer), {file() + ":1: FLASER line: has 22 fields", "exactly 21"});
+  expectContains(errorFor("FLASER\n"), {file() + ":1: FLASER n (the beam count)", "ends after 1"});
+}
+
+TEST_F(CarmenErrors, BeamCountMustBeAPositiveInteger) {
+  for (const std::string n : {"0", "-3", "abc", "1.5", "3x"}) {
+    SCOPED_TRACE(n);
+    expectContains(errorFor("\n\nFLASER " + n + " 1 2 3 0 0 0 0 0 0 1 host 1\n"),
+                   {file() + ":3: FLASER n (the beam count): expected a positive integer, got '" +
+                    n + "'"});
+  }
+}
+
+TEST_F(CarmenErrors, NonFiniteAndNonNumericPoseFields) {
+  expectContains(errorFor("FLASER 2 1 2 nan 0 0 0 0 0 1 host 1\n"),
+                 {file() + ":1: FLASER x: expected a finite number, got 'nan'"});
+  expectContains(errorFor("FLASER 2 1 2 0 0 0 0 0 inf 1 host 1\n"),
+                 {file() + ":1: FLASER odom_theta: expected a finite number, got 'inf'"});
+  expectContains(errorFor("FLASER 2 1 2 0 1e999 0 0 0 0 1 host 1\n"),
+                 {":1: FLASER y: expected a finite number, got '1e999'"});
+  expectContains(errorFor("FLASER 2 1 inf 0 0 0 0 0 0 1 host 1\n"),
+                 {":1: FLASER range 2 of 2: expected a finite number"});
+  expectContains(errorFor("FLASER 2 1 2 0 0 0 0 0 0 noon host 1\n"),
+                 {":1: FLASER ipc_timestamp: expected a number, got 'noon'"});
+  expectContains(errorFor("FLASER 2 1 2 0 0 0 0 0 0 1 host -\n"),
+                 {":1: FLASER logger_timestamp: expected a number, got '-'"});
+}
+
+TEST_F(CarmenErrors, Robotlaser1Fields) {
+  std::string line = robotlaser1();
+  // num_remissions (field 15: after the 9 leading fields and 5 ranges) becomes "two".
+  const std::string good_counts = " 20 2 0.5";
+  line.replace(line.find(good_counts), good_counts.size(), " 20 two 0.5");
+  expectContains(errorFor(robotlaser1() + line),
+                 {file() + ":2: ROBOTLASER1 num_remissions: expected a non-negative integer, "
+                           "got 'two'"});
+  expectContains(errorFor("ROBOTLASER1 0 -1.5 3.0 0.75 20.0 0.01 0 5 1 2\n"),
+                 {":1: ROBOTLASER1 num_remissions: the line ends after 11 fields"});
+  std::string bad_angle = robotlaser1();
+  bad_angle.replace(bad_angle.find("-1.5"), 4, "left");
+  expectContains(errorFor(bad_angle), {":1: ROBOTLASER1 start_angle: expected a number, got 'left'"});
+  std::string bad_robot = robotlaser1();
+  bad_robot.replace(bad_robot.find(" 2 1 1.57"), 9, " 2 up 1.57");
+  expectContains(errorFor(bad_robot), {":1: ROBOTLASER1 robot_y: expected a number, got 'up'"});
+}
+
+}  // namespace
+}  // namespace agm::io

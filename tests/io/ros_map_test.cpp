@@ -1,0 +1,366 @@
+// Tests for agm/io/ros_map.hpp. The reference for the shared maps is the table in
+// datasets/SOURCES.md (sizes and occupied/free/unknown counts worked out independently
+// of agm by check_datasets.py); error cases write small bad files into a scratch folder.
+
+#include "agm/io/ros_map.hpp"
+
+#include "io_test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace agm::io {
+namespace {
+
+using test::errorOf;
+using test::expectContains;
+using test::TempDir;
+namespace fs = std::filesystem;
+
+struct Counts {
+  long occupied = 0;
+  long free = 0;
+  long unknown = 0;
+};
+
+Counts countCells(const RosMap& map) {
+  Counts counts;
+  for (int row = 0; row < map.height(); ++row) {
+    for (int col = 0; col < map.width(); ++col) {
+      switch (map.classify(col, row)) {
+        case Occupancy::Occupied: ++counts.occupied; break;
+        case Occupancy::Free: ++counts.free; break;
+        default: ++counts.unknown; break;
+      }
+    }
+  }
+  return counts;
+}
+
+struct SharedMap {
+  const char* yaml;  // Relative to the datasets folder.
+  int width;
+  int height;
+  double resolution;
+  double origin_x;
+  double origin_y;
+  double occupied_thresh;
+  double free_thresh;
+  Counts counts;
+};
+
+// The ROS map table of SOURCES.md.
+const std::array<SharedMap, 7> kSharedMaps = {{
+    {"turtlebot3_world/map.yaml", 384, 384, 0.05, -10, -10, 0.65, 0.196, {795, 7939, 138722}},
+    {"turtlebot3_house/turtlebot3_house.yaml", 384, 384, 0.05, -10, -10, 0.65, 0.196,
+     {3192, 37692, 106572}},
+    {"aws_small_house/map.yaml", 500, 500, 0.05, -12.5, -12.5, 0.65, 0.196,
+     {3442, 63021, 183537}},
+    {"aws_bookstore/map.yaml", 384, 384, 0.05, -10, -10, 0.65, 0.196, {4954, 61884, 80618}},
+    {"willow_garage/willow-full-0.05.yaml", 1165, 945, 0.05, -15.025, -28.625, 0.5, 0.5,
+     {23140, 1077785, 0}},
+    {"robotis_office_real/map_office_raw.yaml", 384, 384, 0.05, -10, -10, 0.65, 0.196,
+     {4596, 57377, 85483}},
+    {"linorobot_house/house.yaml", 1984, 1984, 0.05, -50, -50, 0.65, 0.196,
+     {1447, 12308, 3922501}},
+}};
+
+std::string sharedPath(const char* yaml) { return (test::datasets() / yaml).string(); }
+
+TEST(RosMapShared, EveryMapMatchesTheSourcesTable) {
+  for (const SharedMap& expected : kSharedMaps) {
+    SCOPED_TRACE(expected.yaml);
+    const RosMap map = readRosMap(sharedPath(expected.yaml));
+    EXPECT_EQ(map.width(), expected.width);
+    EXPECT_EQ(map.height(), expected.height);
+    EXPECT_EQ(map.image.type(), CV_8UC1);
+    EXPECT_DOUBLE_EQ(map.resolution, expected.resolution);
+    EXPECT_DOUBLE_EQ(map.origin_x, expected.origin_x);
+    EXPECT_DOUBLE_EQ(map.origin_y, expected.origin_y);
+    EXPECT_DOUBLE_EQ(map.origin_yaw, 0.0);
+    EXPECT_FALSE(map.negate);
+    EXPECT_DOUBLE_EQ(map.occupied_thresh, expected.occupied_thresh);
+    EXPECT_DOUBLE_EQ(map.free_thresh, expected.free_thresh);
+    const Counts counts = countCells(map);
+    EXPECT_EQ(counts.occupied, expected.counts.occupied);
+    EXPECT_EQ(counts.free, expected.counts.free);
+    EXPECT_EQ(counts.unknown, expected.counts.unknown);
+  }
+}
+
+TEST(RosMapShared, AbsoluteImagePathFallsBackToTheFileBesideTheYaml) {
+  // map_office_raw.yaml names /home/logbot/catkin_ws/src/maps/map_office_raw.pgm.
+  const std::string yaml = sharedPath("robotis_office_real/map_office_raw.yaml");
+  const RosMap map = readRosMap(yaml);
+  EXPECT_EQ(fs::path(map.image_path), fs::path(yaml).parent_path() / "map_office_raw.pgm");
+  EXPECT_EQ(map.yaml_path, yaml);
+}
+
+TEST(RosMapShared, RelativeImageIsResolvedAgainstTheYamlFolder) {
+  const std::string yaml = sharedPath("turtlebot3_world/map.yaml");
+  EXPECT_EQ(fs::path(readRosMap(yaml).image_path), fs::path(yaml).parent_path() / "map.pgm");
+}
+
+// A 2 x 3 map whose pixels are, top row first: [0 254], [205 100], [255 10].
+RosMap smallMap() {
+  RosMap map;
+  map.image = (cv::Mat_<std::uint8_t>(3, 2) << 0, 254, 205, 100, 255, 10);
+  return map;
+}
+
+TEST(RosMapClassify, RowZeroIsTheBottomOfThePicture) {
+  const RosMap map = smallMap();
+  // Bottom row of the picture (row 2 of the image): 255 free, 10 occupied.
+  EXPECT_EQ(map.classify(0, 0), Occupancy::Free);
+  EXPECT_EQ(map.classify(1, 0), Occupancy::Occupied);
+  // Top row: 0 occupied, 254 free.
+  EXPECT_EQ(map.classify(0, 2), Occupancy::Occupied);
+  EXPECT_EQ(map.classify(1, 2), Occupancy::Free);
+  // 205: p = 50/255 = 0.19608 lies between free 0.196 and occupied 0.65, so unknown.
+  EXPECT_EQ(map.classify(0, 1), Occupancy::Unknown);
+  // 100: p = 155/255 = 0.6078, also unknown.
+  EXPECT_EQ(map.classify(1, 1), Occupancy::Unknown);
+}
+
+TEST(RosMapClassify, NegateReadsDarkAsFree) {
+  RosMap map = smallMap();
+  map.negate = true;  // p = v / 255.
+  EXPECT_EQ(map.classify(0, 2), Occupancy::Free);      // 0 -> p = 0.
+  EXPECT_EQ(map.classify(1, 2), Occupancy::Occupied);  // 254 -> p = 0.996.
+  EXPECT_EQ(map.classify(0, 0), Occupancy::Occupied);  // 255 -> p = 1.
+  EXPECT_EQ(map.classify(1, 0), Occupancy::Free);      // 10 -> p = 0.039.
+}
+
+TEST(RosMapClassify, ThresholdsAreStrict) {
+  RosMap map;
+  map.image = (cv::Mat_<std::uint8_t>(1, 1) << 51);  // p = 204/255 = 0.8 exactly.
+  map.occupied_thresh = 0.8;
+  map.free_thresh = 0.1;
+  EXPECT_EQ(map.classify(0, 0), Occupancy::Unknown);  // Not > 0.8.
+  map.occupied_thresh = 0.79;
+  EXPECT_EQ(map.classify(0, 0), Occupancy::Occupied);
+}
+
+TEST(MapSaverValue, ValuesAreMapSaversAndReadBackAsTheirState) {
+  static_assert(mapSaverValue(Occupancy::Occupied) == 0);
+  static_assert(mapSaverValue(Occupancy::Free) == 254);
+  static_assert(mapSaverValue(Occupancy::Unknown) == 205);
+  RosMap map;  // Default thresholds are map_saver's.
+  map.image = (cv::Mat_<std::uint8_t>(1, 3) << 0, 254, 205);
+  EXPECT_EQ(map.classify(0, 0), Occupancy::Occupied);
+  EXPECT_EQ(map.classify(1, 0), Occupancy::Free);
+  EXPECT_EQ(map.classify(2, 0), Occupancy::Unknown);
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Writes 'map', reads it back and checks that every pixel keeps its state.
+void expectRoundTrip(const RosMap& map, const TempDir& dir, const std::string& base) {
+  writeRosMap(map, dir / base);
+  const RosMap back = readRosMap(dir / (base + ".yaml"));
+  ASSERT_EQ(back.width(), map.width());
+  ASSERT_EQ(back.height(), map.height());
+  EXPECT_DOUBLE_EQ(back.resolution, map.resolution);
+  EXPECT_DOUBLE_EQ(back.origin_x, map.origin_x);
+  EXPECT_DOUBLE_EQ(back.origin_y, map.origin_y);
+  long differences = 0;
+  for (int row = 0; row < map.height(); ++row) {
+    for (int col = 0; col < map.width(); ++col) {
+      differences += map.classify(col, row) != back.classify(col, row) ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(differences, 0);
+  for (const auto& entry : fs::directory_iterator(dir.path())) {
+    EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
+  }
+}
+
+TEST(WriteRosMap, RoundTripKeepsEveryCell) {
+  const TempDir dir;
+  expectRoundTrip(readRosMap(sharedPath("turtlebot3_world/map.yaml")), dir, "world");
+  // Willow Garage uses 0.5 / 0.5 thresholds and GIMP grey levels: the writer must still
+  // produce a file that reads back the same under map_saver's thresholds.
+  expectRoundTrip(readRosMap(sharedPath("willow_garage/willow-full-0.05.yaml")), dir, "willow");
+  RosMap negated = smallMap();
+  negated.negate = true;
+  negated.resolution = 0.1;
+  negated.origin_x = 1.25;
+  negated.origin_y = -3.0625;
+  expectRoundTrip(negated, dir, "negated");
+}
+
+TEST(WriteRosMap, FilesAreMapSaverStyle) {
+  const TempDir dir;
+  RosMap map = smallMap();
+  map.resolution = 0.025;
+  map.origin_x = -1.5;
+  map.origin_y = 2.0;
+  writeRosMap(map, dir / "small");
+  const std::string pgm = readAll(dir / "small.pgm");
+  const std::string header = "P5\n2 3\n255\n";
+  ASSERT_EQ(pgm.size(), header.size() + 6);
+  EXPECT_EQ(pgm.substr(0, header.size()), header);
+  // Top row first: 0 occupied, 254 free; 205 and 100 unknown; 255 free, 10 occupied.
+  const std::vector<std::uint8_t> pixels(pgm.begin() + static_cast<long>(header.size()), pgm.end());
+  EXPECT_EQ(pixels, (std::vector<std::uint8_t>{0, 254, 205, 205, 254, 0}));
+  EXPECT_EQ(readAll(dir / "small.yaml"),
+            "image: small.pgm\nresolution: 0.025\norigin: [-1.5, 2, 0]\nnegate: 0\n"
+            "occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n");
+}
+
+TEST(WriteRosMap, OverwritesAnOldMap) {
+  const TempDir dir;
+  dir.write("m.pgm", "old");
+  dir.write("m.yaml", "old");
+  writeRosMap(smallMap(), dir / "m");
+  EXPECT_EQ(readRosMap(dir / "m.yaml").width(), 2);
+}
+
+TEST(WriteRosMap, FailureLeavesNothingBehind) {
+  const TempDir dir;
+  const std::string missing_folder = dir / "no/such/folder/map";
+  expectContains(errorOf([&] { writeRosMap(smallMap(), missing_folder); }),
+                 {"map.pgm.tmp", "cannot create"});
+  EXPECT_TRUE(fs::is_empty(dir.path()));
+  RosMap colour;
+  colour.image = cv::Mat(2, 2, CV_8UC3, cv::Scalar(0, 0, 0));
+  expectContains(errorOf([&] { writeRosMap(colour, dir / "c"); }),
+                 {"8-bit single-channel"});
+  EXPECT_TRUE(fs::is_empty(dir.path()));
+}
+
+// Error cases. Each writes a YAML (and perhaps an image) into a scratch folder.
+class RosMapErrors : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    RosMap map = smallMap();
+    writeRosMap(map, dir / "good");  // good.pgm, a valid image for the YAMLs below.
+  }
+  std::string yaml(const std::string& text) { return dir.write("bad.yaml", text); }
+  std::string errorFor(const std::string& text) {
+    const std::string path = yaml(text);
+    return errorOf([&] { (void)readRosMap(path); });
+  }
+  TempDir dir;
+};
+
+TEST_F(RosMapErrors, GoodYamlReads) {
+  const RosMap map = readRosMap(yaml(
+      "image: good.pgm\nresolution: 0.1\norigin: [1, 2, 0]\nnegate: true\nmode: scale\n"));
+  EXPECT_EQ(map.width(), 2);
+  EXPECT_EQ(map.height(), 3);
+  EXPECT_TRUE(map.negate);
+  EXPECT_EQ(map.mode, "scale");
+  EXPECT_DOUBLE_EQ(map.occupied_thresh, 0.65);  // map_server's defaults when absent.
+  EXPECT_DOUBLE_EQ(map.free_thresh, 0.196);
+}
+
+TEST_F(RosMapErrors, MissingYaml) {
+  const std::string path = dir / "absent.yaml";
+  expectContains(errorOf([&] { (void)readRosMap(path); }), {path, "does not exist"});
+}
+
+TEST_F(RosMapErrors, SyntaxErrorNamesLineAndColumn) {
+  const std::string message =
+      errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0\nnegate: 0\n");
+  expectContains(message, {dir / "bad.yaml", "YAML syntax error", "line "});
+  const std::string not_a_map = errorFor("- just\n- a list\n");
+  expectContains(not_a_map, {"expected a YAML mapping"});
+}
+
+TEST_F(RosMapErrors, MissingFields) {
+  expectContains(errorFor("resolution: 0.05\norigin: [0, 0, 0]\n"),
+                 {dir / "bad.yaml", "missing field 'image'"});
+  expectContains(errorFor("image: good.pgm\norigin: [0, 0, 0]\n"),
+                 {"missing field 'resolution'", "metres per pixel"});
+  expectContains(errorFor("image: good.pgm\nresolution: 0.05\n"),
+                 {"missing field 'origin'", "[x, y, yaw]"});
+}
+
+TEST_F(RosMapErrors, WrongTypesNameFieldLineAndExpectation) {
+  expectContains(errorFor("image: good.pgm\nresolution: fine\norigin: [0, 0, 0]\n"),
+                 {"field 'resolution' (line 2, column 13)", "expected a number", "'fine'"});
+  expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, 0]\n"),
+                 {"field 'origin' (line 3, column 9)", "3 numbers", "[0, 0]"});
+  expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: 7\n"),
+                 {"field 'origin'", "expected a sequence"});
+  expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, y, 0]\n"),
+                 {"field 'origin[1] (y)' (line 3, column 13)", "expected a number", "'y'"});
+  expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 2\n"),
+                 {"field 'negate' (line 4", "expected 0, 1, true or false", "'2'"});
+  expectContains(errorFor("image: [a, b]\nresolution: 0.05\norigin: [0, 0, 0]\n"),
+                 {"field 'image' (line 1", "expected a non-empty string"});
+  expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nmode: fancy\n"),
+                 {"field 'mode' (line 4", "trinary, scale or raw", "'fancy'"});
+  expectContains(errorFor("image: good.pgm\nresolution: .nan\norigin: [0, 0, 0]\n"),
+                 {"field 'resolution'", "finite"});
+}
+
+TEST_F(RosMapErrors, ResolutionMustBePositive) {
+  expectContains(errorFor("image: good.pgm\nresolution: 0\norigin: [0, 0, 0]\n"),
+                 {"field 'resolution' (line 2", "positive", "got 0"});
+  expectContains(errorFor("image: good.pgm\nresolution: -0.05\norigin: [0, 0, 0]\n"),
+                 {"field 'resolution'", "positive", "got -0.05"});
+}
+
+TEST_F(RosMapErrors, NonZeroYawIsRejected) {
+  expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0.5]\n"),
+                 {"field 'origin' (line 3, column 16)", "yaw of 0", "got 0.5"});
+}
+
+TEST_F(RosMapErrors, Thresholds) {
+  const std::string base = "image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
+  expectContains(errorFor(base + "occupied_thresh: 1.5\n"),
+                 {"field 'occupied_thresh' (line 4", "[0, 1]", "got 1.5"});
+  expectContains(errorFor(base + "free_thresh: -0.1\n"),
+                 {"field 'free_thresh' (line 4", "[0, 1]", "got -0.1"});
+  expectContains(errorFor(base + "occupied_thresh: 0.3\nfree_thresh: 0.4\n"),
+                 {"field 'free_thresh' (line 5", "free_thresh <= occupied_thresh (0.3)",
+                  "got 0.4"});
+  // Equal thresholds are legal (the Willow Garage map uses 0.5 and 0.5).
+  EXPECT_NO_THROW((void)readRosMap(yaml(base + "occupied_thresh: 0.5\nfree_thresh: 0.5\n")));
+}
+
+TEST_F(RosMapErrors, ImageProblems) {
+  const std::string tail = "\nresolution: 0.05\norigin: [0, 0, 0]\n";
+  expectContains(errorFor("image: absent.pgm" + tail),
+                 {"field 'image' ('absent.pgm')", dir / "absent.pgm", "does not exist"});
+  expectContains(errorFor("image: /no/such/folder/absent.pgm" + tail),
+                 {"'/no/such/folder/absent.pgm' does not exist",
+                  "nor does '" + (dir / "absent.pgm") + "' beside the YAML"});
+  dir.write("garbage.pgm", "this is not an image at all");
+  expectContains(errorFor("image: garbage.pgm" + tail),
+                 {"cannot decode", dir / "garbage.pgm", "8-bit grey PGM or PNG"});
+  const std::string colour = dir / "colour.png";
+  ASSERT_TRUE(cv::imwrite(colour, cv::Mat(4, 4, CV_8UC3, cv::Scalar(10, 20, 30))));
+  expectContains(errorFor("image: colour.png" + tail),
+                 {"has 3 channel(s) of 8 bit(s)", "8-bit grey (single-channel)"});
+  const std::string deep = dir / "deep.png";
+  ASSERT_TRUE(cv::imwrite(deep, cv::Mat(4, 4, CV_16UC1, cv::Scalar(1000))));
+  expectContains(errorFor("image: deep.png" + tail), {"has 1 channel(s) of 16 bit(s)"});
+}
+
+TEST_F(RosMapErrors, AbsoluteImagePathsWork) {
+  const RosMap map = readRosMap(yaml("image: " + (dir / "good.pgm") +
+                                     "\nresolution: 0.05\norigin: [0, 0, 0]\n"));
+  EXPECT_EQ(map.image_path, dir / "good.pgm");
+  // A grey PNG is accepted as well as a PGM.
+  ASSERT_TRUE(cv::imwrite(dir / "grey.png", map.image));
+  EXPECT_EQ(readRosMap(yaml("image: grey.png\nresolution: 0.05\norigin: [0, 0, 0]\n")).height(),
+            3);
+}
+
+}  // namespace
+}  // namespace agm::io

@@ -1,0 +1,18 @@
+# Proves the installed package works: install agm into a staging prefix, then configure,
+# build and run a separate consumer project that only does find_package(agm).
+set(AGM_STAGE ${CMAKE_CURRENT_BINARY_DIR}/stage)
+set(AGM_CONSUMER_BUILD ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
+add_test(NAME package_install
+         COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${AGM_STAGE})
+add_test(NAME package_consumer_configure
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${AGM_CONSUMER_BUILD}
+                 -DCMAKE_PREFIX_PATH=${AGM_STAGE} -DCMAKE_BUILD_TYPE=Release)
+add_test(NAME package_consumer_build COMMAND ${CMAKE_COMMAND} --build ${AGM_CONSUMER_BUILD})
+add_test(NAME package_consumer_run COMMAND ${AGM_CONSUMER_BUILD}/agm_consumer)
+set_tests_properties(package_install PROPERTIES FIXTURES_SETUP agm_stage LABELS package)
+set_tests_properties(package_consumer_configure PROPERTIES FIXTURES_REQUIRED agm_stage
+                     FIXTURES_SETUP agm_consumer_cfg LABELS package)
+set_tests_properties(package_consumer_build PROPERTIES FIXTURES_REQUIRED agm_consumer_cfg
+                     FIXTURES_SETUP agm_consumer_bin LABELS package)
+set_tests_properties(package_consumer_run PROPERTIES FIXTURES_REQUIRED agm_consumer_bin
+                     PASS_REGULAR_EXPRESSION "consumer ok" LABELS package)

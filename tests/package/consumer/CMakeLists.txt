@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(agm_consumer LANGUAGES CXX)
+find_package(agm 0.1 REQUIRED)
+add_executable(agm_consumer main.cpp)
+target_link_libraries(agm_consumer PRIVATE agm::core)
