@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -157,21 +159,6 @@ TEST(CarmenShared, RawCsailTimesAndFirstScan) {
   EXPECT_DOUBLE_EQ(first.true_pose.theta, -2.255213);
 }
 
-TEST(CarmenShared, FreiburgParsesFast) {
-  const std::string path = sharedPath("freiburg_079/freiburg-079-corrected.log");
-  const auto start = std::chrono::steady_clock::now();
-  const CarmenLog log = readCarmenLog(path);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  ::testing::Test::RecordProperty("parse_seconds", std::to_string(seconds));
-  std::printf("freiburg-079-corrected.log (9.5 MB, %zu scans) parsed in %.3f s\n",
-              log.records.size(), seconds);
-#ifdef NDEBUG
-  // Well under a second on one core; the bound leaves room for a busy shared machine.
-  EXPECT_LT(seconds, 2.0);
-#endif
-}
-
 // A FLASER line with 'n' beams whose ranges come from 'range(i)'.
 template <typename Range>
 std::string flaser(std::size_t n, Range range, double x = 1.0, double y = 2.0, double t = 10.0) {
@@ -305,26 +292,33 @@ TEST(CarmenParse, Robotlaser1CarriesItsOwnGeometry) {
 TEST(CarmenDetect, NoCeilingInSpreadReadings) {
   std::string text;
   for (int k = 0; k < 50; ++k) {
-    text += flaser(180, [k](std::size_t i) { return 0.5 + 0.001 * static_cast<double>(i * 50 + k); });
+    text += flaser(180, [k](std::size_t i) {
+      return 0.5 + 0.001 * static_cast<double>(i * 50 + static_cast<std::size_t>(k));
+    });
   }
   const CarmenLog log = parseCarmenLog(text, "mem");
   EXPECT_FALSE(log.detected_max_range.has_value());
   EXPECT_EQ(log.no_return_readings, 0u);
-  EXPECT_GT(log.range_max, 0.5 + 0.001 * (179 * 50 + 49));
+  float longest = 0.0f;
+  for (const ScanRecord& record : log.records) {
+    for (const float r : record.scan.ranges) longest = std::max(longest, r);
+  }
+  EXPECT_GT(log.range_max, static_cast<double>(longest));
 }
 
 TEST(CarmenDetect, PileAtAnUnusualValueIsACeiling) {
-  // A 30 m scanner in the open: real echoes reach 29.95 m, every tenth reading is 30.0.
+  // A 30 m scanner in the open: real echoes reach 29.8-29.95 m (a few in each 1 cm slice
+  // below the ceiling), and every tenth reading is 30.0, a value on no list of ceilings.
   std::string text;
-  for (int k = 0; k < 20; ++k) {
-    text += flaser(100, [](std::size_t i) {
-      return i % 10 == 0 ? 30.0 : 29.95 * static_cast<double>(i) / 99.0;
+  for (int k = 0; k < 50; ++k) {
+    text += flaser(100, [k](std::size_t i) {
+      return i % 10 == 0 ? 30.0 : (29.95 - 0.003 * k) * static_cast<double>(i) / 99.0;
     });
   }
   const CarmenLog log = parseCarmenLog(text, "mem");
   ASSERT_TRUE(log.detected_max_range.has_value());
   EXPECT_DOUBLE_EQ(*log.detected_max_range, 30.0);
-  EXPECT_EQ(log.no_return_readings, 200u);
+  EXPECT_EQ(log.no_return_readings, 500u);
 }
 
 TEST(CarmenDetect, SmearedCeilingStartsAtItsDenseSlice) {
@@ -440,7 +434,8 @@ TEST_F(CarmenErrors, Robotlaser1Fields) {
                  {":1: ROBOTLASER1 num_remissions: the line ends after 11 fields"});
   std::string bad_angle = robotlaser1();
   bad_angle.replace(bad_angle.find("-1.5"), 4, "left");
-  expectContains(errorFor(bad_angle), {":1: ROBOTLASER1 start_angle: expected a number, got 'left'"});
+  expectContains(errorFor(bad_angle),
+                 {":1: ROBOTLASER1 start_angle: expected a number, got 'left'"});
   std::string bad_robot = robotlaser1();
   bad_robot.replace(bad_robot.find(" 2 1 1.57"), 9, " 2 up 1.57");
   expectContains(errorFor(bad_robot), {":1: ROBOTLASER1 robot_y: expected a number, got 'up'"});

@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>

@@ -1,0 +1,287 @@
+#include "agm/io/ros_map.hpp"
+
+#include "agm/core/error.hpp"
+#include "atomic_file.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cassert>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <system_error>
+
+namespace agm::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+// "line 3, column 12" from a yaml-cpp mark (which counts from 0), or "" when the mark is
+// unknown (yaml-cpp gives -1 for nodes it did not read from text).
+std::string where(const YAML::Mark& mark) {
+  if (mark.is_null() || mark.line < 0) return "";
+  return " (line " + std::to_string(mark.line + 1) + ", column " +
+         std::to_string(mark.column + 1) + ")";
+}
+
+// The whole text of 'path', or agm::Error saying it is missing or unreadable.
+std::string readText(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error(what + " '" + path + "' does not exist");
+  if (fs::is_directory(path, ec)) {
+    throw Error(what + " '" + path + "' is a folder; expected a file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open " + what + " '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Reads the fields of one map_server YAML, producing messages that start with the file.
+class YamlFields {
+ public:
+  YamlFields(std::string path, YAML::Node root) : path_(std::move(path)), root_(std::move(root)) {}
+
+  [[noreturn]] void fail(const std::string& field, const YAML::Node& node,
+                         const std::string& problem) const {
+    // An empty value ('image:' and nothing else) has no text of its own; yaml-cpp marks it at
+    // the next token, which would point at the wrong line, so no position is given for it.
+    const bool placed = node && !(node.IsNull() && node.Scalar().empty());
+    throw Error(path_ + ": field '" + field + "'" + (placed ? where(node.Mark()) : "") + ": " +
+                problem);
+  }
+
+  [[nodiscard]] YAML::Node required(const std::string& field, const std::string& expected) const {
+    YAML::Node node = root_[field];
+    if (!node) {
+      throw Error(path_ + ": missing field '" + field + "'; expected " + expected);
+    }
+    return node;
+  }
+
+  [[nodiscard]] YAML::Node optional(const std::string& field) const { return root_[field]; }
+
+  [[nodiscard]] double number(const std::string& field, const YAML::Node& node) const {
+    double value = 0.0;
+    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) {
+      fail(field, node, "expected a number, got " + describe(node));
+    }
+    if (!std::isfinite(value)) fail(field, node, "expected a finite number, got " + describe(node));
+    return value;
+  }
+
+  [[nodiscard]] std::string text(const std::string& field, const YAML::Node& node) const {
+    if (!node.IsScalar() || node.Scalar().empty()) {
+      fail(field, node, "expected a non-empty string, got " + describe(node));
+    }
+    return node.Scalar();
+  }
+
+  // map_server reads 'negate' as an integer; YAML booleans (true/false) are accepted too.
+  [[nodiscard]] bool flag(const std::string& field, const YAML::Node& node) const {
+    int as_int = 0;
+    bool as_bool = false;
+    if (node.IsScalar() && YAML::convert<int>::decode(node, as_int) &&
+        (as_int == 0 || as_int == 1)) {
+      return as_int == 1;
+    }
+    if (node.IsScalar() && YAML::convert<bool>::decode(node, as_bool)) return as_bool;
+    fail(field, node, "expected 0, 1, true or false, got " + describe(node));
+  }
+
+  // The YAML text of 'node', for messages (flow style, so a sequence stays on one line).
+  [[nodiscard]] static std::string describe(const YAML::Node& node) {
+    if (node.IsNull()) return "nothing";
+    if (node.IsScalar()) return "'" + node.Scalar() + "'";
+    YAML::Emitter out;
+    out << YAML::Flow << node;
+    return (node.IsSequence() ? "the sequence " : "the mapping ") + std::string(out.c_str());
+  }
+
+ private:
+  std::string path_;
+  YAML::Node root_;
+};
+
+// The image named by 'image' in the YAML at 'yaml_path', as map_server resolves it, plus the
+// fallback for absolute paths from another machine.
+std::string resolveImagePath(const std::string& yaml_path, const std::string& image) {
+  const fs::path folder = fs::path(yaml_path).parent_path();
+  const fs::path named(image);
+  if (named.is_relative()) return (folder / named).string();
+  std::error_code ec;
+  if (fs::exists(named, ec)) return named.string();
+  // Maps saved with map_saver on another computer carry that computer's absolute path
+  // (ROBOTIS' map_office_raw.yaml names /home/logbot/catkin_ws/src/maps/map_office_raw.pgm).
+  // The image almost always travels beside the YAML, so look for its file name there.
+  const fs::path beside = folder / named.filename();
+  if (fs::exists(beside, ec)) return beside.string();
+  return named.string();
+}
+
+cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_field,
+                      const std::string& image_path) {
+  std::error_code ec;
+  const std::string context = yaml_path + ": field 'image' ('" + image_field + "')";
+  if (!fs::exists(image_path, ec)) {
+    std::string message = context + ": image file '" + image_path + "' does not exist";
+    if (fs::path(image_field).is_absolute()) {
+      message += " (nor does '" +
+                 (fs::path(yaml_path).parent_path() / fs::path(image_field).filename()).string() +
+                 "' beside the YAML)";
+    }
+    throw Error(message);
+  }
+  cv::Mat image = cv::imread(image_path, cv::IMREAD_UNCHANGED);
+  if (image.empty()) {
+    throw Error(context + ": cannot decode '" + image_path +
+                "'; expected an 8-bit grey PGM or PNG image");
+  }
+  if (image.depth() != CV_8U || image.channels() != 1) {
+    throw Error(context + ": '" + image_path + "' has " + std::to_string(image.channels()) +
+                " channel(s) of " + std::to_string(8 * image.elemSize1()) +
+                " bit(s); expected an 8-bit grey (single-channel) PGM or PNG image");
+  }
+  return image;
+}
+
+// Shortest text that reads back as exactly 'value'.
+std::string exact(double value) {
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string(buffer.data(), result.ptr);
+}
+
+}  // namespace
+
+Occupancy RosMap::classify(int col, int row_from_bottom) const {
+  assert(col >= 0 && col < width() && row_from_bottom >= 0 && row_from_bottom < height());
+  const int v = image.at<std::uint8_t>(height() - 1 - row_from_bottom, col);
+  const double p = negate ? v / 255.0 : (255 - v) / 255.0;
+  if (p > occupied_thresh) return Occupancy::Occupied;
+  if (p < free_thresh) return Occupancy::Free;
+  return Occupancy::Unknown;
+}
+
+RosMap readRosMap(const std::string& yaml_path) {
+  const std::string text = readText(yaml_path, "map YAML");
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(yaml_path + ": YAML syntax error" + where(e.mark) + ": " + e.msg);
+  }
+  if (!root.IsMap()) {
+    throw Error(yaml_path + ": expected a YAML mapping with the fields image, resolution and "
+                            "origin, got " + YamlFields::describe(root));
+  }
+  const YamlFields fields(yaml_path, root);
+
+  RosMap map;
+  map.yaml_path = yaml_path;
+
+  const YAML::Node resolution = fields.required("resolution", "metres per pixel, e.g. 0.05");
+  map.resolution = fields.number("resolution", resolution);
+  if (!(map.resolution > 0.0)) {
+    fields.fail("resolution", resolution,
+                "expected a positive number of metres per pixel, got " + exact(map.resolution));
+  }
+
+  const YAML::Node origin = fields.required("origin", "[x, y, yaw] in metres and radians");
+  if (!origin.IsSequence() || origin.size() != 3) {
+    fields.fail("origin", origin,
+                "expected a sequence [x, y, yaw] of 3 numbers, got " +
+                    YamlFields::describe(origin));
+  }
+  static constexpr std::array<const char*, 3> kOriginParts = {"origin[0] (x)", "origin[1] (y)",
+                                                             "origin[2] (yaw)"};
+  std::array<double, 3> xyz{};
+  for (std::size_t i = 0; i < 3; ++i) xyz[i] = fields.number(kOriginParts[i], origin[i]);
+  map.origin_x = xyz[0];
+  map.origin_y = xyz[1];
+  map.origin_yaw = xyz[2];
+  if (std::abs(map.origin_yaw) > 1e-9) {
+    fields.fail("origin", origin[2],
+                "expected a yaw of 0 (agm grids are axis-aligned), got " + exact(map.origin_yaw));
+  }
+
+  if (const YAML::Node negate = fields.optional("negate")) {
+    map.negate = fields.flag("negate", negate);
+  }
+  YAML::Node occupied = fields.optional("occupied_thresh");
+  YAML::Node free = fields.optional("free_thresh");
+  if (occupied) map.occupied_thresh = fields.number("occupied_thresh", occupied);
+  if (free) map.free_thresh = fields.number("free_thresh", free);
+  if (map.occupied_thresh < 0.0 || map.occupied_thresh > 1.0) {
+    fields.fail("occupied_thresh", occupied,
+                "expected a probability in [0, 1], got " + exact(map.occupied_thresh));
+  }
+  if (map.free_thresh < 0.0 || map.free_thresh > 1.0) {
+    fields.fail("free_thresh", free,
+                "expected a probability in [0, 1], got " + exact(map.free_thresh));
+  }
+  // Equal thresholds are allowed: they are what the Willow Garage map ships with (0.5 and 0.5),
+  // and they simply leave no pixel unknown. Only free above occupied is contradictory.
+  if (map.free_thresh > map.occupied_thresh) {
+    fields.fail("free_thresh", free,
+                "expected free_thresh <= occupied_thresh (" + exact(map.occupied_thresh) +
+                    "), got " + exact(map.free_thresh));
+  }
+  if (const YAML::Node mode = fields.optional("mode")) {
+    map.mode = fields.text("mode", mode);
+    if (map.mode != "trinary" && map.mode != "scale" && map.mode != "raw") {
+      fields.fail("mode", mode, "expected trinary, scale or raw, got '" + map.mode + "'");
+    }
+  }
+
+  const YAML::Node image = fields.required("image", "the file name of a PGM or PNG image");
+  const std::string image_field = fields.text("image", image);
+  map.image_path = resolveImagePath(yaml_path, image_field);
+  map.image = readGreyImage(yaml_path, image_field, map.image_path);
+  return map;
+}
+
+void writeRosMap(const RosMap& map, const std::string& out_base) {
+  if (map.image.empty() || map.image.type() != CV_8UC1) {
+    throw Error("writeRosMap('" + out_base +
+                "'): expected a non-empty 8-bit single-channel image in the map");
+  }
+  if (!(map.resolution > 0.0) || !std::isfinite(map.resolution)) {
+    throw Error("writeRosMap('" + out_base + "'): expected a positive resolution, got " +
+                exact(map.resolution));
+  }
+  const int width = map.width();
+  const int height = map.height();
+
+  // The PGM header, then the rows top to bottom, as in the picture.
+  std::string pgm = "P5\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n";
+  const std::size_t header = pgm.size();
+  pgm.resize(header + static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+  std::size_t at = header;
+  for (int row = 0; row < height; ++row) {
+    const int row_from_bottom = height - 1 - row;
+    for (int col = 0; col < width; ++col) {
+      pgm[at++] = static_cast<char>(mapSaverValue(map.classify(col, row_from_bottom)));
+    }
+  }
+
+  const std::string pgm_path = out_base + ".pgm";
+  // The thresholds are map_saver's, not the input's, because the pixels are now 0/205/254:
+  // under e.g. Willow Garage's 0.5/0.5, 205 would read back as free.
+  std::string yaml = "image: " + fs::path(pgm_path).filename().string() + "\n";
+  yaml += "resolution: " + exact(map.resolution) + "\n";
+  yaml += "origin: [" + exact(map.origin_x) + ", " + exact(map.origin_y) + ", " +
+          exact(map.origin_yaw) + "]\n";
+  yaml += "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n";
+
+  writeFileAtomically(pgm_path, pgm);
+  writeFileAtomically(out_base + ".yaml", yaml);
+}
+
+}  // namespace agm::io
