@@ -189,6 +189,11 @@ class AdaptiveGrid {
     return anyIn(root_, root_min_, rootCells(), box, Summary::of(occupancy));
   }
 
+  // How many times a leaf was split into N children, and N leaves merged into one, since the
+  // map was made (for statistics: InsertStats reports the change per scan).
+  [[nodiscard]] std::uint64_t splitCount() const { return splits_; }
+  [[nodiscard]] std::uint64_t mergeCount() const { return merges_; }
+
   [[nodiscard]] std::size_t innerCount() const { return arena_.blocksInUse(); }
   [[nodiscard]] std::size_t nodeCount() const { return 1 + N * arena_.blocksInUse(); }
   [[nodiscard]] std::size_t leafCount() const { return nodeCount() - innerCount(); }
@@ -316,6 +321,7 @@ class AdaptiveGrid {
     }
     if (equal) {
       arena_.release(block);
+      ++merges_;
       nodeAt(slot) = first;
       return true;
     }
@@ -343,6 +349,7 @@ class AdaptiveGrid {
       if (node.isLeaf()) {
         if (change(node.value()) == node.value()) return false;  // The whole leaf is unaffected.
         const std::uint32_t block = arena_.allocate(node);  // Children inherit the value.
+        ++splits_;
         node = Node::inner(block, summaryOf(node));
         nodeAt(slot) = node;
       }
@@ -462,6 +469,8 @@ class AdaptiveGrid {
   CellKey root_min_{0, 0};
   int depth_ = 0;
   int max_depth_ = kMaxDepth;
+  std::uint64_t splits_ = 0;
+  std::uint64_t merges_ = 0;
 };
 
 }  // namespace agm

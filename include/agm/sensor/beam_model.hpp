@@ -1,0 +1,42 @@
+#pragma once
+// The standard log-odds beam model (OctoMap's): every cell a beam crosses gets a miss, the
+// cell of its end gets a hit. Defaults: hit 0.7, miss 0.4.
+
+#include "agm/core/error.hpp"
+#include "agm/core/log_odds.hpp"
+#include "agm/sensor/beam.hpp"
+
+#include <string>
+
+namespace agm {
+
+class BeamModel {
+ public:
+  static constexpr bool kFreeCellsOnlyLower = true;
+
+  // 'hit_probability' must be in (0.5, 1) and 'miss_probability' in (0, 0.5).
+  explicit BeamModel(double hit_probability = kDefaultHitProbability,
+                     double miss_probability = kDefaultMissProbability) {
+    if (!(hit_probability > 0.5 && hit_probability < 1.0)) {
+      throw Error("BeamModel: hit probability must be in (0.5, 1), got " +
+                  std::to_string(hit_probability));
+    }
+    if (!(miss_probability > 0.0 && miss_probability < 0.5)) {
+      throw Error("BeamModel: miss probability must be in (0, 0.5), got " +
+                  std::to_string(miss_probability));
+    }
+    hit_ = LogOddsDelta::fromProbability(hit_probability);
+    miss_ = LogOddsDelta::fromProbability(miss_probability);
+  }
+
+  [[nodiscard]] LogOddsDelta freeCell(const Beam&, const Eigen::Vector2d&) const { return miss_; }
+  [[nodiscard]] LogOddsDelta hitCell(const Beam&, const Eigen::Vector2d&) const { return hit_; }
+  [[nodiscard]] LogOddsDelta hit() const { return hit_; }
+  [[nodiscard]] LogOddsDelta miss() const { return miss_; }
+
+ private:
+  LogOddsDelta hit_;
+  LogOddsDelta miss_;
+};
+
+}  // namespace agm

@@ -1,0 +1,49 @@
+#pragma once
+// castRay: the first occupied cell along a ray, the query of localisation and of simulated
+// range sensors. On a tree, free (and unknown) leaves are skipped whole.
+
+#include "agm/core/occupancy.hpp"
+#include "agm/sensor/ray_traversal.hpp"
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <optional>
+
+namespace agm {
+
+struct RayHit {
+  CellKey key;             // The first occupied finest cell.
+  double distance = 0.0;   // From the ray's origin to where it enters that cell, metres.
+  Eigen::Vector2d point;   // That entry point.
+};
+
+struct CastOptions {
+  bool unknown_is_occupied = false;  // Stop at unknown cells too (a conservative planner's choice).
+};
+
+// The first occupied cell within 'max_range' of 'origin' along 'direction' (need not be unit
+// length, must not be zero), or nullopt. A ray starting in an occupied cell hits at 0.
+template <class Map>
+[[nodiscard]] std::optional<RayHit> castRay(const Map& map, const Eigen::Vector2d& origin,
+                                            const Eigen::Vector2d& direction, double max_range,
+                                            CastOptions options = CastOptions()) {
+  const double norm = direction.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm) || !(max_range >= 0.0) || !std::isfinite(max_range)) {
+    return std::nullopt;
+  }
+  const Eigen::Vector2d end = origin + direction * (max_range / norm);
+  const RayParam ray(map.lattice(), origin, end);
+  std::optional<RayHit> hit;
+  walkRay(map, ray, [&](const RaySpan& span) {
+    const Occupancy kind = map.rules().classify(span.value);
+    if (kind == Occupancy::Occupied || (options.unknown_is_occupied && kind == Occupancy::Unknown)) {
+      hit = RayHit{span.entry_key, span.t_enter * max_range, ray.from() + span.t_enter * ray.delta()};
+      return false;
+    }
+    return true;
+  });
+  return hit;
+}
+
+}  // namespace agm

@@ -1,0 +1,114 @@
+#pragma once
+// The arithmetic of walking a segment through a lattice of square cells.
+//
+// The segment is p(t) = from + t (to - from), t in [0, 1]. Along each axis the lattice lines
+// are x = origin + b * resolution for integer b, and the time the segment crosses line b is
+// computed by one formula, timeAt(). The cell the walk is in at time t is, per axis, the
+// start cell moved once for every line crossed at a time <= t (a tie on both axes moves
+// diagonally, as dense sampling of the segment would). Because every walker (the flat
+// Amanatides-Woo walk, the tree's leaf-by-leaf walk, and the finest walk inside one leaf)
+// asks these same questions, they agree cell for cell however they jump.
+
+#include "agm/core/cell_key.hpp"
+#include "agm/core/lattice.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <utility>
+
+namespace agm {
+
+class RayParam {
+ public:
+  static constexpr double kNever = std::numeric_limits<double>::infinity();
+
+  RayParam(const Lattice& lattice, const Eigen::Vector2d& from, const Eigen::Vector2d& to)
+      : origin_(lattice.origin()), resolution_(lattice.resolution()), from_(from), delta_(to - from) {
+    const auto start = lattice.tryKeyAt(from);
+    start_ = start ? *start : CellKey{};
+    valid_ = start.has_value() && std::isfinite(to.x()) && std::isfinite(to.y());
+    for (int axis = 0; axis < 2; ++axis) {
+      step_[axis] = delta_[axis] > 0.0 ? 1 : (delta_[axis] < 0.0 ? -1 : 0);
+      inverse_[axis] = step_[axis] != 0 ? 1.0 / delta_[axis] : 0.0;
+    }
+  }
+
+  // False when an end is not finite or too far for a 32-bit key: walk nothing then.
+  [[nodiscard]] bool valid() const { return valid_; }
+  [[nodiscard]] const Eigen::Vector2d& from() const { return from_; }
+  [[nodiscard]] const Eigen::Vector2d& delta() const { return delta_; }
+  [[nodiscard]] double length() const { return delta_.norm(); }
+  [[nodiscard]] int step(int axis) const { return step_[axis]; }
+  [[nodiscard]] CellKey startKey() const { return start_; }
+
+  // The time the segment crosses lattice line 'line' of 'axis' (kNever if parallel to it).
+  [[nodiscard]] double timeAt(int axis, std::int64_t line) const {
+    if (step_[axis] == 0) return kNever;
+    return (origin_[axis] + static_cast<double>(line) * resolution_ - from_[axis]) * inverse_[axis];
+  }
+
+  // The line a walk in cell 'index' crosses next along 'axis'.
+  [[nodiscard]] std::int64_t nextLine(int axis, std::int64_t index) const {
+    return step_[axis] > 0 ? index + 1 : index;
+  }
+  // The time a walk leaves the square of 'cells' cells whose minimum cell index is 'min', along
+  // 'axis'.
+  [[nodiscard]] double exitTime(int axis, std::int64_t min, std::int64_t cells) const {
+    if (step_[axis] == 0) return kNever;
+    return timeAt(axis, step_[axis] > 0 ? min + cells : min);
+  }
+
+  // The cell index along 'axis' at time 't': the start index moved once per line crossed at a
+  // time <= t. 'hint' is an index the walk has already reached by time t (the start index
+  // always qualifies); the search starts from a floor() estimate and corrects it.
+  [[nodiscard]] std::int64_t indexAt(int axis, double t, std::int64_t hint) const {
+    const int s = step_[axis];
+    if (s == 0) return hint;
+    const double position = from_[axis] + t * delta_[axis];
+    auto index = static_cast<std::int64_t>(std::floor((position - origin_[axis]) / resolution_));
+    // Never behind the hint.
+    if ((index - hint) * s < 0) index = hint;
+    // Forward while the next line is crossed by time t; back while this cell's entry line is not.
+    while (timeAt(axis, nextLine(axis, index)) <= t) index += s;
+    while (index != hint && timeAt(axis, nextLine(axis, index - s)) > t) index -= s;
+    return index;
+  }
+  [[nodiscard]] CellKey keyAt(double t, CellKey hint) const {
+    return {static_cast<std::int32_t>(indexAt(0, t, hint.x)),
+            static_cast<std::int32_t>(indexAt(1, t, hint.y))};
+  }
+
+  // The times [t0, t1] within [0, 1] the segment spends inside 'box', or nullopt (slab test).
+  [[nodiscard]] std::optional<std::pair<double, double>> clip(const Eigen::AlignedBox2d& box) const {
+    double t0 = 0.0, t1 = 1.0;
+    for (int axis = 0; axis < 2; ++axis) {
+      if (step_[axis] == 0) {
+        if (from_[axis] < box.min()[axis] || from_[axis] > box.max()[axis]) return std::nullopt;
+        continue;
+      }
+      double a = (box.min()[axis] - from_[axis]) * inverse_[axis];
+      double b = (box.max()[axis] - from_[axis]) * inverse_[axis];
+      if (a > b) std::swap(a, b);
+      t0 = std::max(t0, a);
+      t1 = std::min(t1, b);
+    }
+    if (t0 > t1) return std::nullopt;
+    return std::make_pair(t0, t1);
+  }
+
+ private:
+  Eigen::Vector2d origin_;
+  double resolution_;
+  Eigen::Vector2d from_;
+  Eigen::Vector2d delta_;
+  CellKey start_;
+  bool valid_ = false;
+  int step_[2] = {0, 0};
+  double inverse_[2] = {0.0, 0.0};
+};
+
+}  // namespace agm

@@ -1,0 +1,216 @@
+#include "agm/sensor/ray_traversal.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <vector>
+
+namespace agm {
+namespace {
+
+using Keys = std::vector<CellKey>;
+
+Keys cellsOnRay(const Lattice& lattice, Eigen::Vector2d from, Eigen::Vector2d to) {
+  Keys keys;
+  forEachCellOnRay(lattice, from, to, [&](CellKey key, double, double) {
+    keys.push_back(key);
+    return true;
+  });
+  return keys;
+}
+
+// Brute force: every cell whose closed square the segment crosses for a positive length
+// (Liang-Barsky per cell over the segment's bounding box).
+std::set<std::uint64_t> bruteForce(const Lattice& lattice, Eigen::Vector2d from, Eigen::Vector2d to) {
+  std::set<std::uint64_t> keys;
+  const double r = lattice.resolution();
+  const Eigen::Vector2d lo = from.cwiseMin(to), hi = from.cwiseMax(to);
+  const CellKey a = lattice.keyAt(lo), b = lattice.keyAt(hi);
+  for (std::int32_t y = a.y - 1; y <= b.y + 1; ++y) {
+    for (std::int32_t x = a.x - 1; x <= b.x + 1; ++x) {
+      const Eigen::Vector2d cmin = lattice.origin() + r * Eigen::Vector2d(x, y);
+      const Eigen::Vector2d cmax = cmin + Eigen::Vector2d(r, r);
+      double t0 = 0.0, t1 = 1.0;
+      bool outside = false;
+      for (int axis = 0; axis < 2; ++axis) {
+        const double d = to[axis] - from[axis];
+        if (d == 0.0) {
+          if (from[axis] < cmin[axis] || from[axis] >= cmax[axis]) outside = true;
+          continue;
+        }
+        double u = (cmin[axis] - from[axis]) / d, v = (cmax[axis] - from[axis]) / d;
+        if (u > v) std::swap(u, v);
+        t0 = std::max(t0, u);
+        t1 = std::min(t1, v);
+      }
+      if (!outside && t1 > t0) keys.insert(CellKey{x, y}.packed());
+    }
+  }
+  return keys;
+}
+
+const Lattice kUnit(Eigen::Vector2d(0.0, 0.0), 1.0);
+
+TEST(ForEachCellOnRay, SingleCell) {
+  EXPECT_EQ(cellsOnRay(kUnit, {0.5, 0.5}, {0.7, 0.8}), (Keys{{0, 0}}));
+}
+
+TEST(ForEachCellOnRay, ZeroLength) {
+  EXPECT_EQ(cellsOnRay(kUnit, {1.5, 1.5}, {1.5, 1.5}), (Keys{{1, 1}}));
+}
+
+TEST(ForEachCellOnRay, AxisAligned) {
+  EXPECT_EQ(cellsOnRay(kUnit, {0.5, 0.5}, {3.5, 0.5}), (Keys{{0, 0}, {1, 0}, {2, 0}, {3, 0}}));
+  EXPECT_EQ(cellsOnRay(kUnit, {0.5, 2.5}, {0.5, -0.5}), (Keys{{0, 2}, {0, 1}, {0, 0}, {0, -1}}));
+}
+
+TEST(ForEachCellOnRay, DiagonalThroughCornersStepsDiagonally) {
+  EXPECT_EQ(cellsOnRay(kUnit, {0.5, 0.5}, {2.5, 2.5}), (Keys{{0, 0}, {1, 1}, {2, 2}}));
+  // A shallow ray that crosses y = 1 exactly at the corner x = 2.
+  EXPECT_EQ(cellsOnRay(kUnit, {0.5, 0.5}, {3.5, 1.5}), (Keys{{0, 0}, {1, 0}, {2, 1}, {3, 1}}));
+}
+
+TEST(ForEachCellOnRay, ReversedDirection) {
+  EXPECT_EQ(cellsOnRay(kUnit, {2.5, 2.5}, {0.5, 0.5}), (Keys{{2, 2}, {1, 1}, {0, 0}}));
+  EXPECT_EQ(cellsOnRay(kUnit, {3.5, 0.2}, {0.5, 0.4}), (Keys{{3, 0}, {2, 0}, {1, 0}, {0, 0}}));
+}
+
+TEST(ForEachCellOnRay, AlongACellBoundary) {
+  // y = 1 belongs to row 1 (cells are half-open).
+  EXPECT_EQ(cellsOnRay(kUnit, {0.5, 1.0}, {3.5, 1.0}), (Keys{{0, 1}, {1, 1}, {2, 1}, {3, 1}}));
+  // Ending exactly on a line enters the next cell at the end.
+  EXPECT_EQ(cellsOnRay(kUnit, {0.5, 0.5}, {2.0, 0.5}), (Keys{{0, 0}, {1, 0}, {2, 0}}));
+}
+
+TEST(ForEachCellOnRay, StopsWhenTheVisitorSaysSo) {
+  int visited = 0;
+  forEachCellOnRay(kUnit, {0.5, 0.5}, {9.5, 0.5}, [&](CellKey, double, double) { return ++visited < 3; });
+  EXPECT_EQ(visited, 3);
+}
+
+TEST(ForEachCellOnRay, NonFiniteEndsVisitNothing) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(cellsOnRay(kUnit, {nan, 0.5}, {1.0, 1.0}).empty());
+  EXPECT_TRUE(cellsOnRay(kUnit, {0.5, 0.5}, {std::numeric_limits<double>::infinity(), 1.0}).empty());
+}
+
+TEST(ForEachCellOnRay, MatchesBruteForceOnRandomSegments) {
+  const Lattice lattice(Eigen::Vector2d(-3.1, 2.7), 0.07);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> coord(-4.0, 4.0);
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::Vector2d from(coord(rng), coord(rng)), to(coord(rng), coord(rng));
+    const Keys keys = cellsOnRay(lattice, from, to);
+    std::set<std::uint64_t> walked;
+    double previous_exit = 0.0;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      walked.insert(keys[k].packed());
+      if (k > 0) {  // Each step moves to a neighbour (4- or 8-connected).
+        EXPECT_LE(std::abs(keys[k].x - keys[k - 1].x), 1);
+        EXPECT_LE(std::abs(keys[k].y - keys[k - 1].y), 1);
+      }
+    }
+    EXPECT_EQ(walked.size(), keys.size()) << "a cell was visited twice";
+    EXPECT_EQ(walked, bruteForce(lattice, from, to)) << "segment " << i;
+    EXPECT_EQ(keys.front(), lattice.keyAt(from));
+    (void)previous_exit;
+  }
+}
+
+// Every finest cell the tree walk reaches, expanding each leaf with walkFinestInside.
+template <int N>
+Keys finestCellsOfTreeWalk(const AdaptiveGrid<N>& grid, Eigen::Vector2d from, Eigen::Vector2d to,
+                           std::size_t* spans = nullptr) {
+  Keys keys;
+  const RayParam ray(grid.lattice(), from, to);
+  walkRay(grid, ray, [&](const RaySpan& span) {
+    if (spans) ++*spans;
+    EXPECT_TRUE(span.containsKey(span.entry_key));
+    EXPECT_EQ(grid.logOdds(span.entry_key), span.value);
+    walkFinestInside(ray, span, 1.0, [&](CellKey key, double, double, bool) {
+      keys.push_back(key);
+      return true;
+    });
+    return true;
+  });
+  return keys;
+}
+
+Keys uniformWalk(const UniformGrid& grid, Eigen::Vector2d from, Eigen::Vector2d to) {
+  Keys keys;
+  walkRay(grid, from, to, [&](const RaySpan& span) {
+    keys.push_back(span.min_key);
+    return true;
+  });
+  return keys;
+}
+
+template <int N>
+void expectTreeWalkMatchesFlatWalk(unsigned seed) {
+  GridConfig config;
+  config.origin = {-1.0, -2.0};
+  // The tree's root and the flat grid cover the same square (81 = 3^4, 64 = 2^6 cells).
+  const int side = N == 9 ? 81 : 64;
+  config.size = {side * 0.1, side * 0.1};
+  config.resolution = 0.1;
+  config.allow_growth = false;
+  AdaptiveGrid<N> tree(config);
+  UniformGrid flat(config);
+  std::mt19937 rng(seed);
+  // Big clamped free leaves with scattered obstacles, so rays cross leaves of every size.
+  for (int pass = 0; pass < 8; ++pass) {
+    for (std::int32_t y = 0; y < flat.height(); ++y)
+      for (std::int32_t x = 0; x < flat.width(); ++x) tree.update(CellKey{x, y}, LogOddsDelta{-500});
+  }
+  ASSERT_EQ(tree.rootCells(), side);
+  std::uniform_int_distribution<int> cell(0, side - 1);
+  for (int i = 0; i < 60; ++i) tree.update(CellKey{cell(rng), cell(rng)}, LogOddsDelta{900});
+  ASSERT_LT(tree.leafCount(), 1500u);
+  std::uniform_real_distribution<double> coord(-3.0, side * 0.1 + 1.0);
+  std::size_t spans = 0, cells = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Vector2d from(coord(rng), coord(rng)), to(coord(rng), coord(rng));
+    const Keys expected = uniformWalk(flat, from, to);
+    const Keys walked = finestCellsOfTreeWalk(tree, from, to, &spans);
+    cells += walked.size();
+    ASSERT_EQ(walked, expected) << "segment " << i << " (" << from.transpose() << ") -> ("
+                                << to.transpose() << ")";
+  }
+  // Leaves at their own size: far fewer steps than finest cells.
+  EXPECT_LT(spans * 2, cells);
+}
+
+TEST(WalkRay, TreeWalkVisitsTheFlatWalksCellsNineWay) { expectTreeWalkMatchesFlatWalk<9>(2); }
+TEST(WalkRay, TreeWalkVisitsTheFlatWalksCellsQuadtree) { expectTreeWalkMatchesFlatWalk<4>(3); }
+
+TEST(WalkRay, AFreeLeafOfNineCellsCostsOneStep) {
+  GridConfig config;
+  config.size = {0.9, 0.9};
+  config.resolution = 0.1;  // Depth 2: the root's children are 3 x 3 cells each.
+  AdaptiveGrid<9> tree(config);
+  for (std::int32_t y = 0; y < 9; ++y)
+    for (std::int32_t x = 0; x < 9; ++x) tree.set(CellKey{x, y}, LogOdds::fromSteps(-2000));
+  tree.set(CellKey{8, 8}, LogOdds::fromSteps(100));  // Keeps the root split.
+  std::vector<std::int64_t> sizes;
+  walkRay(tree, Eigen::Vector2d(0.05, 0.15), Eigen::Vector2d(0.85, 0.15), [&](const RaySpan& span) {
+    sizes.push_back(span.cells);
+    return true;
+  });
+  EXPECT_EQ(sizes, (std::vector<std::int64_t>{3, 3, 3}));  // Nine finest cells, three steps.
+}
+
+TEST(WalkRay, ClipsRaysStartingAndEndingOutsideTheMap) {
+  GridConfig config;
+  config.size = {4.0, 4.0};
+  config.resolution = 1.0;
+  const UniformGrid flat(config);
+  EXPECT_EQ(uniformWalk(flat, {-2.0, 0.5}, {2.5, 0.5}), (Keys{{0, 0}, {1, 0}, {2, 0}}));
+  EXPECT_EQ(uniformWalk(flat, {1.5, 1.5}, {9.5, 1.5}), (Keys{{1, 1}, {2, 1}, {3, 1}}));
+  EXPECT_TRUE(uniformWalk(flat, {-2.0, 5.5}, {9.0, 5.5}).empty());
+  AdaptiveGrid<4> tree(config);
+  EXPECT_EQ(finestCellsOfTreeWalk(tree, {-2.0, 0.5}, {2.5, 0.5}), (Keys{{0, 0}, {1, 0}, {2, 0}}));
+}
+
+}  // namespace
+}  // namespace agm
