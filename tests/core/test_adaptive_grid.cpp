@@ -165,11 +165,19 @@ TEST(AdaptiveGrid, MemoryBytesMatchesAnIndependentCount) {
   EXPECT_EQ(grid.nodeCount(), inner + leaves);
   EXPECT_EQ(grid.leafCount(), leaves);
   EXPECT_EQ(leaves, 1 + 8 * inner);
-  const std::size_t block_bytes = 9 * sizeof(std::uint32_t);
-  EXPECT_GE(grid.memoryBytes(), sizeof(grid) + inner * block_bytes);
+  // Blocks of finest cells hold 2-byte values, blocks of upper levels 4-byte nodes; count the
+  // finest blocks as the inner nodes one level above the finest (from the leaves' depths).
+  std::size_t finest_leaves = 0;
+  grid.forEachLeaf([&](const LeafInfo<9>& leaf) { finest_leaves += leaf.depth() == grid.depth(); });
+  ASSERT_EQ(finest_leaves % 9, 0u);
+  const std::size_t finest_blocks = finest_leaves / 9;
+  EXPECT_EQ(grid.finestBlocks(), finest_blocks);
+  EXPECT_EQ(grid.upperBlocks(), inner - finest_blocks);
+  const std::size_t tree_bytes = finest_blocks * 9 * 2 + (inner - finest_blocks) * 9 * 4;
+  EXPECT_GE(grid.memoryBytes(), sizeof(grid) + tree_bytes);
   // After compaction there is neither spare capacity nor a free block.
   grid.compact();
-  EXPECT_EQ(grid.memoryBytes(), sizeof(grid) + inner * block_bytes);
+  EXPECT_EQ(grid.memoryBytes(), sizeof(grid) + tree_bytes);
   EXPECT_EQ(grid.freeBlocks(), 0u);
   EXPECT_TRUE(test::isFullyMerged(grid));
 }

@@ -5,6 +5,10 @@
 // its finest cells a different value, and a block of N equal leaves merges back into its
 // parent at once, so the tree is always fully merged. Cells stop splitting at the finest
 // resolution, which the paper sets to half the robot's size (GridConfig::robot_size).
+//
+// Storage: inner levels' blocks hold 4-byte Nodes (node.hpp); the blocks of finest cells,
+// which are always leaves, hold bare 2-byte LogOdds in an arena of their own. On a mapped floor
+// three quarters of all nodes are finest cells, so this halves most of the tree.
 
 #include "agm/core/block_arena.hpp"
 #include "agm/core/branching.hpp"
@@ -42,14 +46,13 @@ class AdaptiveGrid {
 
   // Throws agm::Error naming the field when 'config' is invalid or needs more than the depth
   // limit. The root is the smallest square of side resolution * k^depth covering a x b.
-  explicit AdaptiveGrid(const GridConfig& config)
-      : config_(config), arena_(1) {
+  explicit AdaptiveGrid(const GridConfig& config) : config_(config) {
     config_.validate();
     config_.resolution = config_.resolvedResolution(kSide);
     lattice_ = Lattice(config_.origin, config_.resolution);
     rules_ = OccupancyRules(config_.occupancy);
     max_depth_ = config_.max_depth > 0 ? std::min(config_.max_depth, kMaxDepth) : kMaxDepth;
-    arena_ = BlockArena<N>(config_.max_nodes <= 1 ? 0 : (config_.max_nodes - 1) / N);
+    max_blocks_ = std::min<std::size_t>(maxBlocksFor(config_.max_nodes), Node::kMaxBlocks);
     const double side = std::max(config_.size.x(), config_.size.y());
     depth_ = 0;
     while (config_.resolution * static_cast<double>(power(kSide, depth_)) < side * (1.0 - 1e-12)) {
@@ -130,14 +133,15 @@ class AdaptiveGrid {
 
   // Removes everything; the map keeps its config and its current extent.
   void clear() {
-    arena_.clear();
+    inners_.clear();
+    leaves_.clear();
     root_ = Node();
   }
 
   // ---- Queries ------------------------------------------------------------------------
   // Unknown outside the map.
   [[nodiscard]] LogOdds logOdds(CellKey key) const {
-    return contains(key) ? nodeAt(findLeafSlot(key)).value() : LogOdds::unknown();
+    return contains(key) ? valueAt(key) : LogOdds::unknown();
   }
   [[nodiscard]] LogOdds logOdds(const Eigen::Vector2d& point) const {
     const auto key = lattice_.tryKeyAt(point);
@@ -151,19 +155,29 @@ class AdaptiveGrid {
   // The leaf holding 'key' (or 'point'); nullopt outside the map.
   [[nodiscard]] std::optional<LeafInfo<N>> leafAt(CellKey key) const {
     if (!contains(key)) return std::nullopt;
+    const Digits digits = digitsOf(key);
     const CellKey l = local(key);
     CellCode<N> code;
-    std::uint32_t slot = kRootSlot;
+    Node node = root_;
     std::int64_t cells = rootCells();
-    for (int level = 1; nodeAt(slot).isInner(); ++level) {
+    LogOdds value;
+    for (int level = 0;; ++level) {
+      if (node.isLeaf()) {
+        value = node.value();
+        break;
+      }
       cells /= kSide;
-      const int digit = static_cast<int>((l.y / cells) % kSide * kSide + (l.x / cells) % kSide);
+      const int digit = digits[static_cast<std::size_t>(level + 1)];
       code = code.child(digit);
-      slot = nodeAt(slot).block() * static_cast<std::uint32_t>(N) + static_cast<std::uint32_t>(digit);
+      if (level + 1 == depth_) {
+        value = leaves_.at(node.block(), digit);
+        break;
+      }
+      node = inners_.at(node.block(), digit);
     }
     const CellKey min{static_cast<std::int32_t>(root_min_.x + l.x / cells * cells),
                       static_cast<std::int32_t>(root_min_.y + l.y / cells * cells)};
-    return makeLeaf(code, min, cells, nodeAt(slot).value());
+    return makeLeaf(code, min, cells, value);
   }
   [[nodiscard]] std::optional<LeafInfo<N>> leafAt(const Eigen::Vector2d& point) const {
     const auto key = lattice_.tryKeyAt(point);
@@ -173,20 +187,20 @@ class AdaptiveGrid {
   // Calls visitor(const LeafInfo<N>&) for every leaf, depth first, children in digit order.
   template <class Visitor>
   void forEachLeaf(Visitor&& visitor) const {
-    visitLeaves(root_, CellCode<N>(), root_min_, rootCells(), nullptr, visitor);
+    visitLeaves(root_, 0, CellCode<N>(), root_min_, rootCells(), nullptr, visitor);
   }
   // As forEachLeaf, but only leaves whose square overlaps 'box' (metres); subtrees outside it
   // are skipped whole.
   template <class Visitor>
   void forEachLeafIn(const Eigen::AlignedBox2d& box, Visitor&& visitor) const {
-    visitLeaves(root_, CellCode<N>(), root_min_, rootCells(), &box, visitor);
+    visitLeaves(root_, 0, CellCode<N>(), root_min_, rootCells(), &box, visitor);
   }
 
   // Whether any finest cell of kind 'occupancy' lies in 'box' (metres), answered from the
   // inner nodes' summaries: subtrees that hold none are skipped whole, and a subtree inside
   // 'box' that holds some answers at once. Unobserved area counts as Unknown.
   [[nodiscard]] bool anyIn(const Eigen::AlignedBox2d& box, Occupancy occupancy) const {
-    return anyIn(root_, root_min_, rootCells(), box, Summary::of(occupancy));
+    return anyIn(root_, 0, root_min_, rootCells(), box, Summary::of(occupancy));
   }
 
   // How many times a leaf was split into N children, and N leaves merged into one, since the
@@ -194,20 +208,29 @@ class AdaptiveGrid {
   [[nodiscard]] std::uint64_t splitCount() const { return splits_; }
   [[nodiscard]] std::uint64_t mergeCount() const { return merges_; }
 
-  [[nodiscard]] std::size_t innerCount() const { return arena_.blocksInUse(); }
-  [[nodiscard]] std::size_t nodeCount() const { return 1 + N * arena_.blocksInUse(); }
+  // Every inner node owns one block of N children.
+  [[nodiscard]] std::size_t innerCount() const { return inners_.blocksInUse() + leaves_.blocksInUse(); }
+  [[nodiscard]] std::size_t nodeCount() const { return 1 + N * innerCount(); }
   [[nodiscard]] std::size_t leafCount() const { return nodeCount() - innerCount(); }
-  [[nodiscard]] std::size_t freeBlocks() const { return arena_.freeBlocks(); }
-  // The true bytes of the map: the object itself plus its arena's heap capacity.
-  [[nodiscard]] std::size_t memoryBytes() const { return sizeof(*this) + arena_.heapBytes(); }
+  // Blocks of finest cells (2 bytes a cell) and of inner levels (4 bytes a node) in use.
+  [[nodiscard]] std::size_t finestBlocks() const { return leaves_.blocksInUse(); }
+  [[nodiscard]] std::size_t upperBlocks() const { return inners_.blocksInUse(); }
+  [[nodiscard]] std::size_t freeBlocks() const { return inners_.freeBlocks() + leaves_.freeBlocks(); }
+  // The true bytes of the map: the object itself plus its arenas' heap capacity.
+  [[nodiscard]] std::size_t memoryBytes() const {
+    return sizeof(*this) + inners_.heapBytes() + leaves_.heapBytes();
+  }
 
   // Rewrites the arena in depth-first order with no free blocks and no spare capacity:
   // queries get cache locality and memoryBytes() drops to the tree's true size.
   void compact() {
-    BlockArena<N> fresh(maxBlocksFor(config_.max_nodes));
-    fresh.reserveBlocks(arena_.blocksInUse());
-    root_ = copyInto(fresh, root_);
-    arena_.swap(fresh);
+    BlockArena<N, Node> inners;
+    BlockArena<N, LogOdds> leaves;
+    inners.reserveBlocks(inners_.blocksInUse());
+    leaves.reserveBlocks(leaves_.blocksInUse());
+    root_ = copyInto(inners, leaves, root_, 0);
+    inners_.swap(inners);
+    leaves_.swap(leaves);
   }
 
   [[nodiscard]] Accessor accessor() const { return Accessor(*this); }
@@ -216,7 +239,7 @@ class AdaptiveGrid {
   // Calls visitor(bool inner, LogOdds value) for every node in depth-first pre-order, children
   // in digit order ('value' is unknown for inner nodes).
   template <class Visitor>
-  void visitPreorder(Visitor&& visitor) const { preorder(root_, visitor); }
+  void visitPreorder(Visitor&& visitor) const { preorder(root_, 0, visitor); }
 
   // Rebuilds a tree from a pre-order stream: source() returns std::pair<bool inner, LogOdds>
   // for the next node. Throws agm::Error for an inner node at the finest depth; merges any
@@ -239,9 +262,16 @@ class AdaptiveGrid {
     return grid;
   }
 
+
  private:
   friend class AdaptiveGridAccessor<N>;
-  static constexpr std::uint32_t kRootSlot = 0xFFFFFFFFu;
+  static constexpr std::uint32_t kRootBlock = 0xFFFFFFFFu;
+  // Where a Node lives: the root, or child 'child' of block 'block' of the inner arena.
+  struct Pos {
+    std::uint32_t block = kRootBlock;
+    int child = 0;
+  };
+  using Digits = std::array<int, kMaxDepth + 1>;
 
   static std::size_t maxBlocksFor(std::size_t max_nodes) {
     return max_nodes <= 1 ? 0 : (max_nodes - 1) / N;
@@ -250,14 +280,89 @@ class AdaptiveGrid {
   [[nodiscard]] CellKey local(CellKey key) const {
     return {key.x - root_min_.x, key.y - root_min_.y};
   }
-  [[nodiscard]] const Node& nodeAt(std::uint32_t slot) const {
-    return slot == kRootSlot ? root_ : arena_.at(slot / N, static_cast<int>(slot % N));
+  // digits[level] is the child index of 'key's cell at 'level' (1..depth_), computed bottom up
+  // with k a compile-time constant, so no runtime division. Precondition: contains(key).
+  [[nodiscard]] Digits digitsOf(CellKey key) const {
+    Digits digits{};
+    CellKey l = local(key);
+    for (int level = depth_; level >= 1; --level) {
+      digits[static_cast<std::size_t>(level)] = (l.y % kSide) * kSide + (l.x % kSide);
+      l.x /= kSide;
+      l.y /= kSide;
+    }
+    return digits;
   }
-  [[nodiscard]] Node& nodeAt(std::uint32_t slot) {
-    return slot == kRootSlot ? root_ : arena_.at(slot / N, static_cast<int>(slot % N));
-  }
+  [[nodiscard]] Node& nodeAt(Pos pos) { return pos.block == kRootBlock ? root_ : inners_.at(pos.block, pos.child); }
   [[nodiscard]] std::uint8_t summaryOf(Node node) const {
     return node.isInner() ? node.summary() : Summary::of(rules_.classify(node.value()));
+  }
+
+  [[nodiscard]] LogOdds valueAt(CellKey key) const {
+    const Digits digits = digitsOf(key);
+    Node node = root_;
+    for (int level = 0; node.isInner(); ++level) {
+      const int digit = digits[static_cast<std::size_t>(level + 1)];
+      if (level + 1 == depth_) return leaves_.at(node.block(), digit);
+      node = inners_.at(node.block(), digit);
+    }
+    return node.value();
+  }
+
+  // Both arenas share the node budget.
+  void requireBudget() const {
+    const std::size_t used = inners_.blocksInUse() + leaves_.blocksInUse();
+    if (used >= max_blocks_) {
+      throw Error("AdaptiveGrid: node budget exhausted: " + std::to_string(1 + used * N) +
+                  " nodes in use, limit " + std::to_string(1 + max_blocks_ * N) + " (GridConfig::max_nodes)");
+    }
+  }
+  // A block for the children of 'leaf', a leaf at 'level', each inheriting its value.
+  [[nodiscard]] std::uint32_t splitBlock(Node leaf, int level) {
+    requireBudget();
+    ++splits_;
+    return level + 1 == depth_ ? leaves_.allocate(leaf.value()) : inners_.allocate(leaf);
+  }
+
+  // What an inner node at 'level' whose children are 'block' should be: their common leaf if
+  // they are N equal leaves (releasing the block), else itself with a fresh summary.
+  Node collapse(std::uint32_t block, int level) {
+    std::uint8_t summary = 0;
+    bool equal = true;
+    if (level + 1 == depth_) {
+      const LogOdds* cells = leaves_.blockData(block);
+      for (int i = 0; i < N; ++i) {
+        equal = equal && cells[i] == cells[0];
+        summary |= Summary::of(rules_.classify(cells[i]));
+      }
+      if (equal) {
+        const LogOdds value = cells[0];
+        leaves_.release(block);
+        return Node::leaf(value);
+      }
+    } else {
+      const Node* children = inners_.blockData(block);
+      equal = children[0].isLeaf();
+      for (int i = 0; i < N; ++i) {
+        equal = equal && children[i] == children[0];
+        summary |= summaryOf(children[i]);
+      }
+      if (equal) {
+        const Node first = children[0];
+        inners_.release(block);
+        return first;
+      }
+    }
+    return Node::inner(block, summary);
+  }
+
+  // Merges or refreshes the inner node at 'pos' on 'level'. Returns true when it changed (so
+  // its parent may change too).
+  bool settle(Pos pos, int level) {
+    const Node before = nodeAt(pos);
+    const Node after = collapse(before.block(), level);
+    if (after.isLeaf()) ++merges_;
+    nodeAt(pos) = after;
+    return after != before;
   }
 
   void requireInside(CellKey key) {
@@ -292,42 +397,26 @@ class AdaptiveGrid {
     return CellKey{static_cast<std::int32_t>(x), static_cast<std::int32_t>(y)};
   }
 
+  // One level more on top: the old root becomes a child of a new root whose other children are
+  // unknown. Finest cells stay at the bottom, so every block keeps its arena.
   void growOnce(CellKey towards) {
     const std::int64_t cells = rootCells();
     const CellKey min = *grownMin(root_min_, cells, towards);
     const int col = static_cast<int>((root_min_.x - std::int64_t{min.x}) / cells);
     const int row = static_cast<int>((root_min_.y - std::int64_t{min.y}) / cells);
     const Node old_root = root_;
-    const std::uint32_t block = arena_.allocate(Node());
-    arena_.at(block, row * kSide + col) = old_root;
-    root_ = Node::inner(block, 0);
+    requireBudget();
+    std::uint32_t block;
+    if (depth_ == 0) {  // The old root was one finest cell: the new root's children are finest.
+      block = leaves_.allocate(LogOdds::unknown());
+      leaves_.at(block, row * kSide + col) = old_root.value();
+    } else {
+      block = inners_.allocate(Node());
+      inners_.at(block, row * kSide + col) = old_root;
+    }
     root_min_ = min;
     ++depth_;
-    settle(kRootSlot);
-  }
-
-  // Merges the block under inner node 'slot' if its N children are equal leaves, else
-  // refreshes its summary. Returns true when the node changed (so its parent may change).
-  bool settle(std::uint32_t slot) {
-    const Node parent = nodeAt(slot);
-    const std::uint32_t block = parent.block();
-    const Node* children = arena_.blockData(block);
-    const Node first = children[0];
-    std::uint8_t summary = summaryOf(first);
-    bool equal = first.isLeaf();
-    for (int i = 1; i < N; ++i) {
-      equal = equal && children[i] == first;
-      summary |= summaryOf(children[i]);
-    }
-    if (equal) {
-      arena_.release(block);
-      ++merges_;
-      nodeAt(slot) = first;
-      return true;
-    }
-    if (summary == parent.summary()) return false;
-    nodeAt(slot) = Node::inner(block, summary);
-    return true;
+    root_ = collapse(block, 0);
   }
 
   // Applies 'change' (LogOdds -> LogOdds) to the finest cell 'key', splitting leaves on the way
@@ -335,48 +424,44 @@ class AdaptiveGrid {
   // back up only as far as something changed. Precondition: contains(key).
   template <class Change>
   bool modify(CellKey key, Change&& change) {
-    std::array<int, kMaxDepth + 1> digits{};
-    CellKey l = local(key);
-    for (int level = depth_; level >= 1; --level) {
-      digits[level] = (l.y % kSide) * kSide + (l.x % kSide);
-      l.x /= kSide;
-      l.y /= kSide;
+    if (depth_ == 0) {
+      const LogOdds next = change(root_.value());
+      if (next == root_.value()) return false;
+      root_ = Node::leaf(next);
+      return true;
     }
-    std::array<std::uint32_t, kMaxDepth + 1> path{};
-    std::uint32_t slot = kRootSlot;
+    const Digits digits = digitsOf(key);
+    std::array<Pos, kMaxDepth + 1> path{};
+    Pos pos;
     for (int level = 0; level < depth_; ++level) {
-      Node node = nodeAt(slot);
+      Node node = nodeAt(pos);
       if (node.isLeaf()) {
         if (change(node.value()) == node.value()) return false;  // The whole leaf is unaffected.
-        const std::uint32_t block = arena_.allocate(node);  // Children inherit the value.
-        ++splits_;
+        std::uint32_t block;
+        try {
+          block = splitBlock(node, level);
+        } catch (...) {
+          for (int up = level - 1; up >= 0; --up) settle(path[static_cast<std::size_t>(up)], up);
+          throw;
+        }
         node = Node::inner(block, summaryOf(node));
-        nodeAt(slot) = node;
+        nodeAt(pos) = node;
       }
-      path[static_cast<std::size_t>(level)] = slot;
-      slot = node.block() * static_cast<std::uint32_t>(N) +
-             static_cast<std::uint32_t>(digits[static_cast<std::size_t>(level + 1)]);
+      path[static_cast<std::size_t>(level)] = pos;
+      const int digit = digits[static_cast<std::size_t>(level + 1)];
+      if (level + 1 < depth_) {
+        pos = Pos{node.block(), digit};
+        continue;
+      }
+      LogOdds& cell = leaves_.at(node.block(), digit);
+      const LogOdds next = change(cell);
+      if (next == cell) return false;
+      cell = next;
     }
-    Node& cell = nodeAt(slot);
-    const LogOdds next = change(cell.value());
-    if (next == cell.value()) return false;
-    cell = Node::leaf(next);
     for (int level = depth_ - 1; level >= 0; --level) {
-      if (!settle(path[static_cast<std::size_t>(level)])) break;
+      if (!settle(path[static_cast<std::size_t>(level)], level)) break;
     }
     return true;
-  }
-
-  [[nodiscard]] std::uint32_t findLeafSlot(CellKey key) const {
-    const CellKey l = local(key);
-    std::uint32_t slot = kRootSlot;
-    std::int64_t cells = rootCells();
-    while (nodeAt(slot).isInner()) {
-      cells /= kSide;
-      const auto digit = static_cast<std::uint32_t>((l.y / cells) % kSide * kSide + (l.x / cells) % kSide);
-      slot = nodeAt(slot).block() * static_cast<std::uint32_t>(N) + digit;
-    }
-    return slot;
   }
 
   [[nodiscard]] LeafInfo<N> makeLeaf(CellCode<N> code, CellKey min, std::int64_t cells,
@@ -391,8 +476,13 @@ class AdaptiveGrid {
     return leaf;
   }
 
+  static CellKey childMin(CellKey min, int i, std::int64_t child_cells) {
+    return {static_cast<std::int32_t>(min.x + (i % kSide) * child_cells),
+            static_cast<std::int32_t>(min.y + (i / kSide) * child_cells)};
+  }
+
   template <class Visitor>
-  void visitLeaves(Node node, CellCode<N> code, CellKey min, std::int64_t cells,
+  void visitLeaves(Node node, int level, CellCode<N> code, CellKey min, std::int64_t cells,
                    const Eigen::AlignedBox2d* box, Visitor& visitor) const {
     if (box != nullptr && !lattice_.boxOf(min, cells).intersects(*box)) return;
     if (node.isLeaf()) {
@@ -401,13 +491,17 @@ class AdaptiveGrid {
     }
     const std::int64_t child_cells = cells / kSide;
     for (int i = 0; i < N; ++i) {
-      const CellKey child_min{static_cast<std::int32_t>(min.x + (i % kSide) * child_cells),
-                              static_cast<std::int32_t>(min.y + (i / kSide) * child_cells)};
-      visitLeaves(arena_.at(node.block(), i), code.child(i), child_min, child_cells, box, visitor);
+      const CellKey child_min = childMin(min, i, child_cells);
+      if (level + 1 == depth_) {
+        if (box != nullptr && !lattice_.boxOf(child_min, 1).intersects(*box)) continue;
+        visitor(makeLeaf(code.child(i), child_min, 1, leaves_.at(node.block(), i)));
+      } else {
+        visitLeaves(inners_.at(node.block(), i), level + 1, code.child(i), child_min, child_cells, box, visitor);
+      }
     }
   }
 
-  bool anyIn(Node node, CellKey min, std::int64_t cells, const Eigen::AlignedBox2d& box,
+  bool anyIn(Node node, int level, CellKey min, std::int64_t cells, const Eigen::AlignedBox2d& box,
              std::uint8_t bit) const {
     if ((summaryOf(node) & bit) == 0) return false;
     const Eigen::AlignedBox2d square = lattice_.boxOf(min, cells);
@@ -415,29 +509,46 @@ class AdaptiveGrid {
     if (node.isLeaf() || box.contains(square)) return true;
     const std::int64_t child_cells = cells / kSide;
     for (int i = 0; i < N; ++i) {
-      const CellKey child_min{static_cast<std::int32_t>(min.x + (i % kSide) * child_cells),
-                              static_cast<std::int32_t>(min.y + (i / kSide) * child_cells)};
-      if (anyIn(arena_.at(node.block(), i), child_min, child_cells, box, bit)) return true;
+      const CellKey child_min = childMin(min, i, child_cells);
+      if (level + 1 == depth_) {
+        if ((Summary::of(rules_.classify(leaves_.at(node.block(), i))) & bit) != 0 &&
+            lattice_.boxOf(child_min, 1).intersects(box)) {
+          return true;
+        }
+      } else if (anyIn(inners_.at(node.block(), i), level + 1, child_min, child_cells, box, bit)) {
+        return true;
+      }
     }
     return false;
   }
 
   template <class Visitor>
-  void preorder(Node node, Visitor& visitor) const {
+  void preorder(Node node, int level, Visitor& visitor) const {
     if (node.isLeaf()) {
       visitor(false, node.value());
       return;
     }
     visitor(true, LogOdds::unknown());
-    for (int i = 0; i < N; ++i) preorder(arena_.at(node.block(), i), visitor);
+    for (int i = 0; i < N; ++i) {
+      if (level + 1 == depth_) {
+        visitor(false, leaves_.at(node.block(), i));
+      } else {
+        preorder(inners_.at(node.block(), i), level + 1, visitor);
+      }
+    }
   }
 
-  Node copyInto(BlockArena<N>& target, Node node) const {
+  Node copyInto(BlockArena<N, Node>& inners, BlockArena<N, LogOdds>& leaves, Node node, int level) const {
     if (node.isLeaf()) return node;
-    const std::uint32_t block = target.allocate(Node());
+    if (level + 1 == depth_) {
+      const std::uint32_t block = leaves.allocate(LogOdds());
+      for (int i = 0; i < N; ++i) leaves.at(block, i) = leaves_.at(node.block(), i);
+      return Node::inner(block, node.summary());
+    }
+    const std::uint32_t block = inners.allocate(Node());
     for (int i = 0; i < N; ++i) {
-      const Node child = copyInto(target, arena_.at(node.block(), i));
-      target.at(block, i) = child;
+      const Node child = copyInto(inners, leaves, inners_.at(node.block(), i), level + 1);
+      inners.at(block, i) = child;
     }
     return Node::inner(block, node.summary());
   }
@@ -450,25 +561,37 @@ class AdaptiveGrid {
       throw Error("AdaptiveGrid: an inner node at depth " + std::to_string(level) +
                   ", but the finest cells are at depth " + std::to_string(depth_));
     }
-    const std::uint32_t block = arena_.allocate(Node());
+    requireBudget();
+    if (level + 1 == depth_) {
+      const std::uint32_t block = leaves_.allocate(LogOdds());
+      for (int i = 0; i < N; ++i) {
+        const auto [child_inner, child_value] = source();
+        if (child_inner) {
+          throw Error("AdaptiveGrid: an inner node at depth " + std::to_string(depth_) +
+                      ", but the finest cells are at depth " + std::to_string(depth_));
+        }
+        leaves_.at(block, i) = child_value;
+      }
+      return collapse(block, level);
+    }
+    const std::uint32_t block = inners_.allocate(Node());
     for (int i = 0; i < N; ++i) {
       const Node child = buildFrom(source, level + 1);
-      arena_.at(block, i) = child;
+      inners_.at(block, i) = child;
     }
-    Node placeholder = Node::inner(block, 0);
-    root_ = placeholder;  // settle() works on a slot; use the root slot as scratch.
-    settle(kRootSlot);
-    return root_;
+    return collapse(block, level);
   }
 
   GridConfig config_;
   Lattice lattice_;
   OccupancyRules rules_;
-  BlockArena<N> arena_;
+  BlockArena<N, Node> inners_;     // Children of nodes above the finest cells' parents.
+  BlockArena<N, LogOdds> leaves_;  // Finest cells: always leaves, so bare values.
   Node root_;
   CellKey root_min_{0, 0};
   int depth_ = 0;
   int max_depth_ = kMaxDepth;
+  std::size_t max_blocks_ = Node::kMaxBlocks;
   std::uint64_t splits_ = 0;
   std::uint64_t merges_ = 0;
 };

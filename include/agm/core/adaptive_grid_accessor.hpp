@@ -10,6 +10,7 @@
 
 #include "agm/core/cell_key.hpp"
 #include "agm/core/log_odds.hpp"
+#include "agm/core/node.hpp"
 #include "agm/core/occupancy.hpp"
 
 #include <array>
@@ -29,7 +30,7 @@ class AdaptiveGridAccessor {
   [[nodiscard]] LogOdds logOdds(CellKey key) {
     if (!grid_->contains(key)) return LogOdds::unknown();
     descendTo(grid_->local(key));
-    return grid_->nodeAt(slots_[static_cast<std::size_t>(level_)]).value();
+    return value_;
   }
   [[nodiscard]] Occupancy occupancy(CellKey key) { return grid_->rules().classify(logOdds(key)); }
 
@@ -52,25 +53,34 @@ class AdaptiveGridAccessor {
     if (level_ < 0 || cached_depth_ != depth) {
       level_ = 0;
       cached_depth_ = depth;
-      slots_[0] = AdaptiveGrid<N>::kRootSlot;
+      nodes_[0] = grid_->root_;
       mins_[0] = CellKey{0, 0};
       cells_[0] = grid_->rootCells();
+    } else if (holds(static_cast<std::size_t>(level_), l)) {
+      return;  // Same leaf as last time.
     }
     // Climb to the deepest cached ancestor whose square holds 'l'.
     while (level_ > 0 && !holds(static_cast<std::size_t>(level_), l)) --level_;
     for (;;) {
       const std::size_t level = static_cast<std::size_t>(level_);
-      const auto node = grid_->nodeAt(slots_[level]);
-      if (node.isLeaf()) return;
+      const Node node = nodes_[level];
+      if (node.isLeaf()) {
+        value_ = node.value();
+        return;
+      }
       const std::int64_t cells = cells_[level] / kSide;
       const int col = static_cast<int>((l.x - mins_[level].x) / cells);
       const int row = static_cast<int>((l.y - mins_[level].y) / cells);
-      slots_[level + 1] = node.block() * static_cast<std::uint32_t>(N) +
-                          static_cast<std::uint32_t>(row * kSide + col);
+      const int digit = row * kSide + col;
       mins_[level + 1] = CellKey{static_cast<std::int32_t>(mins_[level].x + col * cells),
                                  static_cast<std::int32_t>(mins_[level].y + row * cells)};
       cells_[level + 1] = cells;
       ++level_;
+      if (level_ == depth) {  // Finest cells are bare values in their own arena.
+        value_ = grid_->leaves_.at(node.block(), digit);
+        return;
+      }
+      nodes_[level + 1] = grid_->inners_.at(node.block(), digit);
     }
   }
   [[nodiscard]] bool holds(std::size_t level, CellKey l) const {
@@ -81,8 +91,9 @@ class AdaptiveGridAccessor {
   const AdaptiveGrid<N>* grid_;
   int level_ = -1;
   int cached_depth_ = -1;
-  std::array<std::uint32_t, kLevels> slots_{};
-  std::array<CellKey, kLevels> mins_{};  // Local to the root's corner.
+  LogOdds value_;
+  std::array<Node, kLevels> nodes_{};     // Copies of the nodes on the cached path.
+  std::array<CellKey, kLevels> mins_{};   // Local to the root's corner.
   std::array<std::int64_t, kLevels> cells_{};
 };
 
