@@ -46,6 +46,13 @@ inline double leaveSquare(const RayParam& ray, CellKey min, std::int64_t cells, 
   const double ty = ray.exitTime(1, min.y, cells);
   const double t = std::min(tx, ty);
   if (t == RayParam::kNever) return t;
+  if (cells == 1) {
+    // One cell: the axis that does not exit has its next line later than t, so it stays
+    // (what indexAt() would answer, without asking it): the Amanatides-Woo step.
+    if (tx <= t) key.x += ray.step(0);
+    if (ty <= t) key.y += ray.step(1);
+    return t;
+  }
   const std::int64_t x = tx <= t ? (ray.step(0) > 0 ? min.x + cells : std::int64_t{min.x} - 1)
                                  : ray.indexAt(0, t, key.x);
   const std::int64_t y = ty <= t ? (ray.step(1) > 0 ? min.y + cells : std::int64_t{min.y} - 1)
