@@ -1,0 +1,65 @@
+#pragma once
+// A turn-then-drive controller that takes the robot through a list of waypoints within its
+// speed limits, and says which waypoints it reached and which it could not.
+
+#include "agm/sensor/pose2d.hpp"
+#include "agm/sim/world.hpp"
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace agm::sim {
+
+// Forward speed (m/s) and turn rate (rad/s, counter-clockwise) for a differential drive.
+struct VelocityCommand {
+  double linear = 0.0;
+  double angular = 0.0;
+};
+
+struct WaypointEvent {
+  enum class Kind : std::uint8_t { Reached, Blocked };
+  std::size_t index = 0;  // Into Trajectory::waypoints.
+  Kind kind = Kind::Reached;
+  double time = 0.0;      // Seconds since the start of the run.
+  Pose2D pose;            // True pose when it happened.
+};
+
+class WaypointFollower {
+ public:
+  // Gains of the controller: turn rate = kTurnGain * heading error, and speed =
+  // kSpeedGain * distance, both clipped to the robot's limits.
+  static constexpr double kTurnGain = 2.5;
+  static constexpr double kSpeedGain = 1.0;
+  // Heading errors above this turn on the spot; below it the robot drives and steers.
+  static constexpr double kTurnOnSpot = 0.3;
+  // Progress smaller than this does not reset the blocked timer.
+  static constexpr double kProgress = 0.02;
+
+  WaypointFollower(const Trajectory& trajectory, const RobotConfig& robot);
+
+  // The command for the robot at 'pose' at 'time'. Records an event and moves on when the
+  // current waypoint is reached or blocked; returns zero once finished().
+  [[nodiscard]] VelocityCommand update(const Pose2D& pose, double time);
+
+  // True when every waypoint is done, or a blocked one stopped the run (OnBlocked::Stop).
+  [[nodiscard]] bool finished() const { return current_ >= trajectory_.waypoints.size(); }
+  // Index of the waypoint being driven to.
+  [[nodiscard]] std::size_t current() const { return current_; }
+  [[nodiscard]] const std::vector<WaypointEvent>& events() const { return events_; }
+
+ private:
+  void advance(WaypointEvent::Kind kind, const Pose2D& pose, double time);
+
+  Trajectory trajectory_;
+  double max_speed_;
+  double max_turn_rate_;
+  std::size_t current_ = 0;
+  double best_distance_;      // Closest the robot came to the current waypoint...
+  double best_time_ = 0.0;    // ...and when, for the blocked timer.
+  std::vector<WaypointEvent> events_;
+};
+
+}  // namespace agm::sim

@@ -1,0 +1,50 @@
+#include "agm/sim/waypoint_follower.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace agm::sim {
+
+WaypointFollower::WaypointFollower(const Trajectory& trajectory, const RobotConfig& robot)
+    : trajectory_(trajectory),
+      max_speed_(robot.max_speed),
+      max_turn_rate_(robot.max_turn_rate),
+      best_distance_(std::numeric_limits<double>::infinity()) {}
+
+void WaypointFollower::advance(WaypointEvent::Kind kind, const Pose2D& pose, double time) {
+  events_.push_back({current_, kind, time, pose});
+  const bool stop = kind == WaypointEvent::Kind::Blocked && trajectory_.on_blocked == OnBlocked::Stop;
+  current_ = stop ? trajectory_.waypoints.size() : current_ + 1;
+  best_distance_ = std::numeric_limits<double>::infinity();
+  best_time_ = time;
+}
+
+VelocityCommand WaypointFollower::update(const Pose2D& pose, double time) {
+  while (!finished()) {
+    const Eigen::Vector2d to_goal = trajectory_.waypoints[current_] - pose.position();
+    const double distance = to_goal.norm();
+    if (distance <= trajectory_.tolerance) {
+      advance(WaypointEvent::Kind::Reached, pose, time);
+      continue;  // The next waypoint may already be within reach too.
+    }
+    if (distance < best_distance_ - kProgress || !std::isfinite(best_distance_)) {
+      best_distance_ = distance;
+      best_time_ = time;
+    } else if (time - best_time_ > trajectory_.blocked_timeout) {
+      advance(WaypointEvent::Kind::Blocked, pose, time);
+      continue;
+    }
+    const double error = Pose2D::normalizeAngle(std::atan2(to_goal.y(), to_goal.x()) - pose.theta);
+    VelocityCommand command;
+    command.angular = std::clamp(kTurnGain * error, -max_turn_rate_, max_turn_rate_);
+    if (std::abs(error) < kTurnOnSpot) {
+      // Slow down as the heading error grows, so the robot does not swing wide of the line.
+      command.linear = std::min(max_speed_, kSpeedGain * distance) * std::cos(error);
+    }
+    return command;
+  }
+  return {};
+}
+
+}  // namespace agm::sim

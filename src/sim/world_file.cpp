@@ -1,0 +1,308 @@
+#include "agm/sim/world_file.hpp"
+
+#include "agm/core/error.hpp"
+#include "agm/sim/geometry.hpp"
+#include "agm/sim/image_obstacles.hpp"
+#include "yaml_reader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace agm::sim {
+namespace {
+
+using detail::formatNumber;
+using detail::YamlMap;
+using detail::YamlValue;
+
+// Consecutive points of walls closer than this make a segment with no direction.
+constexpr double kMinSegment = 0.01;
+// Shapes may touch the map's edge; rounding in their corners must not make them "outside".
+constexpr double kEdgeSlack = 1e-9;
+
+std::string formatPoint(const Eigen::Vector2d& p) {
+  return "(" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + ")";
+}
+
+std::string formatRect(const Eigen::Vector2d& min, const Eigen::Vector2d& max) {
+  return "[" + formatNumber(min.x()) + ", " + formatNumber(max.x()) + "] x [" +
+         formatNumber(min.y()) + ", " + formatNumber(max.y()) + "]";
+}
+
+std::string withArticle(const char* kind) {
+  return std::string(kind[0] == 'a' || kind[0] == 'o' ? "an " : "a ") + kind;
+}
+
+MapExtent parseMap(const YamlValue& value) {
+  YamlMap fields = value.map();
+  MapExtent map;
+  map.size = fields.required("size").positiveSize();
+  if (auto origin = fields.optional("origin")) map.origin = origin->point();
+  fields.finish();
+  return map;
+}
+
+void checkSegments(const YamlValue& at, const std::vector<Eigen::Vector2d>& points) {
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    if ((points[i + 1] - points[i]).norm() < kMinSegment) {
+      at.fail("points " + std::to_string(i) + " and " + std::to_string(i + 1) +
+              " are closer than " + formatNumber(kMinSegment) +
+              " m, expected a polyline with distinct consecutive points");
+    }
+  }
+}
+
+Obstacle parseObstacle(const YamlValue& value) {
+  YamlMap fields = value.map();
+  const YamlValue type_value = fields.required("type");
+  const std::string type = type_value.isScalar() ? type_value.string() : std::string();
+  Obstacle obstacle;
+  if (type == "wall") {
+    Wall wall;
+    const YamlValue points = fields.required("points");
+    wall.points = points.points(2);
+    checkSegments(points, wall.points);
+    if (auto thickness = fields.optional("thickness")) wall.thickness = thickness->positive();
+    obstacle = wall;
+  } else if (type == "box") {
+    Box box;
+    box.centre = fields.required("centre").point();
+    box.size = fields.required("size").positiveSize();
+    if (auto angle = fields.optional("angle")) box.angle = angle->number();
+    obstacle = box;
+  } else if (type == "circle") {
+    Circle circle;
+    circle.centre = fields.required("centre").point();
+    circle.radius = fields.required("radius").positive();
+    obstacle = circle;
+  } else if (type == "polygon") {
+    Polygon polygon;
+    const YamlValue points = fields.required("points");
+    polygon.points = points.points(3);
+    if (const auto defect = polygonDefect(polygon.points, kMinSegment)) {
+      points.fail("expected a simple polygon, but " + *defect);
+    }
+    obstacle = polygon;
+  } else {
+    type_value.expected("one of wall, box, circle, polygon");
+  }
+  fields.finish();
+  return obstacle;
+}
+
+void checkInside(const YamlValue& at, const MapExtent& map, const Bounds& b, const std::string& what) {
+  const Eigen::Vector2d map_max = map.max();
+  if (b.min.x() < map.origin.x() - kEdgeSlack || b.min.y() < map.origin.y() - kEdgeSlack ||
+      b.max.x() > map_max.x() + kEdgeSlack || b.max.y() > map_max.y() + kEdgeSlack) {
+    at.fail(what + " spans " + formatRect(b.min, b.max) + ", outside the map " +
+            formatRect(map.origin, map_max) + "; expected it inside the map");
+  }
+}
+
+RobotConfig parseRobot(const YamlValue& value, std::optional<YamlValue>& start_at) {
+  YamlMap fields = value.map();
+  RobotConfig robot;
+  if (auto v = fields.optional("diameter")) robot.diameter = v->positive();
+  if (auto v = fields.optional("max_speed")) robot.max_speed = v->positive();
+  if (auto v = fields.optional("max_turn_rate")) robot.max_turn_rate = v->positive();
+  if (auto v = fields.optional("max_accel")) robot.max_accel = v->positive();
+  if (auto v = fields.optional("max_turn_accel")) robot.max_turn_accel = v->positive();
+  if (auto v = fields.optional("wheel_base")) robot.wheel_base = v->positive();
+  start_at = fields.required("start");
+  robot.start = start_at->pose();
+  fields.finish();
+  return robot;
+}
+
+LidarConfig parseLidar(const YamlValue& value, std::optional<YamlValue>& rate_at) {
+  YamlMap fields = value.map();
+  LidarConfig lidar;
+  if (auto v = fields.optional("beams")) lidar.beams = v->positiveInteger();
+  if (auto v = fields.optional("angle_min")) lidar.angle_min = v->number();
+  if (auto v = fields.optional("fov")) {
+    lidar.fov = v->positive();
+    if (lidar.fov > 2.0 * kPi + 1e-9) v->expected("a field of view in (0, 2 pi] radians");
+  }
+  if (auto v = fields.optional("range_min")) lidar.range_min = v->nonNegative();
+  if (auto v = fields.optional("range_max")) {
+    lidar.range_max = v->positive();
+    if (lidar.range_max <= lidar.range_min) {
+      v->expected("a number above range_min (" + formatNumber(lidar.range_min) + ")");
+    }
+  } else if (lidar.range_max <= lidar.range_min) {
+    fields.self().fail("range_min " + formatNumber(lidar.range_min) +
+                       " is not below range_max " + formatNumber(lidar.range_max));
+  }
+  if (auto v = fields.optional("rate")) {
+    lidar.rate = v->positive();
+    rate_at = v;
+  }
+  if (auto v = fields.optional("range_noise")) lidar.range_noise = v->nonNegative();
+  if (auto v = fields.optional("bearing_noise")) lidar.bearing_noise = v->nonNegative();
+  if (auto v = fields.optional("mounting")) lidar.mounting = v->pose();
+  fields.finish();
+  return lidar;
+}
+
+OdometryNoise parseOdometry(const YamlValue& value) {
+  if (value.isScalar()) {
+    const std::string preset = value.string();
+    if (preset == "paper") return OdometryNoise::paper();
+    if (preset == "default") return OdometryNoise{};
+    if (preset == "none") return OdometryNoise::none();
+    value.expected("one of paper, default, none, or a mapping with sigma and scale");
+  }
+  YamlMap fields = value.map();
+  OdometryNoise noise;
+  if (auto v = fields.optional("sigma")) {
+    const std::vector<double> sigma = v->numbers(3);
+    if (sigma[0] < 0.0 || sigma[1] < 0.0 || sigma[2] < 0.0) v->expected("three numbers >= 0");
+    noise.sigma_along = sigma[0];
+    noise.sigma_across = sigma[1];
+    noise.sigma_theta = sigma[2];
+  }
+  if (auto v = fields.optional("scale")) noise.scale = v->nonNegative();
+  fields.finish();
+  return noise;
+}
+
+Trajectory parseTrajectory(const YamlValue& value, std::vector<YamlValue>& waypoint_at) {
+  YamlMap fields = value.map();
+  Trajectory trajectory;
+  const YamlValue waypoints = fields.required("waypoints");
+  (void)waypoints.points(1);  // Checks the shape before the items are read one by one.
+  waypoint_at = waypoints.list();
+  for (const YamlValue& item : waypoint_at) trajectory.waypoints.push_back(item.point());
+  if (auto v = fields.optional("tolerance")) trajectory.tolerance = v->positive();
+  if (auto v = fields.optional("blocked_timeout")) trajectory.blocked_timeout = v->positive();
+  if (auto v = fields.optional("on_blocked")) {
+    const std::string mode = v->isScalar() ? v->string() : std::string();
+    if (mode == "skip") {
+      trajectory.on_blocked = OnBlocked::Skip;
+    } else if (mode == "stop") {
+      trajectory.on_blocked = OnBlocked::Stop;
+    } else {
+      v->expected("skip or stop");
+    }
+  }
+  fields.finish();
+  return trajectory;
+}
+
+ImageObstacles parseImage(const YamlValue& value, const std::string& base_dir) {
+  const std::string given = value.string();
+  std::filesystem::path path(given);
+  if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
+  const std::string ext = path.extension().string();
+  if (ext != ".yaml" && ext != ".yml") {
+    value.expected("the YAML file of a ROS map_server map (.yaml)");
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    value.fail("cannot open the map '" + path.string() + "', expected an existing ROS map YAML");
+  }
+  try {
+    return loadImageObstacles(path.string());
+  } catch (const Error& e) {
+    value.fail(std::string("cannot load the map: ") + e.what());
+  }
+}
+
+// Fails at 'at' unless the robot, centred on 'p', fits in the map clear of every obstacle.
+void checkPlacement(const World& world, const YamlValue& at, const Eigen::Vector2d& p,
+                    const std::string& what) {
+  const double radius = 0.5 * world.robot.diameter;
+  const std::string robot = "the robot (diameter " + formatNumber(world.robot.diameter) +
+                            " m) at " + formatPoint(p) + " (" + what + ")";
+  const std::string expected = "; expected a position at least " + formatNumber(radius) +
+                               " m from every obstacle and the map's edge";
+  if (!world.map.contains(p, radius)) {
+    at.fail(robot + " does not fit inside the map " + formatRect(world.map.origin, world.map.max()) +
+            expected);
+  }
+  for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
+    const double d = distanceTo(world.obstacles[i], p);
+    if (d < radius) {
+      at.fail(robot + " would overlap obstacles[" + std::to_string(i) + "] (" +
+              withArticle(kindName(world.obstacles[i])) + (d == 0.0 ? ", it is inside it)" : ")") +
+              expected);
+    }
+  }
+  if (world.image && distanceTo(*world.image, p, radius) < radius) {
+    at.fail(robot + " would overlap occupied pixels of the map image" + expected);
+  }
+}
+
+}  // namespace
+
+World parseWorld(const std::string& text, const std::string& file_name, const std::string& base_dir) {
+  const YamlValue root_value = detail::parseYaml(text, file_name);
+  YamlMap root = root_value.map();
+
+  World world;
+  world.source = file_name;
+  world.name = root.required("name").string();
+
+  const std::optional<YamlValue> image_at = root.optional("image");
+  if (image_at) world.image = parseImage(*image_at, base_dir);
+  if (const std::optional<YamlValue> map_at = root.optional("map")) {
+    world.map = parseMap(*map_at);
+    if (world.image) {
+      const MapExtent extent = world.image->extent();
+      checkInside(*image_at, world.map, {extent.origin, extent.max()}, "the map image");
+    }
+  } else if (world.image) {
+    world.map = world.image->extent();
+  } else {
+    (void)root.required("map").map();  // Reports the missing field.
+  }
+
+  if (std::optional<YamlValue> obstacles = root.optional("obstacles")) {
+    for (const YamlValue& item : obstacles->list()) {
+      world.obstacles.push_back(parseObstacle(item));
+      checkInside(item, world.map, bounds(world.obstacles.back()),
+                  "the " + std::string(kindName(world.obstacles.back())));
+    }
+  }
+
+  std::optional<YamlValue> start_at;
+  world.robot = parseRobot(root.required("robot"), start_at);
+
+  std::optional<YamlValue> rate_at;
+  if (auto lidar = root.optional("lidar")) world.lidar = parseLidar(*lidar, rate_at);
+  if (auto odometry = root.optional("odometry")) world.odometry = parseOdometry(*odometry);
+
+  std::vector<YamlValue> waypoint_at;
+  world.trajectory = parseTrajectory(root.required("trajectory"), waypoint_at);
+
+  if (auto seed = root.optional("seed")) world.seed = seed->unsignedInteger();
+  const std::optional<YamlValue> physics_at = root.optional("physics_rate");
+  if (physics_at) world.physics_rate = physics_at->positive();
+  const double ratio = world.physics_rate / world.lidar.rate;
+  if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+    const YamlValue& at = physics_at ? *physics_at : rate_at ? *rate_at : root.self();
+    at.fail("physics_rate " + formatNumber(world.physics_rate) + " Hz is not a multiple of lidar.rate " +
+            formatNumber(world.lidar.rate) + " Hz; expected physics steps to divide into scans");
+  }
+  root.finish();
+
+  checkPlacement(world, *start_at, world.robot.start.position(), "its start");
+  for (std::size_t i = 0; i < waypoint_at.size(); ++i) {
+    checkPlacement(world, waypoint_at[i], world.trajectory.waypoints[i],
+                   "waypoint " + std::to_string(i));
+  }
+  return world;
+}
+
+World loadWorld(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open the world file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return parseWorld(text.str(), path, parent.empty() ? "." : parent.string());
+}
+
+}  // namespace agm::sim

@@ -1,0 +1,100 @@
+#include "agm/sim/waypoint_follower.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace agm::sim {
+namespace {
+
+// Integrates a unicycle exactly as commanded (no physics, no limits of its own).
+Pose2D integrate(const Pose2D& p, const VelocityCommand& c, double dt) {
+  return {p.x + c.linear * std::cos(p.theta) * dt, p.y + c.linear * std::sin(p.theta) * dt,
+          Pose2D::normalizeAngle(p.theta + c.angular * dt)};
+}
+
+TEST(WaypointFollower, VisitsASquareInOrderWithinTheLimits) {
+  Trajectory trajectory;
+  trajectory.waypoints = {{2, 0}, {2, 2}, {0, 2}, {0, 0}};
+  RobotConfig robot;
+  WaypointFollower follower(trajectory, robot);
+  Pose2D pose{0, 0, 0};
+  double t = 0.0;
+  for (; t < 100.0 && !follower.finished(); t += 0.01) {
+    const VelocityCommand c = follower.update(pose, t);
+    ASSERT_LE(std::abs(c.linear), robot.max_speed + 1e-12);
+    ASSERT_LE(std::abs(c.angular), robot.max_turn_rate + 1e-12);
+    ASSERT_GE(c.linear, 0.0);  // It never backs up.
+    pose = integrate(pose, c, 0.01);
+  }
+  ASSERT_TRUE(follower.finished());
+  ASSERT_EQ(follower.events().size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(follower.events()[i].index, i);
+    EXPECT_EQ(follower.events()[i].kind, WaypointEvent::Kind::Reached);
+    EXPECT_LE((follower.events()[i].pose.position() - trajectory.waypoints[i]).norm(),
+              trajectory.tolerance);
+  }
+  EXPECT_LE(pose.position().norm(), trajectory.tolerance + 0.01);
+  // 8 m at 0.5 m/s is 16 s; turning and slowing down near each corner add a few.
+  EXPECT_GT(t, 16.0);
+  EXPECT_LT(t, 30.0);
+  EXPECT_TRUE(follower.update(pose, t).linear == 0.0 && follower.update(pose, t).angular == 0.0);
+}
+
+TEST(WaypointFollower, DrivesStraightAtAWaypointAhead) {
+  Trajectory trajectory;
+  trajectory.waypoints = {{5, 0}};
+  WaypointFollower follower(trajectory, RobotConfig{});
+  const VelocityCommand c = follower.update({0, 0, 0}, 0.0);
+  EXPECT_DOUBLE_EQ(c.linear, 0.5);
+  EXPECT_DOUBLE_EQ(c.angular, 0.0);
+  // Behind it, it turns on the spot first, the short way round.
+  const VelocityCommand behind = follower.update({0, 0, kPi / 2 + 0.2}, 0.1);
+  EXPECT_EQ(behind.linear, 0.0);
+  EXPECT_LT(behind.angular, 0.0);
+}
+
+TEST(WaypointFollower, BlockedWaypointIsReportedAndSkipped) {
+  Trajectory trajectory;
+  trajectory.waypoints = {{5, 0}, {0, 0}};
+  trajectory.blocked_timeout = 3.0;
+  WaypointFollower follower(trajectory, RobotConfig{});
+  // The robot is stuck 2 m short: it makes no progress at all.
+  const Pose2D stuck{3, 0, 0};
+  double t = 0.0;
+  while (follower.current() == 0 && t < 10.0) {
+    (void)follower.update(stuck, t);
+    t += 0.01;
+  }
+  ASSERT_EQ(follower.events().size(), 1u);
+  EXPECT_EQ(follower.events()[0].index, 0u);
+  EXPECT_EQ(follower.events()[0].kind, WaypointEvent::Kind::Blocked);
+  EXPECT_NEAR(follower.events()[0].time, 3.0, 0.02);
+  EXPECT_FALSE(follower.finished());
+  EXPECT_EQ(follower.current(), 1u);
+}
+
+TEST(WaypointFollower, BlockedWaypointStopsTheRunWhenAskedTo) {
+  Trajectory trajectory;
+  trajectory.waypoints = {{5, 0}, {0, 0}};
+  trajectory.blocked_timeout = 1.0;
+  trajectory.on_blocked = OnBlocked::Stop;
+  WaypointFollower follower(trajectory, RobotConfig{});
+  for (double t = 0.0; t < 2.0; t += 0.01) (void)follower.update({3, 0, 0}, t);
+  EXPECT_TRUE(follower.finished());
+  ASSERT_EQ(follower.events().size(), 1u);
+  EXPECT_EQ(follower.events()[0].kind, WaypointEvent::Kind::Blocked);
+}
+
+TEST(WaypointFollower, SlowProgressIsNotBlocked) {
+  // Creeping 1 cm a second still beats 2 cm within the 10 s timeout.
+  Trajectory trajectory;
+  trajectory.waypoints = {{5, 0}};
+  WaypointFollower follower(trajectory, RobotConfig{});
+  for (double t = 0.0; t < 30.0; t += 0.01) (void)follower.update({0.01 * t, 0, 0}, t);
+  EXPECT_TRUE(follower.events().empty());
+}
+
+}  // namespace
+}  // namespace agm::sim
