@@ -76,8 +76,11 @@ TEST(ScanInserter, TreeAgreesWithFlatGridOnAClosedRoom) {
     EXPECT_EQ(off_wall, 0u);
     EXPECT_GT(known, flat.cellCount() / 2);
     EXPECT_EQ(tree_stats.beams_used, flat_stats.beams_used);
-    // The tree skipped work: far fewer finest-cell updates than the flat grid.
-    EXPECT_LT(tree_stats.cell_updates, flat_stats.cell_updates);
+    // Both skip no-op misses, so they apply the same updates (the tree also takes the few
+    // cells past the flat grid's edge); the tree walks leaves whole.
+    EXPECT_NEAR(static_cast<double>(tree_stats.cell_updates), static_cast<double>(flat_stats.cell_updates),
+                1e-3 * static_cast<double>(flat_stats.cell_updates));
+    EXPECT_LT(tree_stats.ray_steps * 2, flat_stats.ray_steps);
   }
 }
 

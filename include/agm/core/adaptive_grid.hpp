@@ -62,6 +62,13 @@ class AdaptiveGrid {
                     std::to_string(depth_) + ", past the limit " + std::to_string(max_depth_));
       }
     }
+    root_cells_ = power(kSide, depth_);
+    growth_depth_ = max_depth_;
+    while (config_.max_extent > 0.0 && growth_depth_ > depth_ &&
+           config_.resolution * static_cast<double>(power(kSide, growth_depth_)) >
+               config_.max_extent * (1.0 + 1e-12)) {
+      --growth_depth_;
+    }
   }
 
   // ---- Geometry -------------------------------------------------------------------------
@@ -74,7 +81,7 @@ class AdaptiveGrid {
   [[nodiscard]] int maxDepth() const { return max_depth_; }
   // The root's minimum finest cell, and its side in finest cells (k^depth).
   [[nodiscard]] CellKey rootMinKey() const { return root_min_; }
-  [[nodiscard]] std::int64_t rootCells() const { return power(kSide, depth_); }
+  [[nodiscard]] std::int64_t rootCells() const { return root_cells_; }
   [[nodiscard]] Eigen::AlignedBox2d bounds() const { return lattice_.boxOf(root_min_, rootCells()); }
 
   [[nodiscard]] bool contains(CellKey key) const {
@@ -95,7 +102,7 @@ class AdaptiveGrid {
   // ---- Updates --------------------------------------------------------------------------
   // Grows the root (by k per step; for odd k the old root becomes the centre child, digit
   // (N - 1) / 2) until it holds 'key'. Returns false, changing nothing, when growth is off or
-  // would pass the depth limit.
+  // would pass the depth limit or GridConfig::max_extent.
   bool tryGrowToContain(CellKey key) {
     if (contains(key)) return true;
     if (!config_.allow_growth) return false;
@@ -106,7 +113,7 @@ class AdaptiveGrid {
           key.y - std::int64_t{min.y} < cells) {
         break;
       }
-      if (depth_ + steps + 1 > max_depth_) return false;
+      if (depth_ + steps + 1 > growth_depth_) return false;
       const auto next = grownMin(min, cells, key);
       if (!next) return false;
       min = *next;
@@ -123,6 +130,11 @@ class AdaptiveGrid {
   }
   bool update(CellKey key, LogOddsDelta delta) {
     requireInside(key);
+    return updateContained(key, delta);
+  }
+  // As update(), without the bounds check or growth, for loops whose keys are known to be
+  // inside (as the scan inserter's are). Precondition: contains(key).
+  bool updateContained(CellKey key, LogOddsDelta delta) {
     return modify(key, [&](LogOdds old) { return rules_.apply(old, delta); });
   }
   // Sets the finest cell 'key' to 'value' (e.g. when importing a map). Same errors as update.
@@ -257,6 +269,7 @@ class AdaptiveGrid {
       throw Error("AdaptiveGrid: stored root corner does not fit 32-bit keys");
     }
     grid.depth_ = depth;
+    grid.root_cells_ = power(kSide, depth);
     grid.root_min_ = root_min;
     grid.root_ = grid.buildFrom(source, 0);
     return grid;
@@ -267,11 +280,22 @@ class AdaptiveGrid {
   friend class AdaptiveGridAccessor<N>;
   static constexpr std::uint32_t kRootBlock = 0xFFFFFFFFu;
   // Where a Node lives: the root, or child 'child' of block 'block' of the inner arena.
+  // Trivially constructible, so the path array of every update costs nothing to make.
   struct Pos {
-    std::uint32_t block = kRootBlock;
-    int child = 0;
+    std::uint32_t block;
+    int child;
   };
+  static constexpr Pos kRootPos{kRootBlock, 0};
   using Digits = std::array<int, kMaxDepth + 1>;
+
+  // Which of the k columns (rows) of a square of side k * child_cells holds the offset
+  // 'offset' in [0, k * child_cells): k - 1 comparisons instead of a division.
+  static int childIndex(std::int64_t offset, std::int64_t child_cells) {
+    int index = 0;
+    std::int64_t edge = child_cells;
+    for (int i = 1; i < kSide; ++i, edge += child_cells) index += offset >= edge;
+    return index;
+  }
 
   static std::size_t maxBlocksFor(std::size_t max_nodes) {
     return max_nodes <= 1 ? 0 : (max_nodes - 1) / N;
@@ -370,9 +394,11 @@ class AdaptiveGrid {
     const Eigen::Vector2d centre = lattice_.centreOf(key);
     throw Error("AdaptiveGrid: point " + Lattice::toString(centre) + " is outside the map " +
                 boxToString(bounds()) +
-                (config_.allow_growth ? " and growing to it would pass the depth limit " +
-                                            std::to_string(max_depth_)
-                                      : " and growth is off (GridConfig::allow_growth)"));
+                (!config_.allow_growth ? " and growth is off (GridConfig::allow_growth)"
+                 : growth_depth_ < max_depth_
+                     ? " and growing to it would pass the extent limit " +
+                           std::to_string(config_.max_extent) + " m (GridConfig::max_extent)"
+                     : " and growing to it would pass the depth limit " + std::to_string(max_depth_)));
   }
   static std::string boxToString(const Eigen::AlignedBox2d& box) {
     return "[" + Lattice::toString(box.min()) + " .. " + Lattice::toString(box.max()) + "]";
@@ -416,6 +442,7 @@ class AdaptiveGrid {
     }
     root_min_ = min;
     ++depth_;
+    root_cells_ *= kSide;
     root_ = collapse(block, 0);
   }
 
@@ -430,9 +457,12 @@ class AdaptiveGrid {
       root_ = Node::leaf(next);
       return true;
     }
-    const Digits digits = digitsOf(key);
-    std::array<Pos, kMaxDepth + 1> path{};
-    Pos pos;
+    // Top down: each level's child index from comparisons against the child's side.
+    const CellKey l = local(key);
+    CellKey corner{0, 0};  // The current node's minimum, local.
+    std::int64_t cells = root_cells_;
+    std::array<Pos, kMaxDepth + 1> path;
+    Pos pos = kRootPos;
     for (int level = 0; level < depth_; ++level) {
       Node node = nodeAt(pos);
       if (node.isLeaf()) {
@@ -448,15 +478,29 @@ class AdaptiveGrid {
         nodeAt(pos) = node;
       }
       path[static_cast<std::size_t>(level)] = pos;
-      const int digit = digits[static_cast<std::size_t>(level + 1)];
+      cells /= kSide;
+      const int col = childIndex(l.x - corner.x, cells);
+      const int row = childIndex(l.y - corner.y, cells);
+      corner.x += static_cast<std::int32_t>(col * cells);
+      corner.y += static_cast<std::int32_t>(row * cells);
+      const int digit = row * kSide + col;
       if (level + 1 < depth_) {
         pos = Pos{node.block(), digit};
         continue;
       }
       LogOdds& cell = leaves_.at(node.block(), digit);
-      const LogOdds next = change(cell);
-      if (next == cell) return false;
+      const LogOdds old = cell;
+      const LogOdds next = change(old);
+      if (next == old) return false;
       cell = next;
+      // The common case: the cell keeps its class (so no summary above changes) and differs
+      // from a sibling (so nothing merges). Then there is nothing to settle.
+      if (rules_.classify(next) == rules_.classify(old)) {
+        const LogOdds* siblings = leaves_.blockData(node.block());
+        for (int i = 0; i < N; ++i) {
+          if (siblings[i] != next) return true;
+        }
+      }
     }
     for (int level = depth_ - 1; level >= 0; --level) {
       if (!settle(path[static_cast<std::size_t>(level)], level)) break;
@@ -590,7 +634,9 @@ class AdaptiveGrid {
   Node root_;
   CellKey root_min_{0, 0};
   int depth_ = 0;
+  std::int64_t root_cells_ = 1;  // k^depth_, asked on every query.
   int max_depth_ = kMaxDepth;
+  int growth_depth_ = kMaxDepth;  // The deepest the root may grow to: max_depth_ or max_extent.
   std::size_t max_blocks_ = Node::kMaxBlocks;
   std::uint64_t splits_ = 0;
   std::uint64_t merges_ = 0;

@@ -69,8 +69,8 @@ class AdaptiveGridAccessor {
         return;
       }
       const std::int64_t cells = cells_[level] / kSide;
-      const int col = static_cast<int>((l.x - mins_[level].x) / cells);
-      const int row = static_cast<int>((l.y - mins_[level].y) / cells);
+      const int col = AdaptiveGrid<N>::childIndex(l.x - mins_[level].x, cells);
+      const int row = AdaptiveGrid<N>::childIndex(l.y - mins_[level].y, cells);
       const int digit = row * kSide + col;
       mins_[level + 1] = CellKey{static_cast<std::int32_t>(mins_[level].x + col * cells),
                                  static_cast<std::int32_t>(mins_[level].y + row * cells)};

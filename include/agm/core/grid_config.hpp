@@ -28,6 +28,11 @@ struct GridConfig {
   int max_depth = 0;  // 0: the deepest the keys allow (maxDepthForSide(k)).
   // The most nodes a tree may allocate; an update past it throws rather than exhausting memory.
   std::size_t max_nodes = std::size_t{1} << 28;
+  // The largest side, metres, a tree's root may grow to, so that a far-away reading or pose
+  // cannot make one beam cross millions of cells: a point past it is outside the map, as one
+  // past 'max_depth' is (insertScan skips such beams). A map configured larger keeps its size
+  // but never grows; 0 means no limit but 'max_depth'.
+  double max_extent = 10000.0;
 
   // A config for 'robot_size' with the paper's rule applied for branching side 'k'.
   [[nodiscard]] static GridConfig forRobot(Eigen::Vector2d origin, Eigen::Vector2d size,
@@ -63,6 +68,9 @@ struct GridConfig {
     }
     if (max_depth < 0) throw bad("max_depth", "0 (no limit) or a positive depth", max_depth);
     if (max_nodes == 0) throw bad("max_nodes", "a positive node budget", 0.0);
+    if (!(max_extent >= 0.0) || !std::isfinite(max_extent)) {
+      throw bad("max_extent", "0 (no limit) or a positive finite side in metres", max_extent);
+    }
     occupancy.validate();
   }
 

@@ -72,7 +72,12 @@ class UniformGrid {
     return update(lattice_.keyAt(point), delta);
   }
   bool update(CellKey key, LogOddsDelta delta) {
-    float& cell = at(key);
+    (void)at(key);  // Throws, naming the point, when 'key' is outside.
+    return updateContained(key, delta);
+  }
+  // As update(), without the bounds check. Precondition: contains(key).
+  bool updateContained(CellKey key, LogOddsDelta delta) {
+    float& cell = cells_[index(key)];
     const LogOdds old = decode(cell);
     const LogOdds next = rules_.apply(old, delta);
     cell = encode(next);

@@ -27,7 +27,11 @@ class RayParam {
   static constexpr double kNever = std::numeric_limits<double>::infinity();
 
   RayParam(const Lattice& lattice, const Eigen::Vector2d& from, const Eigen::Vector2d& to)
-      : origin_(lattice.origin()), resolution_(lattice.resolution()), from_(from), delta_(to - from) {
+      : origin_(lattice.origin()),
+        resolution_(lattice.resolution()),
+        inverse_resolution_(1.0 / lattice.resolution()),
+        from_(from),
+        delta_(to - from) {
     const auto start = lattice.tryKeyAt(from);
     start_ = start ? *start : CellKey{};
     valid_ = start.has_value() && std::isfinite(to.x()) && std::isfinite(to.y());
@@ -69,7 +73,7 @@ class RayParam {
     const int s = step_[axis];
     if (s == 0) return hint;
     const double position = from_[axis] + t * delta_[axis];
-    auto index = static_cast<std::int64_t>(std::floor((position - origin_[axis]) / resolution_));
+    auto index = static_cast<std::int64_t>(std::floor((position - origin_[axis]) * inverse_resolution_));
     // Never behind the hint.
     if ((index - hint) * s < 0) index = hint;
     // Forward while the next line is crossed by time t; back while this cell's entry line is not.
@@ -103,6 +107,7 @@ class RayParam {
  private:
   Eigen::Vector2d origin_;
   double resolution_;
+  double inverse_resolution_;
   Eigen::Vector2d from_;
   Eigen::Vector2d delta_;
   CellKey start_;

@@ -44,6 +44,7 @@ struct InsertStats {
   std::size_t skipped_outside = 0;     // Beams whose end the map could not hold.
   std::size_t cells_updated = 0;       // Finest cells whose value changed.
   std::size_t cell_updates = 0;        // Finest-cell updates applied (changed or not).
+  std::size_t ray_steps = 0;           // Steps of the ray walks: leaves, and finest cells inside.
   std::uint64_t leaves_split = 0;
   std::uint64_t leaves_merged = 0;
 
@@ -51,7 +52,7 @@ struct InsertStats {
     beams += o.beams; beams_used += o.beams_used; skipped_invalid += o.skipped_invalid;
     skipped_below_min += o.skipped_below_min; skipped_no_return += o.skipped_no_return;
     no_return_cleared += o.no_return_cleared; skipped_outside += o.skipped_outside;
-    cells_updated += o.cells_updated; cell_updates += o.cell_updates;
+    cells_updated += o.cells_updated; cell_updates += o.cell_updates; ray_steps += o.ray_steps;
     leaves_split += o.leaves_split; leaves_merged += o.leaves_merged;
     return *this;
   }
@@ -204,7 +205,13 @@ class ScanInserter {
       updates_.add(key, hit ? model_.hitCell(beam, centre) : model_.freeCell(beam, centre));
     };
     walkRay(map, ray, [&](const RaySpan& span) {
+      ++ray_steps_;
       if (span.cells == 1) {
+        // A miss on a cell clamped at the minimum changes nothing; a hit is always recorded,
+        // so that it still beats another beam's miss.
+        if (Model::kFreeCellsOnlyLower && span.value == floor && !(span.ends_inside && beam.has_return)) {
+          return true;
+        }
         record(span.min_key, span.ends_inside);
         return true;
       }
@@ -213,6 +220,7 @@ class ScanInserter {
         return true;  // Every cell here is free and clamped: the beam changes nothing.
       }
       walkFinestInside(ray, span, 1.0, [&](CellKey key, double, double, bool last) {
+        ++ray_steps_;
         record(key, last && span.ends_inside);
         return true;
       });
@@ -226,10 +234,13 @@ class ScanInserter {
 
   template <class Map>
   void finish(Map& map, InsertStats& stats) {
+    // Every key came from a walk inside the map (grown to hold the beams' ends).
     for (const CellUpdateSet::Entry& entry : updates_.entries()) {
-      if (map.update(entry.key, entry.delta)) ++stats.cells_updated;
+      if (map.updateContained(entry.key, entry.delta)) ++stats.cells_updated;
     }
     stats.cell_updates += updates_.size();
+    stats.ray_steps += ray_steps_;
+    ray_steps_ = 0;
     stats.leaves_split += detail::splitsOf(map) - splits_before_;
     stats.leaves_merged += detail::mergesOf(map) - merges_before_;
     updates_.clear();
@@ -240,6 +251,7 @@ class ScanInserter {
   CellUpdateSet updates_;
   std::uint64_t splits_before_ = 0;
   std::uint64_t merges_before_ = 0;
+  std::size_t ray_steps_ = 0;
 };
 
 // One-call forms for a single scan; keep a ScanInserter to reuse its buffers across scans.
