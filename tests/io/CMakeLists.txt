@@ -4,3 +4,14 @@ agm_add_test(test_carmen_log SOURCES test_carmen_log.cpp LIBS agm_io LABELS io)
 # atomic_file.hpp is private to agm_io, so its test looks into src/io.
 agm_add_test(test_atomic_file SOURCES test_atomic_file.cpp LIBS agm_io LABELS io)
 target_include_directories(test_atomic_file PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
+agm_add_test(test_agm_file SOURCES test_agm_file.cpp LIBS agm_io LABELS io)
+target_include_directories(test_agm_file PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
+agm_add_test(test_crc32 SOURCES test_crc32.cpp LIBS agm_io LABELS io)
+target_include_directories(test_crc32 PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
+agm_add_test(test_map_image SOURCES test_map_image.cpp LIBS agm_io LABELS io)
+agm_add_test(test_ros_export SOURCES test_ros_export.cpp LIBS agm_io LABELS io)
+# The OctoMap test reads the exported .bt back with OctoMap itself.
+find_package(octomap REQUIRED)
+agm_add_test(test_octomap_export SOURCES test_octomap_export.cpp
+             LIBS agm_io ${OCTOMAP_LIBRARIES} LABELS io)
+target_include_directories(test_octomap_export PRIVATE ${OCTOMAP_INCLUDE_DIRS})
