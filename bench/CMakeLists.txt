@@ -1,0 +1,31 @@
+# Google Benchmark comparisons: the same scans into every map type, in one binary, with
+# OctoMap's quadtree slice built beside ours (Bonxai's benchmark_octomap.cpp pattern).
+find_package(benchmark REQUIRED)
+find_package(octomap REQUIRED)
+
+add_library(agm_bench_support STATIC
+  datasets.cpp
+  octomap_slice.cpp
+  map_runs.cpp)
+target_include_directories(agm_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(agm_bench_support PUBLIC agm_sensor agm_io agm_sim ${OCTOMAP_LIBRARIES}
+                      PRIVATE agm_warnings)
+target_compile_definitions(agm_bench_support PUBLIC
+  AGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AGM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+add_executable(agm_bench bench_insert.cpp bench_queries.cpp)
+target_link_libraries(agm_bench PRIVATE agm_bench_support benchmark::benchmark_main agm_warnings)
+
+add_executable(agm_table1 table1.cpp)
+target_link_libraries(agm_table1 PRIVATE agm_bench_support agm_warnings)
+
+if(AGM_BUILD_TESTS)
+  # A quick filtered run keeps the benchmarks compiling and running; the full run is not CI's.
+  add_test(NAME bench_smoke COMMAND agm_bench --benchmark_filter=small_room
+           --benchmark_min_time=0.01)
+  add_test(NAME table1_smoke COMMAND agm_table1 --world ${PROJECT_SOURCE_DIR}/worlds/small_room.yaml
+           --out ${CMAKE_CURRENT_BINARY_DIR}/table1_smoke --repeats 1)
+  set_tests_properties(bench_smoke table1_smoke PROPERTIES LABELS bench)
+  set_tests_properties(table1_smoke PROPERTIES PASS_REGULAR_EXPRESSION "adaptive N=9")
+endif()

@@ -1,0 +1,56 @@
+#pragma once
+// Building each kind of map from a Dataset, and what the benchmarks and Table 1 report of it.
+
+#include "agm/core/adaptive_grid.hpp"
+#include "agm/core/uniform_grid.hpp"
+#include "agm/sensor/scan_inserter.hpp"
+#include "datasets.hpp"
+#include "octomap_slice.hpp"
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+namespace agm::bench {
+
+// Inserts every record of 'data' (true poses) into 'map' with the beam model.
+template <class Map>
+InsertStats insertAll(Map& map, const Dataset& data) {
+  ScanInserter<BeamModel> inserter(BeamModel(), data.options);
+  InsertStats stats;
+  for (const ScanRecord& record : data.records) stats += inserter.insertScan(map, record.true_pose, record.scan);
+  return stats;
+}
+void insertAll(OctomapSlice& map, const Dataset& data);
+
+// Maps of 'data' at 'resolution' (0: the paper's rule with k = 3), built once and cached, for
+// the query benchmarks and the agreement figures.
+const UniformGrid& builtUniform(const std::string& name, double resolution);
+template <int N>
+const AdaptiveGrid<N>& builtTree(const std::string& name, double resolution);  // N = 4, 9
+const OctomapSlice& builtOctomap(const std::string& name, double resolution);
+
+// The fraction of the uniform grid's known cells where 'occupancy(centre)' agrees with it.
+template <class Occupancy>
+double agreementWithUniform(const UniformGrid& uniform, Occupancy&& occupancy) {
+  std::size_t known = 0, same = 0;
+  uniform.forEachCell([&](CellKey key, LogOdds value) {
+    const auto expected = uniform.rules().classify(value);
+    if (expected == agm::Occupancy::Unknown) return;
+    ++known;
+    same += occupancy(key, uniform.lattice().centreOf(key)) == expected;
+  });
+  return known == 0 ? 1.0 : static_cast<double>(same) / static_cast<double>(known);
+}
+
+// File sizes of a map stored the ways agm::io stores it.
+struct FileSizes {
+  std::size_t lossless = 0;          // .agm with every leaf's log-odds.
+  std::size_t max_likelihood = 0;    // .agm with only the tree's shape and classes.
+};
+template <int N>
+FileSizes agmFileSizes(const AdaptiveGrid<N>& map);
+std::size_t uniformRawBytes(const UniformGrid& grid);  // Header plus a float per cell.
+std::size_t uniformPgmBytes(const UniformGrid& grid);  // As a ROS map_server PGM.
+
+}  // namespace agm::bench

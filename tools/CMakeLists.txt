@@ -1,0 +1,16 @@
+# The agm command-line mapper: agm map | log | info | render | export | import.
+find_package(CLI11 REQUIRED)
+
+add_executable(agm_cli
+  main.cpp
+  progress_bar.cpp
+  mapping_session.cpp
+  command_map.cpp
+  command_log.cpp
+  command_info.cpp
+  command_render.cpp
+  command_export.cpp
+  command_import.cpp)
+set_target_properties(agm_cli PROPERTIES OUTPUT_NAME agm)
+target_link_libraries(agm_cli PRIVATE agm_io agm_sim CLI11::CLI11 agm_warnings)
+install(TARGETS agm_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

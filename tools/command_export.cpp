@@ -1,0 +1,43 @@
+// agm export MAP.agm --ros OUT/NAME | --octomap OUT.bt
+#include "commands.hpp"
+
+#include "agm/core/error.hpp"
+#include "agm/io/agm_file.hpp"
+#include "agm/io/octomap_export.hpp"
+#include "agm/io/ros_export.hpp"
+
+#include <iostream>
+#include <memory>
+
+namespace agm::cli {
+
+CommandRunner addExportCommand(CLI::App& app) {
+  struct State {
+    std::string map, ros, octomap;
+  };
+  auto state = std::make_shared<State>();
+  CLI::App* command = app.add_subcommand(
+      "export", "Write a map for other tools: --ros OUT/NAME writes NAME.pgm + NAME.yaml (map_server, nav2);\n"
+                "--octomap OUT.bt writes an OctoMap binary tree (octovis)");
+  command->add_option("map", state->map, "Map file (.agm)")->required()->check(CLI::ExistingFile);
+  auto* ros = command->add_option("--ros", state->ros, "ROS map base path (without extension)");
+  auto* octo = command->add_option("--octomap", state->octomap, "OctoMap .bt file");
+  ros->excludes(octo);
+  command->require_option(1);
+  return [state] {
+    const io::AnyAdaptiveGrid any = io::loadMap(state->map);
+    std::visit(
+        [&](const auto& grid) {
+          if (!state->ros.empty()) {
+            io::writeRosMap(io::toRosMap(grid), state->ros);
+            std::cout << "wrote " << state->ros << ".pgm and " << state->ros << ".yaml\n";
+          } else {
+            io::writeOctomap(grid, state->octomap);
+            std::cout << "wrote " << state->octomap << "\n";
+          }
+        },
+        any);
+  };
+}
+
+}  // namespace agm::cli

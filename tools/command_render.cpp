@@ -1,0 +1,65 @@
+// agm render MAP.agm -o map.png: draw a map file.
+#include "commands.hpp"
+
+#include "agm/core/uniform_grid.hpp"
+#include "agm/io/agm_file.hpp"
+#include "agm/io/map_image.hpp"
+
+#include <memory>
+
+namespace agm::cli {
+
+namespace {
+
+// The flat grid holding the tree's finest cells: the uniform map of the same data.
+template <int N>
+UniformGrid flatten(const AdaptiveGrid<N>& tree) {
+  GridConfig config = tree.config();
+  config.max_nodes = std::max<std::size_t>(config.max_nodes, std::size_t{1} << 31);
+  UniformGrid grid(config);
+  tree.forEachLeaf([&](const LeafInfo<N>& leaf) {
+    if (leaf.value.isUnknown()) return;
+    for (std::int64_t y = 0; y < leaf.cells; ++y) {
+      for (std::int64_t x = 0; x < leaf.cells; ++x) {
+        const CellKey key{static_cast<std::int32_t>(leaf.min_key.x + x), static_cast<std::int32_t>(leaf.min_key.y + y)};
+        if (grid.contains(key)) grid.set(key, leaf.value);
+      }
+    }
+  });
+  return grid;
+}
+
+}  // namespace
+
+CommandRunner addRenderCommand(CLI::App& app) {
+  struct State {
+    std::string map, out;
+    bool cells = false, side_by_side = false;
+    double scale = 0.0;
+  };
+  auto state = std::make_shared<State>();
+  CLI::App* command = app.add_subcommand(
+      "render", "Draw a map: free white, occupied black, unknown grey; --cells outlines the leaves\n"
+                "(the paper's Figure 5(b)); --side-by-side draws the uniform grid of the same data beside it");
+  command->add_option("map", state->map, "Map file (.agm)")->required()->check(CLI::ExistingFile);
+  command->add_option("-o,--out", state->out, "PNG file to write")->required();
+  command->add_flag("--cells", state->cells, "Outline every leaf");
+  command->add_flag("--side-by-side", state->side_by_side, "Uniform grid (Figure 5(a)) and tree (5(b))");
+  command->add_option("--scale", state->scale, "Pixels per metre (default: one pixel per finest cell)")
+      ->check(CLI::PositiveNumber);
+  return [state] {
+    const io::AnyAdaptiveGrid any = io::loadMap(state->map);
+    std::visit(
+        [&](const auto& grid) {
+          io::RenderOptions options;
+          options.draw_cells = state->cells || state->side_by_side;
+          options.pixels_per_metre = state->scale;
+          const cv::Mat image = state->side_by_side ? io::renderSideBySide(flatten(grid), grid, options)
+                                                    : io::renderMap(grid, options);
+          io::writePng(image, state->out);
+        },
+        any);
+  };
+}
+
+}  // namespace agm::cli

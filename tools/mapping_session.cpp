@@ -1,0 +1,283 @@
+#include "mapping_session.hpp"
+
+#include "agm/core/adaptive_grid.hpp"
+#include "agm/core/error.hpp"
+#include "agm/core/uniform_grid.hpp"
+#include "agm/io/agm_file.hpp"
+#include "agm/io/atomic_file.hpp"
+#include "agm/io/map_image.hpp"
+#include "agm/io/report.hpp"
+#include "agm/sensor/beam_model.hpp"
+#include "agm/sensor/paper_model.hpp"
+#include "progress_bar.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+
+namespace agm::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Inserts every record into 'map', timing the insertion alone.
+template <class Map, class Model>
+double insertAll(Map& map, const MappingInput& input, const MappingOptions& options, const Model& model,
+                 const InsertOptions& insert, const std::string& label, InsertStats& stats) {
+  ScanInserter<Model> inserter(model, insert);
+  ProgressBar progress("mapping " + label, input.records.size());
+  const bool odometry = options.pose == "odometry";
+  double seconds = 0.0;
+  for (std::size_t i = 0; i < input.records.size(); ++i) {
+    const ScanRecord& record = input.records[i];
+    const auto start = std::chrono::steady_clock::now();
+    stats += inserter.insertScan(map, odometry ? record.odometry_pose : record.true_pose, record.scan);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    progress.update(i + 1);
+  }
+  return seconds;
+}
+
+template <class Model>
+struct Maps {
+  std::optional<UniformGrid> uniform;
+  std::optional<AdaptiveGrid<9>> tree9;
+  std::optional<AdaptiveGrid<4>> tree4;
+  std::vector<io::MapFigures> rows;
+  InsertStats stats;  // Of the chosen map.
+};
+
+template <int N>
+io::MapFigures treeFigures(const std::string& label, AdaptiveGrid<N>& tree, double seconds) {
+  tree.compact();
+  io::MapFigures row;
+  row.label = label;
+  row.memory_bytes = tree.memoryBytes();
+  row.file_bytes = io::serializedSize(tree, io::SaveMode::Lossless);
+  row.ml_file_bytes = io::serializedSize(tree, io::SaveMode::MaxLikelihood);
+  row.nodes = tree.nodeCount();
+  row.leaves = tree.leafCount();
+  row.depth = tree.depth();
+  row.build_seconds = seconds;
+  return row;
+}
+
+// A tree holding exactly the flat grid's values, so a uniform run still saves a .agm file.
+AdaptiveGrid<9> treeOf(const UniformGrid& grid) {
+  GridConfig config = grid.config();
+  AdaptiveGrid<9> tree(config);
+  grid.forEachCell([&](CellKey key, LogOdds value) {
+    if (!value.isUnknown()) tree.set(key, value);
+  });
+  tree.compact();
+  return tree;
+}
+
+template <int N>
+double agreement(const UniformGrid& uniform, const AdaptiveGrid<N>& tree) {
+  std::size_t known = 0, same = 0;
+  uniform.forEachCell([&](CellKey key, LogOdds value) {
+    const Occupancy expected = uniform.rules().classify(value);
+    if (expected == Occupancy::Unknown) return;
+    ++known;
+    same += tree.occupancy(key) == expected;
+  });
+  return known == 0 ? 1.0 : static_cast<double>(same) / static_cast<double>(known);
+}
+
+template <class Model>
+void build(const MappingInput& input, const MappingOptions& options, const Model& model, Maps<Model>& maps,
+           const GridConfig& config, const InsertOptions& insert) {
+  const bool want_uniform = options.tree == "uniform" || options.compare;
+  const bool want9 = options.tree == "9" || options.compare;
+  const bool want4 = options.tree == "4" || options.compare;
+  // The chosen map first, so its statistics are the ones reported.
+  auto run_uniform = [&](InsertStats& stats) {
+    maps.uniform.emplace(config);
+    io::MapFigures row;
+    row.label = "uniform grid";
+    row.build_seconds = insertAll(*maps.uniform, input, options, model, insert, "uniform", stats);
+    row.memory_bytes = maps.uniform->memoryBytes();
+    row.file_bytes = io::serializedSize(*maps.uniform);
+    return row;
+  };
+  std::vector<io::MapFigures> rows;
+  InsertStats ignored;
+  if (want_uniform) rows.push_back(run_uniform(options.tree == "uniform" ? maps.stats : ignored));
+  if (want9) {
+    maps.tree9.emplace(config);
+    const double s = insertAll(*maps.tree9, input, options, model, insert, "N=9",
+                               options.tree == "9" ? maps.stats : ignored);
+    rows.push_back(treeFigures("adaptive N=9", *maps.tree9, s));
+  }
+  if (want4) {
+    maps.tree4.emplace(config);
+    const double s = insertAll(*maps.tree4, input, options, model, insert, "N=4",
+                               options.tree == "4" ? maps.stats : ignored);
+    rows.push_back(treeFigures("quadtree N=4", *maps.tree4, s));
+  }
+  if (maps.uniform) {
+    for (io::MapFigures& row : rows) {
+      if (row.label == "adaptive N=9") row.agreement = agreement(*maps.uniform, *maps.tree9);
+      if (row.label == "quadtree N=4") row.agreement = agreement(*maps.uniform, *maps.tree4);
+    }
+  }
+  maps.rows = rows;
+}
+
+void writeSummaryJson(const std::string& path, const MappingInput& input, const MappingOptions& options,
+                      const GridConfig& config, const InsertStats& stats, std::size_t beams,
+                      const std::vector<io::MapFigures>& rows) {
+  io::JsonWriter json;
+  json.begin();
+  json.field("source", input.source);
+  json.field("tree", options.tree);
+  json.field("model", options.model);
+  json.field("pose", options.pose);
+  json.field("resolution_m", config.resolution);
+  json.begin("extent").field("origin_x", config.origin.x()).field("origin_y", config.origin.y())
+      .field("size_x", config.size.x()).field("size_y", config.size.y()).end();
+  json.field("scans", input.records.size());
+  json.field("beams", beams);
+  json.field("seconds", input.seconds);
+  json.begin("insert").field("beams_used", stats.beams_used).field("skipped_invalid", stats.skipped_invalid)
+      .field("skipped_below_min", stats.skipped_below_min).field("skipped_no_return", stats.skipped_no_return)
+      .field("no_return_cleared", stats.no_return_cleared).field("skipped_outside", stats.skipped_outside)
+      .field("cells_updated", stats.cells_updated).field("cell_updates", stats.cell_updates)
+      .field("leaves_split", static_cast<std::size_t>(stats.leaves_split))
+      .field("leaves_merged", static_cast<std::size_t>(stats.leaves_merged)).end();
+  json.begin("maps");
+  for (const io::MapFigures& row : rows) json.field(row.label, row);
+  json.end();
+  json.end();
+  io::writeFileAtomically(path, json.str());
+}
+
+template <class Model>
+void runWith(const MappingInput& input, const MappingOptions& options, const Model& model, std::ostream& out) {
+  GridConfig config;
+  config.origin = input.origin;
+  config.size = input.size;
+  config.robot_size = input.robot_size;
+  config.resolution = options.robot_size_rule ? config.resolvedResolution(options.tree == "4" ? 2 : 3)
+                                              : options.resolution;
+  config.validate();
+  InsertOptions insert = input.insert;
+  if (!options.no_return.empty()) insert.no_return_free_length = parseNoReturn(options.no_return);
+
+  Maps<Model> maps;
+  build(input, options, model, maps, config, insert);
+  std::size_t beams = 0;
+  for (const ScanRecord& record : input.records) beams += record.scan.size();
+
+  // Outputs: the chosen map's file and pictures.
+  const fs::path dir(options.out_dir);
+  const io::SaveMode mode = options.max_likelihood ? io::SaveMode::MaxLikelihood : io::SaveMode::Lossless;
+  std::size_t file_bytes = 0;
+  auto write_tree = [&](const auto& tree) {
+    io::saveMap(tree, (dir / "map.agm").string(), mode);
+    file_bytes = static_cast<std::size_t>(io::serializedSize(tree, mode));
+    io::writePng(io::renderMap(tree), (dir / "map.png").string());
+    io::RenderOptions cells;
+    cells.draw_cells = true;
+    cells.pixels_per_metre = std::max(40.0, 1.0 / config.resolution);
+    io::writePng(io::renderMap(tree, cells), (dir / "map_cells.png").string());
+    if (maps.uniform) {
+      io::writePng(io::renderSideBySide(*maps.uniform, tree, cells), (dir / "side_by_side.png").string());
+    }
+  };
+  if (options.tree == "9") write_tree(*maps.tree9);
+  if (options.tree == "4") write_tree(*maps.tree4);
+  if (options.tree == "uniform") write_tree(treeOf(*maps.uniform));
+  writeSummaryJson((dir / "summary.json").string(), input, options, config, maps.stats, beams, maps.rows);
+
+  const io::MapFigures* chosen = nullptr;
+  for (const auto& row : maps.rows) {
+    if ((options.tree == "9" && row.label == "adaptive N=9") || (options.tree == "4" && row.label == "quadtree N=4") ||
+        (options.tree == "uniform" && row.label == "uniform grid")) {
+      chosen = &row;
+    }
+  }
+  char line[256];
+  out << "agm: " << input.source << "\n";
+  std::snprintf(line, sizeof line, "  scans %zu, beams %zu (%zu used), %.1f s of %s\n", input.records.size(), beams,
+                maps.stats.beams_used, input.seconds, "data");
+  out << line;
+  std::snprintf(line, sizeof line, "  map %.2f x %.2f m at %.4f m cells, tree %s, model %s, poses %s\n",
+                config.size.x(), config.size.y(), config.resolution, options.tree.c_str(), options.model.c_str(),
+                options.pose.c_str());
+  out << line;
+  if (chosen != nullptr) {
+    std::snprintf(line, sizeof line, "  mapping time %.3f s, nodes %zu, leaves %zu, in-memory %s, file %s (%s)\n",
+                  chosen->build_seconds, chosen->nodes.value_or(0), chosen->leaves.value_or(0),
+                  io::formatBytes(chosen->memory_bytes).c_str(), io::formatBytes(file_bytes).c_str(),
+                  options.max_likelihood ? "max-likelihood" : "lossless");
+    out << line;
+  }
+  out << "  wrote " << (dir / "map.agm").string() << ", map.png, map_cells.png, "
+      << (maps.uniform ? "side_by_side.png, " : "") << "summary.json\n";
+  if (options.compare) {
+    out << "\n" << io::formatTable1("Table 1 (trees compacted after mapping; memory = the map's own bytes)",
+                                    maps.rows);
+  }
+}
+
+}  // namespace
+
+void MappingOptions::addTo(CLI::App& command) {
+  command.add_option("-o,--out", out_dir, "Output folder (made if missing)")->required();
+  command.add_option("--tree", tree, "Map type: 9 (the paper's 9-ary tree), 4 (quadtree) or uniform")
+      ->check(CLI::IsMember({"9", "4", "uniform"}))
+      ->capture_default_str();
+  command.add_option("--model", model, "Inverse sensor model: beam (log-odds, default) or paper (section 3.4)")
+      ->check(CLI::IsMember({"beam", "paper"}))
+      ->capture_default_str();
+  auto* res = command.add_option("--resolution", resolution, "Finest cell size, metres")
+                  ->check(CLI::PositiveNumber)
+                  ->capture_default_str();
+  command.add_flag("--robot-size", robot_size_rule,
+                   "Cells stop splitting at half the robot's size (the paper's rule) instead of --resolution")
+      ->excludes(res);
+  command.add_option("--pose", pose, "Poses to map with: truth or odometry")
+      ->check(CLI::IsMember({"truth", "odometry"}))
+      ->capture_default_str();
+  command.add_flag("--compare", compare, "Also map with the uniform grid and the other tree; print Table 1");
+  command.add_flag("--ml", max_likelihood, "Save map.agm max-likelihood (classes only, smallest file)");
+  command.add_option("--no-return", no_return, "No-return readings: skip, or free:METRES to clear that far");
+}
+
+double parseNoReturn(const std::string& text) {
+  if (text == "skip") return -1.0;
+  if (text.rfind("free:", 0) == 0) {
+    const std::string number = text.substr(5);
+    char* end = nullptr;
+    const double metres = std::strtod(number.c_str(), &end);
+    if (!number.empty() && end == number.c_str() + number.size() && metres >= 0.0 && std::isfinite(metres)) {
+      return metres;
+    }
+  }
+  throw Error("--no-return: expected 'skip' or 'free:METRES' (METRES >= 0), got '" + text + "'");
+}
+
+void prepareOutputDir(const std::string& dir) {
+  std::error_code error;
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
+    throw Error("output folder '" + dir + "' is a file, expected a folder");
+  }
+  fs::create_directories(dir, error);
+  if (error) throw Error("cannot make output folder '" + dir + "': " + error.message());
+}
+
+void runMapping(const MappingInput& input, const MappingOptions& options, std::ostream& out) {
+  if (input.records.empty()) throw Error(input.source + ": no scans to map");
+  prepareOutputDir(options.out_dir);
+  if (options.model == "paper") {
+    runWith(input, options, PaperModel(), out);
+  } else {
+    runWith(input, options, BeamModel(), out);
+  }
+}
+
+}  // namespace agm::cli

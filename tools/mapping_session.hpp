@@ -1,0 +1,55 @@
+#pragma once
+// What `agm map` and `agm log` share: scans in, maps built (the chosen one, and with --compare
+// the others fed the same scans), outputs written, and the summary printed.
+
+#include "agm/core/grid_config.hpp"
+#include "agm/sensor/laser_scan.hpp"
+#include "agm/sensor/scan_inserter.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace agm::cli {
+
+// The flags both mapping commands take.
+struct MappingOptions {
+  std::string out_dir;
+  std::string tree = "9";        // "9", "4" or "uniform".
+  std::string model = "beam";    // "beam" or "paper".
+  double resolution = 0.05;      // Metres; ignored with --robot-size.
+  bool robot_size_rule = false;  // The paper's rule: cells stop at half the robot's size.
+  std::string pose = "truth";    // "truth" or "odometry".
+  bool compare = false;
+  bool max_likelihood = false;   // Save map.agm without log-odds.
+  std::string no_return;         // "skip" or "free:METRES"; empty: the command's default.
+
+  // Adds these flags to 'command'.
+  void addTo(CLI::App& command);
+};
+
+// What the mapping runs on.
+struct MappingInput {
+  std::string source;               // The world or log file.
+  std::vector<ScanRecord> records;
+  Eigen::Vector2d origin{0.0, 0.0};  // The map's a x b.
+  Eigen::Vector2d size{0.0, 0.0};
+  double robot_size = 0.42;
+  double seconds = 0.0;             // Simulated (or logged) seconds.
+  InsertOptions insert;             // The command's default no-return handling.
+};
+
+// Parses --no-return: "skip" -> -1, "free:METRES" -> METRES. Throws agm::Error otherwise.
+[[nodiscard]] double parseNoReturn(const std::string& text);
+
+// Builds the maps, writes OUT_DIR/map.agm, map.png, map_cells.png, summary.json (and with
+// --compare side_by_side.png), and prints the summary to 'out'. Throws agm::Error on bad
+// options or when an output cannot be written; files already written are complete.
+void runMapping(const MappingInput& input, const MappingOptions& options, std::ostream& out);
+
+// Makes 'dir' (and its parents) or throws agm::Error naming it when it is a file.
+void prepareOutputDir(const std::string& dir);
+
+}  // namespace agm::cli
