@@ -31,7 +31,7 @@ std::string formatBytes(std::size_t bytes) {
 
 std::string formatTable1(const std::string& title, const std::vector<MapFigures>& rows) {
   std::ostringstream out;
-  const std::size_t w0 = 26, w = 15;
+  const std::size_t w0 = 36, w = 15;
   out << title << "\n";
   out << pad("", w0) << pad("memory", w) << pad("file", w) << pad("file (ML)", w) << pad("build time", w)
       << pad("nodes", w) << pad("agreement", w) << "\n";
@@ -55,7 +55,7 @@ std::string formatTable1(const std::string& title, const std::vector<MapFigures>
   }
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const MapFigures& row = rows[i];
-    out << pad("ratio " + base.label + " / " + row.label, w0)
+    out << pad("ratio: " + base.label + " / " + row.label, w0)
         << pad(printf1("%.1fx smaller", static_cast<double>(base.memory_bytes) /
                                             static_cast<double>(std::max<std::size_t>(row.memory_bytes, 1))), w);
     const std::size_t base_file = base.file_bytes.value_or(0);
