@@ -49,7 +49,7 @@ void insertTree(benchmark::State& state, const std::string& name, double resolut
   state.counters["depth"] = map.depth();
   state.counters["file_lossless_bytes"] = static_cast<double>(files.lossless);
   state.counters["file_ml_bytes"] = static_cast<double>(files.max_likelihood);
-  state.counters["agreement"] = agreementWithUniform(
+  state.counters["agreement"] = agreementWith(
       builtUniform(name, resolution), [&](CellKey key, const Eigen::Vector2d&) { return map.occupancy(key); });
 }
 
@@ -76,7 +76,7 @@ void insertOctomap(benchmark::State& state, const std::string& name, double reso
   state.counters["leaves"] = static_cast<double>(map.leafCount());
   state.counters["file_bt_bytes"] = static_cast<double>(map.binaryBytes());
   state.counters["file_ot_bytes"] = static_cast<double>(map.fullBytes());
-  state.counters["agreement"] = agreementWithUniform(
+  state.counters["agreement"] = agreementWith(
       builtUniform(name, resolution), [&](CellKey, const Eigen::Vector2d& c) { return map.occupancy(c.x(), c.y()); });
 }
 

@@ -2,6 +2,7 @@
 // Building each kind of map from a Dataset, and what the benchmarks and Table 1 report of it.
 
 #include "agm/core/adaptive_grid.hpp"
+#include "agm/core/map_agreement.hpp"
 #include "agm/core/uniform_grid.hpp"
 #include "agm/sensor/scan_inserter.hpp"
 #include "datasets.hpp"
@@ -29,19 +30,6 @@ const UniformGrid& builtUniform(const std::string& name, double resolution);
 template <int N>
 const AdaptiveGrid<N>& builtTree(const std::string& name, double resolution);  // N = 4, 9
 const OctomapSlice& builtOctomap(const std::string& name, double resolution);
-
-// The fraction of the uniform grid's known cells where 'occupancy(centre)' agrees with it.
-template <class Occupancy>
-double agreementWithUniform(const UniformGrid& uniform, Occupancy&& occupancy) {
-  std::size_t known = 0, same = 0;
-  uniform.forEachCell([&](CellKey key, LogOdds value) {
-    const auto expected = uniform.rules().classify(value);
-    if (expected == agm::Occupancy::Unknown) return;
-    ++known;
-    same += occupancy(key, uniform.lattice().centreOf(key)) == expected;
-  });
-  return known == 0 ? 1.0 : static_cast<double>(same) / static_cast<double>(known);
-}
 
 // File sizes of a map stored the ways agm::io stores it.
 struct FileSizes {

@@ -52,7 +52,7 @@ agm::io::MapFigures treeRow(const std::string& label, const Dataset& data, const
   row.nodes = map.nodeCount();
   row.leaves = map.leafCount();
   row.depth = map.depth();
-  row.agreement = agm::bench::agreementWithUniform(uniform, [&](agm::CellKey key, const Eigen::Vector2d&) {
+  row.agreement = agm::agreementWith(uniform, [&](agm::CellKey key, const Eigen::Vector2d&) {
     return map.occupancy(key);
   });
   return row;
@@ -105,7 +105,7 @@ int run(int argc, char** argv) {
   octo_row.file_bytes = octo.binaryBytes();
   octo_row.nodes = octo.nodeCount();
   octo_row.leaves = octo.leafCount();
-  octo_row.agreement = agm::bench::agreementWithUniform(
+  octo_row.agreement = agm::agreementWith(
       uniform, [&](agm::CellKey, const Eigen::Vector2d& c) { return octo.occupancy(c.x(), c.y()); });
   rows.push_back(octo_row);
 

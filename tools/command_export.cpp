@@ -20,11 +20,20 @@ CommandRunner addExportCommand(CLI::App& app) {
       "export", "Write a map for other tools: --ros OUT/NAME writes NAME.pgm + NAME.yaml (map_server, nav2);\n"
                 "--octomap OUT.bt writes an OctoMap binary tree (octovis)");
   command->add_option("map", state->map, "Map file (.agm)")->required()->check(CLI::ExistingFile);
-  auto* ros = command->add_option("--ros", state->ros, "ROS map base path (without extension)");
-  auto* octo = command->add_option("--octomap", state->octomap, "OctoMap .bt file");
-  ros->excludes(octo);
-  command->require_option(1);
+  // One output, exactly: a group of its own, since require_option on the command would count
+  // the positional 'map' too.
+  CLI::Option_group* output = command->add_option_group("output", "Exactly one of");
+  output->add_option("--ros", state->ros, "ROS map base path (without extension)");
+  output->add_option("--octomap", state->octomap, "OctoMap .bt file");
+  output->require_option(1);
   return [state] {
+    if (state->ros.empty()) {
+      requireOutputFile(state->octomap);
+    } else {
+      requireOutputFile(state->ros);
+      requireOutputFile(state->ros + ".pgm");
+      requireOutputFile(state->ros + ".yaml");
+    }
     const io::AnyAdaptiveGrid any = io::loadMap(state->map);
     std::visit(
         [&](const auto& grid) {

@@ -25,6 +25,7 @@ CommandRunner addImportCommand(CLI::App& app) {
   command->add_option("--tree", state->tree, "9 or 4")->check(CLI::IsMember({"9", "4"}))->capture_default_str();
   command->add_flag("--ml", state->ml, "Save max-likelihood (classes only)");
   return [state] {
+    requireOutputFile(state->out);
     const io::RosMap ros = io::readRosMap(state->yaml);
     auto run = [&](auto tree) {
       tree.compact();

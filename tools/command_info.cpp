@@ -17,9 +17,12 @@ CommandRunner addInfoCommand(CLI::App& app) {
   command->add_option("map", *path, "Map file (.agm)")->required()->check(CLI::ExistingFile);
   return [path] {
     const io::MapFileHeader header = io::readMapHeader(*path);
-    const io::AnyAdaptiveGrid any = io::loadMap(*path);
+    io::AnyAdaptiveGrid any = io::loadMap(*path);
     std::visit(
-        [&](const auto& grid) {
+        [&](auto& grid) {
+          // Compacted, so "in memory" is the tree's true size, the figure `agm map` reports,
+          // rather than the spare capacity the arenas grew while loading.
+          grid.compact();
           std::map<int, std::size_t> per_depth;
           std::size_t counts[3] = {0, 0, 0};
           double area[3] = {0, 0, 0};

@@ -29,11 +29,12 @@ CommandRunner addLogCommand(CLI::App& app) {
   command->add_option("--fov", state->fov_degrees, "FLASER field of view, degrees (default 180)");
   command->add_option("--angle-min", state->angle_min_degrees, "FLASER first beam's bearing, degrees (default -90)");
   command->add_option("--max-range", state->max_range, "No-return ceiling, metres (default: detected per log)")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteNumber(false));
   command->add_option("--margin", state->margin, "Map margin around the poses, metres")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finiteNumber(true))
       ->capture_default_str();
   return [state] {
+    state->options.validate();
     constexpr double kDegree = 3.14159265358979323846 / 180.0;
     io::CarmenOptions options;
     if (state->fov_degrees) options.fov = *state->fov_degrees * kDegree;

@@ -23,6 +23,7 @@ CommandRunner addMapCommand(CLI::App& app) {
   command->add_option("world", state->world, "World file (worlds/*.yaml)")->required()->check(CLI::ExistingFile);
   state->options.addTo(*command);
   return [state] {
+    state->options.validate();
     const sim::World world = sim::loadWorld(state->world);
     MappingInput input;
     input.source = state->world;

@@ -46,8 +46,9 @@ CommandRunner addRenderCommand(CLI::App& app) {
   command->add_flag("--cells", state->cells, "Outline every leaf");
   command->add_flag("--side-by-side", state->side_by_side, "Uniform grid (Figure 5(a)) and tree (5(b))");
   command->add_option("--scale", state->scale, "Pixels per metre (default: one pixel per finest cell)")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteNumber(false));
   return [state] {
+    requireOutputFile(state->out);
     const io::AnyAdaptiveGrid any = io::loadMap(state->map);
     std::visit(
         [&](const auto& grid) {

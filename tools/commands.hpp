@@ -2,13 +2,43 @@
 // The agm subcommands. Each add*Command() registers its flags on 'app' and returns the
 // function to run when the subcommand was given; failures throw agm::Error (one line).
 
+#include "agm/core/error.hpp"
+
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <functional>
+#include <string>
 
 namespace agm::cli {
 
 using CommandRunner = std::function<void()>;
+
+// A CLI11 check for a finite number above 0 (or, with 'allow_zero', at least 0). Its message
+// says what was expected, where CLI::PositiveNumber prints a range up to DBL_MAX in full.
+inline CLI::Validator finiteNumber(bool allow_zero) {
+  return CLI::Validator(
+      [allow_zero](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        const bool number = !text.empty() && end == text.c_str() + text.size() && std::isfinite(value);
+        if (number && (allow_zero ? value >= 0.0 : value > 0.0)) return {};
+        return std::string("expected a ") + (allow_zero ? "non-negative" : "positive") + " number, got '" +
+               text + "'";
+      },
+      allow_zero ? "NON-NEGATIVE" : "POSITIVE");
+}
+
+// Throws agm::Error when the output file 'path' names a folder (an existing one, or a path
+// ending in '/'), before anything is computed or written.
+inline void requireOutputFile(const std::string& path) {
+  std::error_code error;
+  if ((!path.empty() && path.back() == '/') || std::filesystem::is_directory(path, error)) {
+    throw Error("output '" + path + "' is a folder, expected a file");
+  }
+}
 
 CommandRunner addMapCommand(CLI::App& app);
 CommandRunner addLogCommand(CLI::App& app);

@@ -2,6 +2,7 @@
 
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/error.hpp"
+#include "agm/core/map_agreement.hpp"
 #include "agm/core/uniform_grid.hpp"
 #include "agm/io/agm_file.hpp"
 #include "agm/io/atomic_file.hpp"
@@ -9,6 +10,7 @@
 #include "agm/io/report.hpp"
 #include "agm/sensor/beam_model.hpp"
 #include "agm/sensor/paper_model.hpp"
+#include "commands.hpp"
 #include "progress_bar.hpp"
 
 #include <chrono>
@@ -75,18 +77,6 @@ AdaptiveGrid<9> treeOf(const UniformGrid& grid) {
   return tree;
 }
 
-template <int N>
-double agreement(const UniformGrid& uniform, const AdaptiveGrid<N>& tree) {
-  std::size_t known = 0, same = 0;
-  uniform.forEachCell([&](CellKey key, LogOdds value) {
-    const Occupancy expected = uniform.rules().classify(value);
-    if (expected == Occupancy::Unknown) return;
-    ++known;
-    same += tree.occupancy(key) == expected;
-  });
-  return known == 0 ? 1.0 : static_cast<double>(same) / static_cast<double>(known);
-}
-
 template <class Model>
 void build(const MappingInput& input, const MappingOptions& options, const Model& model, Maps<Model>& maps,
            const GridConfig& config, const InsertOptions& insert) {
@@ -120,8 +110,8 @@ void build(const MappingInput& input, const MappingOptions& options, const Model
   }
   if (maps.uniform) {
     for (io::MapFigures& row : rows) {
-      if (row.label == "adaptive N=9") row.agreement = agreement(*maps.uniform, *maps.tree9);
-      if (row.label == "quadtree N=4") row.agreement = agreement(*maps.uniform, *maps.tree4);
+      if (row.label == "adaptive N=9") row.agreement = agreementWithMap(*maps.uniform, *maps.tree9);
+      if (row.label == "quadtree N=4") row.agreement = agreementWithMap(*maps.uniform, *maps.tree4);
     }
   }
   maps.rows = rows;
@@ -171,6 +161,7 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
   build(input, options, model, maps, config, insert);
   std::size_t beams = 0;
   for (const ScanRecord& record : input.records) beams += record.scan.size();
+  prepareOutputDir(options.out_dir);
 
   // Outputs: the chosen map's file and pictures.
   const fs::path dir(options.out_dir);
@@ -210,10 +201,17 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
                 options.pose.c_str());
   out << line;
   if (chosen != nullptr) {
-    std::snprintf(line, sizeof line, "  mapping time %.3f s, nodes %zu, leaves %zu, in-memory %s, file %s (%s)\n",
-                  chosen->build_seconds, chosen->nodes.value_or(0), chosen->leaves.value_or(0),
-                  io::formatBytes(chosen->memory_bytes).c_str(), io::formatBytes(file_bytes).c_str(),
-                  options.max_likelihood ? "max-likelihood" : "lossless");
+    // A flat grid has cells, not nodes; its map.agm is the tree of the same values.
+    char counts[96];
+    if (chosen->nodes) {
+      std::snprintf(counts, sizeof counts, "nodes %zu, leaves %zu", *chosen->nodes, chosen->leaves.value_or(0));
+    } else {
+      std::snprintf(counts, sizeof counts, "cells %zu", maps.uniform->cellCount());
+    }
+    std::snprintf(line, sizeof line, "  mapping time %.3f s, %s, in-memory %s, file %s (%s%s)\n",
+                  chosen->build_seconds, counts, io::formatBytes(chosen->memory_bytes).c_str(),
+                  io::formatBytes(file_bytes).c_str(), options.max_likelihood ? "max-likelihood" : "lossless",
+                  chosen->nodes ? "" : ", as a tree");
     out << line;
   }
   out << "  wrote " << (dir / "map.agm").string() << ", map.png, map_cells.png, "
@@ -235,7 +233,7 @@ void MappingOptions::addTo(CLI::App& command) {
       ->check(CLI::IsMember({"beam", "paper"}))
       ->capture_default_str();
   auto* res = command.add_option("--resolution", resolution, "Finest cell size, metres")
-                  ->check(CLI::PositiveNumber)
+                  ->check(finiteNumber(false))
                   ->capture_default_str();
   command.add_flag("--robot-size", robot_size_rule,
                    "Cells stop splitting at half the robot's size (the paper's rule) instead of --resolution")
@@ -245,7 +243,18 @@ void MappingOptions::addTo(CLI::App& command) {
       ->capture_default_str();
   command.add_flag("--compare", compare, "Also map with the uniform grid and the other tree; print Table 1");
   command.add_flag("--ml", max_likelihood, "Save map.agm max-likelihood (classes only, smallest file)");
-  command.add_option("--no-return", no_return, "No-return readings: skip, or free:METRES to clear that far");
+  command.add_option("--no-return", no_return, "No-return readings: skip, or free:METRES to clear that far")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            try {
+              (void)parseNoReturn(text);
+              return {};
+            } catch (const Error& e) {
+              const std::string message = e.what(), prefix = "--no-return: ";
+              return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
+            }
+          },
+          "skip|free:METRES"));
 }
 
 double parseNoReturn(const std::string& text) {
@@ -261,6 +270,14 @@ double parseNoReturn(const std::string& text) {
   throw Error("--no-return: expected 'skip' or 'free:METRES' (METRES >= 0), got '" + text + "'");
 }
 
+void MappingOptions::validate() const {
+  if (!no_return.empty()) (void)parseNoReturn(no_return);
+  std::error_code error;
+  if (fs::exists(out_dir, error) && !fs::is_directory(out_dir, error)) {
+    throw Error("output folder '" + out_dir + "' is a file, expected a folder");
+  }
+}
+
 void prepareOutputDir(const std::string& dir) {
   std::error_code error;
   if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
@@ -272,7 +289,7 @@ void prepareOutputDir(const std::string& dir) {
 
 void runMapping(const MappingInput& input, const MappingOptions& options, std::ostream& out) {
   if (input.records.empty()) throw Error(input.source + ": no scans to map");
-  prepareOutputDir(options.out_dir);
+  options.validate();
   if (options.model == "paper") {
     runWith(input, options, PaperModel(), out);
   } else {

@@ -28,6 +28,10 @@ struct MappingOptions {
 
   // Adds these flags to 'command'.
   void addTo(CLI::App& command);
+
+  // Checks what can be checked before any work: the form of --no-return, and that OUT_DIR is
+  // not a file. Throws agm::Error; creates nothing.
+  void validate() const;
 };
 
 // What the mapping runs on.
@@ -46,7 +50,8 @@ struct MappingInput {
 
 // Builds the maps, writes OUT_DIR/map.agm, map.png, map_cells.png, summary.json (and with
 // --compare side_by_side.png), and prints the summary to 'out'. Throws agm::Error on bad
-// options or when an output cannot be written; files already written are complete.
+// options or when an output cannot be written; files already written are complete. OUT_DIR
+// is made only once the maps are built, so a run that fails before that leaves nothing.
 void runMapping(const MappingInput& input, const MappingOptions& options, std::ostream& out);
 
 // Makes 'dir' (and its parents) or throws agm::Error naming it when it is a file.

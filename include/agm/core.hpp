@@ -8,5 +8,6 @@
 #include "agm/core/grid_config.hpp"
 #include "agm/core/lattice.hpp"
 #include "agm/core/log_odds.hpp"
+#include "agm/core/map_agreement.hpp"
 #include "agm/core/occupancy.hpp"
 #include "agm/core/uniform_grid.hpp"

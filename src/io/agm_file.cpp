@@ -1,7 +1,7 @@
 #include "agm/io/agm_file.hpp"
 
 #include "agm/core/error.hpp"
-#include "atomic_file.hpp"
+#include "agm/io/atomic_file.hpp"
 #include "binary_stream.hpp"
 #include "crc32.hpp"
 #include "file_checks.hpp"
@@ -394,12 +394,31 @@ GridConfig MapFileHeader::config() const {
   return c;
 }
 
+namespace {
+
+// The tree a max-likelihood file stores: every leaf snapped to its class (free to the clamp
+// minimum, occupied to the clamp maximum, the rest to unknown), then blocks of equal leaves
+// merged, as the loader would merge them. This is the paper's black / white / gray tree, and
+// smaller than the online tree, whose free (or occupied) leaves may differ in value.
 template <int N>
-std::string encodeMap(const AdaptiveGrid<N>& grid, SaveMode mode) {
-  if (mode != SaveMode::Lossless && mode != SaveMode::MaxLikelihood) {
-    throw Error("encodeMap: unknown SaveMode " + std::to_string(static_cast<int>(mode)));
-  }
-  if (mode == SaveMode::MaxLikelihood) checkMaxLikelihoodClasses(grid.rules(), "encodeMap");
+AdaptiveGrid<N> classTree(const AdaptiveGrid<N>& grid) {
+  const OccupancyRules& rules = grid.rules();
+  std::vector<std::pair<bool, LogOdds>> stream;
+  stream.reserve(grid.nodeCount());
+  grid.visitPreorder([&](bool inner, LogOdds value) {
+    const Occupancy occupancy = rules.classify(value);
+    stream.emplace_back(inner, inner ? LogOdds::unknown()
+                               : occupancy == Occupancy::Free     ? rules.clampMin()
+                               : occupancy == Occupancy::Occupied ? rules.clampMax()
+                                                                  : LogOdds::unknown());
+  });
+  std::size_t at = 0;
+  return AdaptiveGrid<N>::fromPreorder(grid.config(), grid.depth(), grid.rootMinKey(),
+                                       [&] { return stream[at++]; });
+}
+
+template <int N>
+std::string encodeTree(const AdaptiveGrid<N>& grid, SaveMode mode) {
   const Sections s = buildSections(grid, mode);
   MapFileHeader h = headerOf(grid, mode);
   h.unknown_leaf_count = s.unknown_leaves;
@@ -415,6 +434,18 @@ std::string encodeMap(const AdaptiveGrid<N>& grid, SaveMode mode) {
   return w.take();
 }
 
+}  // namespace
+
+template <int N>
+std::string encodeMap(const AdaptiveGrid<N>& grid, SaveMode mode) {
+  if (mode != SaveMode::Lossless && mode != SaveMode::MaxLikelihood) {
+    throw Error("encodeMap: unknown SaveMode " + std::to_string(static_cast<int>(mode)));
+  }
+  if (mode == SaveMode::Lossless) return encodeTree(grid, mode);
+  checkMaxLikelihoodClasses(grid.rules(), "encodeMap");
+  return encodeTree(classTree(grid), mode);
+}
+
 template <int N>
 void saveMap(const AdaptiveGrid<N>& grid, const std::string& path, SaveMode mode) {
   const std::string bytes = encodeMap(grid, mode);
@@ -423,6 +454,10 @@ void saveMap(const AdaptiveGrid<N>& grid, const std::string& path, SaveMode mode
 
 template <int N>
 std::uint64_t serializedSize(const AdaptiveGrid<N>& grid, SaveMode mode) {
+  if (mode == SaveMode::MaxLikelihood) {
+    checkMaxLikelihoodClasses(grid.rules(), "serializedSize");
+    return MapFileHeader::kBytes + ceilDiv(classTree(grid).nodeCount(), 4) + kCrcBytes;
+  }
   std::uint64_t nodes = 0, unknown = 0, values = 0;
   const OccupancyRules& rules = grid.rules();
   grid.visitPreorder([&](bool inner, LogOdds value) {

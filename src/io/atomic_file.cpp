@@ -1,4 +1,4 @@
-#include "atomic_file.hpp"
+#include "agm/io/atomic_file.hpp"
 
 #include "agm/core/error.hpp"
 

@@ -1,7 +1,7 @@
 #include "agm/io/map_image.hpp"
 
 #include "agm/core/error.hpp"
-#include "atomic_file.hpp"
+#include "agm/io/atomic_file.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>

@@ -1,7 +1,7 @@
 #include "agm/io/octomap_export.hpp"
 
 #include "agm/core/error.hpp"
-#include "atomic_file.hpp"
+#include "agm/io/atomic_file.hpp"
 
 #include <octomap/OcTree.h>
 
@@ -69,10 +69,20 @@ void writeOctomap(const AdaptiveGrid<N>& grid, const std::string& path) {
   // prune() is called anyway so the file is canonical whatever OctoMap decides.
   tree.prune();
 
+  // The .bt header as OcTree::writeBinaryConst() writes it, then the nodes. Written here
+  // because Debian's liboctomap is built with debug output, and its writers print progress
+  // on stderr.
   AtomicFile file(path);
-  if (!tree.writeBinary(file.stream())) {
-    throw Error("writeOctomap('" + path + "'): OctoMap failed to write the tree");
-  }
+  std::ostream& out = file.stream();
+  // The first line is OctoMap's AbstractOccupancyOcTree::binaryFileHeader (protected there).
+  out << "# Octomap OcTree binary file\n"
+      << "# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+      << "id " << tree.getTreeType() << "\n"
+      << "size " << tree.size() << "\n"
+      << "res " << tree.getResolution() << "\n"
+      << "data\n";
+  if (tree.getRoot() != nullptr) tree.writeBinaryNode(out, tree.getRoot());
+  if (!out) throw Error("writeOctomap('" + path + "'): OctoMap failed to write the tree");
   file.commit();
 }
 

@@ -1,7 +1,7 @@
 #include "agm/io/ros_map.hpp"
 
 #include "agm/core/error.hpp"
-#include "atomic_file.hpp"
+#include "agm/io/atomic_file.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <yaml-cpp/yaml.h>

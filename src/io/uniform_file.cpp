@@ -1,7 +1,7 @@
 #include "agm/io/agm_file.hpp"
 
 #include "agm/core/error.hpp"
-#include "atomic_file.hpp"
+#include "agm/io/atomic_file.hpp"
 #include "binary_stream.hpp"
 #include "crc32.hpp"
 #include "file_checks.hpp"

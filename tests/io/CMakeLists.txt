@@ -1,9 +1,7 @@
 # One test binary per agm::io header; they read the shared datasets through AGM_SHARED_DIR.
 agm_add_test(test_ros_map SOURCES test_ros_map.cpp LIBS agm_io LABELS io)
 agm_add_test(test_carmen_log SOURCES test_carmen_log.cpp LIBS agm_io LABELS io)
-# atomic_file.hpp is private to agm_io, so its test looks into src/io.
 agm_add_test(test_atomic_file SOURCES test_atomic_file.cpp LIBS agm_io LABELS io)
-target_include_directories(test_atomic_file PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 agm_add_test(test_agm_file SOURCES test_agm_file.cpp LIBS agm_io LABELS io)
 target_include_directories(test_agm_file PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 agm_add_test(test_crc32 SOURCES test_crc32.cpp LIBS agm_io LABELS io)

@@ -292,6 +292,27 @@ TEST(AgmFile, MaxLikelihoodKeepsEveryCellsClass) {
   EXPECT_EQ(wrong_value, 0u);
 }
 
+TEST(AgmFile, MaxLikelihoodStoresTheClassTreeMerged) {
+  // Nine free cells with nine different values: the online tree keeps a block of nine leaves,
+  // the max-likelihood file one free leaf (the paper's white cell).
+  GridConfig config;
+  config.size = {0.3, 0.3};
+  config.resolution = 0.1;
+  AdaptiveGrid<9> grid(config);
+  for (std::int32_t i = 0; i < 9; ++i) grid.set(CellKey{i % 3, i / 3}, LogOdds::fromSteps(-1200 - 10 * i));
+  ASSERT_EQ(grid.nodeCount(), 10u);
+  const std::string ml = encodeMap(grid, SaveMode::MaxLikelihood);
+  // Header, one byte of structure for the single node, CRC.
+  EXPECT_EQ(ml.size(), MapFileHeader::kBytes + 1 + 4);
+  EXPECT_EQ(serializedSize(grid, SaveMode::MaxLikelihood), ml.size());
+  const TempDir dir;
+  const std::string path = dir / "ml.agm";
+  saveMap(grid, path, SaveMode::MaxLikelihood);
+  const auto loaded = loadMapAs<9>(path);
+  EXPECT_EQ(loaded.nodeCount(), 1u);
+  EXPECT_EQ(loaded.occupancy(CellKey{1, 1}), Occupancy::Free);
+}
+
 TEST(AgmFile, LoadMapDispatchesOnTheStoredBranchingFactor) {
   TempDir dir;
   saveMap(randomMap<4>(1), dir / "q.agm");

@@ -1,7 +1,7 @@
 // Tests for src/io/atomic_file.hpp: the file is complete or absent, never half-written, and
 // no temporary is left behind whatever happens.
 
-#include "atomic_file.hpp"
+#include "agm/io/atomic_file.hpp"
 
 #include "io_test_util.hpp"
 

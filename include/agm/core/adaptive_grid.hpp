@@ -321,11 +321,17 @@ class AdaptiveGrid {
     return node.isInner() ? node.summary() : Summary::of(rules_.classify(node.value()));
   }
 
+  // Top down, stopping at the leaf: most queries end well above the finest level.
   [[nodiscard]] LogOdds valueAt(CellKey key) const {
-    const Digits digits = digitsOf(key);
+    const CellKey l = local(key);
+    std::int64_t x = l.x, y = l.y, cells = root_cells_;
     Node node = root_;
     for (int level = 0; node.isInner(); ++level) {
-      const int digit = digits[static_cast<std::size_t>(level + 1)];
+      cells /= kSide;
+      const int col = childIndex(x, cells), row = childIndex(y, cells);
+      x -= col * cells;
+      y -= row * cells;
+      const int digit = row * kSide + col;
       if (level + 1 == depth_) return leaves_.at(node.block(), digit);
       node = inners_.at(node.block(), digit);
     }
