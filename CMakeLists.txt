@@ -15,6 +15,7 @@ option(AGM_BUILD_SIM "Build agm::sim (Box2D simulator)" ON)
 option(AGM_BUILD_IO "Build agm::io (files, images, OctoMap export)" ON)
 option(AGM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(AGM_INSTALL "Generate the install target" ${AGM_MASTER_PROJECT})
+option(AGM_BUILD_FUZZ "Build the libFuzzer targets (clang only; instruments every target)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,6 +25,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(GNUInstallDirs)
+
+# The fuzz build (scripts/fuzz.sh) compiles every agm library with the sanitizers and the
+# fuzzer's coverage too, so a bug anywhere under a fuzz target is found and reported.
+if(AGM_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AGM_BUILD_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Warnings apply to agm's own targets only, never to its consumers.
@@ -65,6 +77,9 @@ if(AGM_BUILD_TESTS)
 endif()
 if(AGM_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
+endif()
+if(AGM_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(AGM_INSTALL)

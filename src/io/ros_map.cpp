@@ -3,6 +3,7 @@
 #include "agm/core/error.hpp"
 #include "agm/io/atomic_file.hpp"
 
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <yaml-cpp/yaml.h>
 
@@ -12,8 +13,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
+#include <limits>
 #include <string>
+#include <string_view>
 #include <system_error>
 
 namespace agm::io {
@@ -100,6 +104,9 @@ class YamlFields {
     if (node.IsNull()) return "nothing";
     if (node.IsScalar()) return "'" + node.Scalar() + "'";
     YAML::Emitter out;
+    // The manipulator alone styles only the outermost collection; these style nested ones too.
+    out.SetSeqFormat(YAML::Flow);
+    out.SetMapFormat(YAML::Flow);
     out << YAML::Flow << node;
     return (node.IsSequence() ? "the sequence " : "the mapping ") + std::string(out.c_str());
   }
@@ -125,6 +132,75 @@ std::string resolveImagePath(const std::string& yaml_path, const std::string& im
   return named.string();
 }
 
+// 'text' for a message: printable ASCII kept, anything else as '?', at most 16 characters.
+std::string shown(std::string_view text) {
+  std::string out;
+  for (const char c : text.substr(0, 16)) out += (c >= 0x20 && c < 0x7f) ? c : '?';
+  return out;
+}
+
+// Checks the header of a PNM image ('P' and a digit) before OpenCV decodes it, so that a bad
+// header gets a message naming what is wrong and a header promising more pixels than the file
+// holds is refused before anything is allocated. Other files (PNG) are left to OpenCV.
+// 'fail' throws with the problem appended to the image's name.
+template <class Fail>
+void checkPnmHeader(std::string_view bytes, Fail&& fail) {
+  if (bytes.size() < 2 || bytes[0] != 'P' || bytes[1] < '1' || bytes[1] > '7') return;
+  const char kind = bytes[1];
+  if (kind != '5' && kind != '2') {
+    const std::string what = kind == '1' || kind == '4'   ? "a black-and-white PBM"
+                             : kind == '3' || kind == '6' ? "a colour PPM"
+                                                          : "a PAM";
+    fail("is " + what + " (magic 'P" + kind + "'); expected an 8-bit grey PGM (magic 'P5' or 'P2')");
+  }
+  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; };
+  std::size_t at = 2;
+  // The next header number, after white space and '#' comments.
+  auto number = [&](const std::string& field) -> std::uint64_t {
+    while (at < bytes.size() && (space(bytes[at]) || bytes[at] == '#')) {
+      if (bytes[at] == '#') {
+        while (at < bytes.size() && bytes[at] != '\n' && bytes[at] != '\r') ++at;
+      } else {
+        ++at;
+      }
+    }
+    if (at >= bytes.size()) fail("has a truncated PGM header: it ends before the " + field);
+    std::size_t end = at;
+    while (end < bytes.size() && !space(bytes[end])) ++end;
+    const std::string_view token = bytes.substr(at, end - at);
+    std::uint64_t value = 0;
+    const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (ec != std::errc() || ptr != token.data() + token.size() || token.front() == '+') {
+      fail("has a bad PGM header: expected the " + field + " as a non-negative integer, got '" +
+           shown(token) + "'");
+    }
+    at = end;
+    return value;
+  };
+  const std::uint64_t width = number("width");
+  const std::uint64_t height = number("height");
+  const std::uint64_t maxval = number("maxval");
+  if (width == 0 || height == 0 || width > (1u << 30) || height > (1u << 30)) {
+    fail("has a PGM header of " + std::to_string(width) + " x " + std::to_string(height) +
+         " pixels; expected 1 to 2^30 pixels a side");
+  }
+  if (maxval == 0 || maxval > 255) {
+    fail("has a PGM maxval of " + std::to_string(maxval) +
+         (maxval > 255 ? " (a 16-bit image)" : "") + "; expected an 8-bit grey PGM (maxval 1 to 255)");
+  }
+  if (at >= bytes.size()) fail("has a truncated PGM header: no white space after the maxval");
+  ++at;  // The one white-space character that ends the header.
+  const std::uint64_t pixels = width * height;
+  const std::uint64_t after = bytes.size() - at;
+  // P5 holds a byte a pixel; P2 at least a digit and a separator a pixel.
+  const std::uint64_t needed = kind == '5' ? pixels : 2 * pixels - 1;
+  if (after < needed) {
+    fail("is truncated: its PGM header promises " + std::to_string(width) + " x " +
+         std::to_string(height) + " pixels, which need " + std::string(kind == '2' ? "at least " : "") +
+         std::to_string(needed) + " bytes after the header, but the file has " + std::to_string(after));
+  }
+}
+
 cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_field,
                       const std::string& image_path) {
   std::error_code ec;
@@ -138,7 +214,36 @@ cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_fie
     }
     throw Error(message);
   }
-  cv::Mat image = cv::imread(image_path, cv::IMREAD_UNCHANGED);
+  const std::string bytes = readText(image_path, "image");
+  auto fail = [&](const std::string& problem) { throw Error(context + ": '" + image_path + "' " + problem); };
+  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    fail("is larger than 2 GiB; expected a map image OpenCV can decode");
+  }
+  if (bytes.empty()) fail("is empty; expected an 8-bit grey PGM or PNG image");
+  checkPnmHeader(bytes, fail);
+  cv::Mat image;
+  {
+    // OpenCV reports an image it cannot decode on std::cerr and in its log; the Error below
+    // says it once, in agm's words. Both are muted while decoding (OpenCV's log level and
+    // std::cerr are process-wide, so they are restored at once, even on an exception).
+    namespace logging = cv::utils::logging;
+    std::ostringstream muted;
+    struct Restore {
+      std::streambuf* cerr;
+      logging::LogLevel level;
+      ~Restore() {
+        std::cerr.rdbuf(cerr);
+        logging::setLogLevel(level);
+      }
+    } restore{std::cerr.rdbuf(muted.rdbuf()), logging::setLogLevel(logging::LOG_LEVEL_ERROR)};
+    try {
+      const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,
+                           const_cast<char*>(bytes.data()));
+      image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception&) {
+      image = cv::Mat();
+    }
+  }
   if (image.empty()) {
     throw Error(context + ": cannot decode '" + image_path +
                 "'; expected an 8-bit grey PGM or PNG image");

@@ -1,0 +1,190 @@
+// The `agm` command on the bad-input corpus (tests/data/bad/cases.txt): for every case, each
+// command that reads such a file must exit 1 and print exactly one line, "agm: error: " and
+// the reader's message, on stderr and nothing on stdout, and must leave no output file: not a
+// partial one, and not a changed one where the user already had a file.
+#include "bad_input_cases.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace agm {
+namespace {
+
+namespace fs = std::filesystem;
+using test::BadInputCase;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string quoted(const std::string& arg) {
+  std::string q = "'";
+  for (const char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// A fresh folder for one test, with 'out' (where commands write) and 'capture' (their
+// stdout and stderr) inside; removed when the test ends.
+class Scratch {
+ public:
+  Scratch() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
+    for (char& c : name) {
+      if (c == '/') c = '_';
+    }
+    root_ = fs::temp_directory_path() / ("agm_cli_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "out");
+    fs::create_directories(root_ / "capture");
+  }
+  ~Scratch() {
+    std::error_code ignored;
+    fs::remove_all(root_, ignored);
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+
+  [[nodiscard]] fs::path out() const { return root_ / "out"; }
+  [[nodiscard]] fs::path capture() const { return root_ / "capture"; }
+
+ private:
+  fs::path root_;
+};
+
+// Runs agm with 'args' in the folder 'cwd'.
+Outcome runAgm(const Scratch& scratch, const fs::path& cwd, const std::vector<std::string>& args) {
+  std::string command = "cd " + quoted(cwd.string()) + " && " + quoted(AGM_CLI_PATH);
+  for (const std::string& arg : args) command += " " + quoted(arg);
+  const fs::path out = scratch.capture() / "stdout", err = scratch.capture() / "stderr";
+  command += " >" + quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
+  const int status = std::system(command.c_str());
+  Outcome run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  run.out = readText(out);
+  run.err = readText(err);
+  return run;
+}
+
+std::vector<std::string> filesUnder(const fs::path& dir) {
+  std::vector<std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    files.push_back(fs::relative(entry.path(), dir).string());
+  }
+  return files;
+}
+
+// The commands that read a file of 'reader' kind, writing into 'out'; and for each, the
+// output it would write (a file, or a folder for map and log).
+struct Command {
+  std::vector<std::string> args;
+  fs::path output;
+};
+
+std::vector<Command> commandsFor(const BadInputCase& c, const fs::path& out) {
+  if (c.reader == "agm") {
+    return {{{"info", c.file}, {}},
+            {{"render", c.file, "-o", (out / "map.png").string()}, out / "map.png"},
+            {{"export", c.file, "--ros", (out / "map").string()}, out / "map.pgm"},
+            {{"export", c.file, "--octomap", (out / "map.bt").string()}, out / "map.bt"}};
+  }
+  if (c.reader == "world") return {{{"map", c.file, "-o", (out / "run").string()}, out / "run"}};
+  if (c.reader == "carmen") return {{{"log", c.file, "-o", (out / "run").string()}, out / "run"}};
+  if (c.reader == "rosmap") return {{{"import", c.file, "-o", (out / "map.agm").string()}, out / "map.agm"}};
+  ADD_FAILURE() << "unknown reader '" << c.reader << "'";
+  return {};
+}
+
+class CliBadInput : public ::testing::TestWithParam<BadInputCase> {};
+
+TEST_P(CliBadInput, ExitsOneWithOneLineAndWritesNothing) {
+  const BadInputCase& c = GetParam();
+  SCOPED_TRACE("tests/data/bad/cases.txt:" + std::to_string(c.line) + ": " + c.file);
+  ASSERT_TRUE(fs::exists(AGM_CLI_PATH)) << "build the agm command (target agm_cli) first";
+  const Scratch scratch;
+  for (const Command& command : commandsFor(c, scratch.out())) {
+    SCOPED_TRACE("agm " + command.args[0]);
+    const Outcome run = runAgm(scratch, test::badInputDir(), command.args);
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_EQ(run.err, "agm: error: " + c.message + "\n");
+    EXPECT_EQ(run.out, "");
+    EXPECT_EQ(filesUnder(scratch.out()), std::vector<std::string>{}) << "a failed command wrote output";
+    if (command.output.empty()) continue;
+    // The user already has that output from an earlier run: it must survive untouched.
+    const bool folder = command.args[0] == "map" || command.args[0] == "log";
+    const fs::path precious = folder ? command.output / "map.agm" : command.output;
+    fs::create_directories(precious.parent_path());
+    writeText(precious, "a map the user saved");
+    const Outcome again = runAgm(scratch, test::badInputDir(), command.args);
+    EXPECT_EQ(again.exit_code, 1);
+    EXPECT_EQ(readText(precious), "a map the user saved");
+    EXPECT_EQ(filesUnder(folder ? command.output : scratch.out()),
+              std::vector<std::string>{precious.filename().string()});
+    fs::remove_all(scratch.out());
+    fs::create_directories(scratch.out());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, CliBadInput, ::testing::ValuesIn(test::loadBadInputCases()),
+                         [](const auto& info) { return test::caseName(info.param); });
+
+// A missing input is a usage error: exit 2, one line.
+TEST(CliBadInputs, MissingInputFileIsAUsageError) {
+  const Scratch scratch;
+  const Outcome run = runAgm(scratch, scratch.out(), {"info", "no_such_map.agm"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err.rfind("agm: error: ", 0), 0u) << run.err;
+  EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << run.err;
+}
+
+// Output that cannot be written fails with one line and leaves nothing, not even a temporary.
+TEST(CliBadInputs, UnwritableOutputLeavesNothing) {
+  const Scratch scratch;
+  const fs::path bad = test::badInputDir();
+  const Outcome import = runAgm(scratch, bad, {"import", "ros_map_ok.yaml", "-o",
+                                           (scratch.out() / "missing" / "map.agm").string()});
+  EXPECT_EQ(import.exit_code, 1);
+  EXPECT_EQ(import.err.rfind("agm: error: ", 0), 0u) << import.err;
+  EXPECT_EQ(import.err.find('\n'), import.err.size() - 1) << import.err;
+  const Outcome render = runAgm(scratch, bad, {"render", "agm_ok.agm", "-o",
+                                           (scratch.out() / "missing" / "map.png").string()});
+  EXPECT_EQ(render.exit_code, 1);
+  EXPECT_EQ(render.err.find('\n'), render.err.size() - 1) << render.err;
+  EXPECT_EQ(filesUnder(scratch.out()), std::vector<std::string>{});
+  // An output folder that is a file is refused before anything is written into it.
+  const fs::path file = scratch.out() / "not_a_folder";
+  writeText(file, "precious");
+  writeText(scratch.out() / "tiny.log",
+            "FLASER 4 1.0 1.5 2.0 2.5 0.5 0.5 0.1 0.5 0.5 0.1 1000.0 host 0.5\n"
+            "FLASER 4 1.0 1.5 2.0 2.5 0.6 0.5 0.1 0.6 0.5 0.1 1000.1 host 0.6\n");
+  const Outcome log = runAgm(scratch, scratch.out(), {"log", "tiny.log", "-o", file.string()});
+  EXPECT_EQ(log.exit_code, 1);
+  EXPECT_NE(log.err.find("is a file"), std::string::npos) << log.err;
+  EXPECT_EQ(readText(file), "precious");
+}
+
+}  // namespace
+}  // namespace agm

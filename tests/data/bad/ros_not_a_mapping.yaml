@@ -1,0 +1,2 @@
+- ros_map_ok.pgm
+- 0.05

@@ -1,0 +1,3 @@
+image: ros_map_ok.pgm
+resolution: [0.05
+origin: [0.0, 0.0, 0.0]

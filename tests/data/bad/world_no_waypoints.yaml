@@ -1,0 +1,7 @@
+name: tiny
+map:
+  size: [4, 3]
+robot:
+  start: [1, 1, 0]
+trajectory:
+  waypoints: []

@@ -1,0 +1,2 @@
+- name: tiny
+- map: [4, 3]
