@@ -273,8 +273,9 @@ void checkOptions(const CarmenOptions& options, const std::string& name) {
       !(std::isfinite(*options.angle_increment) && *options.angle_increment > 0.0)) {
     bad("angle_increment", *options.angle_increment, "a positive angle in radians");
   }
-  if (options.max_range && !(std::isfinite(*options.max_range) && *options.max_range > 0.0)) {
-    bad("max_range", *options.max_range, "a positive number of metres");
+  if (options.max_range && !(std::isfinite(*options.max_range) && *options.max_range > 0.0 &&
+                             *options.max_range > options.min_range)) {
+    bad("max_range", *options.max_range, "a positive number of metres above min_range");
   }
   if (!std::isfinite(options.min_range)) bad("min_range", options.min_range, "a finite number");
 }

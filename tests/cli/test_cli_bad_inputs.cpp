@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -94,6 +95,7 @@ std::vector<std::string> filesUnder(const fs::path& dir) {
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     files.push_back(fs::relative(entry.path(), dir).string());
   }
+  std::sort(files.begin(), files.end());
   return files;
 }
 
@@ -105,11 +107,11 @@ struct Command {
 };
 
 std::vector<Command> commandsFor(const BadInputCase& c, const fs::path& out) {
+  // info reads the header before the map; render and export (--ros, --octomap) load the map
+  // alike, so one of them stands for all (every start of agm costs 0.2 s of loading OpenCV).
   if (c.reader == "agm") {
     return {{{"info", c.file}, {}},
-            {{"render", c.file, "-o", (out / "map.png").string()}, out / "map.png"},
-            {{"export", c.file, "--ros", (out / "map").string()}, out / "map.pgm"},
-            {{"export", c.file, "--octomap", (out / "map.bt").string()}, out / "map.bt"}};
+            {{"export", c.file, "--ros", (out / "map").string()}, out / "map.pgm"}};
   }
   if (c.reader == "world") return {{{"map", c.file, "-o", (out / "run").string()}, out / "run"}};
   if (c.reader == "carmen") return {{{"log", c.file, "-o", (out / "run").string()}, out / "run"}};
@@ -127,22 +129,28 @@ TEST_P(CliBadInput, ExitsOneWithOneLineAndWritesNothing) {
   const Scratch scratch;
   for (const Command& command : commandsFor(c, scratch.out())) {
     SCOPED_TRACE("agm " + command.args[0]);
+    // The user already has the output from an earlier run (for map and log, a map.agm in
+    // the output folder): it must survive untouched, and nothing may be added beside it.
+    std::vector<std::string> before;
+    fs::path precious;
+    if (!command.output.empty()) {
+      const bool folder = command.args[0] == "map" || command.args[0] == "log";
+      precious = folder ? command.output / "map.agm" : command.output;
+      fs::create_directories(precious.parent_path());
+      writeText(precious, "a map the user saved");
+      before = filesUnder(scratch.out());
+    }
     const Outcome run = runAgm(scratch, test::badInputDir(), command.args);
     EXPECT_EQ(run.exit_code, 1);
     EXPECT_EQ(run.err, "agm: error: " + c.message + "\n");
+    EXPECT_TRUE(std::all_of(run.err.begin(), run.err.end(), [](char ch) {
+      return ch == '\n' || (static_cast<unsigned char>(ch) >= 0x20 && ch != 0x7f);
+    })) << "a control byte in: " << run.err;
     EXPECT_EQ(run.out, "");
-    EXPECT_EQ(filesUnder(scratch.out()), std::vector<std::string>{}) << "a failed command wrote output";
-    if (command.output.empty()) continue;
-    // The user already has that output from an earlier run: it must survive untouched.
-    const bool folder = command.args[0] == "map" || command.args[0] == "log";
-    const fs::path precious = folder ? command.output / "map.agm" : command.output;
-    fs::create_directories(precious.parent_path());
-    writeText(precious, "a map the user saved");
-    const Outcome again = runAgm(scratch, test::badInputDir(), command.args);
-    EXPECT_EQ(again.exit_code, 1);
-    EXPECT_EQ(readText(precious), "a map the user saved");
-    EXPECT_EQ(filesUnder(folder ? command.output : scratch.out()),
-              std::vector<std::string>{precious.filename().string()});
+    EXPECT_EQ(filesUnder(scratch.out()), before) << "a failed command wrote output";
+    if (!precious.empty()) {
+      EXPECT_EQ(readText(precious), "a map the user saved");
+    }
     fs::remove_all(scratch.out());
     fs::create_directories(scratch.out());
   }

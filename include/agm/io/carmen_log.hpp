@@ -85,8 +85,9 @@ struct CarmenLog {
 // FLASER or ROBOTLASER1 line, or for a bad laser line; the message names the file, the
 // 1-based line number, the field (e.g. "range 17 of 180" or "x") and what was expected
 // (a number, a finite number, a positive integer beam count, as many fields as the counts
-// in the line require). Also throws for options that are not finite, or a max_range or
-// angle_increment that is not positive.
+// in the line require, a ROBOTLASER1 maximum_range above min_range). Also throws for options
+// that are not finite, an angle_increment that is not positive, or a max_range that is not
+// above min_range.
 [[nodiscard]] CarmenLog readCarmenLog(const std::string& path, const CarmenOptions& options = {});
 
 // As readCarmenLog, for a log already in memory; 'name' stands for the file in messages.

@@ -49,7 +49,9 @@ struct RosMap {
 // Reads 'yaml_path' and the image it names. Throws agm::Error naming the file, the field
 // (and its line when yaml-cpp knows it) and what was expected, for a missing file, a missing
 // or mistyped field, a non-positive resolution, thresholds outside [0, 1], or an image that
-// is missing or cannot be decoded as an 8-bit grey PGM/PNG.
+// is missing or cannot be decoded as an 8-bit grey PGM/PNG. A PGM's header (magic, width,
+// height, maxval) is checked before decoding, so a wrong one is named, and one promising more
+// pixels than the file holds is refused before the image is allocated.
 // A relative 'image' is resolved against the YAML's folder. An absolute 'image' that does not
 // exist is looked for by its file name beside the YAML, because maps saved on another machine
 // (e.g. ROBOTIS' map_office_raw.yaml) name the author's absolute path.
