@@ -42,6 +42,8 @@
 #include <utility>
 #include <vector>
 
+#include "cli_files.hpp"
+
 namespace agm {
 namespace {
 
@@ -56,23 +58,9 @@ const std::string kTurtlebotPgm = kSharedDir + "/datasets/turtlebot3_world/map.p
 
 // ---- Running the command ------------------------------------------------------------------
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void writeText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-std::string quoted(const std::string& arg) {
-  std::string q = "'";
-  for (const char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using test::quoted;
+using test::readText;
+using test::writeText;
 
 // A fresh folder for one test: 'out' for what the commands write, 'in' for inputs the test
 // makes, and 'capture' (beside them, never inspected for outputs) for stdout and stderr.

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "cli_files.hpp"
+
 namespace agm {
 namespace {
 
@@ -29,23 +31,9 @@ struct Outcome {
   std::string err;
 };
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void writeText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-std::string quoted(const std::string& arg) {
-  std::string q = "'";
-  for (const char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using test::quoted;
+using test::readText;
+using test::writeText;
 
 // A fresh folder for one test, with 'out' (where commands write) and 'capture' (their
 // stdout and stderr) inside; removed when the test ends.
