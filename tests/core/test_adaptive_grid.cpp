@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 
@@ -300,6 +301,35 @@ TEST(AdaptiveGrid, NodeBudgetStopsRunawayAllocation) {
   }
   EXPECT_NE(m.find("node budget"), std::string::npos) << m;
   EXPECT_LE(grid.nodeCount(), 100u);
+}
+
+TEST(AdaptiveGridCursor, UpdatesLikeTheGridAndAccessorsStayValidAcrossUpdates) {
+  GridConfig config;
+  config.size = {9.0, 9.0};
+  config.resolution = 0.1;
+  AdaptiveGrid<9> by_cursor(config), by_grid(config);
+  auto cursor = by_cursor.cursor();
+  auto accessor = by_cursor.accessor();  // Made before any update.
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> coordinate(0, 80), near(-2, 2), steps(-600, 600);
+  CellKey key{40, 40};
+  for (int i = 0; i < 20000; ++i) {
+    // Mostly nearby keys, as a ray walk makes them, with jumps.
+    key = i % 50 == 0 ? CellKey{coordinate(rng), coordinate(rng)}
+                      : CellKey{std::clamp(key.x + near(rng), 0, 80), std::clamp(key.y + near(rng), 0, 80)};
+    const LogOddsDelta delta{steps(rng)};
+    ASSERT_EQ(cursor.update(key, delta), by_grid.update(key, delta)) << "update " << i;
+    if (i % 7 == 0) {
+      const CellKey probe{coordinate(rng), coordinate(rng)};
+      ASSERT_EQ(accessor.logOdds(probe), by_grid.logOdds(probe)) << "query " << i;
+      ASSERT_EQ(cursor.logOdds(probe), by_grid.logOdds(probe)) << "query " << i;
+    }
+  }
+  for (int x = 0; x < 81; ++x) {
+    for (int y = 0; y < 81; ++y) ASSERT_EQ(by_cursor.logOdds(CellKey{x, y}), by_grid.logOdds(CellKey{x, y}));
+  }
+  EXPECT_EQ(by_cursor.nodeCount(), by_grid.nodeCount());
+  EXPECT_TRUE(test::isFullyMerged(by_cursor));
 }
 
 TEST(AdaptiveGridAccessor, MatchesDirectQueriesAlongAScan) {

@@ -34,6 +34,8 @@ namespace agm {
 
 template <int N>
 class AdaptiveGridAccessor;
+template <int N>
+class AdaptiveGridCursor;
 
 template <int N>
 class AdaptiveGrid {
@@ -62,7 +64,7 @@ class AdaptiveGrid {
                     std::to_string(depth_) + ", past the limit " + std::to_string(max_depth_));
       }
     }
-    root_cells_ = power(kSide, depth_);
+    setDepth(depth_);
     growth_depth_ = max_depth_;
     while (config_.max_extent > 0.0 && growth_depth_ > depth_ &&
            config_.resolution * static_cast<double>(power(kSide, growth_depth_)) >
@@ -148,6 +150,7 @@ class AdaptiveGrid {
     inners_.clear();
     leaves_.clear();
     root_ = Node();
+    ++epoch_;
   }
 
   // ---- Queries ------------------------------------------------------------------------
@@ -167,29 +170,11 @@ class AdaptiveGrid {
   // The leaf holding 'key' (or 'point'); nullopt outside the map.
   [[nodiscard]] std::optional<LeafInfo<N>> leafAt(CellKey key) const {
     if (!contains(key)) return std::nullopt;
-    const Digits digits = digitsOf(key);
-    const CellKey l = local(key);
+    Path path;
+    const LogOdds value = findAlong(path, local(key));
     CellCode<N> code;
-    Node node = root_;
-    std::int64_t cells = rootCells();
-    LogOdds value;
-    for (int level = 0;; ++level) {
-      if (node.isLeaf()) {
-        value = node.value();
-        break;
-      }
-      cells /= kSide;
-      const int digit = digits[static_cast<std::size_t>(level + 1)];
-      code = code.child(digit);
-      if (level + 1 == depth_) {
-        value = leaves_.at(node.block(), digit);
-        break;
-      }
-      node = inners_.at(node.block(), digit);
-    }
-    const CellKey min{static_cast<std::int32_t>(root_min_.x + l.x / cells * cells),
-                      static_cast<std::int32_t>(root_min_.y + l.y / cells * cells)};
-    return makeLeaf(code, min, cells, value);
+    for (int level = 1; level <= path.level; ++level) code = code.child(path.pos[static_cast<std::size_t>(level)].child);
+    return makeLeaf(code, pathMinKey(path), levelCells(path.level), value);
   }
   [[nodiscard]] std::optional<LeafInfo<N>> leafAt(const Eigen::Vector2d& point) const {
     const auto key = lattice_.tryKeyAt(point);
@@ -243,9 +228,44 @@ class AdaptiveGrid {
     root_ = copyInto(inners, leaves, root_, 0);
     inners_.swap(inners);
     leaves_.swap(leaves);
+    ++epoch_;
+  }
+
+  // Compacts the arenas (see compact()) when their free blocks exceed 1/16 of those in use,
+  // so a map that merges as it is built does not keep the blocks it no longer needs, and on
+  // every 128th call, so blocks split apart over time come back into depth-first order (a
+  // compaction costs about what one scan does). The scan inserter calls it after every scan.
+  // Like any merge, it advances the structure epoch.
+  void reclaim() {
+    const std::size_t used = inners_.blocksInUse() + leaves_.blocksInUse();
+    if (freeBlocks() * 16 > used + 16 || (++reclaims_ % 128) == 0) compact();
   }
 
   [[nodiscard]] Accessor accessor() const { return Accessor(*this); }
+  // A read-write cursor for runs of nearby updates (the scan inserter's): see
+  // adaptive_grid_accessor.hpp.
+  [[nodiscard]] AdaptiveGridCursor<N> cursor() { return AdaptiveGridCursor<N>(*this); }
+
+  // ---- Structure, for walks that descend the tree themselves (walkRay) -------------------
+  [[nodiscard]] Node rootNode() const { return root_; }
+  // Child 'i' (a digit) of the inner node 'node' at 'level'; a finest cell comes back as a leaf.
+  [[nodiscard]] Node childOf(Node node, int level, int i) const {
+    return level + 1 == depth_ ? Node::leaf(leaves_.at(node.block(), i)) : inners_.at(node.block(), i);
+  }
+  // The side of a node at 'level' in finest cells: k^(depth - level).
+  [[nodiscard]] std::int64_t levelCells(int level) const { return level_cells_[static_cast<std::size_t>(level)]; }
+  // Advanced by every change that may release blocks (a merge) or replace the root (growth,
+  // clear(), compact()): a walk holding nodes of an older epoch must find them again.
+  [[nodiscard]] std::uint64_t structureEpoch() const { return epoch_; }
+  // Which of the k columns (rows) of a square of side k * child_cells holds the offset
+  // 'offset' in [0, k * child_cells): k - 1 comparisons instead of a division.
+  static int childIndex(std::int64_t offset, std::int64_t child_cells) {
+    int index = 0;
+    std::int64_t edge = child_cells;
+    for (int i = 1; i < kSide; ++i, edge += child_cells) index += offset >= edge;
+    return index;
+  }
+
 
   // ---- Serialisation support -------------------------------------------------------------
   // Calls visitor(bool inner, LogOdds value) for every node in depth-first pre-order, children
@@ -268,8 +288,7 @@ class AdaptiveGrid {
         std::int64_t{root_min.y} + power(kSide, depth) > std::numeric_limits<std::int32_t>::max()) {
       throw Error("AdaptiveGrid: stored root corner does not fit 32-bit keys");
     }
-    grid.depth_ = depth;
-    grid.root_cells_ = power(kSide, depth);
+    grid.setDepth(depth);
     grid.root_min_ = root_min;
     grid.root_ = grid.buildFrom(source, 0);
     return grid;
@@ -278,6 +297,7 @@ class AdaptiveGrid {
 
  private:
   friend class AdaptiveGridAccessor<N>;
+  friend class AdaptiveGridCursor<N>;
   static constexpr std::uint32_t kRootBlock = 0xFFFFFFFFu;
   // Where a Node lives: the root, or child 'child' of block 'block' of the inner arena.
   // Trivially constructible, so the path array of every update costs nothing to make.
@@ -286,16 +306,6 @@ class AdaptiveGrid {
     int child;
   };
   static constexpr Pos kRootPos{kRootBlock, 0};
-  using Digits = std::array<int, kMaxDepth + 1>;
-
-  // Which of the k columns (rows) of a square of side k * child_cells holds the offset
-  // 'offset' in [0, k * child_cells): k - 1 comparisons instead of a division.
-  static int childIndex(std::int64_t offset, std::int64_t child_cells) {
-    int index = 0;
-    std::int64_t edge = child_cells;
-    for (int i = 1; i < kSide; ++i, edge += child_cells) index += offset >= edge;
-    return index;
-  }
 
   static std::size_t maxBlocksFor(std::size_t max_nodes) {
     return max_nodes <= 1 ? 0 : (max_nodes - 1) / N;
@@ -304,38 +314,88 @@ class AdaptiveGrid {
   [[nodiscard]] CellKey local(CellKey key) const {
     return {key.x - root_min_.x, key.y - root_min_.y};
   }
-  // digits[level] is the child index of 'key's cell at 'level' (1..depth_), computed bottom up
-  // with k a compile-time constant, so no runtime division. Precondition: contains(key).
-  [[nodiscard]] Digits digitsOf(CellKey key) const {
-    Digits digits{};
-    CellKey l = local(key);
-    for (int level = depth_; level >= 1; --level) {
-      digits[static_cast<std::size_t>(level)] = (l.y % kSide) * kSide + (l.x % kSide);
-      l.x /= kSide;
-      l.y /= kSide;
-    }
-    return digits;
-  }
   [[nodiscard]] Node& nodeAt(Pos pos) { return pos.block == kRootBlock ? root_ : inners_.at(pos.block, pos.child); }
+  [[nodiscard]] Node nodeAt(Pos pos) const { return pos.block == kRootBlock ? root_ : inners_.at(pos.block, pos.child); }
   [[nodiscard]] std::uint8_t summaryOf(Node node) const {
     return node.isInner() ? node.summary() : Summary::of(rules_.classify(node.value()));
   }
 
-  // Top down, stopping at the leaf: most queries end well above the finest level.
-  [[nodiscard]] LogOdds valueAt(CellKey key) const {
-    const CellKey l = local(key);
-    std::int64_t x = l.x, y = l.y, cells = root_cells_;
-    Node node = root_;
-    for (int level = 0; node.isInner(); ++level) {
-      cells /= kSide;
-      const int col = childIndex(x, cells), row = childIndex(y, cells);
-      x -= col * cells;
-      y -= row * cells;
-      const int digit = row * kSide + col;
-      if (level + 1 == depth_) return leaves_.at(node.block(), digit);
-      node = inners_.at(node.block(), digit);
+  // ---- The one descent ------------------------------------------------------------------
+  // A remembered descent from the root: where each node on the way to the last leaf found
+  // lives, and its square's minimum cell (local to the root's corner). A query or update near
+  // the last one climbs to the deepest remembered ancestor whose square holds the new cell and
+  // descends from there, instead of from the root (the idea of Bonxai's accessor and of a
+  // ray walker's descent stack). Splits keep every remembered position valid (blocks are
+  // indices, not pointers); merges, growth, clear() and compact() advance epoch_, and a path
+  // from another epoch starts again at the root. Trivially constructible: a fresh path costs
+  // nothing until it is used.
+  struct Path {
+    int level = -1;  // The last leaf's level, or -1: not started.
+    std::uint64_t epoch = 0;
+    std::array<Pos, kMaxDepth + 1> pos;
+    std::array<CellKey, kMaxDepth + 1> min;
+  };
+
+  void setDepth(int depth) {
+    depth_ = depth;
+    root_cells_ = power(kSide, depth);
+    for (int level = 0; level <= kMaxDepth; ++level) {
+      level_cells_[static_cast<std::size_t>(level)] = level <= depth ? power(kSide, depth - level) : 0;
     }
-    return node.value();
+  }
+  [[nodiscard]] CellKey pathMinKey(const Path& path) const {
+    const CellKey min = path.min[static_cast<std::size_t>(path.level)];
+    return {root_min_.x + min.x, root_min_.y + min.y};
+  }
+  [[nodiscard]] bool holds(const Path& path, int level, CellKey l) const {
+    const CellKey min = path.min[static_cast<std::size_t>(level)];
+    const auto cells = static_cast<std::uint64_t>(levelCells(level));
+    return static_cast<std::uint64_t>(std::int64_t{l.x} - min.x) < cells &&
+           static_cast<std::uint64_t>(std::int64_t{l.y} - min.y) < cells;
+  }
+  // Climbs 'path' to the deepest remembered node whose square holds the local cell 'l' (the
+  // root when the path is new or stale).
+  void climb(Path& path, CellKey l) const {
+    if (path.level < 0 || path.epoch != epoch_) {
+      path.level = 0;
+      path.epoch = epoch_;
+      path.pos[0] = kRootPos;
+      path.min[0] = CellKey{0, 0};
+      return;
+    }
+    while (path.level > 0 && !holds(path, path.level, l)) --path.level;
+  }
+  // One level down from the inner node 'node' at path.level, towards 'l'.
+  void descend(Path& path, Node node, CellKey l) const {
+    const auto level = static_cast<std::size_t>(path.level);
+    const std::int64_t cells = level_cells_[level + 1];
+    const CellKey min = path.min[level];
+    const int col = childIndex(l.x - min.x, cells);
+    const int row = childIndex(l.y - min.y, cells);
+    path.pos[level + 1] = Pos{node.block(), row * kSide + col};
+    path.min[level + 1] = CellKey{static_cast<std::int32_t>(min.x + col * cells),
+                                  static_cast<std::int32_t>(min.y + row * cells)};
+    ++path.level;
+  }
+  // Moves 'path' to the leaf holding the local cell 'l' and returns its value.
+  // Precondition: 'l' is inside the root.
+  [[nodiscard]] LogOdds findAlong(Path& path, CellKey l) const {
+    climb(path, l);
+    for (;;) {
+      if (path.level == depth_) {
+        if (depth_ == 0) return root_.value();
+        const Pos pos = path.pos[static_cast<std::size_t>(depth_)];
+        return leaves_.at(pos.block, pos.child);
+      }
+      const Node node = nodeAt(path.pos[static_cast<std::size_t>(path.level)]);
+      if (node.isLeaf()) return node.value();
+      descend(path, node, l);
+    }
+  }
+
+  [[nodiscard]] LogOdds valueAt(CellKey key) const {
+    Path path;
+    return findAlong(path, local(key));
   }
 
   // Both arenas share the node budget.
@@ -367,6 +427,7 @@ class AdaptiveGrid {
       if (equal) {
         const LogOdds value = cells[0];
         leaves_.release(block);
+        ++epoch_;
         return Node::leaf(value);
       }
     } else {
@@ -379,20 +440,11 @@ class AdaptiveGrid {
       if (equal) {
         const Node first = children[0];
         inners_.release(block);
+        ++epoch_;
         return first;
       }
     }
     return Node::inner(block, summary);
-  }
-
-  // Merges or refreshes the inner node at 'pos' on 'level'. Returns true when it changed (so
-  // its parent may change too).
-  bool settle(Pos pos, int level) {
-    const Node before = nodeAt(pos);
-    const Node after = collapse(before.block(), level);
-    if (after.isLeaf()) ++merges_;
-    nodeAt(pos) = after;
-    return after != before;
   }
 
   void requireInside(CellKey key) {
@@ -447,9 +499,9 @@ class AdaptiveGrid {
       inners_.at(block, row * kSide + col) = old_root;
     }
     root_min_ = min;
-    ++depth_;
-    root_cells_ *= kSide;
+    setDepth(depth_ + 1);
     root_ = collapse(block, 0);
+    ++epoch_;
   }
 
   // Applies 'change' (LogOdds -> LogOdds) to the finest cell 'key', splitting leaves on the way
@@ -457,61 +509,71 @@ class AdaptiveGrid {
   // back up only as far as something changed. Precondition: contains(key).
   template <class Change>
   bool modify(CellKey key, Change&& change) {
+    Path path;
+    return modifyAlong(path, local(key), change);
+  }
+  // As modify(), for the local cell 'l', starting from (and leaving 'path' at) the remembered
+  // descent. On a merge the path ends at the merged leaf.
+  template <class Change>
+  bool modifyAlong(Path& path, CellKey l, Change&& change) {
     if (depth_ == 0) {
       const LogOdds next = change(root_.value());
       if (next == root_.value()) return false;
       root_ = Node::leaf(next);
       return true;
     }
-    // Top down: each level's child index from comparisons against the child's side.
-    const CellKey l = local(key);
-    CellKey corner{0, 0};  // The current node's minimum, local.
-    std::int64_t cells = root_cells_;
-    std::array<Pos, kMaxDepth + 1> path;
-    Pos pos = kRootPos;
-    for (int level = 0; level < depth_; ++level) {
-      Node node = nodeAt(pos);
+    climb(path, l);
+    while (path.level < depth_) {
+      const int level = path.level;
+      Node node = nodeAt(path.pos[static_cast<std::size_t>(level)]);
       if (node.isLeaf()) {
         if (change(node.value()) == node.value()) return false;  // The whole leaf is unaffected.
         std::uint32_t block;
         try {
           block = splitBlock(node, level);
         } catch (...) {
-          for (int up = level - 1; up >= 0; --up) settle(path[static_cast<std::size_t>(up)], up);
+          settleUp(path, level - 1);
+          path.level = -1;
           throw;
         }
         node = Node::inner(block, summaryOf(node));
-        nodeAt(pos) = node;
+        // splitBlock may have moved the arena: write through a fresh reference.
+        nodeAt(path.pos[static_cast<std::size_t>(level)]) = node;
       }
-      path[static_cast<std::size_t>(level)] = pos;
-      cells /= kSide;
-      const int col = childIndex(l.x - corner.x, cells);
-      const int row = childIndex(l.y - corner.y, cells);
-      corner.x += static_cast<std::int32_t>(col * cells);
-      corner.y += static_cast<std::int32_t>(row * cells);
-      const int digit = row * kSide + col;
-      if (level + 1 < depth_) {
-        pos = Pos{node.block(), digit};
-        continue;
-      }
-      LogOdds& cell = leaves_.at(node.block(), digit);
-      const LogOdds old = cell;
-      const LogOdds next = change(old);
-      if (next == old) return false;
-      cell = next;
-      // The common case: the cell keeps its class (so no summary above changes) and differs
-      // from a sibling (so nothing merges). Then there is nothing to settle.
-      if (rules_.classify(next) == rules_.classify(old)) {
-        const LogOdds* siblings = leaves_.blockData(node.block());
-        for (int i = 0; i < N; ++i) {
-          if (siblings[i] != next) return true;
-        }
+      descend(path, node, l);
+    }
+    const Pos pos = path.pos[static_cast<std::size_t>(depth_)];
+    LogOdds& cell = leaves_.at(pos.block, pos.child);
+    const LogOdds old = cell;
+    const LogOdds next = change(old);
+    if (next == old) return false;
+    cell = next;
+    // The common case: the cell keeps its class (so no summary above changes) and differs
+    // from a sibling (so nothing merges). Then there is nothing to settle.
+    if (rules_.classify(next) == rules_.classify(old)) {
+      const LogOdds* siblings = leaves_.blockData(pos.block);
+      for (int i = 0; i < N; ++i) {
+        if (siblings[i] != next) return true;
       }
     }
-    for (int level = depth_ - 1; level >= 0; --level) {
-      if (!settle(path[static_cast<std::size_t>(level)], level)) break;
-    }
+    settleUp(path, depth_ - 1);
     return true;
+  }
+  // Merges or refreshes the inner nodes on 'path' from 'from' up, while they change; the path
+  // then ends at the highest merged leaf.
+  void settleUp(Path& path, int from) {
+    for (int level = from; level >= 0; --level) {
+      const Pos pos = path.pos[static_cast<std::size_t>(level)];
+      const Node before = nodeAt(pos);
+      const Node after = collapse(before.block(), level);
+      nodeAt(pos) = after;
+      if (after.isLeaf()) {
+        ++merges_;
+        path.level = level;
+      }
+      if (after == before) break;
+    }
+    path.epoch = epoch_;
   }
 
   [[nodiscard]] LeafInfo<N> makeLeaf(CellCode<N> code, CellKey min, std::int64_t cells,
@@ -641,6 +703,9 @@ class AdaptiveGrid {
   CellKey root_min_{0, 0};
   int depth_ = 0;
   std::int64_t root_cells_ = 1;  // k^depth_, asked on every query.
+  std::array<std::int64_t, kMaxDepth + 1> level_cells_{};  // A level's side in finest cells.
+  std::uint64_t epoch_ = 0;
+  std::uint64_t reclaims_ = 0;  // Advanced whenever a remembered Path may have gone stale.
   int max_depth_ = kMaxDepth;
   int growth_depth_ = kMaxDepth;  // The deepest the root may grow to: max_depth_ or max_extent.
   std::size_t max_blocks_ = Node::kMaxBlocks;

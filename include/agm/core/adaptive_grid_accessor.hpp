@@ -1,19 +1,21 @@
 #pragma once
-// A read cache for runs of nearby queries on one AdaptiveGrid (Bonxai's VoxelGrid::Accessor
-// idea). It remembers the path to the last leaf it found, so the next query starts from the
-// deepest remembered ancestor that holds the new key instead of from the root. The cache is
-// this object's own state, never a 'mutable' member of the map, so const queries on the map
-// stay safe from many threads; use one accessor per thread.
+// Cached access for runs of nearby queries and updates on one AdaptiveGrid (Bonxai's
+// VoxelGrid::Accessor idea). Each remembers the descent to the last leaf it found, so the next
+// call starts from the deepest remembered ancestor that holds the new key instead of from the
+// root. The cache is this object's own state, never a 'mutable' member of the map, so const
+// queries on the map stay safe from many threads; use one accessor per thread.
 //
-// Any update of the map invalidates its accessors (blocks may move or be reused): make a new
-// one after updating.
+// The cache carries the map's epoch: after growth, a merge, clear() or compact() (by anyone)
+// it starts again from the root by itself, so an accessor stays valid across updates.
+//
+// - AdaptiveGridAccessor<N>: reads (grid.accessor()).
+// - AdaptiveGridCursor<N>: reads and updates (grid.cursor()), e.g. a scan inserter walking a
+//   ray and updating the cells it crosses.
 
 #include "agm/core/cell_key.hpp"
 #include "agm/core/log_odds.hpp"
-#include "agm/core/node.hpp"
 #include "agm/core/occupancy.hpp"
 
-#include <array>
 #include <cstdint>
 
 namespace agm {
@@ -29,72 +31,43 @@ class AdaptiveGridAccessor {
   // The value at 'key'; unknown outside the map.
   [[nodiscard]] LogOdds logOdds(CellKey key) {
     if (!grid_->contains(key)) return LogOdds::unknown();
-    descendTo(grid_->local(key));
-    return value_;
+    return grid_->findAlong(path_, grid_->local(key));
   }
   [[nodiscard]] Occupancy occupancy(CellKey key) { return grid_->rules().classify(logOdds(key)); }
 
   // The last leaf found: its depth, and its minimum corner and side in finest cells.
-  [[nodiscard]] int leafDepth() const { return level_; }
-  [[nodiscard]] CellKey leafMinKey() const {
-    const CellKey root = grid_->rootMinKey();
-    const std::size_t level = static_cast<std::size_t>(level_);
-    return {static_cast<std::int32_t>(root.x + mins_[level].x),
-            static_cast<std::int32_t>(root.y + mins_[level].y)};
-  }
-  [[nodiscard]] std::int64_t leafCells() const { return cells_[static_cast<std::size_t>(level_)]; }
+  [[nodiscard]] int leafDepth() const { return path_.level; }
+  [[nodiscard]] CellKey leafMinKey() const { return grid_->pathMinKey(path_); }
+  [[nodiscard]] std::int64_t leafCells() const { return grid_->levelCells(path_.level); }
 
  private:
-  static constexpr int kSide = AdaptiveGrid<N>::kSide;
-  static constexpr std::size_t kLevels = AdaptiveGrid<N>::kMaxDepth + 1;
-
-  void descendTo(CellKey l) {
-    const int depth = grid_->depth();
-    if (level_ < 0 || cached_depth_ != depth) {
-      level_ = 0;
-      cached_depth_ = depth;
-      nodes_[0] = grid_->root_;
-      mins_[0] = CellKey{0, 0};
-      cells_[0] = grid_->rootCells();
-    } else if (holds(static_cast<std::size_t>(level_), l)) {
-      return;  // Same leaf as last time.
-    }
-    // Climb to the deepest cached ancestor whose square holds 'l'.
-    while (level_ > 0 && !holds(static_cast<std::size_t>(level_), l)) --level_;
-    for (;;) {
-      const std::size_t level = static_cast<std::size_t>(level_);
-      const Node node = nodes_[level];
-      if (node.isLeaf()) {
-        value_ = node.value();
-        return;
-      }
-      const std::int64_t cells = cells_[level] / kSide;
-      const int col = AdaptiveGrid<N>::childIndex(l.x - mins_[level].x, cells);
-      const int row = AdaptiveGrid<N>::childIndex(l.y - mins_[level].y, cells);
-      const int digit = row * kSide + col;
-      mins_[level + 1] = CellKey{static_cast<std::int32_t>(mins_[level].x + col * cells),
-                                 static_cast<std::int32_t>(mins_[level].y + row * cells)};
-      cells_[level + 1] = cells;
-      ++level_;
-      if (level_ == depth) {  // Finest cells are bare values in their own arena.
-        value_ = grid_->leaves_.at(node.block(), digit);
-        return;
-      }
-      nodes_[level + 1] = grid_->inners_.at(node.block(), digit);
-    }
-  }
-  [[nodiscard]] bool holds(std::size_t level, CellKey l) const {
-    return l.x >= mins_[level].x && l.y >= mins_[level].y && l.x - mins_[level].x < cells_[level] &&
-           l.y - mins_[level].y < cells_[level];
-  }
-
   const AdaptiveGrid<N>* grid_;
-  int level_ = -1;
-  int cached_depth_ = -1;
-  LogOdds value_;
-  std::array<Node, kLevels> nodes_{};     // Copies of the nodes on the cached path.
-  std::array<CellKey, kLevels> mins_{};   // Local to the root's corner.
-  std::array<std::int64_t, kLevels> cells_{};
+  typename AdaptiveGrid<N>::Path path_;
+};
+
+template <int N>
+class AdaptiveGridCursor {
+ public:
+  explicit AdaptiveGridCursor(AdaptiveGrid<N>& grid) : grid_(&grid) {}
+
+  [[nodiscard]] LogOdds logOdds(CellKey key) {
+    if (!grid_->contains(key)) return LogOdds::unknown();
+    return grid_->findAlong(path_, grid_->local(key));
+  }
+  [[nodiscard]] int leafDepth() const { return path_.level; }
+  [[nodiscard]] CellKey leafMinKey() const { return grid_->pathMinKey(path_); }
+  [[nodiscard]] std::int64_t leafCells() const { return grid_->levelCells(path_.level); }
+
+  // As AdaptiveGrid::updateContained(key, delta), from the remembered descent.
+  // Precondition: the grid contains 'key'.
+  bool update(CellKey key, LogOddsDelta delta) {
+    const OccupancyRules& rules = grid_->rules_;
+    return grid_->modifyAlong(path_, grid_->local(key), [&](LogOdds old) { return rules.apply(old, delta); });
+  }
+
+ private:
+  AdaptiveGrid<N>* grid_;
+  typename AdaptiveGrid<N>::Path path_;
 };
 
 }  // namespace agm

@@ -93,8 +93,10 @@ class UniformGrid {
 
   // Unknown outside the grid.
   [[nodiscard]] LogOdds logOdds(CellKey key) const {
-    return contains(key) ? decode(cells_[index(key)]) : LogOdds::unknown();
+    return contains(key) ? logOddsContained(key) : LogOdds::unknown();
   }
+  // As logOdds(key), without the bounds check. Precondition: contains(key).
+  [[nodiscard]] LogOdds logOddsContained(CellKey key) const { return decode(cells_[index(key)]); }
   [[nodiscard]] LogOdds logOdds(const Eigen::Vector2d& point) const {
     const auto key = lattice_.tryKeyAt(point);
     return key ? logOdds(*key) : LogOdds::unknown();
@@ -138,10 +140,12 @@ class UniformGrid {
   static float encode(LogOdds value) {
     return value.isUnknown() ? kUnknown : static_cast<float>(value.value());
   }
+  // Exact: the cell is a whole number of steps, and scaling by 2^10 is exact in a float.
   static LogOdds decode(float cell) {
     return std::isnan(cell) ? LogOdds::unknown()
-                            : LogOdds::fromSteps(static_cast<int>(std::lround(cell / LogOdds::kQuantum)));
+                            : LogOdds::fromStepsUnchecked(static_cast<LogOdds::Steps>(cell * kStepsPerUnit));
   }
+  static constexpr float kStepsPerUnit = static_cast<float>(1.0 / LogOdds::kQuantum);
 
   GridConfig config_;
   Lattice lattice_;
