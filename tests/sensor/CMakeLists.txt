@@ -1,7 +1,4 @@
-agm_add_test(test_ray_traversal SOURCES test_ray_traversal.cpp LIBS agm_sensor LABELS sensor)
-agm_add_test(test_cast_ray SOURCES test_cast_ray.cpp LIBS agm_sensor LABELS sensor)
-agm_add_test(test_paper_model SOURCES test_paper_model.cpp LIBS agm_sensor LABELS sensor)
-agm_add_test(test_beam_model SOURCES test_beam_model.cpp LIBS agm_sensor LABELS sensor)
-agm_add_test(test_cell_update_set SOURCES test_cell_update_set.cpp LIBS agm_sensor LABELS sensor)
-agm_add_test(test_scan_inserter SOURCES test_scan_inserter.cpp LIBS agm_sensor LABELS sensor)
-agm_add_test(test_pose2d SOURCES test_pose2d.cpp LIBS agm_sensor LABELS sensor)
+agm_add_test(test_sensor SOURCES
+  test_ray_traversal.cpp test_cast_ray.cpp test_paper_model.cpp test_beam_model.cpp
+  test_cell_update_set.cpp test_scan_marks.cpp test_scan_inserter.cpp test_pose2d.cpp
+  LIBS agm_sensor LABELS sensor)

@@ -126,8 +126,8 @@ Keys finestCellsOfTreeWalk(const AdaptiveGrid<N>& grid, Eigen::Vector2d from, Ei
   const RayParam ray(grid.lattice(), from, to);
   walkRay(grid, ray, [&](const RaySpan& span) {
     if (spans) ++*spans;
-    EXPECT_TRUE(span.containsKey(span.entry_key));
-    EXPECT_EQ(grid.logOdds(span.entry_key), span.value);
+    EXPECT_TRUE(span.containsKey(entryKey(ray, span)));
+    EXPECT_EQ(grid.logOdds(entryKey(ray, span)), span.value);
     walkFinestInside(ray, span, 1.0, [&](CellKey key, double, double, bool) {
       keys.push_back(key);
       return true;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -41,6 +42,54 @@ InsertStats mapRoom(Map& map, const test::Room& room, Model model = Model(), int
   InsertStats total;
   for (const Pose2D& pose : tour()) total += inserter.insertScan(map, pose, room.scan(pose, beams, 8.0));
   return total;
+}
+
+// BeamModel with its updates taken as not uniform: the inserter then gathers every update in a
+// hash set and applies the larger one per cell, the reference the marked path must match.
+struct GatheredBeamModel : BeamModel {
+  static constexpr bool kUniformDeltas = false;
+};
+
+template <class Map>
+void expectSameCells(const Map& a, const Map& b, const UniformGrid& domain) {
+  std::size_t differ = 0;
+  domain.forEachCell([&](CellKey key, LogOdds) { differ += a.logOdds(key) != b.logOdds(key); });
+  EXPECT_EQ(differ, 0u);
+}
+
+TEST(ScanInserter, MarkedInsertionEqualsGatheredInsertionOnEveryMap) {
+  const test::Room room = officeRoom();
+  const GridConfig config = roomConfig(0.05);
+  const UniformGrid domain(config);
+  UniformGrid flat(config), flat_ref(config);
+  AdaptiveGrid<9> tree(config), tree_ref(config);
+  AdaptiveGrid<4> quad(config), quad_ref(config);
+  const InsertStats marked = mapRoom(flat, room);
+  const InsertStats gathered = mapRoom(flat_ref, room, GatheredBeamModel());
+  EXPECT_EQ(marked.cell_updates, gathered.cell_updates);
+  EXPECT_EQ(marked.cells_updated, gathered.cells_updated);
+  expectSameCells(flat, flat_ref, domain);
+  mapRoom(tree, room);
+  mapRoom(tree_ref, room, GatheredBeamModel());
+  expectSameCells(tree, tree_ref, domain);
+  EXPECT_EQ(tree.nodeCount(), tree_ref.nodeCount());
+  mapRoom(quad, room);
+  mapRoom(quad_ref, room, GatheredBeamModel());
+  expectSameCells(quad, quad_ref, domain);
+}
+
+TEST(ScanInserter, TreeMemoryAsBuiltStaysNearItsCompactedSize) {
+  const test::Room room = officeRoom();
+  AdaptiveGrid<9> tree(roomConfig(0.05));
+  ScanInserter<BeamModel> inserter(BeamModel(), InsertOptions{8.0});
+  double worst = 1.0;
+  for (const Pose2D& pose : tour()) {
+    inserter.insertScan(tree, pose, room.scan(pose, 400, 8.0));
+    AdaptiveGrid<9> copy = tree;
+    copy.compact();
+    worst = std::max(worst, static_cast<double>(tree.memoryBytes()) / static_cast<double>(copy.memoryBytes()));
+  }
+  EXPECT_LE(worst, 1.25);
 }
 
 TEST(ScanInserter, TreeAgreesWithFlatGridOnAClosedRoom) {

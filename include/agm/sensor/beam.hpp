@@ -3,6 +3,7 @@
 //
 // An inverse sensor model is any class with
 //   static constexpr bool kFreeCellsOnlyLower;  // freeCell() never raises a cell's value
+//   static constexpr bool kUniformDeltas;       // optional: the same two deltas everywhere
 //   LogOddsDelta freeCell(const Beam&, const Eigen::Vector2d& cell_centre) const;
 //   LogOddsDelta hitCell(const Beam&, const Eigen::Vector2d& cell_centre) const;
 // freeCell() is asked for each cell the beam crosses before its end, hitCell() for the cell

@@ -13,6 +13,7 @@ namespace agm {
 class BeamModel {
  public:
   static constexpr bool kFreeCellsOnlyLower = true;
+  static constexpr bool kUniformDeltas = true;  // One hit and one miss for every cell.
 
   // 'hit_probability' must be in (0.5, 1) and 'miss_probability' in (0, 0.5).
   explicit BeamModel(double hit_probability = kDefaultHitProbability,

@@ -38,7 +38,7 @@ template <class Map>
   walkRay(map, ray, [&](const RaySpan& span) {
     const Occupancy kind = map.rules().classify(span.value);
     if (kind == Occupancy::Occupied || (options.unknown_is_occupied && kind == Occupancy::Unknown)) {
-      hit = RayHit{span.entry_key, span.t_enter * max_range, ray.from() + span.t_enter * ray.delta()};
+      hit = RayHit{entryKey(ray, span), span.t_enter * max_range, ray.from() + span.t_enter * ray.delta()};
       return false;
     }
     return true;

@@ -38,6 +38,10 @@ class RayParam {
     for (int axis = 0; axis < 2; ++axis) {
       step_[axis] = delta_[axis] > 0.0 ? 1 : (delta_[axis] < 0.0 ? -1 : 0);
       inverse_[axis] = step_[axis] != 0 ? 1.0 / delta_[axis] : 0.0;
+      // timeAt() without a branch: a parallel axis never crosses a line.
+      time_base_[axis] = step_[axis] != 0 ? (origin_[axis] - from_[axis]) * inverse_[axis] : kNever;
+      time_scale_[axis] = step_[axis] != 0 ? resolution_ * inverse_[axis] : 0.0;
+      exit_offset_[axis] = step_[axis] > 0 ? 1 : 0;
     }
   }
 
@@ -51,8 +55,12 @@ class RayParam {
 
   // The time the segment crosses lattice line 'line' of 'axis' (kNever if parallel to it).
   [[nodiscard]] double timeAt(int axis, std::int64_t line) const {
-    if (step_[axis] == 0) return kNever;
-    return (origin_[axis] + static_cast<double>(line) * resolution_ - from_[axis]) * inverse_[axis];
+    return timeAtLine(axis, static_cast<double>(line));
+  }
+  // The same, for a line index held as a double (exact below 2^53): the cell walks keep their
+  // next lines that way, saving a conversion a step, and get bit-identical times.
+  [[nodiscard]] double timeAtLine(int axis, double line) const {
+    return time_base_[axis] + line * time_scale_[axis];
   }
 
   // The line a walk in cell 'index' crosses next along 'axis'.
@@ -62,8 +70,7 @@ class RayParam {
   // The time a walk leaves the square of 'cells' cells whose minimum cell index is 'min', along
   // 'axis'.
   [[nodiscard]] double exitTime(int axis, std::int64_t min, std::int64_t cells) const {
-    if (step_[axis] == 0) return kNever;
-    return timeAt(axis, step_[axis] > 0 ? min + cells : min);
+    return timeAt(axis, min + cells * exit_offset_[axis]);
   }
 
   // The cell index along 'axis' at time 't': the start index moved once per line crossed at a
@@ -114,6 +121,9 @@ class RayParam {
   bool valid_ = false;
   int step_[2] = {0, 0};
   double inverse_[2] = {0.0, 0.0};
+  double time_base_[2] = {kNever, kNever};
+  double time_scale_[2] = {0.0, 0.0};
+  std::int64_t exit_offset_[2] = {0, 0};
 };
 
 }  // namespace agm

@@ -4,9 +4,11 @@
 // - forEachCellOnRay(lattice, from, to, visit): every finest cell, unbounded (Amanatides-Woo).
 // - walkRay(UniformGrid, ...): the finest cells inside the grid.
 // - walkRay(AdaptiveGrid<N>, ...): the tree's leaves at their own size, so a ray through a
-//   free leaf of 9 x 9 cells costs one step, not nine. It is a parametric walk: each step finds
-//   the leaf of the current cell, leaves it through the first of its sides the ray crosses,
-//   and computes the next cell from ray_param.hpp's crossing times, never by a lookup per cell.
+//   free leaf of 9 x 9 cells costs one step, not nine. It walks the tree top down with a
+//   descent stack: inside a node it steps from child to child with the Amanatides-Woo rule at
+//   the children's size, descends into an inner child at the grandchild the ray enters, and
+//   climbs when the ray leaves a node, carrying the step to the parent. No step searches the
+//   tree from the root, and every crossing time comes from ray_param.hpp's one formula.
 // - walkFinestInside(...): the finest cells of one leaf along the ray, the same cells the flat
 //   walk would visit there.
 // Visitors return true to go on and false to stop. Rays starting or ending outside a map are
@@ -28,7 +30,6 @@ struct RaySpan {
   LogOdds value;            // Its value.
   double t_enter = 0.0;     // Segment parameter where the ray enters (or starts in) the leaf ...
   double t_exit = 0.0;      // ... and leaves it (or ends in it), in [0, 1].
-  CellKey entry_key;        // The finest cell the ray is in at t_enter.
   bool ends_inside = false; // True for the last span of a walk that reached the segment's end.
 
   [[nodiscard]] bool containsKey(CellKey key) const {
@@ -39,19 +40,70 @@ struct RaySpan {
 
 namespace detail {
 
-// Leaves the square [min, min + cells)^2 at the first line the ray crosses, moving 'key' to the
-// cell the ray enters next. Returns the time of that crossing.
-inline double leaveSquare(const RayParam& ray, CellKey min, std::int64_t cells, CellKey& key) {
+#if defined(__GNUC__)
+#define AGM_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define AGM_ALWAYS_INLINE inline
+#endif
+
+// The one-cell step of every walk: leaves the cell 'key' at the first line the ray crosses.
+AGM_ALWAYS_INLINE double leaveCell(const RayParam& ray, CellKey& key) {
+  const double tx = ray.exitTime(0, key.x, 1);
+  const double ty = ray.exitTime(1, key.y, 1);
+  const double t = std::min(tx, ty);
+  // The axis that does not exit has its next line later than t, so it stays (what indexAt()
+  // would answer, without asking it): the Amanatides-Woo step.
+  if (tx <= t) key.x += ray.step(0);
+  if (ty <= t) key.y += ray.step(1);
+  return t;
+}
+
+// The one-cell walk's state: the cell, and the next line the ray crosses on each axis (as a
+// double, see RayParam::timeAtLine). step() is leaveCell() without converting an index a step.
+class CellStepper {
+ public:
+  CellStepper(const RayParam& ray, CellKey key)
+      : ray_(&ray), key_(key),
+        line_x_(static_cast<double>(ray.nextLine(0, key.x))),
+        line_y_(static_cast<double>(ray.nextLine(1, key.y))),
+        step_x_(ray.step(0)), step_y_(ray.step(1)), line_step_x_(step_x_), line_step_y_(step_y_) {}
+
+  [[nodiscard]] CellKey key() const { return key_; }
+  // Moves to the next cell; returns the time the ray leaves the current one.
+  AGM_ALWAYS_INLINE double step() {
+    const double tx = ray_->timeAtLine(0, line_x_);
+    const double ty = ray_->timeAtLine(1, line_y_);
+    const double t = std::min(tx, ty);
+    if (tx <= t) {
+      key_.x += step_x_;
+      line_x_ += line_step_x_;
+    }
+    if (ty <= t) {
+      key_.y += step_y_;
+      line_y_ += line_step_y_;
+    }
+    return t;
+  }
+
+ private:
+  const RayParam* ray_;
+  CellKey key_;
+  double line_x_, line_y_;
+  int step_x_, step_y_;
+  double line_step_x_, line_step_y_;
+};
+
+// Leaves the square [min, min + cells)^2 at the first line the ray crosses, moving 'key' (on
+// entry: a cell the walk has reached in the square) to the cell the ray enters next. Returns
+// the time of that crossing.
+AGM_ALWAYS_INLINE double leaveSquare(const RayParam& ray, CellKey min, std::int64_t cells, CellKey& key) {
   const double tx = ray.exitTime(0, min.x, cells);
   const double ty = ray.exitTime(1, min.y, cells);
   const double t = std::min(tx, ty);
   if (t == RayParam::kNever) return t;
   if (cells == 1) {
-    // One cell: the axis that does not exit has its next line later than t, so it stays
-    // (what indexAt() would answer, without asking it): the Amanatides-Woo step.
-    if (tx <= t) key.x += ray.step(0);
-    if (ty <= t) key.y += ray.step(1);
-    return t;
+    key = min;
+    return leaveCell(ray, key);
   }
   const std::int64_t x = tx <= t ? (ray.step(0) > 0 ? min.x + cells : std::int64_t{min.x} - 1)
                                  : ray.indexAt(0, t, key.x);
@@ -63,6 +115,25 @@ inline double leaveSquare(const RayParam& ray, CellKey min, std::int64_t cells, 
 
 }  // namespace detail
 
+namespace detail {
+// A cell of 'span' the walk has reached by t_enter, as RayParam::indexAt() wants its hint: the
+// corner the ray enters from (on an axis the ray does not move along, the start's index).
+inline CellKey nearCorner(const RayParam& ray, const RaySpan& span) {
+  auto axis = [&](int a, std::int32_t min, std::int32_t start) {
+    const int step = ray.step(a);
+    return step == 0 ? start : step > 0 ? min : static_cast<std::int32_t>(min + span.cells - 1);
+  };
+  return {axis(0, span.min_key.x, ray.startKey().x), axis(1, span.min_key.y, ray.startKey().y)};
+}
+}  // namespace detail
+
+// The finest cell of 'span' the ray is in at span.t_enter (computed, not stored: a walk through
+// free space never needs it).
+inline CellKey entryKey(const RayParam& ray, const RaySpan& span) {
+  if (span.cells == 1) return span.min_key;
+  return ray.keyAt(span.t_enter, detail::nearCorner(ray, span));
+}
+
 // Calls visit(CellKey, t_enter, t_exit) for every finest cell of 'lattice' that the segment
 // from -> to touches, in order. Nothing is visited when an end is not finite.
 template <class Visit>
@@ -70,12 +141,11 @@ void forEachCellOnRay(const Lattice& lattice, const Eigen::Vector2d& from, const
                       Visit&& visit) {
   const RayParam ray(lattice, from, to);
   if (!ray.valid() || !lattice.tryKeyAt(to)) return;
-  CellKey key = ray.startKey();
+  detail::CellStepper stepper(ray, ray.startKey());
   for (double t = 0.0;;) {
-    CellKey next = key;
-    const double t_exit = detail::leaveSquare(ray, key, 1, next);
+    const CellKey key = stepper.key();
+    const double t_exit = stepper.step();
     if (!visit(key, t, std::min(t_exit, 1.0)) || t_exit > 1.0) return;
-    key = next;
     t = t_exit;
   }
 }
@@ -85,14 +155,13 @@ void forEachCellOnRay(const Lattice& lattice, const Eigen::Vector2d& from, const
 // cell that holds the point at 't_end'). Returns false if visit stopped.
 template <class Visit>
 bool walkFinestInside(const RayParam& ray, const RaySpan& span, double t_end, Visit&& visit) {
-  CellKey key = span.entry_key;
-  for (double t = span.t_enter; span.containsKey(key);) {
-    CellKey next = key;
-    const double t_exit = detail::leaveSquare(ray, key, 1, next);
+  detail::CellStepper stepper(ray, entryKey(ray, span));
+  for (double t = span.t_enter; span.containsKey(stepper.key());) {
+    const CellKey key = stepper.key();
+    const double t_exit = stepper.step();
     const bool last = t_exit > t_end;
     if (!visit(key, t, std::min(t_exit, t_end), last)) return false;
     if (last) return true;
-    key = next;
     t = t_exit;
   }
   return true;
@@ -105,55 +174,136 @@ void walkRay(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
   const auto clipped = ray.clip(grid.bounds());
   if (!clipped) return;
   const auto [t0, t1] = *clipped;
-  CellKey key = ray.keyAt(t0, ray.startKey());
+  detail::CellStepper stepper(ray, ray.keyAt(t0, ray.startKey()));
   bool entered = false;
   for (double t = t0;;) {
-    CellKey next = key;
-    const double t_exit = detail::leaveSquare(ray, key, 1, next);
+    const CellKey key = stepper.key();
+    const double t_exit = stepper.step();
     if (grid.contains(key)) {
       entered = true;
-      RaySpan span{key, 1, grid.logOdds(key), t, std::min(t_exit, t1), key, t_exit > t1 && t1 >= 1.0};
+      RaySpan span{key, 1, grid.logOddsContained(key), t, std::min(t_exit, t1), t_exit > t1 && t1 >= 1.0};
       if (!visit(span)) return;
     } else if (entered) {
       return;  // Rounding took the walk out of the grid at its border.
     }
     if (t_exit > t1) return;
-    key = next;
     t = t_exit;
   }
 }
 
+namespace detail {
+// The child (0..k-1) of a square of k children of side 'child_cells' starting at line 'min'
+// that the ray is in at time 't' along 'axis', when it entered the square at 't' or before:
+// the count of the square's inner lines crossed by then (RayParam::indexAt's rule, at the
+// children's size).
+template <int kSide>
+AGM_ALWAYS_INLINE int childAt(const RayParam& ray, int axis, double t, std::int64_t min, std::int64_t child_cells) {
+  const int step = ray.step(axis);
+  if (step == 0) {
+    const std::int64_t offset = (axis == 0 ? ray.startKey().x : ray.startKey().y) - min;
+    return static_cast<int>(std::clamp<std::int64_t>(offset / child_cells, 0, kSide - 1));
+  }
+  int crossed = 0;
+  for (int j = 1; j < kSide; ++j) crossed += ray.timeAt(axis, min + j * child_cells) <= t;
+  return step > 0 ? crossed : kSide - 1 - crossed;
+}
+}  // namespace detail
+
 // Calls visit(const RaySpan&) for each leaf of 'grid' the segment touches, in order.
+//
+// The visitor may update the grid (the scan inserter does, through a cursor, in the leaf it is
+// given): a leaf it splits is walked on as the square it was; when an update merges blocks
+// (the grid's structure epoch moves), the walk finds its place again from the root.
 template <int N, class Visit>
 void walkRay(const AdaptiveGrid<N>& grid, const RayParam& ray, Visit&& visit) {
+  constexpr int k = AdaptiveGrid<N>::kSide;
   if (!ray.valid()) return;
   const auto clipped = ray.clip(grid.bounds());
   if (!clipped) return;
   const auto [t0, t1] = *clipped;
-  auto accessor = grid.accessor();
   CellKey key = ray.keyAt(t0, ray.startKey());
-  bool entered = false;
-  for (double t = t0;;) {
-    if (!grid.contains(key)) {
-      if (entered) return;
-      // Rounding put the clipped start just outside: step to the next cell.
-      CellKey next = key;
-      const double t_exit = detail::leaveSquare(ray, key, 1, next);
-      if (t_exit > t1) return;
-      key = next;
-      t = t_exit;
+  double t = t0;
+  // Rounding may put the clipped start just outside: step to the next cell.
+  while (!grid.contains(key)) {
+    const double t_exit = detail::leaveCell(ray, key);
+    if (t_exit > t1) return;
+    t = t_exit;
+  }
+
+  struct Frame {
+    Node node;    // An inner node on the way down ...
+    CellKey min;  // ... its square's minimum cell ...
+    int cx, cy;   // ... and the child the ray is in.
+  };
+  std::array<Frame, AdaptiveGrid<N>::kMaxDepth + 1> stack;
+  int level = 0;
+  // Fills the stack from the root down to the leaf holding 'at'. False when the root is a leaf.
+  auto descendFromRoot = [&](CellKey at) {
+    Node node = grid.rootNode();
+    CellKey min = grid.rootMinKey();
+    for (level = 0; node.isInner(); ++level) {
+      const std::int64_t c = grid.levelCells(level + 1);
+      const int cx = AdaptiveGrid<N>::childIndex(std::int64_t{at.x} - min.x, c);
+      const int cy = AdaptiveGrid<N>::childIndex(std::int64_t{at.y} - min.y, c);
+      stack[static_cast<std::size_t>(level)] = Frame{node, min, cx, cy};
+      const Node child = grid.childOf(node, level, cy * k + cx);
+      if (child.isLeaf()) return true;
+      min = CellKey{static_cast<std::int32_t>(min.x + cx * c), static_cast<std::int32_t>(min.y + cy * c)};
+      node = child;
+    }
+    return false;
+  };
+  // The whole map is one leaf: one span.
+  auto visitRoot = [&] {
+    const CellKey min = grid.rootMinKey();
+    const std::int64_t c = grid.rootCells();
+    CellKey next = key;
+    const double t_exit = detail::leaveSquare(ray, min, c, next);
+    visit(RaySpan{min, c, grid.rootNode().value(), t, std::min(t_exit, t1), t_exit > t1 && t1 >= 1.0});
+  };
+  if (!descendFromRoot(key)) return visitRoot();
+
+  const int sx = ray.step(0), sy = ray.step(1);
+  for (;;) {
+    const Frame& frame = stack[static_cast<std::size_t>(level)];
+    const std::int64_t c = grid.levelCells(level + 1);
+    const CellKey min{static_cast<std::int32_t>(frame.min.x + frame.cx * c),
+                      static_cast<std::int32_t>(frame.min.y + frame.cy * c)};
+    const Node child = grid.childOf(frame.node, level, frame.cy * k + frame.cx);
+    if (child.isInner()) {
+      const std::int64_t g = c / k;
+      stack[static_cast<std::size_t>(level + 1)] =
+          Frame{child, min, detail::childAt<k>(ray, 0, t, min.x, g), detail::childAt<k>(ray, 1, t, min.y, g)};
+      ++level;
       continue;
     }
-    entered = true;
-    const LogOdds value = accessor.logOdds(key);
-    const CellKey min = accessor.leafMinKey();
-    const std::int64_t cells = accessor.leafCells();
-    CellKey next = key;
-    const double t_exit = detail::leaveSquare(ray, min, cells, next);
-    RaySpan span{min, cells, value, t, std::min(t_exit, t1), key, t_exit > t1 && t1 >= 1.0};
+    const double tx = ray.exitTime(0, min.x, c);
+    const double ty = ray.exitTime(1, min.y, c);
+    const double t_exit = std::min(tx, ty);
+    const std::uint64_t epoch = grid.structureEpoch();
+    const RaySpan span{min, c, child.value(), t, std::min(t_exit, t1), t_exit > t1 && t1 >= 1.0};
     if (!visit(span) || t_exit > t1) return;
-    key = next;
+    if (grid.structureEpoch() != epoch) {
+      // A merge may have released blocks on the stack: find the next leaf from the root.
+      key = detail::nearCorner(ray, span);
+      t = detail::leaveSquare(ray, min, c, key);
+      if (!grid.contains(key)) return;
+      if (!descendFromRoot(key)) return visitRoot();
+      continue;
+    }
     t = t_exit;
+    // Step to the next child; a step out of a node's square is the parent's step.
+    int dx = tx <= t_exit ? sx : 0;
+    int dy = ty <= t_exit ? sy : 0;
+    for (;;) {
+      Frame& f = stack[static_cast<std::size_t>(level)];
+      f.cx += dx;
+      f.cy += dy;
+      dx = f.cx < 0 ? -1 : (f.cx >= k ? 1 : 0);
+      dy = f.cy < 0 ? -1 : (f.cy >= k ? 1 : 0);
+      if (dx == 0 && dy == 0) break;
+      if (--level < 0) return;  // The ray left the root.
+    }
   }
 }
 

@@ -4,11 +4,15 @@
 // is a template over the model and its functions over the map, so AdaptiveGrid<9>,
 // AdaptiveGrid<4> and UniformGrid take the same scans through the same code.
 //
-// Per scan, each cell changes at most once: the updates of all beams are gathered first
-// (a hit beats a miss in the same cell), then applied, each from the cell's value before the
-// scan. On a tree, the rays walk leaves at their own size; a leaf the model can only lower
-// and that is already clamped at the minimum is skipped whole, which is where the tree saves
-// the most work in open space.
+// Per scan, each cell changes at most once, from its value before the scan, and a hit beats a
+// miss in the same cell. With a model whose updates are the same for every cell (BeamModel),
+// that is Cartographer's order: the hits are applied first, then each ray's misses as the ray
+// is walked, a cell at a time, skipping cells the scan already marked (ScanMarks); on a tree
+// the walk and the updates share one cursor, so each step starts from the last leaf's
+// ancestors, not from the root. Other models (PaperModel) gather the scan's updates in a hash
+// set first (the larger update wins), then apply them. On a tree, rays walk leaves at their
+// own size; a leaf the model can only lower and that is already clamped at the minimum is
+// skipped whole, which is where the tree saves the most work in open space.
 
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/error.hpp"
@@ -19,6 +23,7 @@
 #include "agm/sensor/laser_scan.hpp"
 #include "agm/sensor/pose2d.hpp"
 #include "agm/sensor/ray_traversal.hpp"
+#include "agm/sensor/scan_marks.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -67,6 +72,21 @@ template <class Map>
 std::uint64_t mergesOf(const Map& map) {
   if constexpr (std::is_same_v<Map, UniformGrid>) { (void)map; return 0; } else { return map.mergeCount(); }
 }
+
+// Whether 'Model' declares kUniformDeltas = true: freeCell() and hitCell() the same for every
+// beam and cell (so "the larger update wins" is "a hit wins"). Models that do not say are
+// taken as not uniform.
+template <class Model, class = void>
+struct UniformDeltas : std::false_type {};
+template <class Model>
+struct UniformDeltas<Model, std::void_t<decltype(Model::kUniformDeltas)>>
+    : std::bool_constant<Model::kUniformDeltas> {};
+
+// Updates a flat grid's cells; the tree's counterpart is AdaptiveGridCursor.
+struct UniformGridWriter {
+  UniformGrid* grid;
+  bool update(CellKey key, LogOddsDelta delta) { return grid->updateContained(key, delta); }
+};
 }  // namespace detail
 
 template <class Model = BeamModel>
@@ -102,11 +122,11 @@ class ScanInserter {
     const Pose2D sensor = pose.compose(scan.mounting);
     InsertStats stats;
     stats.beams = scan.size();
+    beams_.clear();
     Beam beam;
     beam.origin = sensor.position();
     beam.range_min = scan.range_min;
     beam.angular_width = std::abs(scan.angle_increment);
-    begin(map);
     for (std::size_t i = 0; i < scan.size(); ++i) {
       const double reading = scan.ranges[i];
       if (std::isnan(reading) || reading < 0.0) { ++stats.skipped_invalid; continue; }
@@ -120,9 +140,9 @@ class ScanInserter {
       }
       beam.bearing = sensor.theta + scan.angle(i);
       beam.end = beam.origin + beam.range * Eigen::Vector2d(std::cos(beam.bearing), std::sin(beam.bearing));
-      if (gather(map, beam)) ++stats.beams_used; else ++stats.skipped_outside;
+      beams_.push_back(beam);
     }
-    finish(map, stats);
+    insertBeams(map, stats);
     return stats;
   }
 
@@ -133,10 +153,8 @@ class ScanInserter {
     requireFinite(end, "end");
     InsertStats stats;
     stats.beams = 1;
-    begin(map);
-    const Beam beam = rayBeam(origin, end, hit);
-    if (gather(map, beam)) ++stats.beams_used; else ++stats.skipped_outside;
-    finish(map, stats);
+    beams_.assign(1, rayBeam(origin, end, hit));
+    insertBeams(map, stats);
     return stats;
   }
 
@@ -148,12 +166,12 @@ class ScanInserter {
     requireFinite(origin, "origin");
     InsertStats stats;
     stats.beams = points.size();
-    begin(map);
+    beams_.clear();
     for (const Eigen::Vector2d& point : points) {
       if (!std::isfinite(point.x()) || !std::isfinite(point.y())) { ++stats.skipped_invalid; continue; }
-      if (gather(map, rayBeam(origin, point, true))) ++stats.beams_used; else ++stats.skipped_outside;
+      beams_.push_back(rayBeam(origin, point, true));
     }
-    finish(map, stats);
+    insertBeams(map, stats);
     return stats;
   }
 
@@ -173,30 +191,164 @@ class ScanInserter {
     return beam;
   }
 
+  // The beam and the finest cells of its ends, once the map holds them.
+  struct PlacedBeam {
+    Beam beam;
+    CellKey from;
+    CellKey to;
+  };
+
+  // Inserts beams_ as one scan.
   template <class Map>
-  void begin(const Map& map) {
-    updates_.clear();
-    splits_before_ = detail::splitsOf(map);
-    merges_before_ = detail::mergesOf(map);
+  void insertBeams(Map& map, InsertStats& stats) {
+    const std::uint64_t splits_before = detail::splitsOf(map);
+    const std::uint64_t merges_before = detail::mergesOf(map);
+    place(map, stats);
+    constexpr bool kMarkable = detail::UniformDeltas<Model>::value && Model::kFreeCellsOnlyLower;
+    if (!placed_.empty()) {
+      if constexpr (kMarkable) {
+        if (resetMarks(map)) {
+          insertMarked(map, stats);
+        } else {
+          insertGathered(map, stats);
+        }
+      } else {
+        insertGathered(map, stats);
+      }
+    }
+    stats.leaves_split += detail::splitsOf(map) - splits_before;
+    stats.leaves_merged += detail::mergesOf(map) - merges_before;
+    if constexpr (!std::is_same_v<Map, UniformGrid>) map.reclaim();
   }
 
-  // Records the beam's updates. Returns false (recording nothing) when the map cannot hold
-  // the beam's origin and end: a tree that may not grow that far. A flat grid takes the part
-  // of the beam inside it.
+  // Fills placed_ with the beams whose ends the map holds (growing a tree once for the scan's
+  // box when it can, else beam by beam); counts the others as outside. A flat grid takes the
+  // part of a beam inside it.
   template <class Map>
-  bool gather(Map& map, const Beam& beam) {
-    const auto from = map.lattice().tryKeyAt(beam.origin);
-    const auto to = map.lattice().tryKeyAt(beam.end);
-    if (!from || !to) return false;
+  void place(Map& map, InsertStats& stats) {
+    placed_.clear();
+    const Lattice& lattice = map.lattice();
+    bool all_inside = false;
     if constexpr (!std::is_same_v<Map, UniformGrid>) {
-      if (!map.tryGrowToContain(*from) || !map.tryGrowToContain(*to)) return false;
+      Eigen::AlignedBox2d box;
+      for (const Beam& beam : beams_) {
+        box.extend(beam.origin);
+        box.extend(beam.end);
+      }
+      const auto lo = lattice.tryKeyAt(box.min());
+      const auto hi = lattice.tryKeyAt(box.max());
+      all_inside = !beams_.empty() && lo && hi && map.tryGrowToContain(*lo) && map.tryGrowToContain(*hi);
     }
+    for (const Beam& beam : beams_) {
+      const auto from = lattice.tryKeyAt(beam.origin);
+      const auto to = lattice.tryKeyAt(beam.end);
+      bool held = from && to;
+      if constexpr (!std::is_same_v<Map, UniformGrid>) {
+        held = held && (all_inside || (map.tryGrowToContain(*from) && map.tryGrowToContain(*to)));
+      }
+      if (!held) {
+        ++stats.skipped_outside;
+        continue;
+      }
+      ++stats.beams_used;
+      placed_.push_back({beam, *from, *to});
+    }
+  }
+
+  // Sets the marks' window to the placed beams' box (one cell more on each side, where a walk
+  // ending on a cell boundary may finish), clipped to the map. False when it is too large.
+  template <class Map>
+  bool resetMarks(const Map& map) {
+    CellKey lo = placed_.front().from, hi = lo;
+    for (const PlacedBeam& placed : placed_) {
+      for (const CellKey key : {placed.from, placed.to}) {
+        lo = {std::min(lo.x, key.x), std::min(lo.y, key.y)};
+        hi = {std::max(hi.x, key.x), std::max(hi.y, key.y)};
+      }
+    }
+    CellKey map_lo, map_hi;
+    if constexpr (std::is_same_v<Map, UniformGrid>) {
+      map_lo = {0, 0};
+      map_hi = {map.width() - 1, map.height() - 1};
+    } else {
+      map_lo = map.rootMinKey();
+      map_hi = {static_cast<std::int32_t>(map_lo.x + map.rootCells() - 1),
+                static_cast<std::int32_t>(map_lo.y + map.rootCells() - 1)};
+    }
+    auto widen = [](std::int32_t v, int by, std::int32_t limit, bool up) {
+      const std::int64_t w = std::int64_t{v} + (up ? by : -by);
+      return static_cast<std::int32_t>(up ? std::min<std::int64_t>(w, limit) : std::max<std::int64_t>(w, limit));
+    };
+    lo = {widen(lo.x, 1, map_lo.x, false), widen(lo.y, 1, map_lo.y, false)};
+    hi = {widen(hi.x, 1, map_hi.x, true), widen(hi.y, 1, map_hi.y, true)};
+    return marks_.reset(lo, hi);
+  }
+
+  // Hits first, then each ray's misses as it is walked, each cell once (see the file comment).
+  template <class Map>
+  void insertMarked(Map& map, InsertStats& stats) {
+    auto writer = [&map] {
+      if constexpr (std::is_same_v<Map, UniformGrid>) return detail::UniformGridWriter{&map}; else return map.cursor();
+    }();
+    const Lattice& lattice = map.lattice();
+    const Eigen::Vector2d centre_unused = Eigen::Vector2d::Zero();
+    const LogOdds floor = map.rules().clampMin();
+    auto apply = [&](CellKey key, LogOddsDelta delta) {
+      if (!marks_.mark(key)) return;
+      ++stats.cell_updates;
+      if (writer.update(key, delta)) ++stats.cells_updated;
+    };
+    for (const PlacedBeam& placed : placed_) {
+      if (placed.beam.has_return && map.contains(placed.to)) {
+        apply(placed.to, model_.hitCell(placed.beam, centre_unused));
+      }
+    }
+    for (const PlacedBeam& placed : placed_) {
+      const LogOddsDelta miss = model_.freeCell(placed.beam, centre_unused);
+      const RayParam ray(lattice, placed.beam.origin, placed.beam.end);
+      auto visit = [&](const RaySpan& span) {
+        ++stats.ray_steps;
+        // A miss cannot lower a cell clamped at the minimum; a cell this scan hit is no longer
+        // at the minimum, so it is never inside such a span.
+        if (span.value == floor) return true;
+        if (span.cells == 1) {
+          apply(span.min_key, miss);
+          return true;
+        }
+        walkFinestInside(ray, span, 1.0, [&](CellKey key, double, double, bool) {
+          ++stats.ray_steps;
+          apply(key, miss);
+          return true;
+        });
+        return true;
+      };
+      walkRay(map, ray, visit);
+    }
+  }
+
+  // Gathers every beam's updates (the larger wins in a cell), then applies them.
+  template <class Map>
+  void insertGathered(Map& map, InsertStats& stats) {
+    updates_.clear();
+    for (const PlacedBeam& placed : placed_) gather(map, placed, stats);
+    // Every key came from a walk inside the map (grown to hold the beams' ends).
+    for (const CellUpdateSet::Entry& entry : updates_.entries()) {
+      if (map.updateContained(entry.key, entry.delta)) ++stats.cells_updated;
+    }
+    stats.cell_updates += updates_.size();
+    updates_.clear();
+  }
+
+  // Records one beam's updates.
+  template <class Map>
+  void gather(const Map& map, const PlacedBeam& placed, InsertStats& stats) {
+    const Beam& beam = placed.beam;
     const Lattice& lattice = map.lattice();
     const LogOdds floor = map.rules().clampMin();
     const RayParam ray(lattice, beam.origin, beam.end);
     // The hit goes to the cell that holds the end point, as Lattice::keyAt() says; when the
     // end lies on a cell boundary, the walk may end in the neighbour, which then gets a miss.
-    const CellKey end_key = *to;
+    const CellKey end_key = placed.to;
     bool hit_recorded = false;
     auto record = [&](CellKey key, bool last) {
       const Eigen::Vector2d centre = lattice.centreOf(key);
@@ -205,7 +357,7 @@ class ScanInserter {
       updates_.add(key, hit ? model_.hitCell(beam, centre) : model_.freeCell(beam, centre));
     };
     walkRay(map, ray, [&](const RaySpan& span) {
-      ++ray_steps_;
+      ++stats.ray_steps;
       if (span.cells == 1) {
         // A miss on a cell clamped at the minimum changes nothing; a hit is always recorded,
         // so that it still beats another beam's miss.
@@ -220,7 +372,7 @@ class ScanInserter {
         return true;  // Every cell here is free and clamped: the beam changes nothing.
       }
       walkFinestInside(ray, span, 1.0, [&](CellKey key, double, double, bool last) {
-        ++ray_steps_;
+        ++stats.ray_steps;
         record(key, last && span.ends_inside);
         return true;
       });
@@ -229,29 +381,15 @@ class ScanInserter {
     if (beam.has_return && !hit_recorded && map.contains(end_key)) {
       updates_.add(end_key, model_.hitCell(beam, lattice.centreOf(end_key)));
     }
-    return true;
-  }
-
-  template <class Map>
-  void finish(Map& map, InsertStats& stats) {
-    // Every key came from a walk inside the map (grown to hold the beams' ends).
-    for (const CellUpdateSet::Entry& entry : updates_.entries()) {
-      if (map.updateContained(entry.key, entry.delta)) ++stats.cells_updated;
-    }
-    stats.cell_updates += updates_.size();
-    stats.ray_steps += ray_steps_;
-    ray_steps_ = 0;
-    stats.leaves_split += detail::splitsOf(map) - splits_before_;
-    stats.leaves_merged += detail::mergesOf(map) - merges_before_;
-    updates_.clear();
   }
 
   Model model_;
   InsertOptions options_;
+  // Buffers reused from scan to scan.
+  std::vector<Beam> beams_;
+  std::vector<PlacedBeam> placed_;
+  ScanMarks marks_;
   CellUpdateSet updates_;
-  std::uint64_t splits_before_ = 0;
-  std::uint64_t merges_before_ = 0;
-  std::size_t ray_steps_ = 0;
 };
 
 // One-call forms for a single scan; keep a ScanInserter to reuse its buffers across scans.
