@@ -14,14 +14,38 @@ void setCommonCounters(benchmark::State& state, const Dataset& data) {
   state.counters["scans"] = static_cast<double>(data.records.size());
 }
 
+// The honest baseline (textbook_grid.hpp). Its cell steps are counted as UniformGrid's walk
+// counts them (the same cells), so ns_per_cell_step compares like with like.
+void insertTextbook(benchmark::State& state, const std::string& name, double resolution) {
+  const Dataset& data = dataset(name);
+  for (auto _ : state) {
+    TextbookGrid map = makeTextbook(data, resolution);
+    insertAll(map, data);
+    benchmark::DoNotOptimize(map.logOdds(0, 0));
+  }
+  setCommonCounters(state, data);
+  UniformGrid counted(data.config(resolution));
+  const InsertStats stats = insertAll(counted, data);
+  state.counters["cell_steps"] = static_cast<double>(stats.ray_steps);
+  state.counters["s_per_cell_step"] = benchmark::Counter(
+      static_cast<double>(stats.ray_steps), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["memory_bytes"] = static_cast<double>(counted.cellCount() * sizeof(float));
+  state.counters["mark_bytes"] = static_cast<double>(counted.cellCount());
+}
+
 void insertUniform(benchmark::State& state, const std::string& name, double resolution) {
   const Dataset& data = dataset(name);
   const GridConfig config = data.config(resolution);
+  InsertStats stats;
   for (auto _ : state) {
     UniformGrid map(config);
-    benchmark::DoNotOptimize(insertAll(map, data));
+    stats = insertAll(map, data);
+    benchmark::DoNotOptimize(stats);
   }
   setCommonCounters(state, data);
+  state.counters["cell_steps"] = static_cast<double>(stats.ray_steps);
+  state.counters["s_per_cell_step"] = benchmark::Counter(
+      static_cast<double>(stats.ray_steps), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   const UniformGrid& map = builtUniform(name, resolution);
   state.counters["resolution_m"] = map.resolution();
   state.counters["memory_bytes"] = static_cast<double>(map.memoryBytes());
@@ -35,15 +59,24 @@ template <int N>
 void insertTree(benchmark::State& state, const std::string& name, double resolution) {
   const Dataset& data = dataset(name);
   const GridConfig config = data.config(resolution);
+  std::size_t as_built = 0;
+  InsertStats stats;
   for (auto _ : state) {
     AdaptiveGrid<N> map(config);
-    benchmark::DoNotOptimize(insertAll(map, data));
+    stats = insertAll(map, data);
+    as_built = map.memoryBytes();
+    benchmark::DoNotOptimize(stats);
   }
   setCommonCounters(state, data);
-  const AdaptiveGrid<N>& map = builtTree<N>(name, resolution);
+  state.counters["ray_steps"] = static_cast<double>(stats.ray_steps);
+  state.counters["cell_updates"] = static_cast<double>(stats.cell_updates);
+  state.counters["cells_changed"] = static_cast<double>(stats.cells_updated);
+  state.counters["leaves_split"] = static_cast<double>(stats.leaves_split);
+  const AdaptiveGrid<N>& map = builtTree<N>(name, resolution);  // Compacted.
   const FileSizes files = agmFileSizes(map);
   state.counters["resolution_m"] = map.resolution();
-  state.counters["memory_bytes"] = static_cast<double>(map.memoryBytes());
+  state.counters["memory_bytes"] = static_cast<double>(as_built);
+  state.counters["memory_compacted_bytes"] = static_cast<double>(map.memoryBytes());
   state.counters["nodes"] = static_cast<double>(map.nodeCount());
   state.counters["leaves"] = static_cast<double>(map.leafCount());
   state.counters["depth"] = map.depth();
@@ -82,10 +115,12 @@ void insertOctomap(benchmark::State& state, const std::string& name, double reso
 
 // Each dataset at the paper's resolution (0: half the robot, 0.206 m on 50 m) and at 5 cm.
 #define AGM_INSERT_BENCHMARKS(NAME)                                                              \
+  BENCHMARK_CAPTURE(insertTextbook, NAME##_paper, #NAME, 0.0)->Unit(benchmark::kMillisecond);    \
   BENCHMARK_CAPTURE(insertUniform, NAME##_paper, #NAME, 0.0)->Unit(benchmark::kMillisecond);     \
   BENCHMARK_CAPTURE(insertTree9, NAME##_paper, #NAME, 0.0)->Unit(benchmark::kMillisecond);     \
   BENCHMARK_CAPTURE(insertTree4, NAME##_paper, #NAME, 0.0)->Unit(benchmark::kMillisecond);     \
   BENCHMARK_CAPTURE(insertOctomap, NAME##_paper, #NAME, 0.0)->Unit(benchmark::kMillisecond);     \
+  BENCHMARK_CAPTURE(insertTextbook, NAME##_5cm, #NAME, 0.05)->Unit(benchmark::kMillisecond);     \
   BENCHMARK_CAPTURE(insertUniform, NAME##_5cm, #NAME, 0.05)->Unit(benchmark::kMillisecond);      \
   BENCHMARK_CAPTURE(insertTree9, NAME##_5cm, #NAME, 0.05)->Unit(benchmark::kMillisecond);      \
   BENCHMARK_CAPTURE(insertTree4, NAME##_5cm, #NAME, 0.05)->Unit(benchmark::kMillisecond);      \
@@ -94,6 +129,9 @@ void insertOctomap(benchmark::State& state, const std::string& name, double reso
 AGM_INSERT_BENCHMARKS(small_room);
 AGM_INSERT_BENCHMARKS(office50);
 AGM_INSERT_BENCHMARKS(intel);
+AGM_INSERT_BENCHMARKS(freiburg079);
+AGM_INSERT_BENCHMARKS(aces);
+AGM_INSERT_BENCHMARKS(campus);
 
 }  // namespace
 }  // namespace agm::bench

@@ -134,6 +134,8 @@ AGM_QUERY_BENCHMARKS(small_room, 5cm, 0.05);
 AGM_QUERY_BENCHMARKS(office50, 5cm, 0.05);
 AGM_QUERY_BENCHMARKS(office50, paper, 0.0);
 AGM_QUERY_BENCHMARKS(intel, 5cm, 0.05);
+AGM_QUERY_BENCHMARKS(freiburg079, 5cm, 0.05);
+AGM_QUERY_BENCHMARKS(aces, 5cm, 0.05);
 
 }  // namespace
 }  // namespace agm::bench

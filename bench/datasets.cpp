@@ -46,16 +46,23 @@ Dataset carmenDataset(const std::string& name, const std::string& path) {
   Dataset data;
   data.name = name;
   data.records = log.records;
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e18), hi = Eigen::Vector2d::Constant(-1e18);
+  // The box of every pose and every return's end, plus a cell or two: what a map of the log
+  // must hold, so the flat grid and the trees cover the same area and no tree grows.
+  Eigen::AlignedBox2d box;
   for (const ScanRecord& record : data.records) {
     data.beams += record.scan.size();
-    lo = lo.cwiseMin(record.true_pose.position());
-    hi = hi.cwiseMax(record.true_pose.position());
+    const Pose2D sensor = record.true_pose.compose(record.scan.mounting);
+    box.extend(record.true_pose.position());
+    for (std::size_t i = 0; i < record.scan.size(); ++i) {
+      const double range = record.scan.ranges[i];
+      if (!(range >= record.scan.range_min && range < record.scan.range_max)) continue;
+      const double a = sensor.theta + record.scan.angle(i);
+      box.extend(sensor.position() + range * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    }
   }
-  // The poses' box plus a margin for what the laser sees beyond them.
-  const double margin = 10.0;
-  data.origin = lo - Eigen::Vector2d::Constant(margin);
-  data.size = hi - lo + Eigen::Vector2d::Constant(2 * margin);
+  const double margin = 0.5;
+  data.origin = box.min() - Eigen::Vector2d::Constant(margin);
+  data.size = box.sizes() + Eigen::Vector2d::Constant(2 * margin);
   data.options.no_return_free_length = -1.0;
   if (!data.records.empty()) data.simulated_seconds = log.last_time - log.first_time;
   return data;
@@ -67,9 +74,14 @@ const Dataset& dataset(const std::string& name) {
   const std::lock_guard<std::mutex> lock(mutex);
   auto& slot = cache[name];
   if (!slot) {
-    if (name == "intel") {
-      slot = std::make_unique<Dataset>(
-          carmenDataset(name, AGM_SHARED_DIR "/datasets/intel_research_lab/intel.gfs.log"));
+    static const std::map<std::string, std::string> logs = {
+        {"intel", "intel_research_lab/intel.gfs.log"},
+        {"freiburg079", "freiburg_079/freiburg-079-corrected.log"},
+        {"aces", "aces3_austin/aces-corrected.log"},
+        {"campus", "freiburg_campus/freiburg-campus-corrected.log"},
+    };
+    if (const auto log = logs.find(name); log != logs.end()) {
+      slot = std::make_unique<Dataset>(carmenDataset(name, AGM_SHARED_DIR "/datasets/" + log->second));
     } else {
       slot = std::make_unique<Dataset>(simulatedDataset(AGM_SOURCE_DIR "/worlds/" + name + ".yaml"));
     }

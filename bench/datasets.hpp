@@ -30,7 +30,8 @@ struct Dataset {
 // Reads a CARMEN log once (no-returns skipped, as agm's CLI does by default).
 [[nodiscard]] Dataset carmenDataset(const std::string& name, const std::string& path);
 
-// Cached by name: "office50", "small_room", "intel".
+// Cached by name: a world of worlds/ ("office50", "small_room", ...) or a shared log:
+// "intel", "freiburg079", "aces" (ACES building, long range) or "campus" (Freiburg campus).
 [[nodiscard]] const Dataset& dataset(const std::string& name);
 
 }  // namespace agm::bench

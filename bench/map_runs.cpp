@@ -10,6 +10,18 @@ void insertAll(OctomapSlice& map, const Dataset& data) {
   for (const ScanRecord& record : data.records) map.insertScan(record.true_pose, record.scan, data.options);
 }
 
+void insertAll(TextbookGrid& map, const Dataset& data) {
+  for (const ScanRecord& record : data.records) {
+    map.insertScan(record.true_pose, record.scan, data.options.no_return_free_length);
+  }
+}
+
+TextbookGrid makeTextbook(const Dataset& data, double resolution) {
+  const UniformGrid like(data.config(resolution));
+  return TextbookGrid(like.config().origin.x(), like.config().origin.y(), like.width(), like.height(),
+                      like.resolution());
+}
+
 namespace {
 
 template <class Map, class Make>

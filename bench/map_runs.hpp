@@ -7,6 +7,7 @@
 #include "agm/sensor/scan_inserter.hpp"
 #include "datasets.hpp"
 #include "octomap_slice.hpp"
+#include "textbook_grid.hpp"
 
 #include <cstddef>
 #include <memory>
@@ -23,6 +24,9 @@ InsertStats insertAll(Map& map, const Dataset& data) {
   return stats;
 }
 void insertAll(OctomapSlice& map, const Dataset& data);
+void insertAll(TextbookGrid& map, const Dataset& data);
+// The textbook flat grid over the same cells as UniformGrid(data.config(resolution)).
+[[nodiscard]] TextbookGrid makeTextbook(const Dataset& data, double resolution);
 
 // Maps of 'data' at 'resolution' (0: the paper's rule with k = 3), built once and cached, for
 // the query benchmarks and the agreement figures.

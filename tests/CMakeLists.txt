@@ -1,12 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# agm_add_test(NAME SOURCES... [LIBS ...] [LABELS ...]) builds one test binary per header
-# under test and registers each of its gtest cases with ctest.
+# agm_add_test(NAME SOURCES... [LIBS ...] [LABELS ...]) builds one test binary from a folder's
+# test files (one file per header under test) and registers each of its gtest cases with
+# ctest. One binary a folder, with GoogleTest and Eigen precompiled once for it, instead of one
+# a file: the build links and parses those headers a few times, not forty.
 function(agm_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} agm_warnings GTest::gtest_main)
+  list(LENGTH ARG_SOURCES source_count)
+  if(source_count GREATER 1)
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
+                              <string> <vector> <functional>)
+  endif()
   target_compile_definitions(${name} PRIVATE
     AGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AGM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

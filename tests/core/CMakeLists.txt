@@ -1,6 +1,4 @@
-agm_add_test(test_log_odds SOURCES test_log_odds.cpp LIBS agm_core LABELS core)
-agm_add_test(test_cell_code SOURCES test_cell_code.cpp LIBS agm_core LABELS core)
-agm_add_test(test_adaptive_grid SOURCES test_adaptive_grid.cpp LIBS agm_core LABELS core)
-agm_add_test(test_uniform_grid SOURCES test_uniform_grid.cpp LIBS agm_core LABELS core)
-agm_add_test(test_grid_properties SOURCES test_grid_properties.cpp LIBS agm_core LABELS core)
-agm_add_test(test_map_agreement SOURCES test_map_agreement.cpp LIBS agm_core LABELS core)
+agm_add_test(test_core SOURCES
+  test_log_odds.cpp test_cell_code.cpp test_adaptive_grid.cpp test_uniform_grid.cpp
+  test_grid_properties.cpp test_map_agreement.cpp
+  LIBS agm_core LABELS core)

@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Markdown tables from an agm_bench JSON file (--benchmark_out=FILE --benchmark_out_format=json).
+
+Every figure is a ratio to the honest flat grid (textbook_grid.hpp) measured in the same run,
+from CPU time. Usage: python3 bench/bench_table.py bench/results/bench.json
+"""
+import json
+import sys
+
+
+def load(path):
+    with open(path) as f:
+        runs = json.load(f)["benchmarks"]
+    by = {}
+    for run in runs:
+        if run.get("run_type", "iteration") != "iteration":
+            continue
+        kind, case = run["name"].split("/", 1)
+        by[(kind, case)] = run
+    return by
+
+
+def kb(n):
+    return f"{n / 1000:.1f} kB" if n < 1e6 else f"{n / 1e6:.2f} MB"
+
+
+def insert_table(by):
+    cases = []
+    for kind, case in by:
+        if kind == "insertTextbook" and case not in cases:
+            cases.append(case)
+    rows = ["| data, cell | textbook flat grid (CPU) | agm UniformGrid | AdaptiveGrid<9> | AdaptiveGrid<4> "
+            "| flat memory (4 B a cell) | N=9 as built / compacted | flat / N=9 as built | agreement N=9, N=4 |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for case in cases:
+        base = by[("insertTextbook", case)]
+        t = base["cpu_time"]
+        unit = base["time_unit"]
+
+        def ratio(kind):
+            run = by.get((kind, case))
+            return f"{run['cpu_time'] / t:.2f}x" if run else "-"
+
+        n9 = by.get(("insertTree9", case))
+        n4 = by.get(("insertTree4", case))
+        flat_bytes = base["memory_bytes"]
+        mem = f"{kb(n9['memory_bytes'])} / {kb(n9['memory_compacted_bytes'])}" if n9 else "-"
+        mem_ratio = f"{flat_bytes / n9['memory_bytes']:.1f}x" if n9 else "-"
+        agree = f"{n9['agreement']:.4f}, {n4['agreement']:.4f}" if n9 and n4 else "-"
+        rows.append(f"| {case} | {t:.1f} {unit} (1.00x) | {ratio('insertUniform')} | {ratio('insertTree9')} "
+                    f"| {ratio('insertTree4')} | {kb(flat_bytes)} | {mem} | {mem_ratio} | {agree} |")
+    return "\n".join(rows)
+
+
+def query_table(by):
+    cases = []
+    for kind, case in by:
+        if kind == "pointUniform" and case not in cases:
+            cases.append(case)
+    rows = ["| data, cell | random points: flat | N=9 | N=4 | scan points: flat | N=9 accessor | N=4 accessor "
+            "| castRay: flat | N=9 | N=4 |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+
+    def rate(kind, case, counter):
+        run = by.get((kind, case))
+        return run[counter] if run else None
+
+    for case in cases:
+        cells = [case]
+        for flat, trees, counter in (("pointUniform", ("pointTree9", "pointTree4"), "lookups_per_s"),
+                                     ("scanUniform", ("scanTree9Accessor", "scanTree4Accessor"), "lookups_per_s"),
+                                     ("castUniform", ("castTree9", "castTree4"), "rays_per_s")):
+            f = rate(flat, case, counter)
+            cells.append(f"{f / 1e6:.1f} M/s" if f else "-")
+            for tree in trees:
+                r = rate(tree, case, counter)
+                # Time per query relative to the flat grid's: above 1 is slower.
+                cells.append(f"{f / r:.2f}x time" if f and r else "-")
+        rows.append("| " + " | ".join(cells) + " |")
+    return "\n".join(rows)
+
+
+def main():
+    by = load(sys.argv[1])
+    print(insert_table(by))
+    print()
+    print(query_table(by))
+
+
+if __name__ == "__main__":
+    main()
