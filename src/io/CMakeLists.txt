@@ -11,6 +11,7 @@ set(AGM_IO_SOURCES
   carmen_log.cpp
   crc32.cpp
   file_checks.cpp
+  format.cpp
   map_image.cpp
   octomap_export.cpp
   report.cpp

@@ -2,6 +2,7 @@
 
 #include "agm/core/error.hpp"
 #include "agm/io/atomic_file.hpp"
+#include "agm/io/format.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -124,12 +125,6 @@ Eigen::AlignedBox2d mapBox(const GridConfig& config) {
   return {config.origin, config.origin + config.size};
 }
 
-std::string kilobytes(std::size_t bytes) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f KB", static_cast<double>(bytes) / 1024.0);
-  return text;
-}
-
 // 'picture' with 'caption' below it, in a column at least as wide as the caption.
 cv::Mat captioned(const cv::Mat& picture, const std::string& caption) {
   constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
@@ -188,14 +183,17 @@ cv::Mat renderUniform(const UniformGrid& grid, const RenderOptions& options) {
 }
 
 template <int N>
+std::array<std::string, 2> sideBySideCaptions(const UniformGrid& uniform, const AdaptiveGrid<N>& tree) {
+  return {"uniform grid: " + std::to_string(uniform.cellCount()) + " cells, " + formatBytes(uniform.memoryBytes()),
+          "adaptive tree: " + std::to_string(tree.leafCount()) + " leaves, " + formatBytes(tree.memoryBytes())};
+}
+
+template <int N>
 cv::Mat renderSideBySide(const UniformGrid& uniform, const AdaptiveGrid<N>& tree,
                          const RenderOptions& options) {
-  const cv::Mat left = captioned(renderUniform(uniform, options),
-                                 "uniform grid: " + std::to_string(uniform.cellCount()) +
-                                     " cells, " + kilobytes(uniform.memoryBytes()));
-  const cv::Mat right = captioned(renderMap(tree, options),
-                                  "adaptive tree: " + std::to_string(tree.leafCount()) +
-                                      " leaves, " + kilobytes(tree.memoryBytes()));
+  const std::array<std::string, 2> captions = sideBySideCaptions(uniform, tree);
+  const cv::Mat left = captioned(renderUniform(uniform, options), captions[0]);
+  const cv::Mat right = captioned(renderMap(tree, options), captions[1]);
   constexpr int kMargin = 10;
   const int width = kMargin + left.cols + kMargin + right.cols + kMargin;
   const int height = kMargin + std::max(left.rows, right.rows) + kMargin;
@@ -223,7 +221,8 @@ void writePng(const cv::Mat& image, const std::string& path) {
 #define AGM_INSTANTIATE(N)                                                                   \
   template cv::Mat renderMap<N>(const AdaptiveGrid<N>&, const RenderOptions&);               \
   template cv::Mat renderSideBySide<N>(const UniformGrid&, const AdaptiveGrid<N>&,           \
-                                       const RenderOptions&);
+                                       const RenderOptions&);                                \
+  template std::array<std::string, 2> sideBySideCaptions<N>(const UniformGrid&, const AdaptiveGrid<N>&);
 AGM_INSTANTIATE(4)
 AGM_INSTANTIATE(9)
 AGM_INSTANTIATE(16)

@@ -10,11 +10,13 @@
 namespace agm::io {
 namespace {
 
-std::string printf1(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
+// 'millions' of bytes as a byte count, for the paper's figures given in MB.
+std::size_t megabytes(double millions) { return static_cast<std::size_t>(std::llround(millions * 1e6)); }
+
+std::string seconds(double value, int decimals) { return formatFixed(value, decimals) + " s"; }
+
+// 'time' against 'baseline': "0.47x time".
+std::string timeRatio(double baseline, double time) { return formatFixed(time / baseline, 2) + "x time"; }
 
 std::string pad(const std::string& text, std::size_t width) {
   return text.size() >= width ? text + " " : text + std::string(width - text.size(), ' ');
@@ -22,50 +24,42 @@ std::string pad(const std::string& text, std::size_t width) {
 
 }  // namespace
 
-std::string formatBytes(std::size_t bytes) {
-  const double b = static_cast<double>(bytes);
-  if (b >= 1e6) return printf1("%.2f MB", b / 1e6);
-  if (b >= 1e3) return printf1("%.1f KB", b / 1e3);
-  return std::to_string(bytes) + " B";
-}
-
 std::string formatTable1(const std::string& title, const std::vector<MapFigures>& rows) {
   std::ostringstream out;
   const std::size_t w0 = 36, w = 15;
   out << title << "\n";
   out << pad("", w0) << pad("memory", w) << pad("file", w) << pad("file (ML)", w) << pad("build time", w)
       << pad("nodes", w) << pad("agreement", w) << "\n";
-  out << pad("paper: uniform grid", w0) << pad(printf1("%.2f MB", PaperTable1::kUniformMegabytes), w)
-      << pad("-", w) << pad("-", w) << pad(printf1("%.2f s", PaperTable1::kUniformSeconds), w) << "\n";
-  out << pad("paper: adaptive grid", w0) << pad(printf1("%.2f MB", PaperTable1::kAdaptiveMegabytes), w)
-      << pad("-", w) << pad("-", w) << pad(printf1("%.2f s", PaperTable1::kAdaptiveSeconds), w) << "\n";
+  out << pad("paper: uniform grid", w0) << pad(formatBytes(megabytes(PaperTable1::kUniformMegabytes)), w)
+      << pad("-", w) << pad("-", w) << pad(seconds(PaperTable1::kUniformSeconds, 2), w) << "\n";
+  out << pad("paper: adaptive grid", w0) << pad(formatBytes(megabytes(PaperTable1::kAdaptiveMegabytes)), w)
+      << pad("-", w) << pad("-", w) << pad(seconds(PaperTable1::kAdaptiveSeconds, 2), w) << "\n";
   out << pad("paper: ratio", w0)
-      << pad(printf1("%.1fx smaller", PaperTable1::kUniformMegabytes / PaperTable1::kAdaptiveMegabytes), w)
+      << pad(formatSizeRatio(PaperTable1::kUniformMegabytes, PaperTable1::kAdaptiveMegabytes), w)
       << pad("-", w) << pad("-", w)
-      << pad(printf1("%.2fx time", PaperTable1::kAdaptiveSeconds / PaperTable1::kUniformSeconds), w) << "\n";
+      << pad(timeRatio(PaperTable1::kUniformSeconds, PaperTable1::kAdaptiveSeconds), w) << "\n";
   if (rows.empty()) return out.str();
   const MapFigures& base = rows.front();
   for (const MapFigures& row : rows) {
     out << pad("agm: " + row.label, w0) << pad(formatBytes(row.memory_bytes), w)
         << pad(row.file_bytes ? formatBytes(*row.file_bytes) : "-", w)
         << pad(row.ml_file_bytes ? formatBytes(*row.ml_file_bytes) : "-", w)
-        << pad(printf1("%.3f s", row.build_seconds), w)
+        << pad(seconds(row.build_seconds, 3), w)
         << pad(row.nodes ? std::to_string(*row.nodes) : "-", w)
-        << pad(row.agreement ? printf1("%.4f", *row.agreement) : "-", w) << "\n";
+        << pad(row.agreement ? formatFixed(*row.agreement, 4) : "-", w) << "\n";
   }
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const MapFigures& row = rows[i];
     out << pad("ratio: " + base.label + " / " + row.label, w0)
-        << pad(printf1("%.1fx smaller", static_cast<double>(base.memory_bytes) /
-                                            static_cast<double>(std::max<std::size_t>(row.memory_bytes, 1))), w);
+        << pad(formatSizeRatio(static_cast<double>(base.memory_bytes), static_cast<double>(row.memory_bytes)), w);
     const std::size_t base_file = base.file_bytes.value_or(0);
     out << pad(row.file_bytes && base_file
-                   ? printf1("%.1fx smaller", static_cast<double>(base_file) / static_cast<double>(*row.file_bytes))
+                   ? formatSizeRatio(static_cast<double>(base_file), static_cast<double>(*row.file_bytes))
                    : "-", w)
         << pad(row.ml_file_bytes && base_file
-                   ? printf1("%.1fx smaller", static_cast<double>(base_file) / static_cast<double>(*row.ml_file_bytes))
+                   ? formatSizeRatio(static_cast<double>(base_file), static_cast<double>(*row.ml_file_bytes))
                    : "-", w)
-        << pad(base.build_seconds > 0 ? printf1("%.2fx time", row.build_seconds / base.build_seconds) : "-", w)
+        << pad(base.build_seconds > 0 ? timeRatio(base.build_seconds, row.build_seconds) : "-", w)
         << "\n";
   }
   return out.str();
@@ -98,7 +92,7 @@ cv::Mat plotFigures(const std::string& title, const std::vector<MapFigures>& row
   chart(margin, "memory (log scale)", [](const MapFigures& r) { return static_cast<double>(r.memory_bytes); },
         true, [](double v) { return formatBytes(static_cast<std::size_t>(v)); });
   chart(2 * margin + panel, "build time", [](const MapFigures& r) { return r.build_seconds; }, false,
-        [](double v) { return printf1("%.3f s", v); });
+        [](double v) { return seconds(v, 3); });
   return image;
 }
 
@@ -140,7 +134,7 @@ std::string JsonWriter::quote(const std::string& text) {
 
 JsonWriter& JsonWriter::field(const std::string& name, double value) {
   key(name);
-  text_ += std::isfinite(value) ? printf1("%.17g", value) : "null";
+  text_ += std::isfinite(value) ? formatShortest(value) : "null";
   return *this;
 }
 

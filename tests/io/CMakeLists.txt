@@ -13,3 +13,5 @@ find_package(octomap REQUIRED)
 agm_add_test(test_octomap_export SOURCES test_octomap_export.cpp
              LIBS agm_io ${OCTOMAP_LIBRARIES} LABELS io)
 target_include_directories(test_octomap_export PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+agm_add_test(test_format SOURCES test_format.cpp LIBS agm_io LABELS io)
+agm_add_test(test_report SOURCES test_report.cpp LIBS agm_io LABELS io)

@@ -6,8 +6,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <array>
 #include <filesystem>
 #include <random>
+#include <regex>
 
 namespace agm::io {
 namespace {
@@ -186,6 +188,21 @@ TEST(MapImage, SideBySideHoldsBothPicturesAndCaptions) {
   cv::cvtColor(both(cv::Rect(0, 10 + left.rows, both.cols, both.rows - 10 - left.rows)), grey,
                cv::COLOR_BGR2GRAY);
   EXPECT_GT(cv::countNonZero(grey < 128), 20);
+}
+
+// The captions use the terminal's SI units: a 50 m x 50 m grid at 0.05 m is 1000 x 1000 cells of
+// 4 B, 4,000,000 B plus the object itself, which is "4.00 MB" (it read "3906.4 KB" when the
+// captions divided by 1024 and the terminal by 1000).
+TEST(MapImage, SideBySideCaptionsUseSiBytes) {
+  GridConfig config;
+  config.size = {50.0, 50.0};
+  config.resolution = 0.05;
+  const UniformGrid uniform(config);
+  const AdaptiveGrid<9> tree(config);
+  const std::array<std::string, 2> captions = sideBySideCaptions(uniform, tree);
+  EXPECT_EQ(captions[0], "uniform grid: 1000000 cells, 4.00 MB");
+  // An empty tree is its root leaf, well under 1000 B.
+  EXPECT_TRUE(std::regex_match(captions[1], std::regex("adaptive tree: 1 leaves, [0-9]{1,3} B"))) << captions[1];
 }
 
 TEST(MapImage, WritePngIsReadBackExactlyAndAtomically) {

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -43,9 +44,15 @@ template <int N>
 // The same for a uniform grid (its a x b by default).
 [[nodiscard]] cv::Mat renderUniform(const UniformGrid& grid, const RenderOptions& options = {});
 
-// Figure 5(a) and 5(b) side by side on white, each captioned with its size:
-// "uniform grid: N cells, X KB" and "adaptive tree: N leaves, X KB" (memoryBytes() / 1024).
-// 'options' apply to both pictures.
+// The captions of renderSideBySide: "uniform grid: N cells, 4.00 MB" and "adaptive tree:
+// N leaves, 268.3 kB", each map's memoryBytes() written by formatBytes (1 kB = 1000 B), as the
+// terminal prints them.
+template <int N>
+[[nodiscard]] std::array<std::string, 2> sideBySideCaptions(const UniformGrid& uniform,
+                                                            const AdaptiveGrid<N>& tree);
+
+// Figure 5(a) and 5(b) side by side on white, captioned by sideBySideCaptions. 'options'
+// apply to both pictures.
 template <int N>
 [[nodiscard]] cv::Mat renderSideBySide(const UniformGrid& uniform, const AdaptiveGrid<N>& tree,
                                        const RenderOptions& options = {});

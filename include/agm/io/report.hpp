@@ -2,6 +2,8 @@
 // The comparison table the CLI and the benchmarks print, laid out like the paper's Table 1
 // with the paper's figures beside ours, and a plot of the same figures.
 
+#include "agm/io/format.hpp"
+
 #include <opencv2/core.hpp>
 
 #include <cstddef>
@@ -32,11 +34,13 @@ struct MapFigures {
   std::optional<double> agreement;         // Fraction of the baseline's known cells agreeing.
 };
 
-// Human-readable bytes: "3.81 MB" (MB = 10^6 bytes, as the paper's "M" reads).
-[[nodiscard]] std::string formatBytes(std::size_t bytes);
+// The title `agm map --compare` and `agm log --compare` give Table 1.
+inline constexpr const char* kCliTable1Title =
+    "Table 1 (trees compacted after mapping; memory = the map's own bytes)";
 
 // The table: a header line with 'title', the paper's two rows and ratio, then 'rows' with each
-// one's ratios to rows[0] (storage: baseline / row, "x smaller"; time: row / baseline).
+// one's ratios to rows[0] (storage: formatSizeRatio, "x smaller" or "x larger"; time:
+// row / baseline, "x time"). Bytes are formatted by formatBytes (SI: 1 kB = 1000 B).
 [[nodiscard]] std::string formatTable1(const std::string& title, const std::vector<MapFigures>& rows);
 
 // Bar charts of memory and build time per row (log scale for memory), for READMEs.
