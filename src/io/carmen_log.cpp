@@ -1,6 +1,7 @@
 #include "agm/io/carmen_log.hpp"
 
 #include "agm/core/error.hpp"
+#include "agm/io/format.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,9 +9,11 @@
 #include <cmath>
 #include <cerrno>
 #include <cstdio>
+#include <cctype>
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <system_error>
 
@@ -280,6 +283,103 @@ void checkOptions(const CarmenOptions& options, const std::string& name) {
   if (!std::isfinite(options.min_range)) bad("min_range", options.min_range, "a finite number");
 }
 
+// The x y theta of an ODOM line, or nothing if its first three values are not finite numbers.
+// ODOM lines are otherwise skipped, so a malformed one is no error.
+std::optional<Pose2D> odomPose(const std::vector<std::string_view>& fields) {
+  if (fields.size() < 4) return std::nullopt;
+  double values[3] = {0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < 3; ++i) {
+    std::string_view text = fields[i + 1];
+    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), values[i]);
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(values[i])) return std::nullopt;
+  }
+  return Pose2D{values[0], values[1], values[2]};
+}
+
+// Whether two logged poses are the same within what a log's printed digits can hold.
+bool samePose(const Pose2D& a, const Pose2D& b) {
+  constexpr double kMetres = 1e-3, kRadians = 1e-3;
+  return std::abs(a.x - b.x) <= kMetres && std::abs(a.y - b.y) <= kMetres &&
+         std::abs(Pose2D::normalizeAngle(a.theta - b.theta)) <= kRadians;
+}
+
+bool endsWithClf(const std::string& name) {
+  if (name.size() < 4) return false;
+  std::string tail = name.substr(name.size() - 4);
+  for (char& c : tail) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return tail == ".clf";
+}
+
+std::string times(std::size_t count) { return std::to_string(count) + (count == 1 ? " time" : " times"); }
+
+// Fills log.duration and log.warnings (see CarmenLog). 'lines' holds each record's line
+// number; 'after_odom' counts the FLASER lines with an ODOM line before them, 'equal_to_odom'
+// those of them whose pose is that ODOM line's.
+void checkSanity(CarmenLog& log, const std::vector<std::size_t>& lines, std::size_t after_odom,
+                 std::size_t equal_to_odom) {
+  const std::vector<ScanRecord>& records = log.records;
+  struct Jump {
+    std::size_t count = 0;
+    std::size_t line = 0;
+    double from = 0.0, to = 0.0;
+  };
+  Jump back, forward;
+  std::size_t repeated = 0;  // Scans with the timestamp of the scan before them.
+  double duration = 0.0, run_min = records.front().time, run_max = run_min;
+  for (std::size_t i = 1; i < records.size(); ++i) {
+    const double before = records[i - 1].time, now = records[i].time;
+    if (now == before) ++repeated;
+    Jump* jump = now < before - kCarmenBackwardTolerance ? &back
+                 : now - before > kCarmenLargestStep     ? &forward
+                                                         : nullptr;
+    if (jump == nullptr) {
+      run_min = std::min(run_min, now);
+      run_max = std::max(run_max, now);
+      continue;
+    }
+    if (jump->count++ == 0) *jump = {1, lines[i], before, now};
+    duration += run_max - run_min;
+    run_min = run_max = now;
+  }
+  duration += run_max - run_min;
+  const std::string& name = log.path;
+  auto describe = [&](const Jump& jump, const std::string& what) {
+    log.warnings.push_back(name + ": timestamps " + what + " " + times(jump.count) + " (first at line " +
+                           std::to_string(jump.line) + ": " + formatShortest(jump.from) + " s -> " +
+                           formatShortest(jump.to) + " s); the duration leaves these steps out");
+  };
+  if (back.count > 0) describe(back, "step back by more than " + formatShortest(kCarmenBackwardTolerance) + " s");
+  if (forward.count > 0) describe(forward, "jump forward by more than an hour");
+  // Timestamps that stand still for most scans carry no duration (the logger did not set
+  // them, or printed them with too few digits).
+  const std::size_t steps = records.size() - 1;
+  if (steps > 0 && (duration == 0.0 || 2 * repeated > steps)) {
+    const bool all_equal = repeated == steps;
+    log.warnings.push_back(name + ": timestamps stand still: " +
+                           (all_equal ? "all " + std::to_string(records.size()) + " scans have the timestamp " +
+                                            formatShortest(records.front().time) + " s"
+                                      : std::to_string(repeated) + " of " + std::to_string(records.size()) +
+                                            " scans have the timestamp of the scan before them") +
+                           "; the log gives no duration");
+  } else {
+    log.duration = duration;
+  }
+
+  const bool clf_without_odom = endsWithClf(name) && log.lines.odom == 0 && log.lines.flaser > 0;
+  const bool poses_are_odom =
+      after_odom > 0 && static_cast<double>(equal_to_odom) >= kCarmenRawPoseShare * static_cast<double>(after_odom);
+  if (clf_without_odom || poses_are_odom) {
+    const std::string why =
+        clf_without_odom ? "a .clf log with no ODOM line"
+                         : std::to_string(equal_to_odom) + " of " + std::to_string(after_odom) +
+                               " FLASER poses equal the ODOM pose before them";
+    log.warnings.push_back(name + ": the poses look like raw odometry, not corrected poses (" + why +
+                           "); the map smears where odometry drifts: map a corrected log (*-corrected.log, "
+                           "*.gfs.log) instead");
+  }
+}
+
 }  // namespace
 
 std::optional<double> detectMaxRange(const std::vector<ScanRecord>& records) {
@@ -345,6 +445,11 @@ CarmenLog parseCarmenLog(std::string_view text, const std::string& name,
   fields.reserve(512);
   // ROBOTLASER1 lines state their own maximum range; -1 marks FLASER records.
   std::vector<double> line_max_range;
+  // For the sanity checks: each record's line, the last ODOM pose, and how many FLASER lines
+  // follow an ODOM line and carry its pose.
+  std::vector<std::size_t> record_lines;
+  std::optional<Pose2D> last_odom;
+  std::size_t after_odom = 0, equal_to_odom = 0;
 
   std::size_t line_number = 0;
   std::size_t pos = 0;
@@ -366,15 +471,22 @@ CarmenLog parseCarmenLog(std::string_view text, const std::string& name,
       ++log.lines.flaser;
       log.records.push_back(parser.flaser());
       line_max_range.push_back(-1.0);
+      record_lines.push_back(line_number);
+      if (last_odom) {
+        ++after_odom;
+        if (samePose(log.records.back().true_pose, *last_odom)) ++equal_to_odom;
+      }
     } else if (type == "ROBOTLASER1") {
       ++log.lines.robotlaser1;
       double max_range = 0.0;
       log.records.push_back(parser.robotlaser1(max_range));
       line_max_range.push_back(max_range);
+      record_lines.push_back(line_number);
     } else if (type.front() == '#') {
       ++log.lines.comment;
     } else if (type == "ODOM") {
       ++log.lines.odom;
+      if (const std::optional<Pose2D> pose = odomPose(fields)) last_odom = pose;
     } else if (type == "NEFF") {
       ++log.lines.neff;
     } else if (type == "PARAM") {
@@ -414,6 +526,7 @@ CarmenLog parseCarmenLog(std::string_view text, const std::string& name,
   }
   log.first_time = log.records.front().time;
   log.last_time = log.records.back().time;
+  checkSanity(log, record_lines, after_odom, equal_to_odom);
   return log;
 }
 

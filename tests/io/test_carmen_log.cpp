@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -287,6 +288,142 @@ TEST(CarmenParse, Robotlaser1CarriesItsOwnGeometry) {
   EXPECT_FALSE(log.detected_max_range.has_value());
   EXPECT_DOUBLE_EQ(record.scan.range_max, 20.0);
   EXPECT_EQ(log.no_return_readings, 1u);
+}
+
+// ---- Sanity of timestamps and poses ------------------------------------------------------
+
+// Which warnings each shared log deserves. Durations are SOURCES.md's last minus first logger
+// timestamp where those are sane; the repeat counts (scans with the timestamp of the scan before
+// them) were counted with awk. csail.corrected.log prints its timestamps to 6 significant
+// digits (1.13486e+09, then 1.13487e+09), so they stand still but for one 10,000 s jump.
+struct SaneExpectation {
+  const char* path;
+  std::vector<std::string> warnings;  // A part of each warning, in order.
+  std::optional<double> duration;
+};
+
+TEST(CarmenSanity, SharedLogsWarnOnlyWhereTheyShould) {
+  const std::vector<SaneExpectation> expected = {
+      {"intel_research_lab/intel.gfs.log", {}, 2683.77 - 32.9068},
+      {"freiburg_079/freiburg-079-corrected.log", {}, 1061.5 - 0.227623},
+      {"aces3_austin/aces-corrected.log", {}, 1339.08 - 21.0199},
+      {"mit_csail/mit-csail.clf", {"the poses look like raw odometry, not corrected poses (a .clf log with no ODOM line)"},
+       424.077432 - 0.086295},
+      {"freiburg_campus/freiburg-campus-corrected.log",
+       {"timestamps stand still: all 2008 scans have the timestamp 0 s; the log gives no duration"}, std::nullopt},
+      {"mit_killian_court/infinite-corridor-corrected.log",
+       {"timestamps jump forward by more than an hour 1 time (first at line 63: -1.82 s -> 4294970000 s)",
+        "timestamps stand still: 1936 of 1941 scans have the timestamp of the scan before them"},
+       std::nullopt},
+      {"mit_csail/csail.corrected.log",
+       {"timestamps jump forward by more than an hour 1 time (first at line 2838: 1134860000 s -> 1134870000 s)",
+        "timestamps stand still: 404 of 406 scans"},
+       std::nullopt},
+  };
+  for (const SaneExpectation& log_expected : expected) {
+    SCOPED_TRACE(log_expected.path);
+    const std::string path = sharedPath(log_expected.path);
+    const CarmenLog log = readCarmenLog(path);
+    ASSERT_EQ(log.warnings.size(), log_expected.warnings.size());
+    for (std::size_t i = 0; i < log.warnings.size(); ++i) {
+      EXPECT_EQ(log.warnings[i].rfind(path + ": ", 0), 0u) << log.warnings[i];
+      EXPECT_NE(log.warnings[i].find(log_expected.warnings[i]), std::string::npos) << log.warnings[i];
+      EXPECT_EQ(log.warnings[i].find('\n'), std::string::npos);
+    }
+    ASSERT_EQ(log.duration.has_value(), log_expected.duration.has_value());
+    if (log.duration) {
+      EXPECT_NEAR(*log.duration, *log_expected.duration, 1e-6);
+    }
+  }
+}
+
+std::string flaserAt(double x, double t) {
+  return flaser(2, [](std::size_t) { return 1.0; }, x, 2.0, t);
+}
+
+TEST(CarmenSanity, StepsBackBeyondASecondSplitTheDuration) {
+  // 10, 20, then back 5 s to 15 (not sane), back 0.5 s to 14.5 (within the tolerance), 30:
+  // runs [10, 20] and [14.5, 30], 10 + 15.5 = 25.5 s.
+  const CarmenLog log =
+      parseCarmenLog(flaserAt(1, 10) + flaserAt(2, 20) + flaserAt(3, 15) + flaserAt(4, 14.5) + flaserAt(5, 30), "m");
+  ASSERT_EQ(log.warnings.size(), 1u);
+  EXPECT_EQ(log.warnings[0],
+            "m: timestamps step back by more than 1 s 1 time (first at line 3: 20 s -> 15 s); the duration leaves "
+            "these steps out");
+  ASSERT_TRUE(log.duration.has_value());
+  EXPECT_DOUBLE_EQ(*log.duration, 25.5);
+  EXPECT_DOUBLE_EQ(log.last_time - log.first_time, 20.0);  // What a naive duration would say.
+}
+
+TEST(CarmenSanity, JumpsOfMoreThanAnHourAreCountedAndLeftOut) {
+  // Two jumps of 4999 s: runs [0, 1], [5000, 5001], [10000, 10002], 1 + 1 + 2 = 4 s. A step of
+  // exactly 3600 s is sane.
+  const CarmenLog log = parseCarmenLog(flaserAt(1, 0) + flaserAt(2, 1) + flaserAt(3, 5000) + flaserAt(4, 5001) +
+                                           flaserAt(5, 10000) + flaserAt(6, 10002),
+                                       "m");
+  ASSERT_EQ(log.warnings.size(), 1u);
+  EXPECT_EQ(log.warnings[0],
+            "m: timestamps jump forward by more than an hour 2 times (first at line 3: 1 s -> 5000 s); the duration "
+            "leaves these steps out");
+  EXPECT_DOUBLE_EQ(log.duration.value_or(-1), 4.0);
+  const CarmenLog hour = parseCarmenLog(flaserAt(1, 0) + flaserAt(2, 3600), "m");
+  EXPECT_TRUE(hour.warnings.empty());
+  EXPECT_DOUBLE_EQ(hour.duration.value_or(-1), 3600.0);
+}
+
+TEST(CarmenSanity, TimestampsThatStandStillGiveNoDuration) {
+  const CarmenLog zero = parseCarmenLog(flaserAt(1, 0) + flaserAt(2, 0) + flaserAt(3, 0), "m");
+  ASSERT_EQ(zero.warnings.size(), 1u);
+  EXPECT_EQ(zero.warnings[0], "m: timestamps stand still: all 3 scans have the timestamp 0 s; the log gives no duration");
+  EXPECT_FALSE(zero.duration.has_value());
+  // 3 of 5 scans repeat the one before (more than half of the 4 steps): no duration either.
+  const CarmenLog mostly =
+      parseCarmenLog(flaserAt(1, 7) + flaserAt(2, 7) + flaserAt(3, 7) + flaserAt(4, 7) + flaserAt(5, 8), "m");
+  ASSERT_EQ(mostly.warnings.size(), 1u);
+  EXPECT_EQ(mostly.warnings[0],
+            "m: timestamps stand still: 3 of 5 scans have the timestamp of the scan before them; the log gives no "
+            "duration");
+  EXPECT_FALSE(mostly.duration.has_value());
+  // Half of the steps repeating is still a log with a duration; one scan is no warning.
+  const CarmenLog half = parseCarmenLog(flaserAt(1, 7) + flaserAt(2, 7) + flaserAt(3, 9), "m");
+  EXPECT_TRUE(half.warnings.empty());
+  EXPECT_DOUBLE_EQ(half.duration.value_or(-1), 2.0);
+  const CarmenLog single = parseCarmenLog(flaserAt(1, 7), "m");
+  EXPECT_TRUE(single.warnings.empty());
+  EXPECT_DOUBLE_EQ(single.duration.value_or(-1), 0.0);
+}
+
+TEST(CarmenSanity, RawOdometryPosesAreNamed) {
+  const std::string scans = flaserAt(1, 1) + flaserAt(2, 2);
+  // A .clf (any case) without ODOM lines; the same lines in a .log are fine.
+  const CarmenLog clf = parseCarmenLog(scans, "run.CLF");
+  ASSERT_EQ(clf.warnings.size(), 1u);
+  EXPECT_EQ(clf.warnings[0].rfind("run.CLF: the poses look like raw odometry, not corrected poses (a .clf log with "
+                                  "no ODOM line); ",
+                                  0),
+            0u)
+      << clf.warnings[0];
+  EXPECT_TRUE(parseCarmenLog(scans, "run.log").warnings.empty());
+  // FLASER poses (x, 2.0, 0.5) equal to the ODOM line before them, within 1 mm and 1 mrad.
+  const auto odom = [](double x, double y, double theta) {
+    std::ostringstream line;
+    line << "ODOM " << x << ' ' << y << ' ' << theta << " 0 0 0 5 host 5\n";
+    return line.str();
+  };
+  const CarmenLog raw =
+      parseCarmenLog(odom(1.0005, 2.0, 0.5) + flaserAt(1, 1) + odom(2, 2.0, 0.5009) + flaserAt(2, 2), "raw.log");
+  ASSERT_EQ(raw.warnings.size(), 1u);
+  EXPECT_NE(raw.warnings[0].find("(2 of 2 FLASER poses equal the ODOM pose before them)"), std::string::npos)
+      << raw.warnings[0];
+  // Corrected: the FLASER pose is not the ODOM pose (off by 2 mm, or 0.1 m), or only half are.
+  EXPECT_TRUE(parseCarmenLog(odom(1.002, 2.0, 0.5) + flaserAt(1, 1) + odom(2, 2.1, 0.5) + flaserAt(2, 2), "c.log")
+                  .warnings.empty());
+  EXPECT_TRUE(parseCarmenLog(odom(1, 2.0, 0.5) + flaserAt(1, 1) + odom(2, 2.1, 0.5) + flaserAt(2, 2), "c.clf")
+                  .warnings.empty());
+  // A malformed ODOM line is skipped, not an error, and gives no pose.
+  const CarmenLog bad = parseCarmenLog("ODOM x y z 0 0 0 5 host 5\n" + scans, "b.log");
+  EXPECT_EQ(bad.lines.odom, 1u);
+  EXPECT_TRUE(bad.warnings.empty());
 }
 
 TEST(CarmenDetect, NoCeilingInSpreadReadings) {

@@ -76,7 +76,33 @@ struct CarmenLog {
   std::map<std::string, std::size_t> other_types;  // Skipped message types and their counts.
   double first_time = 0.0;  // records.front().time.
   double last_time = 0.0;   // records.back().time.
+  // The seconds the log covers, from its sane timestamps only: the sum, over the runs of
+  // scans between insane steps (below), of each run's latest minus earliest time. Empty when
+  // the timestamps stand still (below).
+  std::optional<double> duration;
+  // What looks wrong with the log, at most one line per kind, each naming the file (without
+  // a "warning:" prefix); empty for a sane log. The kinds:
+  //  - timestamps step back by more than kCarmenBackwardTolerance, or forward by more than
+  //    kCarmenLargestStep (how often, and the first such step with its line and both times);
+  //  - the timestamps stand still: more than half of the scans have the timestamp of the
+  //    scan before them, or apart from the steps above they never advance; the log then gives
+  //    no duration;
+  //  - the poses look like raw odometry rather than corrected poses: the file is a .clf with
+  //    no ODOM line, or kCarmenRawPoseShare of its FLASER lines carry the pose of the ODOM
+  //    line before them.
+  std::vector<std::string> warnings;
 };
+
+// Timestamps that step back by more than this many seconds are not sane. Smaller steps back
+// are messages logged out of order: the Intel Research Lab log steps back 4 times, by 0.05 to
+// 0.86 s.
+inline constexpr double kCarmenBackwardTolerance = 1.0;
+// Timestamps that step forward by more than this (an hour) are not sane.
+inline constexpr double kCarmenLargestStep = 3600.0;
+// A log with ODOM lines looks like raw odometry when at least this share of its FLASER lines
+// (those after an ODOM line) carry the pose of the ODOM line before them, within 1 mm and
+// 1 mrad. In a corrected log the FLASER pose is the SLAM estimate and differs.
+inline constexpr double kCarmenRawPoseShare = 0.9;
 
 // FLASER records get x y theta as true_pose, odom_x odom_y odom_theta as odometry_pose and
 // an identity mounting: CARMEN writes the laser's pose there, and in GMapping-corrected logs
