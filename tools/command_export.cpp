@@ -38,9 +38,12 @@ CommandRunner addExportCommand(CLI::App& app) {
     std::visit(
         [&](const auto& grid) {
           if (!state->ros.empty()) {
-            io::writeRosMap(io::toRosMap(grid), state->ros);
+            const io::RosMap ros = io::toRosMap(grid);
+            makeParentFolder(state->ros);
+            io::writeRosMap(ros, state->ros);
             std::cout << "wrote " << state->ros << ".pgm and " << state->ros << ".yaml\n";
           } else {
+            makeParentFolder(state->octomap);
             io::writeOctomap(grid, state->octomap);
             std::cout << "wrote " << state->octomap << "\n";
           }

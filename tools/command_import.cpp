@@ -2,11 +2,11 @@
 #include "commands.hpp"
 
 #include "agm/io/agm_file.hpp"
+#include "agm/io/format.hpp"
 #include "agm/io/report.hpp"
 #include "agm/io/ros_export.hpp"
 #include "agm/io/ros_map.hpp"
 
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -30,16 +30,15 @@ CommandRunner addImportCommand(CLI::App& app) {
     auto run = [&](auto tree) {
       tree.compact();
       const io::SaveMode mode = state->ml ? io::SaveMode::MaxLikelihood : io::SaveMode::Lossless;
+      makeParentFolder(state->out);
       io::saveMap(tree, state->out, mode);
       const io::StorageComparison storage = io::compareStorage(tree);
-      char line[256];
-      std::snprintf(line, sizeof line,
-                    "%s: %d x %d pixels -> %zu leaves; uniform float grid %s, tree %s in memory (%.1fx smaller), "
-                    "file %s\n",
-                    state->yaml.c_str(), ros.width(), ros.height(), tree.leafCount(),
-                    io::formatBytes(storage.uniform_bytes).c_str(), io::formatBytes(storage.tree_bytes).c_str(),
-                    storage.ratio(), io::formatBytes(static_cast<std::size_t>(io::serializedSize(tree, mode))).c_str());
-      std::cout << line;
+      std::cout << state->yaml << ": " << ros.width() << " x " << ros.height() << " pixels -> " << tree.leafCount()
+                << " leaves; uniform float grid " << io::formatBytes(storage.uniform_bytes) << ", tree "
+                << io::formatBytes(storage.tree_bytes) << " in memory ("
+                << io::formatSizeRatio(static_cast<double>(storage.uniform_bytes),
+                                       static_cast<double>(storage.tree_bytes))
+                << "), file " << io::formatBytes(io::serializedSize(tree, mode)) << "\n";
     };
     if (state->tree == "4") {
       run(io::fromRosMap<4>(ros));

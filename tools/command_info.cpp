@@ -2,9 +2,8 @@
 #include "commands.hpp"
 
 #include "agm/io/agm_file.hpp"
-#include "agm/io/report.hpp"
+#include "agm/io/format.hpp"
 
-#include <cstdio>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -13,9 +12,12 @@ namespace agm::cli {
 
 CommandRunner addInfoCommand(CLI::App& app) {
   auto path = std::make_shared<std::string>();
-  CLI::App* command = app.add_subcommand("info", "Print a map file's header, extent, counts and bytes");
+  CLI::App* command = app.add_subcommand(
+      "info", "Print a map file's header, extent, counts and bytes. Leaf counts and areas are those\n"
+              "within the map's extent (origin + size), not the whole root square the tree spans");
   command->add_option("map", *path, "Map file (.agm)")->required()->check(CLI::ExistingFile);
   return [path] {
+    using io::formatFixed;
     const io::MapFileHeader header = io::readMapHeader(*path);
     io::AnyAdaptiveGrid any = io::loadMap(*path);
     std::visit(
@@ -23,37 +25,37 @@ CommandRunner addInfoCommand(CLI::App& app) {
           // Compacted, so "in memory" is the tree's true size, the figure `agm map` reports,
           // rather than the spare capacity the arenas grew while loading.
           grid.compact();
+          const GridConfig& config = grid.config();
+          const Eigen::AlignedBox2d extent(config.origin, config.origin + config.size);
+          // Per class and depth: the leaves that overlap the extent, and the area of that overlap.
           std::map<int, std::size_t> per_depth;
           std::size_t counts[3] = {0, 0, 0};
           double area[3] = {0, 0, 0};
           grid.forEachLeaf([&](const auto& leaf) {
+            const Eigen::AlignedBox2d inside = leaf.bounds.intersection(extent);
+            if (inside.isEmpty() || inside.volume() <= 0.0) return;
             ++per_depth[leaf.depth()];
             const auto kind = static_cast<std::size_t>(leaf.occupancy);
             ++counts[kind];
-            area[kind] += leaf.bounds.volume();
+            area[kind] += inside.volume();
           });
-          char line[256];
-          std::cout << *path << "\n";
-          std::snprintf(line, sizeof line, "  format version %u, N = %d, %s\n", header.version, grid.kBranching,
-                        header.mode == io::SaveMode::Lossless ? "lossless" : "max-likelihood");
-          std::cout << line;
-          std::snprintf(line, sizeof line, "  extent: origin (%.3f, %.3f), %.3f x %.3f m; root %.3f m square\n",
-                        grid.config().origin.x(), grid.config().origin.y(), grid.config().size.x(),
-                        grid.config().size.y(), grid.bounds().sizes().x());
-          std::cout << line;
-          std::snprintf(line, sizeof line, "  depth %d, resolution %.4f m\n", grid.depth(), grid.resolution());
-          std::cout << line;
-          std::snprintf(line, sizeof line, "  nodes %zu, leaves %zu, in memory %s, file %s\n", grid.nodeCount(),
-                        grid.leafCount(), io::formatBytes(grid.memoryBytes()).c_str(),
-                        io::formatBytes(static_cast<std::size_t>(std::filesystem::file_size(*path))).c_str());
-          std::cout << line;
-          std::cout << "  leaves per depth:";
-          for (const auto& [depth, count] : per_depth) std::cout << " " << depth << ":" << count;
-          std::cout << "\n";
-          const char* names[3] = {"unknown", "free", "occupied"};
+          std::ostream& out = std::cout;
+          out << *path << "\n";
+          out << "  format version " << header.version << ", N = " << grid.kBranching << ", "
+              << (header.mode == io::SaveMode::Lossless ? "lossless" : "max-likelihood") << "\n";
+          out << "  extent: origin (" << formatFixed(config.origin.x(), 3) << ", " << formatFixed(config.origin.y(), 3)
+              << "), " << formatFixed(config.size.x(), 3) << " x " << formatFixed(config.size.y(), 3) << " m; root "
+              << formatFixed(grid.bounds().sizes().x(), 3) << " m square\n";
+          out << "  depth " << grid.depth() << ", resolution " << formatFixed(grid.resolution(), 4) << " m\n";
+          out << "  nodes " << grid.nodeCount() << ", leaves " << grid.leafCount() << ", in memory "
+              << io::formatBytes(grid.memoryBytes()) << ", file "
+              << io::formatBytes(static_cast<std::uint64_t>(std::filesystem::file_size(*path))) << "\n";
+          out << "  within the extent, leaves per depth:";
+          for (const auto& [depth, count] : per_depth) out << " " << depth << ":" << count;
+          out << "\n";
+          const char* names[3] = {"unknown ", "free    ", "occupied"};
           for (int k = 0; k < 3; ++k) {
-            std::snprintf(line, sizeof line, "  %-8s leaves %zu, %.2f m^2\n", names[k], counts[k], area[k]);
-            std::cout << line;
+            out << "  " << names[k] << " leaves " << counts[k] << ", " << formatFixed(area[k], 4) << " m^2\n";
           }
         },
         any);

@@ -5,6 +5,7 @@
 #include "agm/io/carmen_log.hpp"
 
 #include <iostream>
+#include <limits>
 #include <memory>
 
 namespace agm::cli {
@@ -44,7 +45,9 @@ CommandRunner addLogCommand(CLI::App& app) {
     MappingInput input;
     input.source = state->log;
     input.records = log.records;
-    input.seconds = log.last_time - log.first_time;
+    for (const std::string& warning : log.warnings) std::cerr << "agm: warning: " << warning << "\n";
+    // Only the sane timestamps count; NaN prints "duration unknown".
+    input.seconds = log.duration.value_or(std::numeric_limits<double>::quiet_NaN());
     input.insert.no_return_free_length = -1.0;
     // The map covers the poses plus what the laser sees around them.
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = Eigen::Vector2d::Constant(-1e300);

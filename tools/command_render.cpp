@@ -57,6 +57,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
           options.pixels_per_metre = state->scale;
           const cv::Mat image = state->side_by_side ? io::renderSideBySide(flatten(grid), grid, options)
                                                     : io::renderMap(grid, options);
+          makeParentFolder(state->out);
           io::writePng(image, state->out);
         },
         any);

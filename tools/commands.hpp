@@ -40,6 +40,19 @@ inline void requireOutputFile(const std::string& path) {
   }
 }
 
+// Makes the folder that holds the output file 'path' (with its parents) if it is missing, as
+// `agm map -o DIR` makes DIR. Call it just before writing, so a run that fails earlier leaves
+// nothing behind. Throws agm::Error naming the folder when it cannot be made (a file in the
+// way, no permission).
+inline void makeParentFolder(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (parent.empty()) return;
+  std::error_code error;
+  if (std::filesystem::is_directory(parent, error)) return;
+  std::filesystem::create_directories(parent, error);
+  if (error) throw Error("cannot make output folder '" + parent.string() + "': " + error.message());
+}
+
 CommandRunner addMapCommand(CLI::App& app);
 CommandRunner addLogCommand(CLI::App& app);
 CommandRunner addInfoCommand(CLI::App& app);

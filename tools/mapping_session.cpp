@@ -14,7 +14,7 @@
 #include "progress_bar.hpp"
 
 #include <chrono>
-#include <cstdio>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <ostream>
@@ -191,35 +191,31 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
       chosen = &row;
     }
   }
-  char line[256];
+  using io::formatFixed;
   out << "agm: " << input.source << "\n";
-  std::snprintf(line, sizeof line, "  scans %zu, beams %zu (%zu used), %.1f s of %s\n", input.records.size(), beams,
-                maps.stats.beams_used, input.seconds, "data");
-  out << line;
-  std::snprintf(line, sizeof line, "  map %.2f x %.2f m at %.4f m cells, tree %s, model %s, poses %s\n",
-                config.size.x(), config.size.y(), config.resolution, options.tree.c_str(), options.model.c_str(),
-                options.pose.c_str());
-  out << line;
+  out << "  scans " << input.records.size() << ", beams " << beams << " (" << maps.stats.beams_used << " used), "
+      << (std::isfinite(input.seconds) ? formatFixed(input.seconds, 1) + " s of data" : "duration unknown") << "\n";
+  out << "  map " << formatFixed(config.size.x(), 2) << " x " << formatFixed(config.size.y(), 2) << " m at "
+      << formatFixed(config.resolution, 4) << " m cells, tree " << options.tree << ", model " << options.model
+      << ", poses " << options.pose << "\n";
   if (chosen != nullptr) {
     // A flat grid has cells, not nodes; its map.agm is the tree of the same values.
-    char counts[96];
-    if (chosen->nodes) {
-      std::snprintf(counts, sizeof counts, "nodes %zu, leaves %zu", *chosen->nodes, chosen->leaves.value_or(0));
-    } else {
-      std::snprintf(counts, sizeof counts, "cells %zu", maps.uniform->cellCount());
-    }
-    std::snprintf(line, sizeof line, "  mapping time %.3f s, %s, in-memory %s, file %s (%s%s)\n",
-                  chosen->build_seconds, counts, io::formatBytes(chosen->memory_bytes).c_str(),
-                  io::formatBytes(file_bytes).c_str(), options.max_likelihood ? "max-likelihood" : "lossless",
-                  chosen->nodes ? "" : ", as a tree");
-    out << line;
+    const std::string counts = chosen->nodes ? "nodes " + std::to_string(*chosen->nodes) + ", leaves " +
+                                                   std::to_string(chosen->leaves.value_or(0))
+                                             : "cells " + std::to_string(maps.uniform->cellCount());
+    out << "  mapping time " << formatFixed(chosen->build_seconds, 3) << " s, " << counts << ", in-memory "
+        << io::formatBytes(chosen->memory_bytes) << ", file " << io::formatBytes(file_bytes) << " ("
+        << (options.max_likelihood ? "max-likelihood" : "lossless") << (chosen->nodes ? "" : ", as a tree") << ")\n";
   }
+  // Table 1 goes to table1.txt exactly as printed, so scripts/readme_table1.sh can put the
+  // run's own figures into the README.
+  const std::string table =
+      options.compare ? io::formatTable1(io::kCliTable1Title, maps.rows) : std::string();
+  if (options.compare) io::writeFileAtomically((dir / "table1.txt").string(), table);
   out << "  wrote " << (dir / "map.agm").string() << ", map.png, map_cells.png, "
-      << (maps.uniform ? "side_by_side.png, " : "") << "summary.json\n";
-  if (options.compare) {
-    out << "\n" << io::formatTable1("Table 1 (trees compacted after mapping; memory = the map's own bytes)",
-                                    maps.rows);
-  }
+      << (maps.uniform ? "side_by_side.png, " : "") << "summary.json" << (options.compare ? ", table1.txt" : "")
+      << "\n";
+  if (options.compare) out << "\n" << table;
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ struct MappingInput {
   Eigen::Vector2d origin{0.0, 0.0};  // The map's a x b.
   Eigen::Vector2d size{0.0, 0.0};
   double robot_size = 0.42;
-  double seconds = 0.0;             // Simulated (or logged) seconds.
+  double seconds = 0.0;             // Simulated (or logged) seconds; NaN when unknown.
   InsertOptions insert;             // The command's default no-return handling.
 };
 
@@ -49,9 +49,10 @@ struct MappingInput {
 [[nodiscard]] double parseNoReturn(const std::string& text);
 
 // Builds the maps, writes OUT_DIR/map.agm, map.png, map_cells.png, summary.json (and with
-// --compare side_by_side.png), and prints the summary to 'out'. Throws agm::Error on bad
-// options or when an output cannot be written; files already written are complete. OUT_DIR
-// is made only once the maps are built, so a run that fails before that leaves nothing.
+// --compare side_by_side.png and table1.txt, Table 1 as printed, titled io::kCliTable1Title),
+// and prints the summary to 'out'. Throws agm::Error on bad options or when an output cannot
+// be written; files already written are complete. OUT_DIR is made only once the maps are
+// built, so a run that fails before that leaves nothing.
 void runMapping(const MappingInput& input, const MappingOptions& options, std::ostream& out);
 
 // Makes 'dir' (and its parents) or throws agm::Error naming it when it is a file.

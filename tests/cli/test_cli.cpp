@@ -9,6 +9,7 @@
 #include "agm/io/agm_file.hpp"
 #include "agm/io/carmen_log.hpp"
 #include "agm/io/report.hpp"
+#include "agm/io/ros_export.hpp"
 #include "agm/io/ros_map.hpp"
 #include "agm/sensor/beam_model.hpp"
 #include "agm/sensor/paper_model.hpp"
@@ -43,6 +44,7 @@
 #include <vector>
 
 #include "cli_files.hpp"
+#include "json_reader.hpp"
 
 namespace agm {
 namespace {
@@ -148,143 +150,10 @@ std::optional<double> numberAfter(const std::string& text, const std::string& la
   return value;
 }
 
-// ---- A small JSON reader for summary.json ------------------------------------------------
+// ---- summary.json ------------------------------------------------------------------------
 
-struct Json {
-  enum class Kind { Null, Bool, Number, String, Array, Object };
-  Kind kind = Kind::Null;
-  bool boolean = false;
-  double number = 0.0;
-  std::string text;
-  std::vector<Json> items;
-  std::vector<std::pair<std::string, Json>> members;
-
-  [[nodiscard]] bool has(const std::string& key) const {
-    for (const auto& [name, value] : members) {
-      if (name == key) return true;
-    }
-    return false;
-  }
-  // Throws std::out_of_range for a missing key, so a test fails with the key's name.
-  [[nodiscard]] const Json& operator[](const std::string& key) const {
-    for (const auto& [name, value] : members) {
-      if (name == key) return value;
-    }
-    throw std::out_of_range("summary.json: no key '" + key + "'");
-  }
-  [[nodiscard]] std::size_t count() const { return static_cast<std::size_t>(number); }
-};
-
-class JsonParser {
- public:
-  explicit JsonParser(std::string text) : text_(std::move(text)) {}
-
-  // Throws std::runtime_error naming the offset for anything that is not one JSON value.
-  Json parse() {
-    Json value = parseValue();
-    skipSpace();
-    if (pos_ != text_.size()) fail("trailing characters");
-    return value;
-  }
-
- private:
-  [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error("JSON: " + what + " at offset " + std::to_string(pos_));
-  }
-  void skipSpace() {
-    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
-  }
-  bool consume(char c) {
-    skipSpace();
-    if (pos_ < text_.size() && text_[pos_] == c) {
-      ++pos_;
-      return true;
-    }
-    return false;
-  }
-  void expect(char c) {
-    if (!consume(c)) fail(std::string("expected '") + c + "'");
-  }
-  bool literal(const std::string& word) {
-    if (text_.compare(pos_, word.size(), word) != 0) return false;
-    pos_ += word.size();
-    return true;
-  }
-  std::string parseString() {
-    expect('"');
-    std::string out;
-    while (pos_ < text_.size() && text_[pos_] != '"') {
-      char c = text_[pos_++];
-      if (c == '\\') {
-        if (pos_ >= text_.size()) fail("unterminated escape");
-        c = text_[pos_++];
-        switch (c) {
-          case 'n': c = '\n'; break;
-          case 't': c = '\t'; break;
-          case 'r': c = '\r'; break;
-          case 'b': c = '\b'; break;
-          case 'f': c = '\f'; break;
-          case 'u': {
-            if (pos_ + 4 > text_.size()) fail("short \\u escape");
-            const unsigned long code = std::strtoul(text_.substr(pos_, 4).c_str(), nullptr, 16);
-            pos_ += 4;
-            c = code < 0x80 ? static_cast<char>(code) : '?';
-            break;
-          }
-          default: break;  // '"', '\\', '/'.
-        }
-      }
-      out += c;
-    }
-    expect('"');
-    return out;
-  }
-  Json parseValue() {
-    skipSpace();
-    if (pos_ >= text_.size()) fail("unexpected end");
-    Json value;
-    const char c = text_[pos_];
-    if (c == '{') {
-      value.kind = Json::Kind::Object;
-      ++pos_;
-      if (consume('}')) return value;
-      do {
-        skipSpace();
-        std::string key = parseString();
-        expect(':');
-        value.members.emplace_back(std::move(key), parseValue());
-      } while (consume(','));
-      expect('}');
-    } else if (c == '[') {
-      value.kind = Json::Kind::Array;
-      ++pos_;
-      if (consume(']')) return value;
-      do {
-        value.items.push_back(parseValue());
-      } while (consume(','));
-      expect(']');
-    } else if (c == '"') {
-      value.kind = Json::Kind::String;
-      value.text = parseString();
-    } else if (literal("true") || literal("false")) {
-      value.kind = Json::Kind::Bool;
-      value.boolean = text_[pos_ - 1] == 'e' && text_[pos_ - 2] == 'u';
-    } else if (literal("null")) {
-      value.kind = Json::Kind::Null;
-    } else {
-      const char* start = text_.c_str() + pos_;
-      char* end = nullptr;
-      value.number = std::strtod(start, &end);
-      if (end == start) fail("expected a value");
-      value.kind = Json::Kind::Number;
-      pos_ += static_cast<std::size_t>(end - start);
-    }
-    return value;
-  }
-
-  std::string text_;
-  std::size_t pos_ = 0;
-};
+using test::Json;
+using test::JsonParser;
 
 Json readSummary(const fs::path& path) { return JsonParser(readText(path)).parse(); }
 
@@ -422,8 +291,12 @@ TEST(CliMap, SmallRoomCompareIsTheLibrarysMap) {
   ASSERT_EQ(run.exit_code, 0) << describe(run);
   EXPECT_EQ(run.err, "");
   EXPECT_EQ(filesUnder(dir), (std::set<std::string>{"map.agm", "map.png", "map_cells.png", "side_by_side.png",
-                                                     "summary.json"}));
+                                                     "summary.json", "table1.txt"}));
   EXPECT_NE(run.out.find("Table 1"), std::string::npos) << run.out;
+  // table1.txt is the table exactly as printed, the last lines of stdout.
+  const std::string table = readText(dir / "table1.txt");
+  ASSERT_GT(table.size(), 100u);
+  EXPECT_EQ(run.out.substr(run.out.size() - table.size()), table);
 
   // The CLI's map, and the library's from the same simulation and the same config.
   const AdaptiveGrid<9> cli = io::loadMapAs<9>((dir / "map.agm").string());
@@ -665,11 +538,24 @@ TEST(CliInfo, PrintsTheCountsLoadMapGives) {
   EXPECT_EQ(numberAfter(run.out, "nodes "), static_cast<double>(grid.nodeCount())) << run.out;
   EXPECT_EQ(numberAfter(run.out, "leaves "), static_cast<double>(grid.leafCount())) << run.out;
   EXPECT_EQ(numberAfter(run.out, "depth "), static_cast<double>(grid.depth())) << run.out;
+  // Counts are of the leaves that overlap the map's 8 m x 6 m, not the whole root square.
+  const Eigen::AlignedBox2d extent(grid.config().origin, grid.config().origin + grid.config().size);
   std::map<Occupancy, std::size_t> kinds;
-  grid.forEachLeaf([&](const LeafInfo<9>& leaf) { ++kinds[leaf.occupancy]; });
+  grid.forEachLeaf([&](const LeafInfo<9>& leaf) {
+    const Eigen::AlignedBox2d inside = leaf.bounds.intersection(extent);
+    if (!inside.isEmpty() && inside.volume() > 0.0) ++kinds[leaf.occupancy];
+  });
   EXPECT_EQ(numberAfter(run.out, "occupied leaves "), static_cast<double>(kinds[Occupancy::Occupied])) << run.out;
   EXPECT_EQ(numberAfter(run.out, "free     leaves "), static_cast<double>(kinds[Occupancy::Free])) << run.out;
   EXPECT_EQ(numberAfter(run.out, "unknown  leaves "), static_cast<double>(kinds[Occupancy::Unknown])) << run.out;
+  // The three areas cover the room's 8 x 6 = 48 m^2 exactly (printed to 0.0001 m^2).
+  double area = 0.0;
+  for (const char* kind : {"occupied", "free    ", "unknown "}) {
+    const std::size_t at = run.out.find(std::string(kind) + " leaves ");
+    ASSERT_NE(at, std::string::npos) << run.out;
+    area += numberAfter(run.out.substr(at), ", ").value_or(-1.0);
+  }
+  EXPECT_NEAR(area, 48.0, 3e-4) << run.out;
   // "in memory" is the tree's true size, the figure `agm map` reported.
   grid.compact();
   EXPECT_NE(run.out.find("in memory " + io::formatBytes(grid.memoryBytes()) + ","), std::string::npos) << run.out;
@@ -861,8 +747,9 @@ std::vector<BadCase> badCases() {
       {"render_garbage_map", {"render", "{in}/garbage.agm", "-o", "{out}/map.png"}, 1, "not an .agm map file"},
       {"render_output_is_a_folder", {"render", "{in}/good.agm", "-o", "{out}/existing_folder"}, 1, "is a folder"},
       {"render_output_ends_in_slash", {"render", "{in}/good.agm", "-o", "{out}/run/"}, 1, "is a folder"},
-      {"render_output_in_missing_folder", {"render", "{in}/good.agm", "-o", "{out}/missing/map.png"}, 1,
-       "cannot create"},
+      // A missing folder is made (as map -o makes its folder); a file in its place is an error.
+      {"render_output_under_a_file", {"render", "{in}/good.agm", "-o", "{out}/existing_file/map.png"}, 1,
+       "cannot make output folder"},
       {"render_unknown_flag", {"render", "{in}/good.agm", "-o", "{out}/map.png", "--bogus"}, 2, "--bogus"},
       // agm export
       {"export_missing_map", {"export", "{in}/no_such.agm", "--ros", "{out}/map"}, 2, "does not exist"},
@@ -873,13 +760,17 @@ std::vector<BadCase> badCases() {
        "--octomap"},
       {"export_octomap_to_a_folder", {"export", "{in}/good.agm", "--octomap", "{out}/existing_folder"}, 1,
        "is a folder"},
-      {"export_ros_in_missing_folder", {"export", "{in}/good.agm", "--ros", "{out}/missing/map"}, 1,
-       "cannot create"},
+      {"export_ros_under_a_file", {"export", "{in}/good.agm", "--ros", "{out}/existing_file/map"}, 1,
+       "cannot make output folder"},
+      {"export_octomap_under_a_file", {"export", "{in}/good.agm", "--octomap", "{out}/existing_file/map.bt"}, 1,
+       "cannot make output folder"},
       {"export_unknown_flag", {"export", "{in}/good.agm", "--ros", "{out}/map", "--bogus"}, 2, "--bogus"},
       // agm import
       {"import_missing_yaml", {"import", "{in}/no_such.yaml", "-o", "{out}/map.agm"}, 2, "does not exist"},
       {"import_yaml_is_a_folder", {"import", "{in}/folder", "-o", "{out}/map.agm"}, 2, "directory"},
       {"import_output_is_a_folder", {"import", "{rosmap}", "-o", "{out}/existing_folder"}, 1, "is a folder"},
+      {"import_output_under_a_file", {"import", "{rosmap}", "-o", "{out}/existing_file/map.agm"}, 1,
+       "cannot make output folder"},
       {"import_world_as_rosmap", {"import", "{world}", "-o", "{out}/map.agm"}, 1, "resolution"},
       {"import_pgm_as_yaml", {"import", "{pgm}", "-o", "{out}/map.agm"}, 1, "map.pgm"},
       {"import_unknown_flag", {"import", "{rosmap}", "-o", "{out}/map.agm", "--bogus"}, 2, "--bogus"},
@@ -960,6 +851,202 @@ void checkBadCases(const std::string& command) {
   EXPECT_GE(cases, 2u) << "no bad-input cases for '" << command << "'";
   EXPECT_EQ(temporariesUnder(fs::path(kSharedDir) / "datasets" / "turtlebot3_world"), std::vector<std::string>{});
   EXPECT_EQ(temporariesUnder(fs::path(kSourceDir) / "worlds"), std::vector<std::string>{});
+}
+
+// ---- What a user sees: version, folders, units, counts, log warnings ----------------------
+
+// The version in CMakeLists.txt's project(agm VERSION x.y.z ...), read here, not from the build.
+std::string projectVersion() {
+  const std::string cmake = readText(fs::path(kSourceDir) / "CMakeLists.txt");
+  std::smatch match;
+  if (!std::regex_search(cmake, match, std::regex(R"(project\(agm VERSION ([0-9]+\.[0-9]+\.[0-9]+))"))) return "";
+  return match[1].str();
+}
+
+TEST(CliVersion, PrintsTheProjectVersion) {
+  const Scratch scratch;
+  const std::string version = projectVersion();
+  ASSERT_FALSE(version.empty());
+  const CliRun run = runAgm(scratch, {"--version"});
+  EXPECT_EQ(run.exit_code, 0) << describe(run);
+  EXPECT_EQ(run.out, "agm " + version + "\n");
+  EXPECT_EQ(run.err, "");
+}
+
+TEST(CliOutputs, EveryCommandMakesTheFolderOfItsFile) {
+  const Scratch scratch;
+  GridConfig config;
+  config.size = {4.0, 3.0};
+  config.resolution = 0.05;
+  AdaptiveGrid<9> grid(config);
+  for (std::int32_t x = 0; x < 80; ++x) grid.set(CellKey{x, 30}, grid.rules().clampMax());
+  const std::string map = (scratch.in() / "map.agm").string();
+  io::saveMap(grid, map);
+  const fs::path out = scratch.out();
+  const std::vector<std::vector<std::string>> commands = {
+      {"export", map, "--ros", (out / "ros" / "deeper" / "x").string()},
+      {"export", map, "--octomap", (out / "bt" / "x.bt").string()},
+      {"render", map, "-o", (out / "png" / "x.png").string()},
+      {"import", kTurtlebotMap, "-o", (out / "agm" / "x.agm").string()},
+  };
+  for (const auto& args : commands) {
+    const CliRun run = runAgm(scratch, args);
+    EXPECT_EQ(run.exit_code, 0) << args[0] << " " << args[2] << "\n" << describe(run);
+  }
+  EXPECT_EQ(filesUnder(out), (std::set<std::string>{"ros", "ros/deeper", "ros/deeper/x.pgm", "ros/deeper/x.yaml",
+                                                    "bt", "bt/x.bt", "png", "png/x.png", "agm", "agm/x.agm"}));
+  // A run that fails before writing makes no folder.
+  writeText(scratch.in() / "garbage.agm", "not a map");
+  const CliRun bad = runAgm(scratch, {"render", (scratch.in() / "garbage.agm").string(), "-o",
+                                      (out / "never" / "x.png").string()});
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_FALSE(fs::exists(out / "never"));
+}
+
+// A map of 50 m x 50 m at 0.05 m: the 9-ary root is 3^7 x 0.05 = 109.35 m wide, but info counts
+// only the 2,500 m^2 of the map.
+TEST(CliInfo, AreasAndCountsAreWithinTheMapsExtent) {
+  const Scratch scratch;
+  GridConfig config;
+  config.size = {50.0, 50.0};
+  config.resolution = 0.05;
+  const AdaptiveGrid<9> empty(config);
+  io::saveMap(empty, (scratch.in() / "empty.agm").string());
+  const CliRun run = runAgm(scratch, {"info", (scratch.in() / "empty.agm").string()});
+  ASSERT_EQ(run.exit_code, 0) << describe(run);
+  EXPECT_NE(run.out.find("root 109.350 m square"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("unknown  leaves 1, 2500.0000 m^2\n"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("free     leaves 0, 0.0000 m^2\n"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("occupied leaves 0, 0.0000 m^2\n"), std::string::npos) << run.out;
+
+  // One occupied finest cell of 0.05 x 0.05 = 0.0025 m^2; the rest of the 2,500 m^2 unknown.
+  AdaptiveGrid<9> one(config);
+  one.set(CellKey{0, 0}, one.rules().clampMax());
+  io::saveMap(one, (scratch.in() / "one.agm").string());
+  const CliRun info = runAgm(scratch, {"info", (scratch.in() / "one.agm").string()});
+  ASSERT_EQ(info.exit_code, 0) << describe(info);
+  EXPECT_NE(info.out.find("occupied leaves 1, 0.0025 m^2\n"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find(", 2499.9975 m^2\n"), std::string::npos) << info.out;
+}
+
+// The ROS map 'pixels' (rows top to bottom) at 0.05 m, written as 'name'.yaml under 'dir'.
+std::string writeRosMapFile(const fs::path& dir, const std::string& name, const cv::Mat& pixels) {
+  io::RosMap ros;
+  ros.image = pixels;
+  io::writeRosMap(ros, (dir / name).string());
+  return (dir / (name + ".yaml")).string();
+}
+
+// The uniform grid of a 16 x 12 pixel map is 16 x 12 x 4 = 768 B (the issue's example). A
+// checkerboard cannot merge, so its tree is larger; an all-free map is one leaf, smaller.
+TEST(CliImport, SaysLargerWhenTheTreeIsLarger) {
+  const Scratch scratch;
+  cv::Mat board(12, 16, CV_8UC1);
+  for (int r = 0; r < 12; ++r) {
+    for (int c = 0; c < 16; ++c) board.at<std::uint8_t>(r, c) = (r + c) % 2 == 0 ? 0 : 254;
+  }
+  const std::string yaml = writeRosMapFile(scratch.in(), "board", board);
+  const CliRun run = runAgm(scratch, {"import", yaml, "-o", (scratch.out() / "board.agm").string()});
+  ASSERT_EQ(run.exit_code, 0) << describe(run);
+  EXPECT_NE(run.out.find("16 x 12 pixels"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("uniform float grid 768 B"), std::string::npos) << run.out;
+  // The library's tree of the same map, and the ratio to the 768 B worked out here.
+  auto treeBytes = [](const std::string& path) {
+    AdaptiveGrid<9> tree = io::fromRosMap<9>(io::readRosMap(path));
+    tree.compact();
+    return static_cast<double>(tree.memoryBytes());
+  };
+  const double tree = treeBytes(yaml);
+  ASSERT_GT(tree, 768.0);
+  char expected[64];
+  std::snprintf(expected, sizeof expected, " in memory (%.1fx larger)", tree / 768.0);
+  EXPECT_NE(run.out.find(expected), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("smaller"), std::string::npos) << run.out;
+
+  const std::string free_yaml = writeRosMapFile(scratch.in(), "free", cv::Mat(12, 16, CV_8UC1, cv::Scalar(254)));
+  const CliRun small = runAgm(scratch, {"import", free_yaml, "-o", (scratch.out() / "free.agm").string()});
+  ASSERT_EQ(small.exit_code, 0) << describe(small);
+  const double one_leaf = treeBytes(free_yaml);
+  ASSERT_LT(one_leaf, 768.0);
+  std::snprintf(expected, sizeof expected, " in memory (%.1fx smaller)", 768.0 / one_leaf);
+  EXPECT_NE(small.out.find(expected), std::string::npos) << small.out;
+  EXPECT_EQ(small.out.find("larger"), std::string::npos) << small.out;
+}
+
+// Units: every byte figure the commands print is SI (kB = 1000 B), as in the README.
+TEST(CliUnits, BytesAreSiEverywhere) {
+  const Scratch scratch;
+  const CliRun run = runAgm(scratch, {"import", kTurtlebotMap, "-o", (scratch.out() / "t.agm").string()});
+  ASSERT_EQ(run.exit_code, 0) << describe(run);
+  const CliRun info = runAgm(scratch, {"info", (scratch.out() / "t.agm").string()});
+  ASSERT_EQ(info.exit_code, 0) << describe(info);
+  for (const std::string& text : {run.out, info.out}) {
+    EXPECT_EQ(text.find("KB"), std::string::npos) << text;
+    EXPECT_EQ(text.find("KiB"), std::string::npos) << text;
+  }
+  // The file's size, worked out here from its length: under 10^6 B it is "X.X kB" or "N B".
+  const auto bytes = static_cast<double>(fs::file_size(scratch.out() / "t.agm"));
+  char expected[64];
+  if (bytes >= 1000.0) {
+    std::snprintf(expected, sizeof expected, "file %.1f kB", bytes / 1000.0);
+  } else {
+    std::snprintf(expected, sizeof expected, "file %.0f B", bytes);
+  }
+  EXPECT_NE(info.out.find(expected), std::string::npos) << info.out;
+}
+
+// Small logs: timestamps 3000, 3010, then 10 (a step back of 3000 s, which printed
+// "-2990.0 s of data"); a jump of two hours; all zero; a .clf without ODOM lines.
+std::string flaserAt(double x, double time) {
+  std::ostringstream line;
+  line << "FLASER 4 1.0 1.5 2.0 2.5 " << x << " 0.5 0.1 " << x << " 0.5 0.1 " << time << " host " << time << "\n";
+  return line.str();
+}
+
+TEST(CliLog, WarnsAboutTimestampsAndRawOdometryOnStderr) {
+  const Scratch scratch;
+  const fs::path in = scratch.in();
+  writeText(in / "back.log", flaserAt(0.5, 3000) + flaserAt(0.6, 3010) + flaserAt(0.7, 10));
+  writeText(in / "jump.log", flaserAt(0.5, 0) + flaserAt(0.6, 5) + flaserAt(0.7, 7205) + flaserAt(0.8, 7215));
+  writeText(in / "zero.log", flaserAt(0.5, 0) + flaserAt(0.6, 0) + flaserAt(0.7, 0));
+  writeText(in / "raw.clf", flaserAt(0.5, 1) + flaserAt(0.6, 2) + flaserAt(0.7, 3));
+  writeText(in / "sane.log", flaserAt(0.5, 1) + flaserAt(0.6, 2) + flaserAt(0.7, 3));
+  auto run = [&](const std::string& name) {
+    return runAgm(scratch, {"log", (in / name).string(), "-o", (scratch.out() / name).string()});
+  };
+  const CliRun back = run("back.log");
+  ASSERT_EQ(back.exit_code, 0) << describe(back);
+  EXPECT_EQ(back.err, "agm: warning: " + (in / "back.log").string() +
+                          ": timestamps step back by more than 1 s 1 time (first at line 3: 3010 s -> 10 s); "
+                          "the duration leaves these steps out\n");
+  EXPECT_NE(back.out.find("10.0 s of data"), std::string::npos) << back.out;  // 3010 - 3000.
+
+  const CliRun jump = run("jump.log");
+  ASSERT_EQ(jump.exit_code, 0) << describe(jump);
+  EXPECT_EQ(std::count(jump.err.begin(), jump.err.end(), '\n'), 1) << jump.err;
+  EXPECT_NE(jump.err.find("jump forward by more than an hour 1 time (first at line 3: 5 s -> 7205 s)"),
+            std::string::npos) << jump.err;
+  EXPECT_NE(jump.out.find("15.0 s of data"), std::string::npos) << jump.out;  // 5 + 10.
+
+  const CliRun zero = run("zero.log");
+  ASSERT_EQ(zero.exit_code, 0) << describe(zero);
+  EXPECT_EQ(zero.err, "agm: warning: " + (in / "zero.log").string() +
+                          ": timestamps stand still: all 3 scans have the timestamp 0 s; the log gives no duration\n");
+  EXPECT_NE(zero.out.find("duration unknown"), std::string::npos) << zero.out;
+  EXPECT_EQ(readSummary(scratch.out() / "zero.log" / "summary.json")["seconds"].kind, Json::Kind::Null);
+
+  const CliRun raw = run("raw.clf");
+  ASSERT_EQ(raw.exit_code, 0) << describe(raw);
+  EXPECT_EQ(std::count(raw.err.begin(), raw.err.end(), '\n'), 1) << raw.err;
+  EXPECT_NE(raw.err.find("agm: warning: " + (in / "raw.clf").string() +
+                         ": the poses look like raw odometry, not corrected poses (a .clf log with no ODOM line)"),
+            std::string::npos) << raw.err;
+  EXPECT_NE(raw.out.find("2.0 s of data"), std::string::npos) << raw.out;
+
+  const CliRun sane = run("sane.log");
+  ASSERT_EQ(sane.exit_code, 0) << describe(sane);
+  EXPECT_EQ(sane.err, "");
+  EXPECT_NE(sane.out.find("2.0 s of data"), std::string::npos) << sane.out;
 }
 
 TEST(CliBadInput, Map) { checkBadCases("map"); }

@@ -157,22 +157,22 @@ TEST(CliBadInputs, MissingInputFileIsAUsageError) {
 }
 
 // Output that cannot be written fails with one line and leaves nothing, not even a temporary.
+// A missing output folder is made, so the unwritable one here is under a file.
 TEST(CliBadInputs, UnwritableOutputLeavesNothing) {
   const Scratch scratch;
   const fs::path bad = test::badInputDir();
-  const Outcome import = runAgm(scratch, bad, {"import", "ros_map_ok.yaml", "-o",
-                                           (scratch.out() / "missing" / "map.agm").string()});
+  const fs::path file = scratch.out() / "not_a_folder";
+  writeText(file, "precious");
+  const Outcome import = runAgm(scratch, bad, {"import", "ros_map_ok.yaml", "-o", (file / "map.agm").string()});
   EXPECT_EQ(import.exit_code, 1);
   EXPECT_EQ(import.err.rfind("agm: error: ", 0), 0u) << import.err;
   EXPECT_EQ(import.err.find('\n'), import.err.size() - 1) << import.err;
-  const Outcome render = runAgm(scratch, bad, {"render", "agm_ok.agm", "-o",
-                                           (scratch.out() / "missing" / "map.png").string()});
+  const Outcome render = runAgm(scratch, bad, {"render", "agm_ok.agm", "-o", (file / "map.png").string()});
   EXPECT_EQ(render.exit_code, 1);
   EXPECT_EQ(render.err.find('\n'), render.err.size() - 1) << render.err;
-  EXPECT_EQ(filesUnder(scratch.out()), std::vector<std::string>{});
+  EXPECT_EQ(filesUnder(scratch.out()), std::vector<std::string>{"not_a_folder"});
+  EXPECT_EQ(readText(file), "precious");
   // An output folder that is a file is refused before anything is written into it.
-  const fs::path file = scratch.out() / "not_a_folder";
-  writeText(file, "precious");
   writeText(scratch.out() / "tiny.log",
             "FLASER 4 1.0 1.5 2.0 2.5 0.5 0.5 0.1 0.5 0.5 0.1 1000.0 host 0.5\n"
             "FLASER 4 1.0 1.5 2.0 2.5 0.6 0.5 0.1 0.6 0.5 0.1 1000.1 host 0.6\n");
