@@ -12,3 +12,19 @@ add_executable(readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
 target_link_libraries(readme_example PRIVATE agm_sensor agm_warnings)
 add_test(NAME readme_example COMMAND readme_example)
 set_tests_properties(readme_example PROPERTIES PASS_REGULAR_EXPRESSION "is occupied" LABELS readme)
+
+# The README's Table 1 block against the recorded run (fast) and the recorded run against the
+# command (slow: it maps the whole office50 tour, about a minute).
+if(TARGET agm_cli AND TARGET agm_io)
+  add_executable(test_readme_table1 test_readme_table1.cpp)
+  target_link_libraries(test_readme_table1 PRIVATE agm_io agm_warnings GTest::gtest_main)
+  target_include_directories(test_readme_table1 PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+  target_compile_definitions(test_readme_table1 PRIVATE AGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(test_readme_table1 PRIVATE AGM_CLI_PATH="$<TARGET_FILE:agm_cli>")
+  add_dependencies(test_readme_table1 agm_cli)
+  add_test(NAME readme_table1 COMMAND test_readme_table1 --gtest_filter=ReadmeTable1.IsTheTableOfTheRecordedRun)
+  set_tests_properties(readme_table1 PROPERTIES LABELS readme)
+  add_test(NAME readme_table1_figures COMMAND test_readme_table1
+           --gtest_filter=ReadmeTable1.RecordedFiguresAreWhatTheCommandMeasures)
+  set_tests_properties(readme_table1_figures PROPERTIES LABELS "readme;slow" TIMEOUT 1200)
+endif()
