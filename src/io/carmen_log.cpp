@@ -196,10 +196,8 @@ class LineParser {
     // Below min_range every reading would be invalid or a no-return: a broken line, and a
     // maximum of 1e-310 m would make no-return rays too short to walk.
     if (!(line_max_range > 0.0) || !(line_max_range > options_.min_range)) {
-      char minimum[32];
-      std::snprintf(minimum, sizeof minimum, "%g", options_.min_range);
       fail(kConfig[4], "expected a positive number of metres above min_range (" +
-                           std::string(minimum) + "), " + got(5));
+                           formatShortest(options_.min_range) + "), " + got(5));
     }
     (void)number(6, kConfig[5]);
     (void)integer(7, kConfig[6]);
