@@ -50,7 +50,9 @@ std::string oneLine(const std::string& message) {
 
 int main(int argc, char** argv) {
   CLI::App app{"agm: adaptive occupancy grid maps on a multiway tree (Zhou et al.)", "agm"};
-  app.set_version_flag("--version", std::string("agm ") + AGM_VERSION, "Print the version (agm MAJOR.MINOR.PATCH) and exit");
+  // AGM_VERSION is the CMake project version (tools/CMakeLists.txt).
+  app.set_version_flag("--version", std::string("agm ") + AGM_VERSION,
+                       "Print the version (agm MAJOR.MINOR.PATCH) and exit");
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, agm::cli::CommandRunner>> commands;
   auto add = [&](agm::cli::CommandRunner (*make)(CLI::App&)) {

@@ -307,7 +307,8 @@ TEST(CarmenSanity, SharedLogsWarnOnlyWhereTheyShould) {
       {"intel_research_lab/intel.gfs.log", {}, 2683.77 - 32.9068},
       {"freiburg_079/freiburg-079-corrected.log", {}, 1061.5 - 0.227623},
       {"aces3_austin/aces-corrected.log", {}, 1339.08 - 21.0199},
-      {"mit_csail/mit-csail.clf", {"the poses look like raw odometry, not corrected poses (a .clf log with no ODOM line)"},
+      {"mit_csail/mit-csail.clf",
+       {"the poses look like raw odometry, not corrected poses (a .clf log with no ODOM line)"},
        424.077432 - 0.086295},
       {"freiburg_campus/freiburg-campus-corrected.log",
        {"timestamps stand still: all 2008 scans have the timestamp 0 s; the log gives no duration"}, std::nullopt},
@@ -374,7 +375,8 @@ TEST(CarmenSanity, JumpsOfMoreThanAnHourAreCountedAndLeftOut) {
 TEST(CarmenSanity, TimestampsThatStandStillGiveNoDuration) {
   const CarmenLog zero = parseCarmenLog(flaserAt(1, 0) + flaserAt(2, 0) + flaserAt(3, 0), "m");
   ASSERT_EQ(zero.warnings.size(), 1u);
-  EXPECT_EQ(zero.warnings[0], "m: timestamps stand still: all 3 scans have the timestamp 0 s; the log gives no duration");
+  EXPECT_EQ(zero.warnings[0],
+            "m: timestamps stand still: all 3 scans have the timestamp 0 s; the log gives no duration");
   EXPECT_FALSE(zero.duration.has_value());
   // 3 of 5 scans repeat the one before (more than half of the 4 steps): no duration either.
   const CarmenLog mostly =

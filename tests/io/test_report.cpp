@@ -44,9 +44,12 @@ TEST(Table1, SiUnitsAndRatiosBothWays) {
   EXPECT_EQ(lines[2].substr(36, 15), "3.60 MB        ");
   EXPECT_EQ(lines[3].substr(36, 15), "250.0 kB       ");
   EXPECT_EQ(lines[4].substr(36, 30), "14.4x smaller  -              ");
-  EXPECT_EQ(lines[6].substr(0, 81), "agm: small                          250.0 kB       200.0 kB       25.0 kB        ");
-  EXPECT_EQ(lines[8], "ratio: uniform grid / small         16.0x smaller  20.0x smaller  160.0x smaller 0.50x time     ");
-  EXPECT_EQ(lines[9], "ratio: uniform grid / big           10.0x larger   5.0x smaller   -              12.00x time    ");
+  EXPECT_EQ(lines[6].substr(0, 81),
+            "agm: small                          250.0 kB       200.0 kB       25.0 kB        ");
+  EXPECT_EQ(lines[8],
+            "ratio: uniform grid / small         16.0x smaller  20.0x smaller  160.0x smaller 0.50x time     ");
+  EXPECT_EQ(lines[9],
+            "ratio: uniform grid / big           10.0x larger   5.0x smaller   -              12.00x time    ");
 }
 
 }  // namespace
