@@ -47,7 +47,7 @@ CommandRunner addInfoCommand(CLI::App& app) {
               << "), " << formatFixed(config.size.x(), 3) << " x " << formatFixed(config.size.y(), 3) << " m; root "
               << formatFixed(grid.bounds().sizes().x(), 3) << " m square\n";
           out << "  depth " << grid.depth() << ", resolution " << formatFixed(grid.resolution(), 4) << " m\n";
-          out << "  nodes " << grid.nodeCount() << ", leaves " << grid.leafCount() << ", in memory "
+          out << "  nodes " << grid.nodeCount() << ", leaves " << grid.leafCount() << " (the whole tree), in memory "
               << io::formatBytes(grid.memoryBytes()) << ", file "
               << io::formatBytes(static_cast<std::uint64_t>(std::filesystem::file_size(*path))) << "\n";
           out << "  within the extent, leaves per depth:";

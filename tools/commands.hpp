@@ -40,17 +40,22 @@ inline void requireOutputFile(const std::string& path) {
   }
 }
 
-// Makes the folder that holds the output file 'path' (with its parents) if it is missing, as
-// `agm map -o DIR` makes DIR. Call it just before writing, so a run that fails earlier leaves
-// nothing behind. Throws agm::Error naming the folder when it cannot be made (a file in the
-// way, no permission).
+// Makes the folder 'dir' (and its parents) if it is missing. Throws agm::Error naming it when
+// it is a file, or when it cannot be made (no permission, a file further up).
+inline void prepareOutputDir(const std::string& dir) {
+  std::error_code error;
+  if (std::filesystem::exists(dir, error) && !std::filesystem::is_directory(dir, error)) {
+    throw Error("output folder '" + dir + "' is a file, expected a folder");
+  }
+  std::filesystem::create_directories(dir, error);
+  if (error) throw Error("cannot make output folder '" + dir + "': " + error.message());
+}
+
+// Makes the folder that holds the output file 'path', as `agm map -o DIR` makes DIR (see
+// prepareOutputDir). Call it just before writing, so a run that fails earlier leaves nothing.
 inline void makeParentFolder(const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (parent.empty()) return;
-  std::error_code error;
-  if (std::filesystem::is_directory(parent, error)) return;
-  std::filesystem::create_directories(parent, error);
-  if (error) throw Error("cannot make output folder '" + parent.string() + "': " + error.message());
+  if (!parent.empty()) prepareOutputDir(parent.string());
 }
 
 CommandRunner addMapCommand(CLI::App& app);

@@ -274,15 +274,6 @@ void MappingOptions::validate() const {
   }
 }
 
-void prepareOutputDir(const std::string& dir) {
-  std::error_code error;
-  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
-    throw Error("output folder '" + dir + "' is a file, expected a folder");
-  }
-  fs::create_directories(dir, error);
-  if (error) throw Error("cannot make output folder '" + dir + "': " + error.message());
-}
-
 void runMapping(const MappingInput& input, const MappingOptions& options, std::ostream& out) {
   if (input.records.empty()) throw Error(input.source + ": no scans to map");
   options.validate();

@@ -55,7 +55,4 @@ struct MappingInput {
 // built, so a run that fails before that leaves nothing.
 void runMapping(const MappingInput& input, const MappingOptions& options, std::ostream& out);
 
-// Makes 'dir' (and its parents) or throws agm::Error naming it when it is a file.
-void prepareOutputDir(const std::string& dir);
-
 }  // namespace agm::cli

@@ -749,7 +749,7 @@ std::vector<BadCase> badCases() {
       {"render_output_ends_in_slash", {"render", "{in}/good.agm", "-o", "{out}/run/"}, 1, "is a folder"},
       // A missing folder is made (as map -o makes its folder); a file in its place is an error.
       {"render_output_under_a_file", {"render", "{in}/good.agm", "-o", "{out}/existing_file/map.png"}, 1,
-       "cannot make output folder"},
+       "existing_file' is a file, expected a folder"},
       {"render_unknown_flag", {"render", "{in}/good.agm", "-o", "{out}/map.png", "--bogus"}, 2, "--bogus"},
       // agm export
       {"export_missing_map", {"export", "{in}/no_such.agm", "--ros", "{out}/map"}, 2, "does not exist"},
@@ -761,16 +761,16 @@ std::vector<BadCase> badCases() {
       {"export_octomap_to_a_folder", {"export", "{in}/good.agm", "--octomap", "{out}/existing_folder"}, 1,
        "is a folder"},
       {"export_ros_under_a_file", {"export", "{in}/good.agm", "--ros", "{out}/existing_file/map"}, 1,
-       "cannot make output folder"},
+       "existing_file' is a file, expected a folder"},
       {"export_octomap_under_a_file", {"export", "{in}/good.agm", "--octomap", "{out}/existing_file/map.bt"}, 1,
-       "cannot make output folder"},
+       "existing_file' is a file, expected a folder"},
       {"export_unknown_flag", {"export", "{in}/good.agm", "--ros", "{out}/map", "--bogus"}, 2, "--bogus"},
       // agm import
       {"import_missing_yaml", {"import", "{in}/no_such.yaml", "-o", "{out}/map.agm"}, 2, "does not exist"},
       {"import_yaml_is_a_folder", {"import", "{in}/folder", "-o", "{out}/map.agm"}, 2, "directory"},
       {"import_output_is_a_folder", {"import", "{rosmap}", "-o", "{out}/existing_folder"}, 1, "is a folder"},
       {"import_output_under_a_file", {"import", "{rosmap}", "-o", "{out}/existing_file/map.agm"}, 1,
-       "cannot make output folder"},
+       "existing_file' is a file, expected a folder"},
       {"import_world_as_rosmap", {"import", "{world}", "-o", "{out}/map.agm"}, 1, "resolution"},
       {"import_pgm_as_yaml", {"import", "{pgm}", "-o", "{out}/map.agm"}, 1, "map.pgm"},
       {"import_unknown_flag", {"import", "{rosmap}", "-o", "{out}/map.agm", "--bogus"}, 2, "--bogus"},
