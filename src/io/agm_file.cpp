@@ -2,6 +2,7 @@
 
 #include "agm/core/error.hpp"
 #include "agm/io/atomic_file.hpp"
+#include "agm/io/format.hpp"
 #include "binary_stream.hpp"
 #include "crc32.hpp"
 #include "file_checks.hpp"
@@ -255,7 +256,7 @@ void checkCounts(const MapFileHeader& h, const std::string& path) {
         std::to_string(h.max_nodes));
   }
   if (!(h.resolution > 0.0) || !std::isfinite(h.resolution)) {
-    bad("resolution " + std::to_string(h.resolution) + " is not a positive finite number");
+    bad("resolution " + formatShortest(h.resolution) + " is not a positive finite number");
   }
 }
 

@@ -37,7 +37,7 @@ class Canvas {
     ppm_ = pixels_per_metre == 0.0 ? 1.0 / resolution_ : pixels_per_metre;
     if (!(ppm_ > 0.0) || !std::isfinite(ppm_)) {
       throw Error(std::string(caller) + ": pixels_per_metre must be positive and finite (or 0 "
-                  "for one pixel per cell), got " + std::to_string(pixels_per_metre));
+                  "for one pixel per cell), got " + formatShortest(pixels_per_metre));
     }
     const Eigen::Vector2d sizes = region.sizes();
     if (region.isEmpty() || !(sizes.x() > 0.0) || !(sizes.y() > 0.0) || !sizes.allFinite()) {

@@ -2,6 +2,7 @@
 
 #include "agm/core/error.hpp"
 #include "agm/io/atomic_file.hpp"
+#include "agm/io/format.hpp"
 
 #include <octomap/OcTree.h>
 
@@ -22,9 +23,9 @@ constexpr std::int64_t kMaxIndex = kKeyCentre - 1;
 std::int64_t shiftOf(double origin, double resolution) {
   const double cells = std::round(origin / resolution);
   if (!(std::abs(cells) <= double(kKeyCentre) * 4)) {
-    throw Error("writeOctomap: the map's origin " + std::to_string(origin) +
+    throw Error("writeOctomap: the map's origin " + formatShortest(origin) +
                 " m is outside OctoMap's 16-bit key range at resolution " +
-                std::to_string(resolution) + " m");
+                formatShortest(resolution) + " m");
   }
   return static_cast<std::int64_t>(cells);
 }

@@ -1,6 +1,7 @@
 #include "agm/io/ros_export.hpp"
 
 #include "agm/core/error.hpp"
+#include "agm/io/format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -84,11 +85,11 @@ AdaptiveGrid<N> fromRosMap(const RosMap& map, const OccupancyParams& occupancy) 
   }
   if (!(map.resolution > 0.0) || !std::isfinite(map.resolution)) {
     throw Error("fromRosMap(" + name + "): expected a positive resolution, got " +
-                std::to_string(map.resolution));
+                formatShortest(map.resolution));
   }
   if (std::abs(map.origin_yaw) > 1e-9) {
     throw Error("fromRosMap(" + name + "): expected a yaw of 0 (agm grids are axis-aligned), got " +
-                std::to_string(map.origin_yaw));
+                formatShortest(map.origin_yaw));
   }
   GridConfig config;
   config.origin = {map.origin_x, map.origin_y};
@@ -99,8 +100,8 @@ AdaptiveGrid<N> fromRosMap(const RosMap& map, const OccupancyParams& occupancy) 
   const OccupancyRules& rules = grid.rules();
   const LogOdds occupied = rules.clampMax(), free = rules.clampMin();
   if (rules.classify(occupied) != Occupancy::Occupied || rules.classify(free) != Occupancy::Free) {
-    throw Error("fromRosMap(" + name + "): the clamp range [" + std::to_string(occupancy.clamp_min) +
-                ", " + std::to_string(occupancy.clamp_max) +
+    throw Error("fromRosMap(" + name + "): the clamp range [" + formatShortest(occupancy.clamp_min) +
+                ", " + formatShortest(occupancy.clamp_max) +
                 "] must reach the free and occupied thresholds, or imported cells would change class");
   }
   // One set() per observed pixel: the tree starts as one unknown leaf, so unknown pixels cost

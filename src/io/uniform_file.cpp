@@ -2,6 +2,7 @@
 
 #include "agm/core/error.hpp"
 #include "agm/io/atomic_file.hpp"
+#include "agm/io/format.hpp"
 #include "binary_stream.hpp"
 #include "crc32.hpp"
 #include "file_checks.hpp"
@@ -109,8 +110,8 @@ UniformGrid loadUniformGrid(const std::string& path) {
     throw Error(path + ": inconsistent header: " + e.what());
   }
   if (grid->width() != width || grid->height() != height) {
-    throw Error(path + ": inconsistent header: a " + std::to_string(c.size.x()) + " x " +
-                std::to_string(c.size.y()) + " m grid at " + std::to_string(c.resolution) +
+    throw Error(path + ": inconsistent header: a " + formatShortest(c.size.x()) + " x " +
+                formatShortest(c.size.y()) + " m grid at " + formatShortest(c.resolution) +
                 " m has " + std::to_string(grid->width()) + " x " +
                 std::to_string(grid->height()) + " cells, the header says " +
                 std::to_string(width) + " x " + std::to_string(height));
