@@ -40,6 +40,24 @@ inline void requireOutputFile(const std::string& path) {
   }
 }
 
+// Makes the folder 'dir' (and its parents) if it is missing. Throws agm::Error naming it when
+// it is a file, or when it cannot be made (no permission, a file further up).
+inline void prepareOutputDir(const std::string& dir) {
+  std::error_code error;
+  if (std::filesystem::exists(dir, error) && !std::filesystem::is_directory(dir, error)) {
+    throw Error("output folder '" + dir + "' is a file, expected a folder");
+  }
+  std::filesystem::create_directories(dir, error);
+  if (error) throw Error("cannot make output folder '" + dir + "': " + error.message());
+}
+
+// Makes the folder that holds the output file 'path', as `agm map -o DIR` makes DIR (see
+// prepareOutputDir). Call it just before writing, so a run that fails earlier leaves nothing.
+inline void makeParentFolder(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) prepareOutputDir(parent.string());
+}
+
 CommandRunner addMapCommand(CLI::App& app);
 CommandRunner addLogCommand(CLI::App& app);
 CommandRunner addInfoCommand(CLI::App& app);
