@@ -393,9 +393,22 @@ class AdaptiveGrid {
     }
   }
 
+  // A single query: the descent of findAlong() without remembering it, since a random point
+  // query has nothing to reuse and the path's stores would double its cost.
   [[nodiscard]] LogOdds valueAt(CellKey key) const {
-    Path path;
-    return findAlong(path, local(key));
+    const CellKey l = local(key);
+    std::int64_t x = l.x, y = l.y;
+    Node node = root_;
+    for (int level = 0; node.isInner(); ++level) {
+      const std::int64_t cells = level_cells_[static_cast<std::size_t>(level + 1)];
+      const int col = childIndex(x, cells), row = childIndex(y, cells);
+      x -= col * cells;
+      y -= row * cells;
+      const int digit = row * kSide + col;
+      if (level + 1 == depth_) return leaves_.at(node.block(), digit);
+      node = inners_.at(node.block(), digit);
+    }
+    return node.value();
   }
 
   // Both arenas share the node budget.
