@@ -26,6 +26,11 @@ if(AGM_BUILD_TESTS)
            --benchmark_min_time=0.01)
   add_test(NAME table1_smoke COMMAND agm_table1 --world ${PROJECT_SOURCE_DIR}/worlds/small_room.yaml
            --out ${CMAKE_CURRENT_BINARY_DIR}/table1_smoke --repeats 1)
-  set_tests_properties(bench_smoke table1_smoke PROPERTIES LABELS bench)
+  # The tables in bench/README.md are bench_table.py's output for the recorded results.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME bench_readme_tables
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_table.py
+                   ${CMAKE_CURRENT_SOURCE_DIR}/results/bench.json --check ${CMAKE_CURRENT_SOURCE_DIR}/README.md)
+  set_tests_properties(bench_smoke table1_smoke bench_readme_tables PROPERTIES LABELS bench)
   set_tests_properties(table1_smoke PROPERTIES PASS_REGULAR_EXPRESSION "adaptive N=9")
 endif()

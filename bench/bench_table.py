@@ -1,8 +1,12 @@
 #!/usr/bin/env python3
 """Markdown tables from an agm_bench JSON file (--benchmark_out=FILE --benchmark_out_format=json).
 
-Every figure is a ratio to the honest flat grid (textbook_grid.hpp) measured in the same run,
-from CPU time. Usage: python3 bench/bench_table.py bench/results/bench.json
+Every time is a ratio to the honest flat grid (textbook_grid.hpp) measured in the same run, from
+CPU time. Usage:
+  python3 bench/bench_table.py RESULTS.json                 # print the tables
+  python3 bench/bench_table.py RESULTS.json --write DOC.md  # put them between DOC's markers
+  python3 bench/bench_table.py RESULTS.json --check DOC.md  # exit 1 when DOC's block differs
+The markers are <!-- bench-tables:begin --> and <!-- bench-tables:end -->.
 """
 import json
 import sys
@@ -80,12 +84,34 @@ def query_table(by):
     return "\n".join(rows)
 
 
+BEGIN = "<!-- bench-tables:begin -->\n"
+END = "<!-- bench-tables:end -->"
+
+
 def main():
     by = load(sys.argv[1])
-    print(insert_table(by))
-    print()
-    print(query_table(by))
+    tables = insert_table(by) + "\n\n" + query_table(by) + "\n"
+    if len(sys.argv) == 2:
+        print(tables, end="")
+        return 0
+    mode, doc = sys.argv[2], sys.argv[3]
+    with open(doc) as f:
+        text = f.read()
+    start, end = text.find(BEGIN), text.find(END)
+    if start < 0 or end < start:
+        print(f"{doc}: no {BEGIN.strip()} ... {END} block", file=sys.stderr)
+        return 1
+    current = text[start + len(BEGIN):end]
+    if mode == "--check":
+        if current != tables:
+            print(f"{doc}: the benchmark tables differ from {sys.argv[1]}; run "
+                  f"python3 bench/bench_table.py {sys.argv[1]} --write {doc}", file=sys.stderr)
+            return 1
+        return 0
+    with open(doc, "w") as f:
+        f.write(text[:start + len(BEGIN)] + tables + text[end:])
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

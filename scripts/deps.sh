@@ -4,7 +4,7 @@
 set -euo pipefail
 
 AGM_PACKAGES=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config python3
   libeigen3-dev liboctomap-dev libopencv-dev libbox2d-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
