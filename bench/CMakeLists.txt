@@ -28,9 +28,13 @@ if(AGM_BUILD_TESTS)
            --out ${CMAKE_CURRENT_BINARY_DIR}/table1_smoke --repeats 1)
   # The tables in bench/README.md are bench_table.py's output for the recorded results.
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
-  add_test(NAME bench_readme_tables
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_table.py
-                   ${CMAKE_CURRENT_SOURCE_DIR}/results/bench.json --check ${CMAKE_CURRENT_SOURCE_DIR}/README.md)
-  set_tests_properties(bench_smoke table1_smoke bench_readme_tables PROPERTIES LABELS bench)
+  foreach(doc bench/README.md README.md)
+    string(MAKE_C_IDENTIFIER ${doc} doc_name)
+    add_test(NAME bench_tables_${doc_name}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_table.py
+                     ${CMAKE_CURRENT_SOURCE_DIR}/results/bench.json --check ${PROJECT_SOURCE_DIR}/${doc})
+    set_tests_properties(bench_tables_${doc_name} PROPERTIES LABELS bench)
+  endforeach()
+  set_tests_properties(bench_smoke table1_smoke PROPERTIES LABELS bench)
   set_tests_properties(table1_smoke PROPERTIES PASS_REGULAR_EXPRESSION "adaptive N=9")
 endif()
