@@ -16,3 +16,5 @@ set_target_properties(agm_cli PROPERTIES OUTPUT_NAME agm)
 target_compile_definitions(agm_cli PRIVATE AGM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(agm_cli PRIVATE agm_io agm_sim CLI11::CLI11 agm_warnings)
 install(TARGETS agm_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# CLI11 is header-only and slow to parse: once for every command file.
+target_precompile_headers(agm_cli PRIVATE <CLI/CLI.hpp> <Eigen/Core> <Eigen/Geometry> <string> <vector>)

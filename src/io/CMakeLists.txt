@@ -36,3 +36,6 @@ target_link_libraries(agm_io
 target_link_libraries(agm_io PRIVATE ${OCTOMAP_LIBRARIES})
 target_include_directories(agm_io PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_features(agm_io PUBLIC cxx_std_17)
+
+# The heavy headers once for the whole library, not once a file.
+target_precompile_headers(agm_io PRIVATE <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp> <string> <vector>)

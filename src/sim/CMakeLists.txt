@@ -36,3 +36,6 @@ if(AGM_BUILD_IO AND EXISTS ${PROJECT_SOURCE_DIR}/src/io/CMakeLists.txt)
   target_link_libraries(agm_sim PRIVATE agm_io)
   target_compile_definitions(agm_sim PRIVATE AGM_SIM_HAVE_IO=1)
 endif()
+
+# The heavy headers once for the whole library, not once a file.
+target_precompile_headers(agm_sim PRIVATE <Eigen/Core> <Eigen/Geometry> <box2d/box2d.h> <string> <vector>)
