@@ -4,3 +4,4 @@ agm_add_test(test_adaptive_grid SOURCES test_adaptive_grid.cpp LIBS agm_core LAB
 agm_add_test(test_uniform_grid SOURCES test_uniform_grid.cpp LIBS agm_core LABELS core)
 agm_add_test(test_grid_properties SOURCES test_grid_properties.cpp LIBS agm_core LABELS core)
 agm_add_test(test_map_agreement SOURCES test_map_agreement.cpp LIBS agm_core LABELS core)
+agm_add_test(test_grid_config SOURCES test_grid_config.cpp LIBS agm_core LABELS core)

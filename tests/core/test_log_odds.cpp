@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace agm {
 namespace {
@@ -66,6 +67,37 @@ TEST(OccupancyRules, ClassifiesByThresholds) {
   EXPECT_EQ(half.classify(LogOdds::fromProbability(0.65)), Occupancy::Occupied);
   EXPECT_EQ(half.classify(LogOdds::fromProbability(0.25)), Occupancy::Free);
   EXPECT_EQ(half.classify(LogOdds::fromProbability(0.5)), Occupancy::Unknown);
+}
+
+// Item 9 of issue 14: every double and every int must give a defined, saturated result.
+TEST(LogOddsDelta, SaturatesHugeAndInfiniteValuesAndTakesNanAsNoEvidence) {
+  // 2 * 32767 steps moves any cell across the whole range, so that is the largest delta.
+  EXPECT_EQ(LogOddsDelta::kMaxSteps, 65534);
+  EXPECT_EQ(LogOddsDelta::fromValue(1e300).steps, 65534);
+  EXPECT_EQ(LogOddsDelta::fromValue(-1e300).steps, -65534);
+  EXPECT_EQ(LogOddsDelta::fromValue(std::numeric_limits<double>::infinity()).steps, 65534);
+  EXPECT_EQ(LogOddsDelta::fromValue(-std::numeric_limits<double>::infinity()).steps, -65534);
+  EXPECT_EQ(LogOddsDelta::fromValue(std::numeric_limits<double>::quiet_NaN()).steps, 0);
+  // Just inside the limit still rounds: 60 log-odds = 61440 steps.
+  EXPECT_EQ(LogOddsDelta::fromValue(60.0).steps, 61440);
+  EXPECT_EQ(LogOddsDelta::fromProbability(0.0).steps, -65534);
+  EXPECT_EQ(LogOddsDelta::fromProbability(1.0).steps, 65534);
+  EXPECT_EQ(LogOddsDelta::fromProbability(std::numeric_limits<double>::quiet_NaN()).steps, 0);
+}
+
+TEST(OccupancyRules, ApplyClampsDeltasUpToIntLimitsWithoutOverflow) {
+  const OccupancyRules rules;  // Clamps at [-2048, 3595] steps.
+  const LogOdds top = LogOdds::fromSteps(3595);
+  const LogOdds bottom = LogOdds::fromSteps(-2048);
+  const int max = std::numeric_limits<int>::max();
+  const int min = std::numeric_limits<int>::min();
+  // base + delta in int would overflow for the first two (3595 + INT_MAX, -2048 + INT_MIN).
+  EXPECT_EQ(rules.apply(top, LogOddsDelta{max}), rules.clampMax());
+  EXPECT_EQ(rules.apply(bottom, LogOddsDelta{min}), rules.clampMin());
+  EXPECT_EQ(rules.apply(top, LogOddsDelta{min}), rules.clampMin());
+  EXPECT_EQ(rules.apply(bottom, LogOddsDelta{max}), rules.clampMax());
+  EXPECT_EQ(rules.apply(LogOdds::unknown(), LogOddsDelta{max}), rules.clampMax());
+  EXPECT_EQ(rules.apply(LogOdds::fromSteps(100), LogOddsDelta{-50}).steps(), 50);
 }
 
 TEST(OccupancyParams, RejectsBadValuesByName) {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -76,9 +77,15 @@ struct GridConfig {
 
   // The finest cell size for a tree of branching side 'k' (the resolution if set, else the
   // paper's rule: the largest side / k^d not above robot_size / 2, side = max(a, b)).
+  // Returns 0 when the rule cannot apply (a size or robot_size that is not positive and
+  // finite, or k < 2), for validate() to report; it never loops more than ~2,100 times.
   [[nodiscard]] double resolvedResolution(int k) const {
     if (resolution > 0.0) return resolution;
     const double side = std::max(size.x(), size.y());
+    if (k < 2 || !(side > 0.0) || !std::isfinite(side) || !(robot_size > 0.0) ||
+        !std::isfinite(robot_size)) {
+      return 0.0;
+    }
     double cell = side;
     // A relative tolerance, so 50 / 3^5 = 0.2058 counts as below 0.21 despite rounding.
     while (cell > robot_size / 2.0 * (1.0 + 1e-12)) cell /= k;

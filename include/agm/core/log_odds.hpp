@@ -102,11 +102,24 @@ class LogOdds {
 struct LogOddsDelta {
   int steps = 0;
 
+  // The largest change worth storing: any delta this large moves every cell from one end of
+  // the value range to the other, so larger ones saturate here (and stay far from INT_MAX).
+  static constexpr int kMaxSteps = 2 * LogOdds::kMaxSteps;
+
+  // Rounds 'log_odds' to the nearest step, saturating at +-kMaxSteps (so 1e300 and infinities
+  // are the largest update, not an overflowing conversion). NaN is no evidence: 0 steps.
   [[nodiscard]] static constexpr LogOddsDelta fromValue(double log_odds) {
-    return {static_cast<int>(detail::roundToLong(log_odds / LogOdds::kQuantum))};
+    const double steps = log_odds / LogOdds::kQuantum;
+    if (steps != steps) return {0};  // NaN.
+    if (steps >= kMaxSteps) return {kMaxSteps};
+    if (steps <= -kMaxSteps) return {-kMaxSteps};
+    return {static_cast<int>(detail::roundToLong(steps))};
   }
-  // The update of an inverse sensor model that says 'probability' (e.g. 0.7 for a hit).
+  // The update of an inverse sensor model that says 'probability' (e.g. 0.7 for a hit); 0 and
+  // 1 saturate, as LogOdds::fromProbability does, and NaN is 0 steps.
   [[nodiscard]] static constexpr LogOddsDelta fromProbability(double probability) {
+    if (probability <= 0.0) return {-kMaxSteps};
+    if (probability >= 1.0) return {kMaxSteps};
     return fromValue(detail::logit(probability));
   }
   [[nodiscard]] constexpr double value() const { return steps * LogOdds::kQuantum; }
@@ -158,13 +171,14 @@ class OccupancyRules {
         occupied_at_least_(ceilSteps(detail::logit(params.occupied_threshold))) {}
 
   // The value of a cell holding 'cell' after the observation 'delta': an unknown cell starts
-  // from the prior (0), and the result is clamped.
+  // from the prior (0), and the result is clamped. Any 'delta.steps', INT_MIN and INT_MAX
+  // included, is safe: the sum is taken in 64 bits.
   [[nodiscard]] constexpr LogOdds apply(LogOdds cell, LogOddsDelta delta) const {
-    const int base = cell.isUnknown() ? 0 : cell.steps();
-    int next = base + delta.steps;
+    const long long base = cell.isUnknown() ? 0 : cell.steps();
+    long long next = base + delta.steps;
     if (next < clamp_min_) next = clamp_min_;
     if (next > clamp_max_) next = clamp_max_;
-    return LogOdds::fromSteps(next);
+    return LogOdds::fromSteps(static_cast<int>(next));
   }
 
   // Free at or below the free threshold, occupied at or above the occupied one, compared on
