@@ -5,6 +5,7 @@
 #include "binary_stream.hpp"
 #include "crc32.hpp"
 #include "file_checks.hpp"
+#include "read_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -472,13 +473,8 @@ std::uint64_t serializedSize(const AdaptiveGrid<N>& grid, SaveMode mode) {
 }
 
 MapFileHeader readMapHeader(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error("map file '" + path + "' does not exist");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open map file '" + path + "'");
-  std::string bytes(MapFileHeader::kBytes, '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  const std::string bytes =
+      detail::readRegularFile(path, "map file", MapFileHeader::kBytes, /*whole=*/false);
   return parseHeader(bytes, path);
 }
 

@@ -1,6 +1,7 @@
 #include "agm/io/carmen_log.hpp"
 
 #include "agm/core/error.hpp"
+#include "read_file.hpp"
 
 #include <algorithm>
 #include <array>
@@ -19,23 +20,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// The whole file as one string; a single read is much faster than getline on 10 MB logs.
-std::string readWholeFile(const std::string& path) {
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                             &std::fclose);
-  if (!file) {
-    throw Error("cannot open CARMEN log '" + path + "': " + std::strerror(errno) +
-                "; expected a readable file");
-  }
-  std::string text;
-  std::array<char, 1 << 16> buffer{};
-  std::size_t got = 0;
-  while ((got = std::fread(buffer.data(), 1, buffer.size(), file.get())) > 0) {
-    text.append(buffer.data(), got);
-  }
-  if (std::ferror(file.get())) throw Error("error while reading CARMEN log '" + path + "'");
-  return text;
-}
+// The whole file as one string (a single read is much faster than getline on 10 MB logs),
+// refusing FIFOs, devices and files over 1 GiB (read_file.hpp).
+std::string readWholeFile(const std::string& path) { return detail::readRegularFile(path, "CARMEN log"); }
 
 [[nodiscard]] bool isSpace(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';

@@ -2,6 +2,7 @@
 
 #include "agm/core/error.hpp"
 #include "agm/io/agm_file.hpp"
+#include "read_file.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -39,19 +40,7 @@ std::string hex32(std::uint32_t v) {
 }
 
 std::string readWholeFile(const std::string& path, const char* what) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    throw Error(std::string(what) + " '" + path + "' does not exist");
-  }
-  if (std::filesystem::is_directory(path, ec)) {
-    throw Error(std::string(what) + " '" + path + "' is a folder; expected a file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open " + std::string(what) + " '" + path + "'");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (in.bad()) throw Error("reading " + std::string(what) + " '" + path + "' failed");
-  return bytes.str();
+  return readRegularFile(path, what);
 }
 
 void checkMagicAndVersion(std::string_view bytes, const std::array<char, 4>& magic,

@@ -16,8 +16,8 @@ inline constexpr std::size_t kCrcBytes = 4;  // Every file ends with a u32 CRC-3
 // "0x0123ABCD", for checksums in messages.
 [[nodiscard]] std::string hex32(std::uint32_t v);
 
-// The whole file 'path'. Throws agm::Error "'what' 'path' does not exist" (or is a folder, or
-// cannot be read).
+// The whole file 'path' (read_file.hpp's readRegularFile). Throws agm::Error "'what' 'path'
+// does not exist" (or is a folder, a FIFO, a device, over 1 GiB, or cannot be read).
 [[nodiscard]] std::string readWholeFile(const std::string& path, const char* what);
 
 // Checks that 'bytes' start with 'magic' (MapFileHeader::kMagic or kUniformMagic) and a format version this build reads (1 up to

@@ -2,6 +2,7 @@
 
 #include "agm/core/error.hpp"
 #include "agm/io/atomic_file.hpp"
+#include "read_file.hpp"
 
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -34,17 +35,9 @@ std::string where(const YAML::Mark& mark) {
 }
 
 // The whole text of 'path', or agm::Error saying it is missing or unreadable.
-std::string readText(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw Error(what + " '" + path + "' does not exist");
-  if (fs::is_directory(path, ec)) {
-    throw Error(what + " '" + path + "' is a folder; expected a file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open " + what + " '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+// Refuses FIFOs, devices and oversized files before reading (read_file.hpp).
+std::string readText(const std::string& path, const std::string& what, std::uint64_t max_bytes) {
+  return detail::readRegularFile(path, what, max_bytes);
 }
 
 // Reads the fields of one map_server YAML, producing messages that start with the file.
@@ -214,7 +207,7 @@ cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_fie
     }
     throw Error(message);
   }
-  const std::string bytes = readText(image_path, "image");
+  const std::string bytes = readText(image_path, "image", detail::kMaxInputBytes);
   auto fail = [&](const std::string& problem) { throw Error(context + ": '" + image_path + "' " + problem); };
   if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
     fail("is larger than 2 GiB; expected a map image OpenCV can decode");
@@ -275,7 +268,7 @@ Occupancy RosMap::classify(int col, int row_from_bottom) const {
 }
 
 RosMap readRosMap(const std::string& yaml_path) {
-  const std::string text = readText(yaml_path, "map YAML");
+  const std::string text = readText(yaml_path, "map YAML", detail::kMaxTextInputBytes);
   YAML::Node root;
   try {
     root = YAML::Load(text);

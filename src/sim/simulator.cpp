@@ -1,6 +1,8 @@
 #include "agm/sim/simulator.hpp"
 
 #include "agm/core/error.hpp"
+#include "agm/sim/limits.hpp"
+#include "yaml_reader.hpp"
 
 #include <cmath>
 #include <string>
@@ -11,6 +13,70 @@ namespace {
 // Streams of deriveSeed(): each noise source its own, so one source's draws never shift another's.
 constexpr std::uint64_t kLidarStream = 0;
 constexpr std::uint64_t kOdometryStream = 1;
+
+// The bounds of limits.hpp for a World built in code (the world reader checks them with the
+// file and line): each value handed to Box2D must be one it accepts.
+void checkLimits(const World& world) {
+  const auto fail = [&world](const std::string& field, double value, const std::string& expected) {
+    // Beam counts print whole; other values compactly.
+    const std::string text = value == std::floor(value) && std::abs(value) < 1e15
+                                 ? std::to_string(static_cast<long long>(value))
+                                 : detail::formatNumber(value);
+    throw Error("simulator: " + (world.source.empty() ? std::string() : world.source + ": ") +
+                field + " " + text + ": expected " + expected);
+  };
+  const auto range = [](double lo, double hi, const char* unit) {
+    return "a value in [" + detail::formatNumber(lo) + ", " + detail::formatNumber(hi) + "] " + unit;
+  };
+  const RobotConfig& robot = world.robot;
+  const LidarConfig& lidar = world.lidar;
+  if (!(robot.diameter >= limits::kMinFeature && robot.diameter <= 2.0 * limits::kMaxCoordinate)) {
+    fail("robot.diameter", robot.diameter, range(limits::kMinFeature, 2.0 * limits::kMaxCoordinate, "m"));
+  }
+  if (!robot.start.isFinite() || std::abs(robot.start.x) > limits::kMaxCoordinate ||
+      std::abs(robot.start.y) > limits::kMaxCoordinate) {
+    fail("robot.start.x", robot.start.x, "a finite position within 10 km of (0, 0)");
+  }
+  if (!(lidar.beams >= 1 && lidar.beams <= limits::kMaxBeams)) {
+    fail("lidar.beams", lidar.beams, range(1, limits::kMaxBeams, "beams"));
+  }
+  if (!(lidar.range_max >= limits::kMinFeature && lidar.range_max <= limits::kMaxRange)) {
+    fail("lidar.range_max", lidar.range_max, range(limits::kMinFeature, limits::kMaxRange, "m"));
+  }
+  if (!(lidar.mounting.isFinite() && lidar.mounting.position().norm() <= limits::kMaxMountingOffset)) {
+    fail("lidar.mounting.x", lidar.mounting.x, "a finite offset within 10 m of the robot's centre");
+  }
+  if (!std::isfinite(lidar.angle_min) || !std::isfinite(lidar.fov)) {
+    fail("lidar.angle_min", lidar.angle_min, "a finite angle and field of view");
+  }
+  if (!(lidar.rate >= limits::kMinLidarRate && lidar.rate <= limits::kMaxLidarRate)) {
+    fail("lidar.rate", lidar.rate, range(limits::kMinLidarRate, limits::kMaxLidarRate, "Hz"));
+  }
+  if (!(world.physics_rate > 0.0 && world.physics_rate <= limits::kMaxPhysicsRate)) {
+    fail("physics_rate", world.physics_rate, range(0, limits::kMaxPhysicsRate, "Hz"));
+  }
+  if (!(robot.max_speed > 0.0 && robot.max_speed / world.physics_rate <= limits::kMaxStepTranslation)) {
+    fail("robot.max_speed", robot.max_speed, "a positive speed of at most 2 m a physics step");
+  }
+  if (!(robot.max_turn_rate > 0.0 &&
+        robot.max_turn_rate / world.physics_rate <= limits::kMaxStepRotation)) {
+    fail("robot.max_turn_rate", robot.max_turn_rate, "a positive rate of at most pi / 2 a physics step");
+  }
+  if (!(robot.max_accel > 0.0 && std::isfinite(robot.max_accel) && robot.max_turn_accel > 0.0 &&
+        std::isfinite(robot.max_turn_accel))) {
+    fail("robot.max_accel", robot.max_accel, "positive finite accelerations");
+  }
+  if (!(world.trajectory.blocked_timeout > 0.0 &&
+        world.trajectory.blocked_timeout <= limits::kMaxBlockedTimeout)) {
+    fail("trajectory.blocked_timeout", world.trajectory.blocked_timeout,
+         range(0, limits::kMaxBlockedTimeout, "s"));
+  }
+}
+
+const World& checked(const World& world) {
+  checkLimits(world);
+  return world;
+}
 
 long stepsPerScan(const World& world) {
   const double ratio = world.physics_rate / world.lidar.rate;
@@ -35,7 +101,7 @@ bool RunSummary::completed() const {
 
 Simulator::Simulator(World world)
     : world_(std::move(world)),
-      physics_(world_),
+      physics_(checked(world_)),
       robot_(physics_.world(), world_.robot),
       lidar_(world_.lidar),
       // Box2D keeps the start in floats; odometry starts where the body really is.

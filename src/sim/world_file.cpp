@@ -1,14 +1,18 @@
 #include "agm/sim/world_file.hpp"
 
 #include "agm/core/error.hpp"
+#include "agm/sim/box2d_world.hpp"
 #include "agm/sim/geometry.hpp"
 #include "agm/sim/image_obstacles.hpp"
+#include "agm/sim/limits.hpp"
+#include "../io/read_file.hpp"
 #include "yaml_reader.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 namespace agm::sim {
 namespace {
@@ -21,6 +25,10 @@ using detail::YamlValue;
 constexpr double kMinSegment = 0.01;
 // Shapes may touch the map's edge; rounding in their corners must not make them "outside".
 constexpr double kEdgeSlack = 1e-9;
+// Every bound on a value that reaches Box2D or sizes the run: limits.hpp says why each is what
+// it is.
+using limits::kMaxCoordinate;
+using limits::kMinFeature;
 
 std::string formatPoint(const Eigen::Vector2d& p) {
   return "(" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + ")";
@@ -35,12 +43,44 @@ std::string withArticle(const char* kind) {
   return std::string(kind[0] == 'a' || kind[0] == 'o' ? "an " : "a ") + kind;
 }
 
+// Fails at 'v' unless lo <= x <= hi (lo < x when 'open_low'), saying what was expected as
+// 'what' ("a range").
+double within(const YamlValue& v, double x, double lo, double hi, const std::string& what,
+              const std::string& unit, bool open_low = false) {
+  if (!(open_low ? x > lo : x >= lo) || !(x <= hi)) {
+    v.expected(what + " in " + (open_low ? "(" : "[") + formatNumber(lo) + ", " +
+               formatNumber(hi) + "] " + unit);
+  }
+  return x;
+}
+
+double atLeastFeature(const YamlValue& v, const std::string& what) {
+  const double x = v.positive();
+  if (x < kMinFeature) {
+    v.expected(what + " of at least " + formatNumber(kMinFeature) +
+               " m (twice Box2D's linear slop)");
+  }
+  return x;
+}
+
+// Fails at 'at' unless 'map' lies within kMaxCoordinate of the origin.
+void checkExtent(const YamlValue& at, const MapExtent& map, const std::string& what) {
+  const Eigen::Vector2d max = map.max();
+  if (std::abs(map.origin.x()) > kMaxCoordinate || std::abs(map.origin.y()) > kMaxCoordinate ||
+      std::abs(max.x()) > kMaxCoordinate || std::abs(max.y()) > kMaxCoordinate) {
+    at.fail(what + " spans " + formatRect(map.origin, max) + "; expected it within " +
+            formatNumber(kMaxCoordinate) + " m of (0, 0), where the simulator's single-precision "
+            "physics is exact");
+  }
+}
+
 MapExtent parseMap(const YamlValue& value) {
   YamlMap fields = value.map();
   MapExtent map;
   map.size = fields.required("size").positiveSize();
   if (auto origin = fields.optional("origin")) map.origin = origin->point();
   fields.finish();
+  checkExtent(value, map, "the map");
   return map;
 }
 
@@ -64,18 +104,25 @@ Obstacle parseObstacle(const YamlValue& value) {
     const YamlValue points = fields.required("points");
     wall.points = points.points(2);
     checkSegments(points, wall.points);
-    if (auto thickness = fields.optional("thickness")) wall.thickness = thickness->positive();
+    if (auto thickness = fields.optional("thickness")) {
+      wall.thickness = atLeastFeature(*thickness, "a thickness");
+    }
     obstacle = wall;
   } else if (type == "box") {
     Box box;
     box.centre = fields.required("centre").point();
-    box.size = fields.required("size").positiveSize();
+    const YamlValue size = fields.required("size");
+    box.size = size.positiveSize();
+    if (box.size.minCoeff() < kMinFeature) {
+      size.fail("a side of " + formatNumber(box.size.minCoeff()) + " m is too thin; expected "
+                "two sides of at least " + formatNumber(kMinFeature) + " m (twice Box2D's linear slop)");
+    }
     if (auto angle = fields.optional("angle")) box.angle = angle->number();
     obstacle = box;
   } else if (type == "circle") {
     Circle circle;
     circle.centre = fields.required("centre").point();
-    circle.radius = fields.required("radius").positive();
+    circle.radius = atLeastFeature(fields.required("radius"), "a radius");
     obstacle = circle;
   } else if (type == "polygon") {
     Polygon polygon;
@@ -101,17 +148,24 @@ void checkInside(const YamlValue& at, const MapExtent& map, const Bounds& b, con
   }
 }
 
-RobotConfig parseRobot(const YamlValue& value, std::optional<YamlValue>& start_at) {
+// Where the robot's fields that are checked against the physics rate were given.
+struct RobotFieldsAt {
+  std::optional<YamlValue> start, max_speed, max_turn_rate;
+};
+
+RobotConfig parseRobot(const YamlValue& value, RobotFieldsAt& at) {
   YamlMap fields = value.map();
   RobotConfig robot;
-  if (auto v = fields.optional("diameter")) robot.diameter = v->positive();
-  if (auto v = fields.optional("max_speed")) robot.max_speed = v->positive();
-  if (auto v = fields.optional("max_turn_rate")) robot.max_turn_rate = v->positive();
+  if (auto v = fields.optional("diameter")) robot.diameter = atLeastFeature(*v, "a diameter");
+  if ((at.max_speed = fields.optional("max_speed"))) robot.max_speed = at.max_speed->positive();
+  if ((at.max_turn_rate = fields.optional("max_turn_rate"))) {
+    robot.max_turn_rate = at.max_turn_rate->positive();
+  }
   if (auto v = fields.optional("max_accel")) robot.max_accel = v->positive();
   if (auto v = fields.optional("max_turn_accel")) robot.max_turn_accel = v->positive();
   if (auto v = fields.optional("wheel_base")) robot.wheel_base = v->positive();
-  start_at = fields.required("start");
-  robot.start = start_at->pose();
+  at.start = fields.required("start");
+  robot.start = at.start->pose();
   fields.finish();
   return robot;
 }
@@ -119,8 +173,16 @@ RobotConfig parseRobot(const YamlValue& value, std::optional<YamlValue>& start_a
 LidarConfig parseLidar(const YamlValue& value, std::optional<YamlValue>& rate_at) {
   YamlMap fields = value.map();
   LidarConfig lidar;
-  if (auto v = fields.optional("beams")) lidar.beams = v->positiveInteger();
-  if (auto v = fields.optional("angle_min")) lidar.angle_min = v->number();
+  if (auto v = fields.optional("beams")) {
+    lidar.beams = v->positiveInteger();
+    if (lidar.beams > limits::kMaxBeams) {
+      v->expected("a positive integer up to " + std::to_string(limits::kMaxBeams));
+    }
+  }
+  if (auto v = fields.optional("angle_min")) {
+    lidar.angle_min = v->number();
+    if (std::abs(lidar.angle_min) > 2.0 * kPi + 1e-9) v->expected("an angle in [-2 pi, 2 pi] radians");
+  }
   if (auto v = fields.optional("fov")) {
     lidar.fov = v->positive();
     if (lidar.fov > 2.0 * kPi + 1e-9) v->expected("a field of view in (0, 2 pi] radians");
@@ -131,17 +193,26 @@ LidarConfig parseLidar(const YamlValue& value, std::optional<YamlValue>& rate_at
     if (lidar.range_max <= lidar.range_min) {
       v->expected("a number above range_min (" + formatNumber(lidar.range_min) + ")");
     }
+    (void)within(*v, lidar.range_max, kMinFeature, limits::kMaxRange, "a range", "m");
   } else if (lidar.range_max <= lidar.range_min) {
     fields.self().fail("range_min " + formatNumber(lidar.range_min) +
                        " is not below range_max " + formatNumber(lidar.range_max));
   }
   if (auto v = fields.optional("rate")) {
-    lidar.rate = v->positive();
+    lidar.rate = within(*v, v->positive(), limits::kMinLidarRate, limits::kMaxLidarRate,
+                        "a scan rate", "Hz");
     rate_at = v;
   }
   if (auto v = fields.optional("range_noise")) lidar.range_noise = v->nonNegative();
   if (auto v = fields.optional("bearing_noise")) lidar.bearing_noise = v->nonNegative();
-  if (auto v = fields.optional("mounting")) lidar.mounting = v->pose();
+  if (auto v = fields.optional("mounting")) {
+    lidar.mounting = v->pose();
+    if (!(lidar.mounting.position().norm() <= limits::kMaxMountingOffset)) {
+      v->fail("the sensor sits " + formatNumber(lidar.mounting.position().norm()) +
+              " m from the robot's centre; expected a pose [x, y, theta] within " +
+              formatNumber(limits::kMaxMountingOffset) + " m of it");
+    }
+  }
   fields.finish();
   return lidar;
 }
@@ -176,7 +247,10 @@ Trajectory parseTrajectory(const YamlValue& value, std::vector<YamlValue>& waypo
   waypoint_at = waypoints.list();
   for (const YamlValue& item : waypoint_at) trajectory.waypoints.push_back(item.point());
   if (auto v = fields.optional("tolerance")) trajectory.tolerance = v->positive();
-  if (auto v = fields.optional("blocked_timeout")) trajectory.blocked_timeout = v->positive();
+  if (auto v = fields.optional("blocked_timeout")) {
+    trajectory.blocked_timeout = within(*v, v->positive(), 0.0, limits::kMaxBlockedTimeout,
+                                        "a time", "s", /*open_low=*/true);
+  }
   if (auto v = fields.optional("on_blocked")) {
     const std::string mode = v->isScalar() ? v->string() : std::string();
     if (mode == "skip") {
@@ -255,20 +329,36 @@ World parseWorld(const std::string& text, const std::string& file_name, const st
     }
   } else if (world.image) {
     world.map = world.image->extent();
+    checkExtent(*image_at, world.map, "the map image");
   } else {
     (void)root.required("map").map();  // Reports the missing field.
   }
 
-  if (std::optional<YamlValue> obstacles = root.optional("obstacles")) {
-    for (const YamlValue& item : obstacles->list()) {
+  const std::optional<YamlValue> obstacles = root.optional("obstacles");
+  if (obstacles) {
+    const std::vector<YamlValue> items = obstacles->list();
+    if (items.size() > limits::kMaxObstacles) {
+      obstacles->fail("has " + std::to_string(items.size()) + " obstacles; expected at most " +
+                      std::to_string(limits::kMaxObstacles));
+    }
+    for (const YamlValue& item : items) {
       world.obstacles.push_back(parseObstacle(item));
       checkInside(item, world.map, bounds(world.obstacles.back()),
                   "the " + std::string(kindName(world.obstacles.back())));
     }
   }
 
-  std::optional<YamlValue> start_at;
-  world.robot = parseRobot(root.required("robot"), start_at);
+  // Box2D's broad phase keeps every overlapping pair of shapes: piled-up obstacles would make
+  // it quadratic in memory (limits.hpp).
+  if (countOverlappingPairs(world, limits::kMaxOverlappingPairs) > limits::kMaxOverlappingPairs) {
+    const YamlValue& at = obstacles ? *obstacles : image_at ? *image_at : root.self();
+    at.fail("more than " + std::to_string(limits::kMaxOverlappingPairs) +
+            " pairs of obstacle shapes overlap, which Box2D's broad phase would keep in memory; "
+            "expected obstacles that overlap less");
+  }
+
+  RobotFieldsAt robot_at;
+  world.robot = parseRobot(root.required("robot"), robot_at);
 
   std::optional<YamlValue> rate_at;
   if (auto lidar = root.optional("lidar")) world.lidar = parseLidar(*lidar, rate_at);
@@ -279,7 +369,10 @@ World parseWorld(const std::string& text, const std::string& file_name, const st
 
   if (auto seed = root.optional("seed")) world.seed = seed->unsignedInteger();
   const std::optional<YamlValue> physics_at = root.optional("physics_rate");
-  if (physics_at) world.physics_rate = physics_at->positive();
+  if (physics_at) {
+    world.physics_rate = within(*physics_at, physics_at->positive(), 0.0, limits::kMaxPhysicsRate,
+                                "a rate", "Hz", /*open_low=*/true);
+  }
   const double ratio = world.physics_rate / world.lidar.rate;
   if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
     const YamlValue& at = physics_at ? *physics_at : rate_at ? *rate_at : root.self();
@@ -288,7 +381,25 @@ World parseWorld(const std::string& text, const std::string& file_name, const st
   }
   root.finish();
 
-  checkPlacement(world, *start_at, world.robot.start.position(), "its start");
+  // Box2D clips a body's step to 2 m and pi / 2 rad; a robot faster than that would not go
+  // where the follower sends it.
+  const double step = 1.0 / world.physics_rate;
+  if (world.robot.max_speed * step > limits::kMaxStepTranslation) {
+    const YamlValue& at = robot_at.max_speed ? *robot_at.max_speed : physics_at ? *physics_at : root.self();
+    at.fail("max_speed " + formatNumber(world.robot.max_speed) + " m/s at physics_rate " +
+            formatNumber(world.physics_rate) + " Hz moves the robot " +
+            formatNumber(world.robot.max_speed * step) + " m a step; expected at most " +
+            formatNumber(limits::kMaxStepTranslation) + " m, Box2D's limit");
+  }
+  if (world.robot.max_turn_rate * step > limits::kMaxStepRotation) {
+    const YamlValue& at =
+        robot_at.max_turn_rate ? *robot_at.max_turn_rate : physics_at ? *physics_at : root.self();
+    at.fail("max_turn_rate " + formatNumber(world.robot.max_turn_rate) + " rad/s at physics_rate " +
+            formatNumber(world.physics_rate) + " Hz turns the robot " +
+            formatNumber(world.robot.max_turn_rate * step) + " rad a step; expected at most pi / 2, "
+            "Box2D's limit");
+  }
+  checkPlacement(world, *robot_at.start, world.robot.start.position(), "its start");
   for (std::size_t i = 0; i < waypoint_at.size(); ++i) {
     checkPlacement(world, waypoint_at[i], world.trajectory.waypoints[i],
                    "waypoint " + std::to_string(i));
@@ -297,12 +408,10 @@ World parseWorld(const std::string& text, const std::string& file_name, const st
 }
 
 World loadWorld(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open the world file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Refuses FIFOs, devices and files over 64 MiB before reading (read_file.hpp).
+  const std::string text = io::detail::readRegularFile(path, "world file", io::detail::kMaxTextInputBytes);
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  return parseWorld(text.str(), path, parent.empty() ? "." : parent.string());
+  return parseWorld(text, path, parent.empty() ? "." : parent.string());
 }
 
 }  // namespace agm::sim

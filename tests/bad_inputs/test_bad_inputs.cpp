@@ -22,6 +22,10 @@
 #include <sstream>
 #include <string>
 #include <typeinfo>
+#include <vector>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace agm {
 namespace {
@@ -224,6 +228,82 @@ TEST(Limits, DepthAndNodeLimitsHoldForScans) {
   EXPECT_NE(m.find("node budget exhausted"), std::string::npos) << m;
   EXPECT_NE(m.find("GridConfig::max_nodes"), std::string::npos) << m;
   EXPECT_LE(small.nodeCount(), 1000u);
+}
+
+// ---- Special files (issue 14, item 5) ------------------------------------------------------
+// Every reader refuses what is not a regular file before reading a byte: /dev/zero would be
+// read until memory runs out, a FIFO with no writer would block for ever, a folder is no file.
+
+class SpecialFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("agm_special_" + std::to_string(::getpid()));
+    fs::create_directories(dir_ / "folder.agm");
+    fifo_ = (dir_ / "pipe").string();
+    ASSERT_EQ(::mkfifo(fifo_.c_str(), 0600), 0);
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(dir_, ignored);
+  }
+  fs::path dir_;
+  std::string fifo_;
+};
+
+TEST_F(SpecialFiles, EveryReaderRefusesFifosDevicesAndFolders) {
+  const std::string folder = (dir_ / "folder.agm").string();
+  const std::string fifo = fifo_;
+  const std::string zero = "/dev/zero";
+  struct Reader {
+    const char* what;
+    std::function<void(const std::string&)> read;
+  };
+  const std::vector<Reader> readers = {
+      {"map file", [](const std::string& p) { (void)io::loadMap(p); }},
+      {"map file", [](const std::string& p) { (void)io::loadMapAs<9>(p); }},
+      {"map file", [](const std::string& p) { (void)io::readMapHeader(p); }},
+      {"world file", [](const std::string& p) { (void)sim::loadWorld(p); }},
+      {"CARMEN log", [](const std::string& p) { (void)io::readCarmenLog(p); }},
+      {"map YAML", [](const std::string& p) { (void)io::readRosMap(p); }},
+  };
+  for (const Reader& r : readers) {
+    SCOPED_TRACE(r.what);
+    EXPECT_EQ(errorOf([&] { r.read(fifo); }),
+              std::string(r.what) + " '" + fifo + "' is a FIFO (named pipe); expected a regular file");
+    EXPECT_EQ(errorOf([&] { r.read(zero); }),
+              std::string(r.what) + " '/dev/zero' is a character device; expected a regular file");
+    EXPECT_EQ(errorOf([&] { r.read(folder); }),
+              std::string(r.what) + " '" + folder + "' is a folder; expected a file");
+  }
+}
+
+TEST_F(SpecialFiles, ImagesNamedByAMapYamlAreCheckedToo) {
+  for (const std::string& image : {fifo_, std::string("/dev/zero")}) {
+    const std::string yaml = (dir_ / "map.yaml").string();
+    std::ofstream(yaml) << "image: " << image
+                        << "\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.65\n"
+                           "free_thresh: 0.196\nnegate: 0\n";
+    const std::string m = errorOf([&] { (void)io::readRosMap(yaml); });
+    EXPECT_NE(m.find("image '" + image + "' is a "), std::string::npos) << m;
+    EXPECT_NE(m.find("; expected a regular file"), std::string::npos) << m;
+  }
+}
+
+TEST_F(SpecialFiles, FilesOverTheSizeLimitAreRefusedBeforeReading) {
+  // A sparse file one byte over 1 GiB costs no disk and would cost 1 GiB of memory to read.
+  const std::string big = (dir_ / "big.log").string();
+  std::ofstream(big).close();
+  fs::resize_file(big, (std::uintmax_t{1} << 30) + 1);
+  EXPECT_EQ(errorOf([&] { (void)io::readCarmenLog(big); }),
+            "CARMEN log '" + big + "' is 1073741825 bytes, more than the 1073741824 agm reads");
+  EXPECT_EQ(errorOf([&] { (void)io::loadMap(big); }),
+            "map file '" + big + "' is 1073741825 bytes, more than the 1073741824 agm reads");
+  // Text inputs have a lower limit: 64 MiB.
+  const std::string yaml = (dir_ / "big.yaml").string();
+  std::ofstream(yaml).close();
+  fs::resize_file(yaml, (std::uintmax_t{64} << 20) + 1);
+  EXPECT_EQ(errorOf([&] { (void)sim::loadWorld(yaml); }),
+            "world file '" + yaml + "' is 67108865 bytes, more than the 67108864 agm reads");
 }
 
 }  // namespace

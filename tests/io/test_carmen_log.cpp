@@ -368,7 +368,7 @@ class CarmenErrors : public ::testing::Test {
 TEST_F(CarmenErrors, MissingFile) {
   const std::string path = dir / "absent.log";
   expectContains(errorOf([&] { (void)readCarmenLog(path); }),
-                 {path, "cannot open", "No such file"});
+                 {"CARMEN log '" + path + "' does not exist"});
 }
 
 TEST_F(CarmenErrors, NoLaserLines) {

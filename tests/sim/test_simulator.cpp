@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace agm::sim {
@@ -181,6 +183,92 @@ TEST(Simulator, EmptyTourGivesTwoScans) {
   ASSERT_EQ(records.size(), 2u);
   EXPECT_EQ(records[1].true_pose.x, records[0].true_pose.x);
   EXPECT_TRUE(summary.completed());
+}
+
+// Issue 14, item 1: every value the world reader accepts must be one Box2D accepts. A world at
+// the edge of each limit (limits.hpp) runs without a Box2D assertion, and its scans stay
+// within range.
+TEST(Simulator, WorldAtEveryLimitRunsThroughBox2D) {
+  const std::string text = R"(name: limits
+map:
+  size: [4, 3]
+obstacles:
+  - {type: box, centre: [3, 1.5], size: [0.01, 0.01]}
+  - {type: circle, centre: [3.5, 2.5], radius: 0.01}
+  - {type: wall, thickness: 0.01, points: [[0.5, 2.9], [3.5, 2.9]]}
+robot:
+  diameter: 0.01
+  start: [1, 1, 0]
+  max_speed: 200
+  max_turn_rate: 150
+lidar:
+  beams: 10000
+  range_min: 0
+  range_max: 0.01
+  rate: 100
+  mounting: [10, 0, 0]
+  angle_min: 6.283185307179586
+trajectory:
+  waypoints: [[2, 1]]
+  blocked_timeout: 0.05
+physics_rate: 100
+)";
+  const World world = parseWorld(text, "limits.yaml", ".");
+  Simulator simulator(world);
+  for (int i = 0; i < 20; ++i) {
+    const std::optional<ScanRecord> r = simulator.next();
+    if (!r) break;
+    ASSERT_EQ(r->scan.ranges.size(), 10000u);
+    for (const float range : r->scan.ranges) {
+      ASSERT_TRUE(std::isfinite(range));
+      ASSERT_LE(range, 0.01f);
+    }
+    EXPECT_TRUE(r->true_pose.isFinite());
+  }
+}
+
+// Worlds built in code get the same limits, as an agm::Error naming the field (no abort).
+TEST(Simulator, WorldsBuiltInCodeAreCheckedBeforeBox2DSeesThem) {
+  const auto errorOf = [](const World& world) -> std::string {
+    try {
+      Simulator simulator(world);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  World tiny = smallRoom();
+  tiny.robot.diameter = 1e-30;
+  EXPECT_NE(errorOf(tiny).find("robot.diameter 1e-30"), std::string::npos) << errorOf(tiny);
+  World short_range = smallRoom();
+  short_range.lidar.range_max = 1e-30;
+  EXPECT_NE(errorOf(short_range).find("lidar.range_max 1e-30"), std::string::npos);
+  World far = smallRoom();
+  far.lidar.mounting = Pose2D{1e30, 0.0, 0.0};
+  EXPECT_NE(errorOf(far).find("lidar.mounting.x 1e+30"), std::string::npos) << errorOf(far);
+  World beams = smallRoom();
+  beams.lidar.beams = 2147483647;
+  EXPECT_NE(errorOf(beams).find("lidar.beams 2147483647"), std::string::npos) << errorOf(beams);
+  World fast = smallRoom();
+  fast.physics_rate = 1e9;
+  EXPECT_NE(errorOf(fast).find("physics_rate 1000000000"), std::string::npos) << errorOf(fast);
+  World piled = smallRoom();
+  piled.obstacles.assign(2000, Circle{{2.0, 2.0}, 0.5});  // 1,999,000 overlapping pairs.
+  EXPECT_NE(errorOf(piled).find("more than 1000000 pairs of obstacle shapes overlap"),
+            std::string::npos)
+      << errorOf(piled);
+}
+
+// The pair count is exact below the limit: n shapes on one point make n (n - 1) / 2 pairs, and
+// shapes far apart (beyond their fattened boxes, 0.1 m each side) make none.
+TEST(Simulator, CountsOverlappingPairsLikeTheBroadPhase) {
+  World world;
+  world.obstacles.assign(100, Circle{{2.0, 2.0}, 0.5});
+  EXPECT_EQ(countOverlappingPairs(world, 1000000), 4950u);
+  EXPECT_EQ(countOverlappingPairs(world, 100), 101u);  // Stops past the limit.
+  world.obstacles.clear();
+  for (int i = 0; i < 100; ++i) world.obstacles.push_back(Circle{{2.0 * i, 0.0}, 0.5});
+  EXPECT_EQ(countOverlappingPairs(world, 1000000), 0u);
 }
 
 }  // namespace

@@ -302,7 +302,7 @@ TEST(WorldFile, MissingWorldFileIsNamed) {
     (void)loadWorld("no/such/world.yaml");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "no/such/world.yaml: cannot open the world file");
+    EXPECT_STREQ(e.what(), "world file 'no/such/world.yaml' does not exist");
   }
 }
 

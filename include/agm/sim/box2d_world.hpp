@@ -11,12 +11,19 @@
 
 namespace agm::sim {
 
+// How many pairs of the static shapes of 'world' (the fixtures PhysicsWorld would make) have
+// overlapping fattened bounding boxes: the pairs Box2D's broad phase would store on the first
+// step. Stops counting past 'limit' and then returns limit + 1, so the work is bounded by
+// O(n log n + limit) however the shapes pile up.
+[[nodiscard]] std::size_t countOverlappingPairs(const World& world, std::size_t limit);
+
 class PhysicsWorld {
  public:
   // Builds the static geometry of 'world': walls as one rectangle a segment, boxes as
   // rectangles, circles as circles, and polygons and image outlines as chains of two-sided
   // edges (hollow, which nothing outside can tell from solid, and any simple polygon works
   // without convex decomposition). Gravity is zero: the plane is the floor.
+  // Throws agm::Error when the shapes overlap in more than limits::kMaxOverlappingPairs pairs.
   explicit PhysicsWorld(const World& world);
 
   PhysicsWorld(const PhysicsWorld&) = delete;
@@ -29,8 +36,6 @@ class PhysicsWorld {
   [[nodiscard]] std::size_t fixtureCount() const { return fixture_count_; }
 
  private:
-  void addEdgeLoop(const std::vector<Eigen::Vector2d>& points);
-
   std::unique_ptr<b2World> world_;
   b2Body* static_body_ = nullptr;  // Owned by 'world_'.
   std::size_t fixture_count_ = 0;

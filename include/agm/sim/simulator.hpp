@@ -37,7 +37,8 @@ class Simulator {
   static constexpr int kVelocityIterations = 8;
   static constexpr int kPositionIterations = 3;
 
-  // Throws agm::Error when 'world.physics_rate' is not a positive multiple of the lidar's rate.
+  // Throws agm::Error when 'world.physics_rate' is not a positive multiple of the lidar's rate,
+  // or a value is past the bounds of limits.hpp (each value handed to Box2D is one it accepts).
   explicit Simulator(World world);
 
   Simulator(const Simulator&) = delete;

@@ -1,0 +1,8 @@
+name: tiny
+map:
+  size: [4, 3]
+robot:
+  start: [1, 1, 0]
+  max_turn_rate: 1e300
+trajectory:
+  waypoints: [[3, 2]]
