@@ -28,11 +28,11 @@ CommandRunner addExportCommand(CLI::App& app) {
   output->require_option(1);
   return [state] {
     if (state->ros.empty()) {
-      requireOutputFile(state->octomap);
+      requireOutputFile(state->octomap, {state->map});
     } else {
       requireOutputFile(state->ros);
-      requireOutputFile(state->ros + ".pgm");
-      requireOutputFile(state->ros + ".yaml");
+      requireOutputFile(state->ros + ".pgm", {state->map});
+      requireOutputFile(state->ros + ".yaml", {state->map});
     }
     const io::AnyAdaptiveGrid any = io::loadMap(state->map);
     std::visit(

@@ -25,8 +25,9 @@ CommandRunner addImportCommand(CLI::App& app) {
   command->add_option("--tree", state->tree, "9 or 4")->check(CLI::IsMember({"9", "4"}))->capture_default_str();
   command->add_flag("--ml", state->ml, "Save max-likelihood (classes only)");
   return [state] {
-    requireOutputFile(state->out);
+    requireOutputFile(state->out, {state->yaml});
     const io::RosMap ros = io::readRosMap(state->yaml);
+    requireOutputFile(state->out, {ros.image_path});  // Known once the YAML is read.
     auto run = [&](auto tree) {
       tree.compact();
       const io::SaveMode mode = state->ml ? io::SaveMode::MaxLikelihood : io::SaveMode::Lossless;

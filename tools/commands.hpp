@@ -3,6 +3,7 @@
 // function to run when the subcommand was given; failures throw agm::Error (one line).
 
 #include "agm/core/error.hpp"
+#include "agm/io/atomic_file.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -10,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <string>
 
 namespace agm::cli {
@@ -32,11 +34,22 @@ inline CLI::Validator finiteNumber(bool allow_zero) {
 }
 
 // Throws agm::Error when the output file 'path' names a folder (an existing one, or a path
-// ending in '/'), before anything is computed or written.
-inline void requireOutputFile(const std::string& path) {
+// ending in '/'), anything else that is not a regular file (a symbolic link, a device, a FIFO:
+// agm never writes through them), or the same file as one of 'inputs' (by
+// std::filesystem::equivalent, so other spellings and hard links count), before anything is
+// computed or written.
+inline void requireOutputFile(const std::string& path, std::initializer_list<std::string> inputs = {}) {
   std::error_code error;
-  if ((!path.empty() && path.back() == '/') || std::filesystem::is_directory(path, error)) {
+  if ((!path.empty() && path.back() == '/') ||
+      (!std::filesystem::is_symlink(path, error) && std::filesystem::is_directory(path, error))) {
     throw Error("output '" + path + "' is a folder, expected a file");
+  }
+  io::checkWritableOutput(path);
+  for (const std::string& input : inputs) {
+    if (!input.empty() && std::filesystem::equivalent(path, input, error) && !error) {
+      throw Error("output '" + path + "' is the input '" + input +
+                  "'; expected a different file, so that the input is not overwritten");
+    }
   }
 }
 

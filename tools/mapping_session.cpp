@@ -1,5 +1,7 @@
 #include "mapping_session.hpp"
 
+#include "commands.hpp"
+
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/error.hpp"
 #include "agm/core/map_agreement.hpp"
@@ -290,6 +292,10 @@ void prepareOutputDir(const std::string& dir) {
 void runMapping(const MappingInput& input, const MappingOptions& options, std::ostream& out) {
   if (input.records.empty()) throw Error(input.source + ": no scans to map");
   options.validate();
+  // Before any mapping: no output may be a link, a device or the input itself.
+  for (const char* name : {"map.agm", "map.png", "map_cells.png", "side_by_side.png", "summary.json"}) {
+    requireOutputFile((fs::path(options.out_dir) / name).string(), {input.source});
+  }
   if (options.model == "paper") {
     runWith(input, options, PaperModel(), out);
   } else {

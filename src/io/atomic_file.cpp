@@ -2,76 +2,255 @@
 
 #include "agm/core/error.hpp"
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <system_error>
+#include <mutex>
+#include <streambuf>
 #include <utility>
+#include <vector>
 
-#if defined(__unix__) || defined(__APPLE__)
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
-#define AGM_IO_HAVE_FSYNC 1
-#endif
 
 namespace agm::io {
+namespace detail {
+
+// An output stream buffer over a file descriptor: 64 KiB at a time through write(2).
+class FdStreamBuf final : public std::streambuf {
+ public:
+  explicit FdStreamBuf(int fd) : fd_(fd), buffer_(1 << 16) {
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+  }
+  [[nodiscard]] bool failed() const { return failed_; }
+  [[nodiscard]] int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!drain()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return drain() ? 0 : -1; }
+
+ private:
+  bool drain() {
+    const char* p = pbase();
+    while (!failed_ && p < pptr()) {
+      const ssize_t n = ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        failed_ = true;
+        error_ = errno;
+        break;
+      }
+      p += n;
+    }
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+    return !failed_;
+  }
+
+  int fd_;
+  std::vector<char> buffer_;
+  bool failed_ = false;
+  int error_ = 0;
+};
+
+}  // namespace detail
+
 namespace {
 
-// Asks the OS to put the file (or folder) 'path' on disk. Without it, a power cut shortly
-// after the rename could leave the new name pointing at data that never reached the disk.
-// Failure to sync is not reported: the write itself succeeded, and some file systems do not
-// support syncing a folder.
-void syncToDisk(const std::string& path) {
-#ifdef AGM_IO_HAVE_FSYNC
-  const int fd = ::open(path.c_str(), O_RDONLY);
+// The temporaries a signal handler must remove: fixed slots of fixed size, claimed and released
+// with atomics, so the handler reads them without locks or allocation.
+constexpr int kSlots = 64;
+constexpr std::size_t kSlotBytes = 4096;
+char g_paths[kSlots][kSlotBytes];
+std::atomic<bool> g_live[kSlots];
+std::atomic<bool> g_claimed[kSlots];
+
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+extern "C" void removeTemporariesAndDie(int signal_number) {
+  for (int i = 0; i < kSlots; ++i) {
+    if (g_live[i].load(std::memory_order_acquire)) (void)::unlink(g_paths[i]);
+  }
+  // Die of the signal as if no handler were installed, so the exit status says so.
+  std::signal(signal_number, SIG_DFL);
+  (void)std::raise(signal_number);
+}
+
+void installHandlersOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (const int s : kSignals) {
+      struct sigaction old {};
+      if (::sigaction(s, nullptr, &old) != 0) continue;
+      // A program that handles (or ignores) the signal itself keeps its handler.
+      if (old.sa_handler != SIG_DFL || (old.sa_flags & SA_SIGINFO) != 0) continue;
+      struct sigaction action {};
+      action.sa_handler = &removeTemporariesAndDie;
+      sigemptyset(&action.sa_mask);
+      for (const int blocked : kSignals) sigaddset(&action.sa_mask, blocked);
+      (void)::sigaction(s, &action, nullptr);
+    }
+  });
+}
+
+// Claims a slot for 'path'; -1 when the path is too long or all slots are taken (the temporary
+// is then still removed on every failure, only not on a signal).
+int registerTemporary(const std::string& path) {
+  if (path.size() + 1 > kSlotBytes) return -1;
+  installHandlersOnce();
+  for (int i = 0; i < kSlots; ++i) {
+    bool expected = false;
+    if (g_claimed[i].compare_exchange_strong(expected, true)) {
+      std::memcpy(g_paths[i], path.c_str(), path.size() + 1);
+      g_live[i].store(true, std::memory_order_release);
+      return i;
+    }
+  }
+  return -1;
+}
+
+void releaseTemporary(int slot) {
+  if (slot < 0) return;
+  g_live[slot].store(false, std::memory_order_release);
+  g_claimed[slot].store(false, std::memory_order_release);
+}
+
+// What 'path' is when it exists and is not a regular file ("a symbolic link"), else null.
+const char* nonRegularKind(const std::string& path) {
+  struct stat info {};
+  if (::lstat(path.c_str(), &info) != 0) return nullptr;  // Absent (or unreachable: open says).
+  if (S_ISREG(info.st_mode)) return nullptr;
+  if (S_ISLNK(info.st_mode)) return "a symbolic link";
+  if (S_ISDIR(info.st_mode)) return "a folder";
+  if (S_ISFIFO(info.st_mode)) return "a FIFO (named pipe)";
+  if (S_ISCHR(info.st_mode)) return "a character device";
+  if (S_ISBLK(info.st_mode)) return "a block device";
+  if (S_ISSOCK(info.st_mode)) return "a socket";
+  return "not a regular file";
+}
+
+void refuseNonRegular(const std::string& path) {
+  if (const char* kind = nonRegularKind(path)) {
+    if (std::strcmp(kind, "a folder") == 0) {
+      throw Error("output '" + path + "' is a folder; expected a file name");
+    }
+    throw Error("output '" + path + "' is " + kind +
+                "; expected a regular file or a new name (agm writes only regular files it "
+                "replaces by rename, never through a link or onto a device)");
+  }
+}
+
+// The mode a new file gets here: 0666 less the umask. Linux shows the umask in
+// /proc/self/status; elsewhere it is read by setting it and putting it back at once.
+mode_t newFileMode() {
+  mode_t mask = 022;
+  bool known = false;
+  if (std::FILE* status = std::fopen("/proc/self/status", "r")) {
+    char line[256];
+    unsigned value = 0;
+    while (std::fgets(line, sizeof line, status)) {
+      if (std::sscanf(line, "Umask: %o", &value) == 1) {
+        mask = static_cast<mode_t>(value);
+        known = true;
+        break;
+      }
+    }
+    std::fclose(status);
+  }
+  if (!known) {
+    mask = ::umask(022);
+    (void)::umask(mask);
+  }
+  return static_cast<mode_t>(0666 & ~mask);
+}
+
+// Asks the OS to put the folder 'path' on disk, so that the rename survives a power cut.
+// Failure is not reported: some file systems do not support syncing a folder.
+void syncFolder(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd >= 0) {
     (void)::fsync(fd);
     (void)::close(fd);
   }
-#else
-  (void)path;
-#endif
 }
 
 }  // namespace
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_path_(path_ + ".tmp") {
-  out_.open(tmp_path_, std::ios::binary | std::ios::trunc);
-  if (!out_) {
-    throw Error("cannot create '" + tmp_path_ + "' (the temporary for '" + path_ +
-                "'): " + std::strerror(errno) + "; expected a writable folder");
+void checkWritableOutput(const std::string& path) { refuseNonRegular(path); }
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  refuseNonRegular(path_);
+  std::string name = path_ + ".XXXXXX";
+  fd_ = ::mkostemp(name.data(), O_CLOEXEC);
+  if (fd_ < 0) {
+    const std::filesystem::path folder = std::filesystem::path(path_).parent_path();
+    throw Error("cannot create a temporary for '" + path_ + "' in '" +
+                (folder.empty() ? std::string(".") : folder.string()) + "': " +
+                std::strerror(errno) + "; expected a writable folder");
   }
+  tmp_path_ = name;
+  slot_ = registerTemporary(tmp_path_);
+  // mkstemp creates 0600; the output gets the mode of the file it replaces, or a new file's.
+  struct stat old {};
+  (void)::fchmod(fd_, ::stat(path_.c_str(), &old) == 0 ? (old.st_mode & 07777) : newFileMode());
+  buffer_ = std::make_unique<detail::FdStreamBuf>(fd_);
+  out_ = std::make_unique<std::ostream>(buffer_.get());
 }
 
 AtomicFile::~AtomicFile() {
-  if (!committed_) {
-    if (out_.is_open()) out_.close();
-    std::error_code ignored;
-    std::filesystem::remove(tmp_path_, ignored);
+  if (!committed_) discard();
+}
+
+void AtomicFile::discard() noexcept {
+  if (fd_ >= 0) {
+    (void)::close(fd_);
+    fd_ = -1;
   }
+  if (!tmp_path_.empty()) (void)::unlink(tmp_path_.c_str());
+  releaseTemporary(slot_);
+  slot_ = -1;
 }
 
 void AtomicFile::commit() {
-  out_.flush();
-  const bool written = static_cast<bool>(out_);
-  out_.close();
-  if (!written || out_.fail()) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp_path_, ignored);
-    throw Error("writing '" + tmp_path_ + "' (the temporary for '" + path_ +
-                "') failed; expected the disk to accept all bytes");
+  out_->flush();
+  const bool written = static_cast<bool>(*out_) && !buffer_->failed();
+  const int write_error = buffer_->error();
+  const bool synced = written && ::fsync(fd_) == 0;
+  const bool closed = ::close(fd_) == 0;
+  fd_ = -1;
+  if (!written || !closed) {
+    discard();
+    throw Error("writing '" + tmp_path_ + "' (the temporary for '" + path_ + "') failed" +
+                (write_error != 0 ? std::string(": ") + std::strerror(write_error) : std::string()) +
+                "; expected the disk to accept all bytes");
   }
-  syncToDisk(tmp_path_);
-  std::error_code ec;
-  std::filesystem::rename(tmp_path_, path_, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp_path_, ignored);
-    throw Error("cannot rename '" + tmp_path_ + "' to '" + path_ + "': " + ec.message());
+  (void)synced;  // A file system without fsync still got every byte.
+  try {
+    refuseNonRegular(path_);  // Something may have been put there while we wrote.
+  } catch (...) {
+    discard();
+    throw;
+  }
+  if (::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
+    const int error = errno;
+    discard();
+    throw Error("cannot rename '" + tmp_path_ + "' to '" + path_ + "': " + std::strerror(error));
   }
   committed_ = true;
+  releaseTemporary(slot_);
+  slot_ = -1;
   const std::filesystem::path folder = std::filesystem::path(path_).parent_path();
-  syncToDisk(folder.empty() ? std::string(".") : folder.string());
+  syncFolder(folder.empty() ? std::string(".") : folder.string());
 }
 
 void writeFileAtomically(const std::string& path, std::string_view bytes) {

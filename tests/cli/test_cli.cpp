@@ -132,7 +132,9 @@ std::set<std::string> filesUnder(const fs::path& dir) {
 std::vector<std::string> temporariesUnder(const fs::path& dir) {
   std::vector<std::string> found;
   for (const std::string& file : filesUnder(dir)) {
-    if (file.size() >= 4 && file.compare(file.size() - 4, 4, ".tmp") == 0) found.push_back(file);
+    // The old fixed name, and AtomicFile's mkstemp names ("map.agm.Xa3b9Q").
+    static const std::regex kTemporary(R"(.*(\.tmp|\.(agm|png|json|pgm|yaml|bt)\.[A-Za-z0-9]{6}))");
+    if (std::regex_match(file, kTemporary)) found.push_back(file);
   }
   return found;
 }
@@ -833,6 +835,8 @@ std::vector<BadCase> badCases() {
   return {
       // agm map
       {"map_missing_world", {"map", "{in}/no_such_world.yaml", "-o", "{out}/run"}, 2, "does not exist"},
+      {"map_output_file_is_a_symlink", {"map", "{world}", "-o", "{out}/linked_run"}, 1,
+       "output '{out}/linked_run/map.agm' is a symbolic link"},
       {"map_world_is_a_folder", {"map", "{in}/folder", "-o", "{out}/run"}, 2, "directory"},
       {"map_pgm_as_world", {"map", "{pgm}", "-o", "{out}/run"}, 1, "map.pgm"},
       {"map_unknown_flag", {"map", "{world}", "-o", "{out}/run", "--bogus"}, 2, "--bogus"},
@@ -860,6 +864,14 @@ std::vector<BadCase> badCases() {
       {"render_map_is_a_folder", {"render", "{in}/folder", "-o", "{out}/map.png"}, 2, "directory"},
       {"render_garbage_map", {"render", "{in}/garbage.agm", "-o", "{out}/map.png"}, 1, "not an .agm map file"},
       {"render_output_is_a_folder", {"render", "{in}/good.agm", "-o", "{out}/existing_folder"}, 1, "is a folder"},
+      {"render_output_is_its_input", {"render", "{in}/good.agm", "-o", "{in}/good.agm"}, 1,
+       "output '{in}/good.agm' is the input '{in}/good.agm'"},
+      {"render_output_is_its_input_by_another_name", {"render", "{in}/good.agm", "-o", "{in}/folder/../good.agm"},
+       1, "is the input '{in}/good.agm'"},
+      {"render_output_is_a_symlink", {"render", "{in}/good.agm", "-o", "{out}/link"}, 1,
+       "output '{out}/link' is a symbolic link"},
+      {"render_output_is_a_device", {"render", "{in}/good.agm", "-o", "/dev/null"}, 1,
+       "output '/dev/null' is a character device"},
       {"render_output_ends_in_slash", {"render", "{in}/good.agm", "-o", "{out}/run/"}, 1, "is a folder"},
       {"render_output_in_missing_folder", {"render", "{in}/good.agm", "-o", "{out}/missing/map.png"}, 1,
        "cannot create"},
@@ -876,8 +888,19 @@ std::vector<BadCase> badCases() {
       {"export_ros_in_missing_folder", {"export", "{in}/good.agm", "--ros", "{out}/missing/map"}, 1,
        "cannot create"},
       {"export_unknown_flag", {"export", "{in}/good.agm", "--ros", "{out}/map", "--bogus"}, 2, "--bogus"},
+      {"export_octomap_over_its_input", {"export", "{in}/good.agm", "--octomap", "{in}/good.agm"}, 1,
+       "is the input"},
+      {"export_ros_yaml_is_a_symlink", {"export", "{in}/good.agm", "--ros", "{out}/link_base"}, 1,
+       "output '{out}/link_base.yaml' is a symbolic link"},
       // agm import
       {"import_missing_yaml", {"import", "{in}/no_such.yaml", "-o", "{out}/map.agm"}, 2, "does not exist"},
+      // Issue 14, item 4: an output that is an input, a link or a device is refused.
+      {"import_output_is_its_yaml", {"import", "{in}/ros/map.yaml", "-o", "{in}/ros/map.yaml"}, 1,
+       "is the input"},
+      {"import_output_is_its_image", {"import", "{in}/ros/map.yaml", "-o", "{in}/ros/map.pgm"}, 1,
+       "output '{in}/ros/map.pgm' is the input '{in}/ros/map.pgm'"},
+      {"import_output_is_a_symlink", {"import", "{in}/ros/map.yaml", "-o", "{out}/link"}, 1,
+       "output '{out}/link' is a symbolic link"},
       {"import_yaml_is_a_folder", {"import", "{in}/folder", "-o", "{out}/map.agm"}, 2, "directory"},
       {"import_output_is_a_folder", {"import", "{rosmap}", "-o", "{out}/existing_folder"}, 1, "is a folder"},
       {"import_world_as_rosmap", {"import", "{world}", "-o", "{out}/map.agm"}, 1, "resolution"},
@@ -914,12 +937,21 @@ void makeBadInputs(const Scratch& scratch) {
   writeText(scratch.in() / "garbage.agm", "this is not a map\n\x01\x02\xff");
   writeText(scratch.in() / "truncated.agm", good.substr(0, good.size() / 2));
   fs::create_directories(scratch.in() / "folder");
+  // A ROS map of our own, so that a case that wrongly overwrote it would not touch the dataset.
+  fs::create_directories(scratch.in() / "ros");
+  fs::copy_file(kTurtlebotMap, scratch.in() / "ros/map.yaml");
+  fs::copy_file(kTurtlebotPgm, scratch.in() / "ros/map.pgm");
 }
 
 void resetBadOutputs(const Scratch& scratch) {
   fs::remove_all(scratch.out());
   fs::create_directories(scratch.out() / "existing_folder");
   writeText(scratch.out() / "existing_file", "precious");
+  // Links planted where an output goes: agm must not write through them to existing_file.
+  fs::create_symlink("existing_file", scratch.out() / "link");
+  fs::create_symlink("existing_file", scratch.out() / "link_base.yaml");
+  fs::create_directories(scratch.out() / "linked_run");
+  fs::create_symlink("../existing_file", scratch.out() / "linked_run/map.agm");
 }
 
 // Runs every case whose name starts with 'command' + "_", each against a fresh output folder.
@@ -955,6 +987,9 @@ void checkBadCases(const std::string& command) {
     EXPECT_EQ(readText(scratch.out() / "existing_file"), "precious");
     EXPECT_EQ(filesUnder(scratch.in()), inputs);
     EXPECT_EQ(readText(scratch.in() / "good.agm"), good);
+    EXPECT_EQ(readText(scratch.in() / "ros/map.yaml"), readText(kTurtlebotMap));
+    EXPECT_EQ(readText(scratch.in() / "ros/map.pgm"), readText(kTurtlebotPgm));
+    EXPECT_TRUE(fs::is_symlink(scratch.out() / "link"));
     EXPECT_EQ(temporariesUnder(scratch.root()), std::vector<std::string>{});
   }
   EXPECT_GE(cases, 2u) << "no bad-input cases for '" << command << "'";

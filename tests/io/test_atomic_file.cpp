@@ -7,11 +7,19 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace agm::io {
 namespace {
@@ -36,13 +44,102 @@ TEST(AtomicFile, WritesBytesExactly) {
   EXPECT_FALSE(fs::exists(dir / "f.bin.tmp"));
 }
 
-TEST(AtomicFile, ReplacesAnExistingFileAndAStaleTemporary) {
+// The names a folder holds, sorted.
+std::vector<std::string> namesIn(const std::string& folder) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(AtomicFile, ReplacesAnExistingFileAndLeavesAUsersTmpFileAlone) {
   const TempDir dir;
   dir.write("f.txt", "old contents that are longer");
-  dir.write("f.txt.tmp", "left over from a crash");
+  dir.write("f.txt.tmp", "the user's own file");  // Not ours: the old fixed temporary name.
   writeFileAtomically(dir / "f.txt", "new");
   EXPECT_EQ(readAll(dir / "f.txt"), "new");
-  EXPECT_FALSE(fs::exists(dir / "f.txt.tmp"));
+  EXPECT_EQ(readAll(dir / "f.txt.tmp"), "the user's own file");
+  EXPECT_EQ(namesIn(dir.path()), (std::vector<std::string>{"f.txt", "f.txt.tmp"}));
+}
+
+TEST(AtomicFile, TemporariesHaveUniqueNamesBesideTheTarget) {
+  const TempDir dir;
+  AtomicFile a(dir / "f.txt");
+  AtomicFile b(dir / "f.txt");
+  EXPECT_NE(a.temporaryPath(), b.temporaryPath());
+  for (const AtomicFile* f : {&a, &b}) {
+    EXPECT_EQ(fs::path(f->temporaryPath()).parent_path(), fs::path(dir.path()));
+    EXPECT_EQ(fs::path(f->temporaryPath()).filename().string().rfind("f.txt.", 0), 0u);
+  }
+}
+
+// Issue 14, item 4: a symbolic link planted where the output (or the old fixed temporary)
+// goes must never make agm write to the link's target.
+TEST(AtomicFile, NeverWritesThroughASymbolicLink) {
+  const TempDir dir;
+  dir.write("victim.txt", "precious");
+  fs::create_symlink(dir / "victim.txt", dir / "out.txt");
+  expectContains(errorOf([&] { writeFileAtomically(dir / "out.txt", "x"); }),
+                 {"output '" + (dir / "out.txt") + "' is a symbolic link", "expected a regular file"});
+  EXPECT_EQ(readAll(dir / "victim.txt"), "precious");
+  EXPECT_TRUE(fs::is_symlink(dir / "out.txt"));
+  // A link at the old temporary name is ignored: the temporary has a fresh name (O_EXCL).
+  fs::create_symlink(dir / "victim.txt", dir / "new.txt.tmp");
+  writeFileAtomically(dir / "new.txt", "mine");
+  EXPECT_EQ(readAll(dir / "new.txt"), "mine");
+  EXPECT_EQ(readAll(dir / "victim.txt"), "precious");
+  EXPECT_TRUE(fs::is_symlink(dir / "new.txt.tmp"));
+}
+
+TEST(AtomicFile, RefusesToReplaceAFifoOrADevice) {
+  const TempDir dir;
+  const std::string fifo = dir / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expectContains(errorOf([&] { writeFileAtomically(fifo, "x"); }),
+                 {"output '" + fifo + "' is a FIFO (named pipe)"});
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  expectContains(errorOf([&] { writeFileAtomically("/dev/null", "x"); }),
+                 {"output '/dev/null' is a character device"});
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  expectContains(errorOf([&] { checkWritableOutput(fifo); }), {"is a FIFO"});
+  EXPECT_EQ(namesIn(dir.path()), (std::vector<std::string>{"pipe"}));
+}
+
+TEST(AtomicFile, OutputKeepsTheModeOfTheFileItReplaces) {
+  const TempDir dir;
+  dir.write("f.sh", "old");
+  fs::permissions(dir / "f.sh", fs::perms(0750));
+  writeFileAtomically(dir / "f.sh", "new");
+  EXPECT_EQ(fs::status(dir / "f.sh").permissions() & fs::perms::all, fs::perms(0750));
+  // A new file gets 0666 less the umask, as any file the process creates (not mkstemp's 0600).
+  const mode_t previous = ::umask(027);
+  writeFileAtomically(dir / "g.txt", "new");
+  ::umask(previous);
+  EXPECT_EQ(fs::status(dir / "g.txt").permissions() & fs::perms::all, fs::perms(0640));
+}
+
+// A temporary is removed when the process is killed by SIGTERM or SIGINT while writing, and
+// the process still dies of the signal.
+TEST(AtomicFile, SignalRemovesTheTemporaries) {
+  for (const int signal_number : {SIGTERM, SIGINT}) {
+    const TempDir dir;
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      AtomicFile file(dir / "map.agm");
+      file.stream() << "half a map";
+      file.stream().flush();
+      (void)::raise(signal_number);
+      std::_Exit(0);  // Not reached: the signal kills the child.
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    EXPECT_TRUE(WIFSIGNALED(status));
+    if (WIFSIGNALED(status)) {
+      EXPECT_EQ(WTERMSIG(status), signal_number);
+    }
+    EXPECT_TRUE(namesIn(dir.path()).empty()) << "left: " << namesIn(dir.path()).front();
+  }
 }
 
 TEST(AtomicFile, NothingAppearsBeforeCommit) {
@@ -75,16 +172,17 @@ TEST(AtomicFile, MissingFolderIsAnError) {
   const TempDir dir;
   const std::string path = dir / "absent/f.txt";
   expectContains(errorOf([&] { writeFileAtomically(path, "x"); }),
-                 {"cannot create '" + path + ".tmp'", "writable folder"});
+                 {"cannot create a temporary for '" + path + "' in '" + (dir / "absent") + "'",
+                  "No such file or directory", "writable folder"});
   EXPECT_TRUE(fs::is_empty(dir.path()));
 }
 
-TEST(AtomicFile, RenameOntoAFolderIsAnErrorAndCleansUp) {
+TEST(AtomicFile, AFolderIsRefusedAndNothingIsLeft) {
   const TempDir dir;
-  fs::create_directories(dir / "taken/inside");  // A non-empty folder cannot be replaced.
+  fs::create_directories(dir / "taken/inside");
   expectContains(errorOf([&] { writeFileAtomically(dir / "taken", "x"); }),
-                 {"cannot rename", dir / "taken"});
-  EXPECT_FALSE(fs::exists(dir / "taken.tmp"));
+                 {"output '" + (dir / "taken") + "' is a folder; expected a file name"});
+  EXPECT_EQ(namesIn(dir.path()), (std::vector<std::string>{"taken"}));
   EXPECT_TRUE(fs::is_directory(dir / "taken/inside"));
 }
 

@@ -233,7 +233,7 @@ TEST(WriteRosMap, FailureLeavesNothingBehind) {
   const TempDir dir;
   const std::string missing_folder = dir / "no/such/folder/map";
   expectContains(errorOf([&] { writeRosMap(smallMap(), missing_folder); }),
-                 {"map.pgm.tmp", "cannot create"});
+                 {"cannot create a temporary for '" + missing_folder + ".pgm'", "writable folder"});
   EXPECT_TRUE(fs::is_empty(dir.path()));
   RosMap colour;
   colour.image = cv::Mat(2, 2, CV_8UC3, cv::Scalar(0, 0, 0));
