@@ -4,8 +4,11 @@
 
 #include "agm/io/carmen_log.hpp"
 
+#include <algorithm>
 #include <iostream>
+#include <limits>
 #include <memory>
+#include <string>
 
 namespace agm::cli {
 
@@ -54,8 +57,34 @@ CommandRunner addLogCommand(CLI::App& app) {
     }
     input.origin = lo - Eigen::Vector2d::Constant(state->margin);
     input.size = hi - lo + Eigen::Vector2d::Constant(2 * state->margin);
+    std::size_t readings = 0;
+    float shortest = std::numeric_limits<float>::infinity(), longest = 0.0f;
+    for (const ScanRecord& record : log.records) {
+      readings += record.scan.ranges.size();
+      for (const float r : record.scan.ranges) {
+        shortest = std::min(shortest, r);
+        longest = std::max(longest, r);
+      }
+    }
+    // A log that would map nothing is an error, not an empty map and exit 0.
+    if (readings > 0 && log.no_return_readings == readings) {
+      throw Error(state->log + ": all " + std::to_string(readings) +
+                  " readings are no-returns (at or above the ceiling " +
+                  shortestNumber(static_cast<float>(log.range_max)) +
+                  " m), so the map would be empty; expected a log with returns" +
+                  (state->max_range ? " or a higher --max-range" : ""));
+    }
+    if (readings > 0 && shortest == longest) {
+      std::cerr << "agm: warning: " << state->log << ": all " << readings << " readings are "
+                << shortestNumber(longest) << " m; no no-return ceiling can be told apart from them, "
+                << "so they are mapped as returns (--max-range " << shortestNumber(longest)
+                << " would make them no-returns)\n";
+    }
     std::cout << "agm: " << state->log << ": " << log.records.size() << " scans, no-return ceiling "
-              << log.range_max << " m" << (state->max_range ? " (set)" : " (detected)") << "\n";
+              << (state->max_range || log.detected_max_range ? shortestNumber(static_cast<float>(log.range_max)) + " m"
+                                                             : std::string("none"))
+              << (state->max_range ? " (set)" : log.detected_max_range ? " (detected)" : " (none detected: every reading is a return)")
+              << "\n";
     runMapping(input, state->options, std::cout);
   };
 }

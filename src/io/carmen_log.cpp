@@ -311,6 +311,10 @@ std::optional<double> detectMaxRange(const std::vector<ScanRecord>& records) {
   });
   const bool apart = below < kGapRatio * m;
   if (!piled && !(sizeable && (known || apart))) return std::nullopt;
+  // Every reading in the band (all readings the same, say) shows no ceiling apart from the
+  // returns: taking it as one would make the whole log no-returns and map nothing. Only a
+  // known ceiling value is taken so; the CLI then says that nothing would be mapped.
+  if (below == -std::numeric_limits<double>::infinity() && !known) return std::nullopt;
 
   for (std::size_t k = kSlices; k-- > 0;) {
     if (slice_count[k] >= kSliceMinimum &&

@@ -12,14 +12,17 @@
 #include <cassert>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <unordered_set>
 
 namespace agm::io {
 namespace fs = std::filesystem;
@@ -136,9 +139,16 @@ std::string shown(std::string_view text) {
 // header gets a message naming what is wrong and a header promising more pixels than the file
 // holds is refused before anything is allocated. Other files (PNG) are left to OpenCV.
 // 'fail' throws with the problem appended to the image's name.
+// A PGM's header, as checkPnmHeader() read it.
+struct PgmHeader {
+  char kind = '5';  // '5' binary, '2' ASCII.
+  std::uint64_t width = 0, height = 0, maxval = 0;
+  std::size_t data = 0;  // Where the samples start.
+};
+
 template <class Fail>
-void checkPnmHeader(std::string_view bytes, Fail&& fail) {
-  if (bytes.size() < 2 || bytes[0] != 'P' || bytes[1] < '1' || bytes[1] > '7') return;
+std::optional<PgmHeader> checkPnmHeader(std::string_view bytes, Fail&& fail) {
+  if (bytes.size() < 2 || bytes[0] != 'P' || bytes[1] < '1' || bytes[1] > '7') return std::nullopt;
   const char kind = bytes[1];
   if (kind != '5' && kind != '2') {
     const std::string what = kind == '1' || kind == '4'   ? "a black-and-white PBM"
@@ -192,10 +202,65 @@ void checkPnmHeader(std::string_view bytes, Fail&& fail) {
          std::to_string(height) + " pixels, which need " + std::string(kind == '2' ? "at least " : "") +
          std::to_string(needed) + " bytes after the header, but the file has " + std::to_string(after));
   }
+  return PgmHeader{kind, width, height, maxval, at};
 }
 
+// The samples of a PGM whose header checkPnmHeader() accepted, as they are in the file (not
+// scaled: RosMap::classify divides by maxval, as Netpbm defines a sample's brightness). OpenCV
+// is not used for PGM because it scales P2 samples to 255 but not P5 ones, and clamps samples
+// above maxval; here a sample above maxval is an error naming its pixel.
+template <class Fail>
+cv::Mat decodePgm(std::string_view bytes, const PgmHeader& h, Fail&& fail) {
+  cv::Mat image(static_cast<int>(h.height), static_cast<int>(h.width), CV_8UC1);
+  const auto above = [&](std::uint64_t value, std::uint64_t i) {
+    fail("has a sample of " + std::to_string(value) + " at column " + std::to_string(i % h.width) +
+         ", row " + std::to_string(i / h.width) + " (from the top), above its maxval " +
+         std::to_string(h.maxval) + "; expected samples 0 to maxval (Netpbm)");
+  };
+  const std::uint64_t pixels = h.width * h.height;
+  std::uint8_t* out = image.ptr<std::uint8_t>(0);  // A new Mat is continuous.
+  if (h.kind == '5') {
+    for (std::uint64_t i = 0; i < pixels; ++i) {
+      const auto v = static_cast<std::uint8_t>(bytes[h.data + i]);
+      if (v > h.maxval) above(v, i);
+      out[i] = v;
+    }
+    return image;
+  }
+  std::size_t at = h.data;
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; };
+  for (std::uint64_t i = 0; i < pixels; ++i) {
+    while (at < bytes.size() && (space(bytes[at]) || bytes[at] == '#')) {
+      if (bytes[at] == '#') {
+        while (at < bytes.size() && bytes[at] != '\n' && bytes[at] != '\r') ++at;
+      } else {
+        ++at;
+      }
+    }
+    if (at >= bytes.size()) {
+      fail("is truncated: its PGM header promises " + std::to_string(pixels) + " samples, the file holds " +
+           std::to_string(i));
+    }
+    std::size_t end = at;
+    while (end < bytes.size() && !space(bytes[end])) ++end;
+    const std::string_view token = bytes.substr(at, end - at);
+    std::uint64_t value = 0;
+    const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (ec != std::errc() || ptr != token.data() + token.size()) {
+      fail("has a bad PGM sample at column " + std::to_string(i % h.width) + ", row " +
+           std::to_string(i / h.width) + " (from the top): expected a number 0 to " +
+           std::to_string(h.maxval) + ", got '" + std::string(token.substr(0, 20)) + "'");
+    }
+    if (value > h.maxval) above(value, i);
+    out[i] = static_cast<std::uint8_t>(value);
+    at = end;
+  }
+  return image;
+}
+
+// The image's samples, and in 'maxval' the value of white (a PGM's maxval; 255 for a PNG).
 cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_field,
-                      const std::string& image_path) {
+                      const std::string& image_path, int& maxval) {
   std::error_code ec;
   const std::string context = yaml_path + ": field 'image' ('" + image_field + "')";
   if (!fs::exists(image_path, ec)) {
@@ -213,7 +278,11 @@ cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_fie
     fail("is larger than 2 GiB; expected a map image OpenCV can decode");
   }
   if (bytes.empty()) fail("is empty; expected an 8-bit grey PGM or PNG image");
-  checkPnmHeader(bytes, fail);
+  maxval = 255;
+  if (const std::optional<PgmHeader> pgm = checkPnmHeader(bytes, fail)) {
+    maxval = static_cast<int>(pgm->maxval);
+    return decodePgm(bytes, *pgm, fail);
+  }
   cv::Mat image;
   {
     // OpenCV reports an image it cannot decode on std::cerr and in its log; the Error below
@@ -249,6 +318,26 @@ cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_fie
   return image;
 }
 
+// 'text' as a YAML double-quoted scalar: every character stands for itself except '"' and
+// '\\', which are escaped, and control bytes, which are written as \xNN.
+std::string yamlQuoted(const std::string& text) {
+  std::string quoted = "\"";
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      quoted += '\\';
+      quoted += c;
+    } else if (byte < 0x20 || byte == 0x7F) {
+      char code[5];
+      std::snprintf(code, sizeof code, "\\x%02X", byte);
+      quoted += code;
+    } else {
+      quoted += c;
+    }
+  }
+  return quoted + "\"";
+}
+
 // Shortest text that reads back as exactly 'value'.
 std::string exact(double value) {
   std::array<char, 32> buffer{};
@@ -261,7 +350,8 @@ std::string exact(double value) {
 Occupancy RosMap::classify(int col, int row_from_bottom) const {
   assert(col >= 0 && col < width() && row_from_bottom >= 0 && row_from_bottom < height());
   const int v = image.at<std::uint8_t>(height() - 1 - row_from_bottom, col);
-  const double p = negate ? v / 255.0 : (255 - v) / 255.0;
+  const double white = maxval;  // A sample's brightness is v / maxval (Netpbm).
+  const double p = negate ? v / white : (white - v) / white;
   if (p > occupied_thresh) return Occupancy::Occupied;
   if (p < free_thresh) return Occupancy::Free;
   return Occupancy::Unknown;
@@ -278,6 +368,15 @@ RosMap readRosMap(const std::string& yaml_path) {
   if (!root.IsMap()) {
     throw Error(yaml_path + ": expected a YAML mapping with the fields image, resolution and "
                             "origin, got " + YamlFields::describe(root));
+  }
+  // yaml-cpp keeps both of two equal keys and answers lookups with the first; a map whose
+  // 'resolution' is given twice is ambiguous, so it is refused, as the world reader does.
+  std::unordered_set<std::string> keys;
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (it->first.IsScalar() && !keys.insert(it->first.Scalar()).second) {
+      throw Error(yaml_path + ": field '" + it->first.Scalar() + "'" + where(it->first.Mark()) +
+                  ": duplicate key; expected each field once");
+    }
   }
   const YamlFields fields(yaml_path, root);
 
@@ -341,7 +440,7 @@ RosMap readRosMap(const std::string& yaml_path) {
   const YAML::Node image = fields.required("image", "the file name of a PGM or PNG image");
   const std::string image_field = fields.text("image", image);
   map.image_path = resolveImagePath(yaml_path, image_field);
-  map.image = readGreyImage(yaml_path, image_field, map.image_path);
+  map.image = readGreyImage(yaml_path, image_field, map.image_path, map.maxval);
   return map;
 }
 
@@ -372,7 +471,8 @@ void writeRosMap(const RosMap& map, const std::string& out_base) {
   const std::string pgm_path = out_base + ".pgm";
   // The thresholds are map_saver's, not the input's, because the pixels are now 0/205/254:
   // under e.g. Willow Garage's 0.5/0.5, 205 would read back as free.
-  std::string yaml = "image: " + fs::path(pgm_path).filename().string() + "\n";
+  // Quoted, so that a name with '#', ': ', '*', '&', '[' or a leading space reads back as is.
+  std::string yaml = "image: " + yamlQuoted(fs::path(pgm_path).filename().string()) + "\n";
   yaml += "resolution: " + exact(map.resolution) + "\n";
   yaml += "origin: [" + exact(map.origin_x) + ", " + exact(map.origin_y) + ", " +
           exact(map.origin_yaw) + "]\n";

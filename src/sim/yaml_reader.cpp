@@ -172,9 +172,7 @@ YamlMap::YamlMap(const YamlValue& value, YAML::Node node) : self_(value) {
     }
     const std::string key = key_node.Scalar();
     YamlValue key_value(key_node, key_node.Mark(), childPath(key), self_.file());
-    for (const Entry& entry : entries_) {
-      if (entry.key == key) key_value.fail("duplicate key");
-    }
+    if (!index_.emplace(key, entries_.size()).second) key_value.fail("duplicate key");
     YamlValue value_value(it->second, it->second.Mark(), childPath(key), self_.file());
     entries_.push_back({key, std::move(value_value), std::move(key_value), false});
   }
@@ -186,13 +184,11 @@ std::string YamlMap::childPath(const std::string& key) const {
 
 std::optional<YamlValue> YamlMap::optional(const std::string& key) {
   asked_.push_back(key);
-  for (Entry& entry : entries_) {
-    if (entry.key == key) {
-      entry.taken = true;
-      return entry.value;
-    }
-  }
-  return std::nullopt;
+  const auto found = index_.find(key);
+  if (found == index_.end()) return std::nullopt;
+  Entry& entry = entries_[found->second];
+  entry.taken = true;
+  return entry.value;
 }
 
 YamlValue YamlMap::required(const std::string& key) {
@@ -201,10 +197,7 @@ YamlValue YamlMap::required(const std::string& key) {
 }
 
 bool YamlMap::has(const std::string& key) const {
-  for (const Entry& entry : entries_) {
-    if (entry.key == key) return true;
-  }
-  return false;
+  return index_.count(key) != 0;
 }
 
 void YamlMap::finish() const {

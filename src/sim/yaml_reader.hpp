@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace agm::sim::detail {
@@ -95,6 +96,9 @@ class YamlMap {
 
   YamlValue self_;
   std::vector<Entry> entries_;
+  // Key -> its entry: duplicates are found, and keys looked up, in constant time, so a map of
+  // 100,000 keys takes linear time, not quadratic.
+  std::unordered_map<std::string, std::size_t> index_;
   std::vector<std::string> asked_;
 };
 

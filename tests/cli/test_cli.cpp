@@ -847,6 +847,13 @@ std::vector<BadCase> badCases() {
       {"map_output_is_a_file", {"map", "{world}", "-o", "{out}/existing_file"}, 1, "is a file"},
       // agm log
       {"log_missing_log", {"log", "{in}/no_such.log", "-o", "{out}/run"}, 2, "does not exist"},
+      // Issue 14, item 6: a log that would map nothing is an error, not an empty map.
+      {"log_all_no_returns", {"log", "{in}/sick.log", "-o", "{out}/run"}, 1,
+       "{in}/sick.log: all 3600 readings are no-returns (at or above the ceiling 81.83 m), so the map "
+       "would be empty; expected a log with returns"},
+      {"log_all_below_max_range", {"log", "{in}/same.log", "--max-range", "4", "-o", "{out}/run"}, 1,
+       "all 3600 readings are no-returns (at or above the ceiling 4 m), so the map would be empty; "
+       "expected a log with returns or a higher --max-range"},
       {"log_log_is_a_folder", {"log", "{in}/folder", "-o", "{out}/run"}, 2, "directory"},
       {"log_world_as_log", {"log", "{world}", "-o", "{out}/run"}, 1, "no FLASER or ROBOTLASER1 line"},
       {"log_unknown_flag", {"log", "{log}", "-o", "{out}/run", "--bogus"}, 2, "--bogus"},
@@ -938,6 +945,17 @@ void makeBadInputs(const Scratch& scratch) {
   writeText(scratch.in() / "truncated.agm", good.substr(0, good.size() / 2));
   fs::create_directories(scratch.in() / "folder");
   // A ROS map of our own, so that a case that wrongly overwrote it would not touch the dataset.
+  // Logs of identical readings: at a SICK no-echo value (all no-returns), and at 5 m.
+  for (const auto& [name, value] : {std::pair<const char*, const char*>{"sick.log", "81.83"}, {"same.log", "5"}}) {
+    std::string log;
+    for (int k = 0; k < 20; ++k) {
+      log += "FLASER 180";
+      for (int i = 0; i < 180; ++i) log += std::string(" ") + value;
+      log += " " + std::to_string(0.1 * k) + " 2 0.5 " + std::to_string(0.1 * k) + " 2 0.5 " +
+             std::to_string(100 + k) + " host " + std::to_string(k) + "\n";
+    }
+    writeText(scratch.in() / name, log);
+  }
   fs::create_directories(scratch.in() / "ros");
   fs::copy_file(kTurtlebotMap, scratch.in() / "ros/map.yaml");
   fs::copy_file(kTurtlebotPgm, scratch.in() / "ros/map.pgm");

@@ -350,6 +350,24 @@ TEST(CarmenDetect, OptionOverridesTheDetectedCeiling) {
   EXPECT_GT(log.no_return_readings, 620u);
 }
 
+// Issue 14, item 6: a log whose readings are all the same was taken as all no-returns and
+// mapped nothing. Without returns beneath it a pile is no ceiling, unless it sits at a value
+// SICK scanners use for "no echo" (then the CLI refuses the log, test_cli.cpp).
+TEST(CarmenDetect, IdenticalReadingsAreReturnsUnlessAtAKnownCeiling) {
+  std::string text;
+  for (int k = 0; k < 20; ++k) text += flaser(180, [](std::size_t) { return 5.0; });
+  const CarmenLog log = parseCarmenLog(text, "mem");
+  EXPECT_FALSE(log.detected_max_range.has_value());
+  EXPECT_EQ(log.no_return_readings, 0u);
+  EXPECT_GT(log.range_max, 5.0);
+  text.clear();
+  for (int k = 0; k < 20; ++k) text += flaser(180, [](std::size_t) { return 81.83; });
+  const CarmenLog sick = parseCarmenLog(text, "mem");
+  ASSERT_TRUE(sick.detected_max_range.has_value());
+  EXPECT_FLOAT_EQ(static_cast<float>(*sick.detected_max_range), 81.83f);
+  EXPECT_EQ(sick.no_return_readings, 3600u);
+}
+
 TEST(CarmenDetect, EmptyRecordsHaveNoCeiling) {
   EXPECT_FALSE(detectMaxRange({}).has_value());
 }

@@ -149,6 +149,61 @@ TEST(RosMapClassify, ThresholdsAreStrict) {
   EXPECT_EQ(map.classify(0, 0), Occupancy::Occupied);
 }
 
+// Issue 14, item 6: a PGM's samples are brightness value / maxval (Netpbm), in P5 and P2 alike.
+TEST(RosMapPgm, SamplesAreComparedAsValueOverMaxval) {
+  const TempDir dir;
+  const std::string yaml_text =
+      "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  dir.write("m.yaml", yaml_text);
+  // maxval 1, every pixel white (1): all free. Compared with 255 they were all occupied.
+  for (const std::string& pgm : {std::string("P5\n3 2\n1\n\x01\x01\x01\x01\x01\x01", 15),
+                                 std::string("P2\n3 2\n1\n1 1 1\n1 1 1\n")}) {
+    dir.write("m.pgm", pgm);
+    const RosMap map = readRosMap(dir / "m.yaml");
+    EXPECT_EQ(map.maxval, 1);
+    for (int row = 0; row < 2; ++row) {
+      for (int col = 0; col < 3; ++col) EXPECT_EQ(map.classify(col, row), Occupancy::Free) << pgm[1];
+    }
+  }
+  // maxval 100: 100 white -> p = 0 free; 0 -> p = 1 occupied; 35 -> p = 0.65 exactly, not above
+  // occupied_thresh, unknown; 34 -> p = 0.66 occupied; 81 -> p = 0.19 free; 80 -> 0.2 unknown.
+  for (const std::string& pgm : {std::string("P5\n3 2\n100\nd\x00#\"QP", 17),
+                                 std::string("P2\n3 2\n100\n100 0 35\n34 81 80\n")}) {
+    dir.write("m.pgm", pgm);
+    const RosMap map = readRosMap(dir / "m.yaml");
+    EXPECT_EQ(map.maxval, 100);
+    // Top row of the picture is row_from_bottom 1.
+    EXPECT_EQ(map.classify(0, 1), Occupancy::Free);
+    EXPECT_EQ(map.classify(1, 1), Occupancy::Occupied);
+    EXPECT_EQ(map.classify(2, 1), Occupancy::Unknown);
+    EXPECT_EQ(map.classify(0, 0), Occupancy::Occupied);
+    EXPECT_EQ(map.classify(1, 0), Occupancy::Free);
+    EXPECT_EQ(map.classify(2, 0), Occupancy::Unknown);
+  }
+  // A sample above maxval is an error naming the pixel, in both encodings.
+  for (const std::string& pgm : {std::string("P5\n3 2\n100\ndddddx", 17),
+                                 std::string("P2\n3 2\n100\n100 100 100\n100 100 120\n")}) {
+    dir.write("m.pgm", pgm);
+    expectContains(errorOf([&] { (void)readRosMap(dir / "m.yaml"); }),
+                   {"has a sample of 120 at column 2, row 1 (from the top), above its maxval 100"});
+  }
+}
+
+// Issue 14, item 6: a file name YAML would read as something else (a comment, a mapping, an
+// alias, an anchor, a flow sequence, a quote) is written quoted and reads back as the same name.
+TEST(WriteRosMap, OddFileNamesReadBack) {
+  const TempDir dir;
+  for (const std::string name : {"a#b", "a: b", "*star", "&anchor", "[x", " lead", "q\"uote", "back\\slash",
+                                 "- dash", "%percent", "@at", "'single"}) {
+    SCOPED_TRACE(name);
+    writeRosMap(smallMap(), dir / name);
+    const RosMap back = readRosMap(dir / (name + ".yaml"));
+    EXPECT_EQ(fs::path(back.image_path).filename().string(), name + ".pgm");
+    EXPECT_EQ(back.width(), smallMap().width());
+    EXPECT_EQ(back.height(), smallMap().height());
+  }
+}
+
 TEST(MapSaverValue, ValuesAreMapSaversAndReadBackAsTheirState) {
   static_assert(mapSaverValue(Occupancy::Occupied) == 0);
   static_assert(mapSaverValue(Occupancy::Free) == 254);
@@ -217,7 +272,7 @@ TEST(WriteRosMap, FilesAreMapSaverStyle) {
   const std::vector<std::uint8_t> pixels(pgm.begin() + static_cast<long>(header.size()), pgm.end());
   EXPECT_EQ(pixels, (std::vector<std::uint8_t>{0, 254, 205, 205, 254, 0}));
   EXPECT_EQ(readAll(dir / "small.yaml"),
-            "image: small.pgm\nresolution: 0.025\norigin: [-1.5, 2, 0]\nnegate: 0\n"
+            "image: \"small.pgm\"\nresolution: 0.025\norigin: [-1.5, 2, 0]\nnegate: 0\n"
             "occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n");
 }
 

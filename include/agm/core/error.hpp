@@ -2,6 +2,7 @@
 // The exception agm throws for bad arguments and bad input. Its message always names the
 // offending value (and, for files, the file, line and field) and what was expected.
 
+#include <charconv>
 #include <stdexcept>
 #include <string>
 
@@ -11,5 +12,20 @@ class Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// 'value' in the fewest digits that read back as exactly it (std::to_chars): "0.42", "1e+300",
+// "nan", "-inf". For numbers in messages; std::to_string(double) prints six decimals, so
+// 1e300 becomes 301 digits and 1e-30 becomes "0.000000".
+[[nodiscard]] inline std::string shortestNumber(double value) {
+  char buffer[32];
+  const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+// The same for a float: a reading of 81.83f prints "81.83", not its double 81.83000183105469.
+[[nodiscard]] inline std::string shortestNumber(float value) {
+  char buffer[32];
+  const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
 
 }  // namespace agm

@@ -105,7 +105,9 @@ struct CarmenLog {
 // dense part: the shortest reading in the lowest 1 cm slice of the band that holds at least
 // 0.5% of the band's readings (and at least 5), so that the whole smear counts as no-return
 // while a few real echoes just below it (49.86 m in the ACES log, 51.01 m at Killian Court)
-// stay returns. If no slice is that dense, M itself is returned.
+// stay returns. If no slice is that dense, M itself is returned. When no reading lies below
+// the band (e.g. every reading is the same), nothing is returned unless M is a known ceiling:
+// a ceiling must have returns beneath it, or the log would map nothing.
 [[nodiscard]] std::optional<double> detectMaxRange(const std::vector<ScanRecord>& records);
 
 }  // namespace agm::io

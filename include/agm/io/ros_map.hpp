@@ -23,12 +23,14 @@ struct RosMap {
   double free_thresh = 0.196;
   std::string mode = "trinary";  // "trinary", "scale" or "raw" (only trinary semantics are used).
   cv::Mat image;            // CV_8UC1, row 0 is the TOP row of the picture, as in the file.
+  int maxval = 255;         // The sample value of white: a PGM's maxval (1 to 255), 255 for PNG.
 
   [[nodiscard]] int width() const { return image.cols; }
   [[nodiscard]] int height() const { return image.rows; }
 
   // map_server's trinary rule for the pixel at column 'col' and 'row_from_bottom' (row 0 is
-  // the bottom row, i.e. the minimum y): p = (255 - v) / 255 (or v / 255 when negate),
+  // the bottom row, i.e. the minimum y): p = (maxval - v) / maxval (or v / maxval when
+  // negate; Netpbm: a sample's brightness is v / maxval),
   // occupied if p > occupied_thresh, free if p < free_thresh, unknown otherwise.
   // Precondition: 0 <= col < width() and 0 <= row_from_bottom < height(); it is not checked
   // (except by assert in debug builds) because it is called once per pixel.

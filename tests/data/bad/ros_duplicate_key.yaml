@@ -1,0 +1,7 @@
+image: ros_map_ok.pgm
+resolution: 0.05
+origin: [0, 0, 0]
+resolution: 0.5
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
