@@ -5,6 +5,9 @@
 #include "agm/io/agm_file.hpp"
 #include "agm/io/map_image.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <memory>
 
 namespace agm::cli {
@@ -12,10 +15,21 @@ namespace agm::cli {
 namespace {
 
 // The flat grid holding the tree's finest cells: the uniform map of the same data.
+// The most cells the flat grid of --side-by-side may have (4096 x 4096; 64 MiB of values, and the pictures), checked
+// before it is allocated or filled: a 146-byte tree of one leaf can stand for 3^36 cells.
+constexpr double kMaxFlatCells = double(std::int64_t{1} << 24);
+
 template <int N>
 UniformGrid flatten(const AdaptiveGrid<N>& tree) {
   GridConfig config = tree.config();
-  config.max_nodes = std::max<std::size_t>(config.max_nodes, std::size_t{1} << 31);
+  const double cols = std::ceil(config.size.x() / tree.resolution());
+  const double rows = std::ceil(config.size.y() / tree.resolution());
+  if (!(cols * rows <= kMaxFlatCells)) {
+    throw Error("render --side-by-side: the uniform grid of this map would be " + shortestNumber(cols) +
+                " x " + shortestNumber(rows) + " cells of " + shortestNumber(tree.resolution()) +
+                " m, more than the 2^24 agm draws beside the tree; expected a smaller map");
+  }
+  config.max_nodes = std::max<std::size_t>(config.max_nodes, std::size_t{1} << 24);
   UniformGrid grid(config);
   tree.forEachLeaf([&](const LeafInfo<N>& leaf) {
     if (leaf.value.isUnknown()) return;

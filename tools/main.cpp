@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -81,6 +82,10 @@ int main(int argc, char** argv) {
     for (auto& [command, run] : commands) {
       if (command->parsed()) run();
     }
+  } catch (const std::bad_alloc&) {
+    // Every size agm knows of is checked before it allocates; this is the last resort, in words.
+    std::cerr << "agm: error: out of memory: the input needs more memory than the system gave agm\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "agm: error: " << oneLine(e.what()) << "\n";
     return 1;

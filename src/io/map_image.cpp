@@ -34,9 +34,13 @@ class Canvas {
          const char* caller)
       : origin_(lattice.origin()), resolution_(lattice.resolution()), region_(region) {
     ppm_ = pixels_per_metre == 0.0 ? 1.0 / resolution_ : pixels_per_metre;
+    if (pixels_per_metre == 0.0 && !std::isfinite(ppm_)) {
+      throw Error(std::string(caller) + ": the map's resolution " + shortestNumber(resolution_) +
+                  " m is too fine to draw one pixel a cell; expected a resolution above 1e-300 m");
+    }
     if (!(ppm_ > 0.0) || !std::isfinite(ppm_)) {
       throw Error(std::string(caller) + ": pixels_per_metre must be positive and finite (or 0 "
-                  "for one pixel per cell), got " + std::to_string(pixels_per_metre));
+                  "for one pixel per cell), got " + shortestNumber(pixels_per_metre));
     }
     const Eigen::Vector2d sizes = region.sizes();
     if (region.isEmpty() || !(sizes.x() > 0.0) || !(sizes.y() > 0.0) || !sizes.allFinite()) {
@@ -45,8 +49,8 @@ class Canvas {
     const double cols = std::max(1.0, std::round(sizes.x() * ppm_));
     const double rows = std::max(1.0, std::round(sizes.y() * ppm_));
     if (cols * rows > kMaxPixels) {
-      throw Error(std::string(caller) + ": a " + std::to_string(cols) + " x " +
-                  std::to_string(rows) + " picture exceeds 2^28 pixels; lower pixels_per_metre");
+      throw Error(std::string(caller) + ": a " + shortestNumber(cols) + " x " +
+                  shortestNumber(rows) + " picture exceeds 2^28 pixels; expected a lower pixels_per_metre (agm render --scale)");
     }
     image_ = cv::Mat(static_cast<int>(rows), static_cast<int>(cols), CV_8UC3,
                      cv::Scalar(kUnknownGrey, kUnknownGrey, kUnknownGrey));

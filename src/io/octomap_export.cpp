@@ -44,6 +44,22 @@ void writeOctomap(const AdaptiveGrid<N>& grid, const std::string& path) {
   const std::int64_t shift_x = shiftOf(grid.config().origin.x(), res);
   const std::int64_t shift_y = shiftOf(grid.config().origin.y(), res);
 
+  // Each known finest cell becomes an OctoMap voxel of ~80 bytes (a node, its share of child
+  // arrays, allocator overhead): counted before any is made, so that a 146-byte all-free map
+  // of 300 m cannot take 3 GB and half a minute.
+  double voxels = 0.0;
+  grid.forEachLeaf([&](const LeafInfo<N>& leaf) {
+    if (leaf.occupancy != Occupancy::Unknown) {
+      voxels += static_cast<double>(leaf.cells) * static_cast<double>(leaf.cells);
+    }
+  });
+  if (voxels > static_cast<double>(kMaxOctomapVoxels)) {
+    throw Error("writeOctomap('" + path + "'): the map has " + shortestNumber(voxels) +
+                " known cells of " + shortestNumber(res) + " m, more than the " +
+                std::to_string(kMaxOctomapVoxels) + " voxels (about 700 MB in OctoMap) agm "
+                "exports; expected a smaller map or a coarser resolution");
+  }
+
   grid.forEachLeaf([&](const LeafInfo<N>& leaf) {
     if (leaf.occupancy == Occupancy::Unknown) return;
     const std::int64_t x0 = leaf.min_key.x + shift_x, y0 = leaf.min_key.y + shift_y;

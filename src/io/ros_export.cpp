@@ -40,9 +40,12 @@ RosMap toRosMap(const AdaptiveGrid<N>& grid) {
   const double res = grid.resolution();
   const std::int64_t cols = cellsAlong(config.size.x(), res);
   const std::int64_t rows = cellsAlong(config.size.y(), res);
-  if (cols * rows > (std::int64_t{1} << 30)) {
-    throw Error("toRosMap: a " + std::to_string(cols) + " x " + std::to_string(rows) +
-                " pixel map is too large for one image");
+  // One pixel a finest cell: a 146-byte file can describe a 1,500 m all-free map at 5 cm,
+  // 30000 x 30000 pixels, so the size is checked before the image is allocated.
+  if (cols * rows > kMaxRosPixels) {
+    throw Error("toRosMap: the map is " + std::to_string(cols) + " x " + std::to_string(rows) +
+                " cells of " + shortestNumber(res) + " m, more than the 2^28 pixels (256 MiB) agm "
+                "writes as one ROS map image; expected a smaller map or a coarser resolution");
   }
   RosMap map;
   map.resolution = res;

@@ -871,6 +871,14 @@ std::vector<BadCase> badCases() {
       {"render_map_is_a_folder", {"render", "{in}/folder", "-o", "{out}/map.png"}, 2, "directory"},
       {"render_garbage_map", {"render", "{in}/garbage.agm", "-o", "{out}/map.png"}, 1, "not an .agm map file"},
       {"render_output_is_a_folder", {"render", "{in}/good.agm", "-o", "{out}/existing_folder"}, 1, "is a folder"},
+      {"render_deep_map", {"render", "{in}/deep.agm", "-o", "{out}/map.png"}, 1,
+       "renderMap: a 387420489 x 387420489 picture exceeds 2^28 pixels"},
+      {"render_deep_map_side_by_side", {"render", "{in}/deep.agm", "--side-by-side", "-o", "{out}/map.png"}, 1,
+       "render --side-by-side: the uniform grid of this map would be 387420489 x 387420489 cells"},
+      {"render_wide_map", {"render", "{in}/wide1500.agm", "-o", "{out}/map.png"}, 1,
+       "renderMap: a 30000 x 30000 picture exceeds 2^28 pixels"},
+      {"render_300m_side_by_side", {"render", "{in}/wide300.agm", "--side-by-side", "-o", "{out}/map.png"}, 1,
+       "the uniform grid of this map would be 6000 x 6000 cells of 0.05 m, more than the 2^24"},
       {"render_output_is_its_input", {"render", "{in}/good.agm", "-o", "{in}/good.agm"}, 1,
        "output '{in}/good.agm' is the input '{in}/good.agm'"},
       {"render_output_is_its_input_by_another_name", {"render", "{in}/good.agm", "-o", "{in}/folder/../good.agm"},
@@ -895,6 +903,11 @@ std::vector<BadCase> badCases() {
       {"export_ros_in_missing_folder", {"export", "{in}/good.agm", "--ros", "{out}/missing/map"}, 1,
        "cannot create"},
       {"export_unknown_flag", {"export", "{in}/good.agm", "--ros", "{out}/map", "--bogus"}, 2, "--bogus"},
+      {"export_ros_huge_map", {"export", "{in}/wide1500.agm", "--ros", "{out}/map"}, 1,
+       "toRosMap: the map is 30000 x 30000 cells of 0.05 m, more than the 2^28 pixels"},
+      // The root leaf covers 3^8 = 6561 cells a side: 43,046,721 voxels.
+      {"export_octomap_huge_map", {"export", "{in}/wide300.agm", "--octomap", "{out}/map.bt"}, 1,
+       "the map has 43046721 known cells of 0.05 m, more than the 8388608 voxels"},
       {"export_octomap_over_its_input", {"export", "{in}/good.agm", "--octomap", "{in}/good.agm"}, 1,
        "is the input"},
       {"export_ros_yaml_is_a_symlink", {"export", "{in}/good.agm", "--ros", "{out}/link_base"}, 1,
@@ -944,6 +957,21 @@ void makeBadInputs(const Scratch& scratch) {
   writeText(scratch.in() / "garbage.agm", "this is not a map\n\x01\x02\xff");
   writeText(scratch.in() / "truncated.agm", good.substr(0, good.size() / 2));
   fs::create_directories(scratch.in() / "folder");
+  // Issue 14, item 2: 146-byte trees of one free leaf that stand for huge pictures: 1 m at
+  // depth 18 (3^18 cells a side), 1,500 m and 300 m at 5 cm.
+  const auto oneLeaf = [&](const char* name, double size, double resolution) {
+    GridConfig c;
+    c.size = {size, size};
+    c.resolution = resolution;
+    const AdaptiveGrid<9> probe(c);
+    const AdaptiveGrid<9> tree = AdaptiveGrid<9>::fromPreorder(c, probe.depth(), probe.rootMinKey(), [&] {
+      return std::make_pair(false, probe.rules().clampMin());
+    });
+    io::saveMap(tree, (scratch.in() / name).string());
+  };
+  oneLeaf("deep.agm", 1.0, 1.0 / 387420489.0);
+  oneLeaf("wide1500.agm", 1500.0, 0.05);
+  oneLeaf("wide300.agm", 300.0, 0.05);
   // A ROS map of our own, so that a case that wrongly overwrote it would not touch the dataset.
   // Logs of identical readings: at a SICK no-echo value (all no-returns), and at 5 m.
   for (const auto& [name, value] : {std::pair<const char*, const char*>{"sick.log", "81.83"}, {"same.log", "5"}}) {

@@ -5,9 +5,13 @@
 
 #include "agm/core/adaptive_grid.hpp"
 
+#include <cstdint>
 #include <string>
 
 namespace agm::io {
+
+// The most voxels writeOctomap() makes (one a known finest cell), about 700 MB in OctoMap.
+inline constexpr std::int64_t kMaxOctomapVoxels = std::int64_t{1} << 23;
 
 // Writes 'grid' to 'path' as an octomap::OcTree binary file (.bt, OcTree::writeBinary) of the
 // grid's resolution holding one layer of voxels, the one at 0 <= z < resolution. Every finest

@@ -12,8 +12,12 @@
 #include "agm/io/ros_map.hpp"
 
 #include <cstddef>
+#include <cstdint>
 
 namespace agm::io {
+
+// The most pixels toRosMap() makes (one a finest cell): a 16384 x 16384 image, 256 MiB.
+inline constexpr std::int64_t kMaxRosPixels = std::int64_t{1} << 28;
 
 // The map_server picture of 'grid': one pixel per finest cell over config().origin ..
 // origin + size (ceil(a / resolution) x ceil(b / resolution) pixels), origin and resolution
