@@ -19,6 +19,9 @@ namespace agm::io {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// No robot logs poses 1,000 km from its origin; past that a pose is a glitch (and 1e300 would
+// only fail later, as a map no tree can hold, without a line number).
+constexpr double kMaxPoseCoordinate = 1e6;
 
 // The whole file as one string (a single read is much faster than getline on 10 MB logs),
 // refusing FIFOs, devices and files over 1 GiB (read_file.hpp).
@@ -132,9 +135,14 @@ class LineParser {
     for (std::size_t i = 0; i < n; ++i) ranges[i] = range(first + i, ofN("range", i, n));
   }
 
+  // A pose; positions past kMaxPoseCoordinate are refused here, with the line, rather than
+  // later as a map too large for any tree.
   [[nodiscard]] Pose2D pose(std::size_t first, const char* x, const char* y,
                             const char* theta) const {
-    return {number(first, x), number(first + 1, y), number(first + 2, theta)};
+    const Pose2D p{number(first, x), number(first + 1, y), number(first + 2, theta)};
+    if (std::abs(p.x) > kMaxPoseCoordinate) fail(x, "expected a position within 1e+06 m of the origin, " + got(first));
+    if (std::abs(p.y) > kMaxPoseCoordinate) fail(y, "expected a position within 1e+06 m of the origin, " + got(first + 1));
+    return p;
   }
 
   // FLASER n r_1 ... r_n x y theta odom_x odom_y odom_theta ipc_timestamp host logger_timestamp
@@ -248,7 +256,7 @@ constexpr std::size_t kSliceMinimum = 5;
 void checkOptions(const CarmenOptions& options, const std::string& name) {
   const auto bad = [&](const char* option, double value, const char* expected) {
     throw Error("reading CARMEN log '" + name + "': option " + option + " = " +
-                std::to_string(value) + "; expected " + expected);
+                shortestNumber(value) + "; expected " + expected);
   };
   if (options.angle_min && !std::isfinite(*options.angle_min)) {
     bad("angle_min", *options.angle_min, "a finite angle in radians");

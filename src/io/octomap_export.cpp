@@ -22,9 +22,9 @@ constexpr std::int64_t kMaxIndex = kKeyCentre - 1;
 std::int64_t shiftOf(double origin, double resolution) {
   const double cells = std::round(origin / resolution);
   if (!(std::abs(cells) <= double(kKeyCentre) * 4)) {
-    throw Error("writeOctomap: the map's origin " + std::to_string(origin) +
+    throw Error("writeOctomap: the map's origin " + shortestNumber(origin) +
                 " m is outside OctoMap's 16-bit key range at resolution " +
-                std::to_string(resolution) + " m");
+                shortestNumber(resolution) + " m");
   }
   return static_cast<std::int64_t>(cells);
 }
@@ -67,7 +67,7 @@ void writeOctomap(const AdaptiveGrid<N>& grid, const std::string& path) {
     if (x0 < kMinIndex || y0 < kMinIndex || x1 > kMaxIndex || y1 > kMaxIndex) {
       throw Error("writeOctomap('" + path + "'): the " + toString(leaf.occupancy) + " leaf '" +
                   leaf.code.toString() + "' lies outside OctoMap's 16-bit key range (+-32768 "
-                  "cells of " + std::to_string(res) + " m around 0)");
+                  "cells of " + shortestNumber(res) + " m around 0)");
     }
     const float value = leaf.occupancy == Occupancy::Occupied ? occupied : free;
     // Lazy evaluation: inner nodes are brought up to date once, after the last voxel.

@@ -83,9 +83,9 @@ long stepsPerScan(const World& world) {
   const long steps = std::lround(ratio);
   if (!(world.physics_rate > 0.0) || !(world.lidar.rate > 0.0) || steps < 1 ||
       std::abs(ratio - static_cast<double>(steps)) > 1e-9 * ratio) {
-    throw Error("simulator: physics_rate " + std::to_string(world.physics_rate) +
+    throw Error("simulator: physics_rate " + shortestNumber(world.physics_rate) +
                 " Hz must be a positive multiple of the lidar rate " +
-                std::to_string(world.lidar.rate) + " Hz");
+                shortestNumber(world.lidar.rate) + " Hz");
   }
   return steps;
 }

@@ -51,5 +51,22 @@ TEST(GridConfig, ForRobotReturnsOnNonFiniteInputsAndValidateNamesTheField) {
   EXPECT_LE(extreme.resolution, 0.5e-300);
 }
 
+// Issue 14, item 8: numbers in messages are the shortest that read back, never six decimals
+// (1e300 was 301 digits, 1e-30 was "0.000000").
+TEST(GridConfig, MessagesUseShortestNumbers) {
+  GridConfig config;
+  config.size = {-0.8, 50.0};
+  EXPECT_EQ(validationError(config), "GridConfig.size.x: expected a positive finite size in metres, got -0.8");
+  config.size = {50.0, 1e300 * 1e300};
+  EXPECT_EQ(validationError(config), "GridConfig.size.y: expected a positive finite size in metres, got inf");
+  config = GridConfig{};
+  config.resolution = -1e-30;
+  EXPECT_EQ(validationError(config),
+            "GridConfig.resolution: expected a positive finite cell size in metres (or 0 to use robot_size), got -1e-30");
+  EXPECT_EQ(shortestNumber(0.1), "0.1");
+  EXPECT_EQ(shortestNumber(1e300), "1e+300");
+  EXPECT_EQ(shortestNumber(81.83f), "81.83");
+}
+
 }  // namespace
 }  // namespace agm

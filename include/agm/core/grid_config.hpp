@@ -50,7 +50,7 @@ struct GridConfig {
   void validate() const {
     auto bad = [](const std::string& field, const std::string& expected, double value) {
       return Error("GridConfig." + field + ": expected " + expected + ", got " +
-                   std::to_string(value));
+                   shortestNumber(value));
     };
     if (!std::isfinite(origin.x()) || !std::isfinite(origin.y())) {
       throw bad("origin", "finite coordinates", std::isfinite(origin.x()) ? origin.y() : origin.x());

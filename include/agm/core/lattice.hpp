@@ -56,7 +56,7 @@ class Lattice {
   }
 
   [[nodiscard]] static std::string toString(const Eigen::Vector2d& p) {
-    return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
+    return "(" + shortestNumber(p.x()) + ", " + shortestNumber(p.y()) + ")";
   }
 
  private:

@@ -142,7 +142,7 @@ struct OccupancyParams {
     auto check = [](const char* name, double value) {
       if (!(value > 0.0 && value < 1.0)) {
         throw Error(std::string("OccupancyParams.") + name +
-                    ": expected a probability in (0, 1), got " + std::to_string(value));
+                    ": expected a probability in (0, 1), got " + shortestNumber(value));
       }
     };
     check("clamp_min", clamp_min);
@@ -151,11 +151,11 @@ struct OccupancyParams {
     check("occupied_threshold", occupied_threshold);
     if (!(clamp_min < clamp_max)) {
       throw Error("OccupancyParams: expected clamp_min < clamp_max, got " +
-                  std::to_string(clamp_min) + " >= " + std::to_string(clamp_max));
+                  shortestNumber(clamp_min) + " >= " + shortestNumber(clamp_max));
     }
     if (!(free_threshold < occupied_threshold)) {
       throw Error("OccupancyParams: expected free_threshold < occupied_threshold, got " +
-                  std::to_string(free_threshold) + " >= " + std::to_string(occupied_threshold));
+                  shortestNumber(free_threshold) + " >= " + shortestNumber(occupied_threshold));
     }
   }
 };

@@ -19,11 +19,11 @@ class BeamModel {
                      double miss_probability = kDefaultMissProbability) {
     if (!(hit_probability > 0.5 && hit_probability < 1.0)) {
       throw Error("BeamModel: hit probability must be in (0.5, 1), got " +
-                  std::to_string(hit_probability));
+                  shortestNumber(hit_probability));
     }
     if (!(miss_probability > 0.0 && miss_probability < 0.5)) {
       throw Error("BeamModel: miss probability must be in (0, 0.5), got " +
-                  std::to_string(miss_probability));
+                  shortestNumber(miss_probability));
     }
     hit_ = LogOddsDelta::fromProbability(hit_probability);
     miss_ = LogOddsDelta::fromProbability(miss_probability);

@@ -39,7 +39,7 @@ class PaperModel {
   // 'epsilon' in (0, 0.5): how far the terms are kept from 0 and 1.
   explicit PaperModel(double epsilon = 0.02) : epsilon_(epsilon) {
     if (!(epsilon > 0.0 && epsilon < 0.5)) {
-      throw Error("PaperModel: epsilon must be in (0, 0.5), got " + std::to_string(epsilon));
+      throw Error("PaperModel: epsilon must be in (0, 0.5), got " + shortestNumber(epsilon));
     }
   }
 
