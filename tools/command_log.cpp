@@ -5,6 +5,8 @@
 #include "agm/io/carmen_log.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -29,8 +31,25 @@ CommandRunner addLogCommand(CLI::App& app) {
       "are skipped by default: clearing free space along them erases walls other scans see.");
   command->add_option("log", state->log, "CARMEN log file")->required()->check(CLI::ExistingFile);
   state->options.addTo(*command);
-  command->add_option("--fov", state->fov_degrees, "FLASER field of view, degrees (default 180)");
-  command->add_option("--angle-min", state->angle_min_degrees, "FLASER first beam's bearing, degrees (default -90)");
+  // Checked here, in the degrees the user gave, before they become radians.
+  command->add_option("--fov", state->fov_degrees, "FLASER field of view, degrees (default 180)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double value = std::strtod(text.c_str(), &end);
+            if (!text.empty() && end == text.c_str() + text.size() && value > 0.0 && value <= 360.0) return {};
+            return "expected a field of view in (0, 360] degrees, got '" + text + "'";
+          },
+          "DEGREES"));
+  command->add_option("--angle-min", state->angle_min_degrees, "FLASER first beam's bearing, degrees (default -90)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double value = std::strtod(text.c_str(), &end);
+            if (!text.empty() && end == text.c_str() + text.size() && std::abs(value) <= 360.0) return {};
+            return "expected a bearing in [-360, 360] degrees, got '" + text + "'";
+          },
+          "DEGREES"));
   command->add_option("--max-range", state->max_range, "No-return ceiling, metres (default: detected per log)")
       ->check(finiteNumber(false));
   command->add_option("--margin", state->margin, "Map margin around the poses, metres")

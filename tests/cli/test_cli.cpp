@@ -847,6 +847,11 @@ std::vector<BadCase> badCases() {
       {"map_output_is_a_file", {"map", "{world}", "-o", "{out}/existing_file"}, 1, "is a file"},
       // agm log
       {"log_missing_log", {"log", "{in}/no_such.log", "-o", "{out}/run"}, 2, "does not exist"},
+      // Issue 14, item 8: --fov and --angle-min are checked in the degrees they are given in.
+      {"log_negative_fov", {"log", "{in}/same.log", "--fov", "-5", "-o", "{out}/run"}, 2,
+       "expected a field of view in (0, 360] degrees, got '-5'"},
+      {"log_angle_min_nan", {"log", "{in}/same.log", "--angle-min", "nan", "-o", "{out}/run"}, 2,
+       "expected a bearing in [-360, 360] degrees, got 'nan'"},
       // Issue 14, item 6: a log that would map nothing is an error, not an empty map.
       {"log_all_no_returns", {"log", "{in}/sick.log", "-o", "{out}/run"}, 1,
        "{in}/sick.log: all 3600 readings are no-returns (at or above the ceiling 81.83 m), so the map "
