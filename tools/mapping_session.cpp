@@ -1,7 +1,5 @@
 #include "mapping_session.hpp"
 
-#include "commands.hpp"
-
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/error.hpp"
 #include "agm/core/map_agreement.hpp"
@@ -17,7 +15,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <iostream>
 #include <optional>
 #include <ostream>
 
@@ -119,9 +120,28 @@ void build(const MappingInput& input, const MappingOptions& options, const Model
   maps.rows = rows;
 }
 
+// The scales the pictures were drawn at; below the wanted one when that would pass the limit.
+struct PictureScales {
+  double map = 0.0, cells = 0.0;  // Pixels per metre of map.png and map_cells.png.
+  bool fitted = false;            // True when either was lowered to fit kMaxPicturePixels.
+};
+
+// The most pixels map.png, map_cells.png or one half of side_by_side.png may have: a map too
+// large for its default scale (a 500 m world, a log with one glitched pose 400 m away) is drawn
+// at the largest scale that fits instead of failing after map.agm is written.
+constexpr double kMaxPicturePixels = double(std::int64_t{1} << 26);
+
+// 'wanted' pixels per metre, or less so that a 'size' picture has at most kMaxPicturePixels.
+double fittedScale(const Eigen::Vector2d& size, double wanted, bool& fitted) {
+  const double pixels = std::max(1.0, size.x() * wanted) * std::max(1.0, size.y() * wanted);
+  if (pixels <= kMaxPicturePixels) return wanted;
+  fitted = true;
+  return 0.999 * std::sqrt(kMaxPicturePixels / (size.x() * size.y()));
+}
+
 void writeSummaryJson(const std::string& path, const MappingInput& input, const MappingOptions& options,
                       const GridConfig& config, const InsertStats& stats, std::size_t beams,
-                      const std::vector<io::MapFigures>& rows) {
+                      const std::vector<io::MapFigures>& rows, const PictureScales& scales) {
   io::JsonWriter json;
   json.begin();
   json.field("source", input.source);
@@ -143,6 +163,9 @@ void writeSummaryJson(const std::string& path, const MappingInput& input, const 
   json.begin("maps");
   for (const io::MapFigures& row : rows) json.field(row.label, row);
   json.end();
+  json.begin("pictures").field("map_png_pixels_per_metre", scales.map)
+      .field("map_cells_png_pixels_per_metre", scales.cells)
+      .flag("scaled_down_to_fit", scales.fitted).end();
   json.end();
   io::writeFileAtomically(path, json.str());
 }
@@ -169,13 +192,19 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
   const fs::path dir(options.out_dir);
   const io::SaveMode mode = options.max_likelihood ? io::SaveMode::MaxLikelihood : io::SaveMode::Lossless;
   std::size_t file_bytes = 0;
+  PictureScales scales;
   auto write_tree = [&](const auto& tree) {
+    const Eigen::Vector2d size = tree.config().size;
+    scales.map = fittedScale(size, 1.0 / tree.resolution(), scales.fitted);
+    scales.cells = fittedScale(size, std::max(40.0, 1.0 / config.resolution), scales.fitted);
     io::saveMap(tree, (dir / "map.agm").string(), mode);
     file_bytes = static_cast<std::size_t>(io::serializedSize(tree, mode));
-    io::writePng(io::renderMap(tree), (dir / "map.png").string());
+    io::RenderOptions plain;
+    plain.pixels_per_metre = scales.map;
+    io::writePng(io::renderMap(tree, plain), (dir / "map.png").string());
     io::RenderOptions cells;
     cells.draw_cells = true;
-    cells.pixels_per_metre = std::max(40.0, 1.0 / config.resolution);
+    cells.pixels_per_metre = scales.cells;
     io::writePng(io::renderMap(tree, cells), (dir / "map_cells.png").string());
     if (maps.uniform) {
       io::writePng(io::renderSideBySide(*maps.uniform, tree, cells), (dir / "side_by_side.png").string());
@@ -184,7 +213,12 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
   if (options.tree == "9") write_tree(*maps.tree9);
   if (options.tree == "4") write_tree(*maps.tree4);
   if (options.tree == "uniform") write_tree(treeOf(*maps.uniform));
-  writeSummaryJson((dir / "summary.json").string(), input, options, config, maps.stats, beams, maps.rows);
+  writeSummaryJson((dir / "summary.json").string(), input, options, config, maps.stats, beams, maps.rows, scales);
+  if (scales.fitted) {
+    std::cerr << "agm: warning: the map is too large for its pictures at their default scale; map.png is drawn at "
+              << shortestNumber(scales.map) << " and map_cells.png at " << shortestNumber(scales.cells)
+              << " pixels a metre (summary.json, \"pictures\")\n";
+  }
 
   const io::MapFigures* chosen = nullptr;
   for (const auto& row : maps.rows) {

@@ -144,6 +144,12 @@ JsonWriter& JsonWriter::field(const std::string& name, double value) {
   return *this;
 }
 
+JsonWriter& JsonWriter::flag(const std::string& name, bool value) {
+  key(name);
+  text_ += value ? "true" : "false";
+  return *this;
+}
+
 JsonWriter& JsonWriter::field(const std::string& name, std::size_t value) {
   key(name);
   text_ += std::to_string(value);

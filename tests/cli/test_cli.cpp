@@ -581,6 +581,29 @@ TEST(CliMap, RobotSizeAppliesThePapersRule) {
   expectSameTree(cli, library);
 }
 
+// Issue 14, item 3: a map too large for its pictures at their default scale (500 m at 5 cm:
+// 10000 px, and 20000 px for map_cells.png at 40 px/m) is drawn at a scale that fits 2^26
+// pixels, and summary.json says so, instead of failing after map.agm is written.
+TEST(CliMap, LargeWorldsPicturesAreScaledToFitAndTheSummarySaysSo) {
+  const Scratch scratch;
+  const fs::path world = scratch.in() / "big.yaml";
+  writeText(world, "name: big\nmap:\n  size: [500, 500]\nrobot:\n  start: [1, 1, 0]\n"
+                   "trajectory:\n  waypoints: [[2, 1]]\n");
+  const fs::path dir = scratch.out() / "big";
+  const CliRun run = runAgm(scratch, {"map", world.string(), "-o", dir.string()});
+  ASSERT_EQ(run.exit_code, 0) << describe(run);
+  EXPECT_NE(run.err.find("agm: warning: the map is too large for its pictures"), std::string::npos) << run.err;
+  EXPECT_EQ(filesUnder(dir), (std::set<std::string>{"map.agm", "map.png", "map_cells.png", "summary.json"}));
+  // sqrt(2^26) / 500 m = 16.38 px/m, less 0.1%: 8184 px a side.
+  for (const char* name : {"map.png", "map_cells.png"}) {
+    const cv::Mat png = cv::imread((dir / name).string(), cv::IMREAD_UNCHANGED);
+    EXPECT_EQ(png.cols, 8184) << name;
+    EXPECT_EQ(png.rows, 8184) << name;
+  }
+  const std::string summary = readText(dir / "summary.json");
+  EXPECT_NE(summary.find("\"scaled_down_to_fit\": true"), std::string::npos) << summary;
+}
+
 TEST(CliMap, MaxLikelihoodFileIsSmallerWithTheSameClasses) {
   const Scratch scratch;
   const fs::path lossless = mapSmallRoom(scratch, {}, "lossless");

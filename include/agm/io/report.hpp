@@ -49,6 +49,8 @@ class JsonWriter {
   JsonWriter& end();
   JsonWriter& field(const std::string& key, double value);
   JsonWriter& field(const std::string& key, std::size_t value);
+  // A JSON true or false (not an overload of field(): a string literal would convert to bool).
+  JsonWriter& flag(const std::string& key, bool value);
   JsonWriter& field(const std::string& key, const std::string& value);
   JsonWriter& field(const std::string& key, const MapFigures& figures);
   [[nodiscard]] std::string str() const { return text_ + "\n"; }
