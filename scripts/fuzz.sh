@@ -16,7 +16,7 @@ agm_install_deps
 
 seconds="${1:-60}"
 if [ $# -gt 0 ]; then shift; fi
-all_targets=(fuzz_agm_file fuzz_world_file fuzz_carmen_log fuzz_ros_map fuzz_insert_scan)
+all_targets=(fuzz_agm_file fuzz_world_file fuzz_simulation fuzz_carmen_log fuzz_ros_map fuzz_insert_scan)
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then targets=("${all_targets[@]}"); fi
 jobs="${AGM_JOBS:-2}"

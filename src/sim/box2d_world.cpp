@@ -21,8 +21,10 @@ template <typename AddShape>
 void forEachShape(const World& world, AddShape&& add) {
   const auto addBox = [&add](const OrientedBox& box) {
     b2PolygonShape shape;
+    // Reduced to (-pi, pi] first: 1e300 rad would become an infinite float, and NaN corners
+    // (found by fuzz_simulation).
     shape.SetAsBox(static_cast<float>(box.half_extents.x()), static_cast<float>(box.half_extents.y()),
-                   toB2(box.centre), static_cast<float>(box.angle));
+                   toB2(box.centre), static_cast<float>(Pose2D::normalizeAngle(box.angle)));
     add(shape);
   };
   const auto addEdgeLoop = [&add](const std::vector<Eigen::Vector2d>& points) {

@@ -49,6 +49,12 @@ void checkLimits(const World& world) {
   if (!std::isfinite(lidar.angle_min) || !std::isfinite(lidar.fov)) {
     fail("lidar.angle_min", lidar.angle_min, "a finite angle and field of view");
   }
+  if (!(lidar.range_noise >= 0.0 && lidar.range_noise <= limits::kMaxRangeNoise)) {
+    fail("lidar.range_noise", lidar.range_noise, range(0, limits::kMaxRangeNoise, "m"));
+  }
+  if (!(lidar.bearing_noise >= 0.0 && lidar.bearing_noise <= limits::kMaxBearingNoise)) {
+    fail("lidar.bearing_noise", lidar.bearing_noise, "a sigma in [0, pi] radians");
+  }
   if (!(lidar.rate >= limits::kMinLidarRate && lidar.rate <= limits::kMaxLidarRate)) {
     fail("lidar.rate", lidar.rate, range(limits::kMinLidarRate, limits::kMaxLidarRate, "Hz"));
   }

@@ -117,7 +117,7 @@ Obstacle parseObstacle(const YamlValue& value) {
       size.fail("a side of " + formatNumber(box.size.minCoeff()) + " m is too thin; expected "
                 "two sides of at least " + formatNumber(kMinFeature) + " m (twice Box2D's linear slop)");
     }
-    if (auto angle = fields.optional("angle")) box.angle = angle->number();
+    if (auto angle = fields.optional("angle")) box.angle = Pose2D::normalizeAngle(angle->number());
     obstacle = box;
   } else if (type == "circle") {
     Circle circle;
@@ -203,8 +203,13 @@ LidarConfig parseLidar(const YamlValue& value, std::optional<YamlValue>& rate_at
                         "a scan rate", "Hz");
     rate_at = v;
   }
-  if (auto v = fields.optional("range_noise")) lidar.range_noise = v->nonNegative();
-  if (auto v = fields.optional("bearing_noise")) lidar.bearing_noise = v->nonNegative();
+  if (auto v = fields.optional("range_noise")) {
+    lidar.range_noise = within(*v, v->nonNegative(), 0.0, limits::kMaxRangeNoise, "a sigma", "m");
+  }
+  if (auto v = fields.optional("bearing_noise")) {
+    lidar.bearing_noise = v->nonNegative();
+    if (lidar.bearing_noise > limits::kMaxBearingNoise) v->expected("a sigma in [0, pi] radians");
+  }
   if (auto v = fields.optional("mounting")) {
     lidar.mounting = v->pose();
     if (!(lidar.mounting.position().norm() <= limits::kMaxMountingOffset)) {

@@ -259,6 +259,20 @@ TEST(Simulator, WorldsBuiltInCodeAreCheckedBeforeBox2DSeesThem) {
       << errorOf(piled);
 }
 
+// Found by fuzz_simulation: a box turned by 1e300 rad became an infinite float angle in Box2D
+// and NaN corners, and the lidar's ray cast asserted. The angle is reduced first; the box then
+// stands where a box turned by 1e300 mod 2 pi does.
+TEST(Simulator, HugeBoxAnglesAreReducedBeforeBox2D) {
+  World world = smallRoom();
+  world.obstacles.push_back(Box{{2.0, 2.0}, {0.4, 0.4}, 1e300});
+  Simulator simulator(world);
+  for (int i = 0; i < 3; ++i) {
+    const std::optional<ScanRecord> r = simulator.next();
+    ASSERT_TRUE(r);
+    for (const float range : r->scan.ranges) ASSERT_TRUE(std::isfinite(range));
+  }
+}
+
 // The pair count is exact below the limit: n shapes on one point make n (n - 1) / 2 pairs, and
 // shapes far apart (beyond their fattened boxes, 0.1 m each side) make none.
 TEST(Simulator, CountsOverlappingPairsLikeTheBroadPhase) {

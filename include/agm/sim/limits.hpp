@@ -26,6 +26,10 @@ inline constexpr double kMaxCoordinate = 10000.0;   // Metres from (0, 0).
 inline constexpr double kMaxMountingOffset = 10.0;  // Metres from the robot's centre.
 inline constexpr double kMaxRange = 1000.0;         // lidar.range_max, metres.
 inline constexpr int kMaxBeams = 10000;             // A scan; real 2D lidars have <= ~6,500.
+// Noise sigmas. More bearing noise than pi is a random bearing, and 1e308 made a ray's end
+// infinite (found by fuzz_simulation); more range noise than the longest range is no reading.
+inline constexpr double kMaxBearingNoise = 3.141592653589793;  // Radians.
+inline constexpr double kMaxRangeNoise = kMaxRange;            // Metres.
 inline constexpr double kMinLidarRate = 0.1;        // Hz.
 inline constexpr double kMaxLidarRate = 100.0;      // Hz.
 inline constexpr double kMaxPhysicsRate = 10000.0;  // Hz.
