@@ -203,6 +203,14 @@ void checkCrcAndSize(std::string_view bytes, const MapFileHeader& h, const std::
       throw Error(path + ": truncated: the header's counts need " + std::to_string(implied) +
                   " bytes, the file has " + std::to_string(size));
     }
+    // Counts too large for 8 times the file: cut to below an eighth of its size, or damaged
+    // counts; the bytes cannot tell which, so the message names both (it said "corrupted").
+    const std::uint64_t needed = impliedFileSize(h, std::uint64_t{1} << 56);
+    if (implied == 0 && needed != 0 && size < needed) {
+      throw Error(path + ": truncated or corrupted: the header's counts need " +
+                  std::to_string(needed) + " bytes, the file has " + std::to_string(size) +
+                  ", and its CRC-32 does not match");
+    }
     if (!has_crc) throw Error(path + ": truncated: no room for the CRC-32 after the header");
     if (implied != 0 && size > implied) {
       // A complete file with something appended: say so rather than "corrupted".

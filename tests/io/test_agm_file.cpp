@@ -256,6 +256,22 @@ void expectLosslessRoundTrip(unsigned seed) {
   EXPECT_EQ(encodeMap(back), encodeMap(grid));
 }
 
+// Issue 14, item 8: a file cut to below an eighth of its size was called "corrupted"; its
+// counts now say how many bytes it needs, and the message names both possible causes.
+TEST(AgmFile, FileCutShortBelowAnEighthSaysTruncatedOrCorrupted) {
+  const AdaptiveGrid<9> grid = randomMap<9>(3);
+  TempDir dir;
+  const std::string path = dir / "map.agm";
+  saveMap(grid, path);
+  const std::string bytes = encodeMap(grid);
+  ASSERT_GT(bytes.size(), 8u * 200u);
+  const std::string cut = dir / "cut.agm";
+  std::ofstream(cut, std::ios::binary).write(bytes.data(), 200);
+  EXPECT_EQ(errorOf([&] { (void)loadMap(cut); }),
+            cut + ": truncated or corrupted: the header's counts need " + std::to_string(bytes.size()) +
+                " bytes, the file has 200, and its CRC-32 does not match");
+}
+
 TEST(AgmFile, LosslessRoundTripIsExactForRandomQuadtrees) {
   for (unsigned seed = 1; seed <= 5; ++seed) expectLosslessRoundTrip<4>(seed);
 }
