@@ -242,8 +242,14 @@ void checkCounts(const MapFileHeader& h, const std::string& path) {
     throw Error(path + ": holds a tree with N = " + std::to_string(h.branching) +
                 ", expected N = " + std::to_string(N));
   }
-  if (h.depth > AdaptiveGrid<N>::kMaxDepth || h.max_depth > AdaptiveGrid<N>::kMaxDepth) {
+  if (h.depth > AdaptiveGrid<N>::kMaxDepth) {
     bad("depth " + std::to_string(h.depth) + " (max depth " + std::to_string(h.max_depth) +
+        ") is past the limit " + std::to_string(AdaptiveGrid<N>::kMaxDepth) + " for N = " +
+        std::to_string(N));
+  }
+  // The field at fault is named: a bad max depth beside a good depth blamed the depth.
+  if (h.max_depth > AdaptiveGrid<N>::kMaxDepth) {
+    bad("max depth " + std::to_string(h.max_depth) + " (depth " + std::to_string(h.depth) +
         ") is past the limit " + std::to_string(AdaptiveGrid<N>::kMaxDepth) + " for N = " +
         std::to_string(N));
   }

@@ -441,6 +441,24 @@ TEST(AgmFile, WrongBranchingFactorIsNamed) {
   expectContains(errorOf([&] { (void)loadMap(path); }), {"n5.agm", "N = 5"});
 }
 
+// Issue 14, item 8: an N = 16 file whose max depth (header byte 9) is past the limit, beside a
+// good depth, blamed "depth 2"; the message names the max depth.
+TEST(AgmFile, BadMaxDepthIsNamedNotTheDepth) {
+  TempDir dir;
+  GridConfig config;
+  config.size = {4.0, 4.0};
+  config.resolution = 0.25;  // 16 cells a side: depth 2 for N = 16 (side 4).
+  AdaptiveGrid<16> grid(config);
+  grid.update(CellKey{1, 1}, LogOddsDelta{900});
+  std::string bytes = encodeMap(grid);
+  ASSERT_EQ(static_cast<int>(bytes[8]), 2);  // The depth.
+  bytes[9] = static_cast<char>(40);          // The max depth.
+  const std::string path = dir.write("n16.agm", recrc(bytes));
+  EXPECT_EQ(errorOf([&] { (void)loadMap(path); }),
+            path + ": inconsistent header: max depth 40 (depth 2) is past the limit " +
+                std::to_string(AdaptiveGrid<16>::kMaxDepth) + " for N = 16");
+}
+
 TEST(AgmFile, InnerNodeAtTheFinestDepthIsInconsistent) {
   TempDir dir;
   std::string bytes = tinyLosslessBytes();
