@@ -4,9 +4,13 @@
 
 #include "agm/io/carmen_log.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <string>
 
 namespace agm::cli {
 
@@ -27,8 +31,25 @@ CommandRunner addLogCommand(CLI::App& app) {
       "are skipped by default: clearing free space along them erases walls other scans see.");
   command->add_option("log", state->log, "CARMEN log file")->required()->check(CLI::ExistingFile);
   state->options.addTo(*command);
-  command->add_option("--fov", state->fov_degrees, "FLASER field of view, degrees (default 180)");
-  command->add_option("--angle-min", state->angle_min_degrees, "FLASER first beam's bearing, degrees (default -90)");
+  // Checked here, in the degrees the user gave, before they become radians.
+  command->add_option("--fov", state->fov_degrees, "FLASER field of view, degrees (default 180)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double value = std::strtod(text.c_str(), &end);
+            if (!text.empty() && end == text.c_str() + text.size() && value > 0.0 && value <= 360.0) return {};
+            return "expected a field of view in (0, 360] degrees, got '" + text + "'";
+          },
+          "DEGREES"));
+  command->add_option("--angle-min", state->angle_min_degrees, "FLASER first beam's bearing, degrees (default -90)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double value = std::strtod(text.c_str(), &end);
+            if (!text.empty() && end == text.c_str() + text.size() && std::abs(value) <= 360.0) return {};
+            return "expected a bearing in [-360, 360] degrees, got '" + text + "'";
+          },
+          "DEGREES"));
   command->add_option("--max-range", state->max_range, "No-return ceiling, metres (default: detected per log)")
       ->check(finiteNumber(false));
   command->add_option("--margin", state->margin, "Map margin around the poses, metres")
@@ -57,8 +78,34 @@ CommandRunner addLogCommand(CLI::App& app) {
     }
     input.origin = lo - Eigen::Vector2d::Constant(state->margin);
     input.size = hi - lo + Eigen::Vector2d::Constant(2 * state->margin);
+    std::size_t readings = 0;
+    float shortest = std::numeric_limits<float>::infinity(), longest = 0.0f;
+    for (const ScanRecord& record : log.records) {
+      readings += record.scan.ranges.size();
+      for (const float r : record.scan.ranges) {
+        shortest = std::min(shortest, r);
+        longest = std::max(longest, r);
+      }
+    }
+    // A log that would map nothing is an error, not an empty map and exit 0.
+    if (readings > 0 && log.no_return_readings == readings) {
+      throw Error(state->log + ": all " + std::to_string(readings) +
+                  " readings are no-returns (at or above the ceiling " +
+                  shortestNumber(static_cast<float>(log.range_max)) +
+                  " m), so the map would be empty; expected a log with returns" +
+                  (state->max_range ? " or a higher --max-range" : ""));
+    }
+    if (readings > 0 && shortest == longest) {
+      std::cerr << "agm: warning: " << state->log << ": all " << readings << " readings are "
+                << shortestNumber(longest) << " m; no no-return ceiling can be told apart from them, "
+                << "so they are mapped as returns (--max-range " << shortestNumber(longest)
+                << " would make them no-returns)\n";
+    }
     std::cout << "agm: " << state->log << ": " << log.records.size() << " scans, no-return ceiling "
-              << log.range_max << " m" << (state->max_range ? " (set)" : " (detected)") << "\n";
+              << (state->max_range || log.detected_max_range ? shortestNumber(static_cast<float>(log.range_max)) + " m"
+                                                             : std::string("none"))
+              << (state->max_range ? " (set)" : log.detected_max_range ? " (detected)" : " (none detected: every reading is a return)")
+              << "\n";
     runMapping(input, state->options, std::cout);
   };
 }

@@ -6,6 +6,7 @@
 #include "binary_stream.hpp"
 #include "crc32.hpp"
 #include "file_checks.hpp"
+#include "read_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -203,6 +204,14 @@ void checkCrcAndSize(std::string_view bytes, const MapFileHeader& h, const std::
       throw Error(path + ": truncated: the header's counts need " + std::to_string(implied) +
                   " bytes, the file has " + std::to_string(size));
     }
+    // Counts too large for 8 times the file: cut to below an eighth of its size, or damaged
+    // counts; the bytes cannot tell which, so the message names both (it said "corrupted").
+    const std::uint64_t needed = impliedFileSize(h, std::uint64_t{1} << 56);
+    if (implied == 0 && needed != 0 && size < needed) {
+      throw Error(path + ": truncated or corrupted: the header's counts need " +
+                  std::to_string(needed) + " bytes, the file has " + std::to_string(size) +
+                  ", and its CRC-32 does not match");
+    }
     if (!has_crc) throw Error(path + ": truncated: no room for the CRC-32 after the header");
     if (implied != 0 && size > implied) {
       // A complete file with something appended: say so rather than "corrupted".
@@ -234,8 +243,14 @@ void checkCounts(const MapFileHeader& h, const std::string& path) {
     throw Error(path + ": holds a tree with N = " + std::to_string(h.branching) +
                 ", expected N = " + std::to_string(N));
   }
-  if (h.depth > AdaptiveGrid<N>::kMaxDepth || h.max_depth > AdaptiveGrid<N>::kMaxDepth) {
+  if (h.depth > AdaptiveGrid<N>::kMaxDepth) {
     bad("depth " + std::to_string(h.depth) + " (max depth " + std::to_string(h.max_depth) +
+        ") is past the limit " + std::to_string(AdaptiveGrid<N>::kMaxDepth) + " for N = " +
+        std::to_string(N));
+  }
+  // The field at fault is named: a bad max depth beside a good depth blamed the depth.
+  if (h.max_depth > AdaptiveGrid<N>::kMaxDepth) {
+    bad("max depth " + std::to_string(h.max_depth) + " (depth " + std::to_string(h.depth) +
         ") is past the limit " + std::to_string(AdaptiveGrid<N>::kMaxDepth) + " for N = " +
         std::to_string(N));
   }
@@ -256,7 +271,7 @@ void checkCounts(const MapFileHeader& h, const std::string& path) {
         std::to_string(h.max_nodes));
   }
   if (!(h.resolution > 0.0) || !std::isfinite(h.resolution)) {
-    bad("resolution " + formatShortest(h.resolution) + " is not a positive finite number");
+    bad("resolution " + shortestNumber(h.resolution) + " is not a positive finite number");
   }
 }
 
@@ -473,13 +488,8 @@ std::uint64_t serializedSize(const AdaptiveGrid<N>& grid, SaveMode mode) {
 }
 
 MapFileHeader readMapHeader(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error("map file '" + path + "' does not exist");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open map file '" + path + "'");
-  std::string bytes(MapFileHeader::kBytes, '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  const std::string bytes =
+      detail::readRegularFile(path, "map file", MapFileHeader::kBytes, /*whole=*/false);
   return parseHeader(bytes, path);
 }
 

@@ -2,6 +2,7 @@
 
 #include "agm/core/error.hpp"
 #include "agm/io/format.hpp"
+#include "read_file.hpp"
 
 #include <algorithm>
 #include <array>
@@ -21,24 +22,13 @@ namespace agm::io {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// No robot logs poses 1,000 km from its origin; past that a pose is a glitch (and 1e300 would
+// only fail later, as a map no tree can hold, without a line number).
+constexpr double kMaxPoseCoordinate = 1e6;
 
-// The whole file as one string; a single read is much faster than getline on 10 MB logs.
-std::string readWholeFile(const std::string& path) {
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                             &std::fclose);
-  if (!file) {
-    throw Error("cannot open CARMEN log '" + path + "': " + std::strerror(errno) +
-                "; expected a readable file");
-  }
-  std::string text;
-  std::array<char, 1 << 16> buffer{};
-  std::size_t got = 0;
-  while ((got = std::fread(buffer.data(), 1, buffer.size(), file.get())) > 0) {
-    text.append(buffer.data(), got);
-  }
-  if (std::ferror(file.get())) throw Error("error while reading CARMEN log '" + path + "'");
-  return text;
-}
+// The whole file as one string (a single read is much faster than getline on 10 MB logs),
+// refusing FIFOs, devices and files over 1 GiB (read_file.hpp).
+std::string readWholeFile(const std::string& path) { return detail::readRegularFile(path, "CARMEN log"); }
 
 [[nodiscard]] bool isSpace(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
@@ -148,9 +138,14 @@ class LineParser {
     for (std::size_t i = 0; i < n; ++i) ranges[i] = range(first + i, ofN("range", i, n));
   }
 
+  // A pose; positions past kMaxPoseCoordinate are refused here, with the line, rather than
+  // later as a map too large for any tree.
   [[nodiscard]] Pose2D pose(std::size_t first, const char* x, const char* y,
                             const char* theta) const {
-    return {number(first, x), number(first + 1, y), number(first + 2, theta)};
+    const Pose2D p{number(first, x), number(first + 1, y), number(first + 2, theta)};
+    if (std::abs(p.x) > kMaxPoseCoordinate) fail(x, "expected a position within 1e+06 m of the origin, " + got(first));
+    if (std::abs(p.y) > kMaxPoseCoordinate) fail(y, "expected a position within 1e+06 m of the origin, " + got(first + 1));
+    return p;
   }
 
   // FLASER n r_1 ... r_n x y theta odom_x odom_y odom_theta ipc_timestamp host logger_timestamp
@@ -197,7 +192,7 @@ class LineParser {
     // maximum of 1e-310 m would make no-return rays too short to walk.
     if (!(line_max_range > 0.0) || !(line_max_range > options_.min_range)) {
       fail(kConfig[4], "expected a positive number of metres above min_range (" +
-                           formatShortest(options_.min_range) + "), " + got(5));
+                           shortestNumber(options_.min_range) + "), " + got(5));
     }
     (void)number(6, kConfig[5]);
     (void)integer(7, kConfig[6]);
@@ -262,7 +257,7 @@ constexpr std::size_t kSliceMinimum = 5;
 void checkOptions(const CarmenOptions& options, const std::string& name) {
   const auto bad = [&](const char* option, double value, const char* expected) {
     throw Error("reading CARMEN log '" + name + "': option " + option + " = " +
-                std::to_string(value) + "; expected " + expected);
+                shortestNumber(value) + "; expected " + expected);
   };
   if (options.angle_min && !std::isfinite(*options.angle_min)) {
     bad("angle_min", *options.angle_min, "a finite angle in radians");
@@ -344,10 +339,10 @@ void checkSanity(CarmenLog& log, const std::vector<std::size_t>& lines, std::siz
   const std::string& name = log.path;
   auto describe = [&](const Jump& jump, const std::string& what) {
     log.warnings.push_back(name + ": timestamps " + what + " " + times(jump.count) + " (first at line " +
-                           std::to_string(jump.line) + ": " + formatShortest(jump.from) + " s -> " +
-                           formatShortest(jump.to) + " s); the duration leaves these steps out");
+                           std::to_string(jump.line) + ": " + shortestNumber(jump.from) + " s -> " +
+                           shortestNumber(jump.to) + " s); the duration leaves these steps out");
   };
-  if (back.count > 0) describe(back, "step back by more than " + formatShortest(kCarmenBackwardTolerance) + " s");
+  if (back.count > 0) describe(back, "step back by more than " + shortestNumber(kCarmenBackwardTolerance) + " s");
   if (forward.count > 0) describe(forward, "jump forward by more than an hour");
   // Timestamps that stand still for most scans carry no duration (the logger did not set
   // them, or printed them with too few digits).
@@ -356,7 +351,7 @@ void checkSanity(CarmenLog& log, const std::vector<std::size_t>& lines, std::siz
     const bool all_equal = repeated == steps;
     log.warnings.push_back(name + ": timestamps stand still: " +
                            (all_equal ? "all " + std::to_string(records.size()) + " scans have the timestamp " +
-                                            formatShortest(records.front().time) + " s"
+                                            shortestNumber(records.front().time) + " s"
                                       : std::to_string(repeated) + " of " + std::to_string(records.size()) +
                                             " scans have the timestamp of the scan before them") +
                            "; the log gives no duration");
@@ -422,6 +417,10 @@ std::optional<double> detectMaxRange(const std::vector<ScanRecord>& records) {
   });
   const bool apart = below < kGapRatio * m;
   if (!piled && !(sizeable && (known || apart))) return std::nullopt;
+  // Every reading in the band (all readings the same, say) shows no ceiling apart from the
+  // returns: taking it as one would make the whole log no-returns and map nothing. Only a
+  // known ceiling value is taken so; the CLI then says that nothing would be mapped.
+  if (below == -std::numeric_limits<double>::infinity() && !known) return std::nullopt;
 
   for (std::size_t k = kSlices; k-- > 0;) {
     if (slice_count[k] >= kSliceMinimum &&

@@ -15,12 +15,6 @@ std::string formatFixed(double value, int decimals) {
   return text.data();
 }
 
-std::string formatShortest(double value) {
-  std::array<char, 64> text{};
-  const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
-  return std::string(text.data(), result.ptr);
-}
-
 std::string formatBytes(std::uint64_t bytes) {
   if (bytes < 1000) return std::to_string(bytes) + " B";
   const double b = static_cast<double>(bytes);

@@ -1,5 +1,7 @@
 #include "agm/io/report.hpp"
 
+#include "agm/core/error.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -134,7 +136,13 @@ std::string JsonWriter::quote(const std::string& text) {
 
 JsonWriter& JsonWriter::field(const std::string& name, double value) {
   key(name);
-  text_ += std::isfinite(value) ? formatShortest(value) : "null";
+  text_ += std::isfinite(value) ? shortestNumber(value) : "null";
+  return *this;
+}
+
+JsonWriter& JsonWriter::flag(const std::string& name, bool value) {
+  key(name);
+  text_ += value ? "true" : "false";
   return *this;
 }
 

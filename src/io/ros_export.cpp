@@ -41,9 +41,12 @@ RosMap toRosMap(const AdaptiveGrid<N>& grid) {
   const double res = grid.resolution();
   const std::int64_t cols = cellsAlong(config.size.x(), res);
   const std::int64_t rows = cellsAlong(config.size.y(), res);
-  if (cols * rows > (std::int64_t{1} << 30)) {
-    throw Error("toRosMap: a " + std::to_string(cols) + " x " + std::to_string(rows) +
-                " pixel map is too large for one image");
+  // One pixel a finest cell: a 146-byte file can describe a 1,500 m all-free map at 5 cm,
+  // 30000 x 30000 pixels, so the size is checked before the image is allocated.
+  if (cols * rows > kMaxRosPixels) {
+    throw Error("toRosMap: the map is " + std::to_string(cols) + " x " + std::to_string(rows) +
+                " cells of " + shortestNumber(res) + " m, more than the 2^28 pixels (256 MiB) agm "
+                "writes as one ROS map image; expected a smaller map or a coarser resolution");
   }
   RosMap map;
   map.resolution = res;
@@ -85,11 +88,11 @@ AdaptiveGrid<N> fromRosMap(const RosMap& map, const OccupancyParams& occupancy) 
   }
   if (!(map.resolution > 0.0) || !std::isfinite(map.resolution)) {
     throw Error("fromRosMap(" + name + "): expected a positive resolution, got " +
-                formatShortest(map.resolution));
+                shortestNumber(map.resolution));
   }
   if (std::abs(map.origin_yaw) > 1e-9) {
     throw Error("fromRosMap(" + name + "): expected a yaw of 0 (agm grids are axis-aligned), got " +
-                formatShortest(map.origin_yaw));
+                shortestNumber(map.origin_yaw));
   }
   GridConfig config;
   config.origin = {map.origin_x, map.origin_y};
@@ -100,8 +103,8 @@ AdaptiveGrid<N> fromRosMap(const RosMap& map, const OccupancyParams& occupancy) 
   const OccupancyRules& rules = grid.rules();
   const LogOdds occupied = rules.clampMax(), free = rules.clampMin();
   if (rules.classify(occupied) != Occupancy::Occupied || rules.classify(free) != Occupancy::Free) {
-    throw Error("fromRosMap(" + name + "): the clamp range [" + formatShortest(occupancy.clamp_min) +
-                ", " + formatShortest(occupancy.clamp_max) +
+    throw Error("fromRosMap(" + name + "): the clamp range [" + shortestNumber(occupancy.clamp_min) +
+                ", " + shortestNumber(occupancy.clamp_max) +
                 "] must reach the free and occupied thresholds, or imported cells would change class");
   }
   // One set() per observed pixel: the tree starts as one unknown leaf, so unknown pixels cost

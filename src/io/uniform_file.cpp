@@ -110,8 +110,8 @@ UniformGrid loadUniformGrid(const std::string& path) {
     throw Error(path + ": inconsistent header: " + e.what());
   }
   if (grid->width() != width || grid->height() != height) {
-    throw Error(path + ": inconsistent header: a " + formatShortest(c.size.x()) + " x " +
-                formatShortest(c.size.y()) + " m grid at " + formatShortest(c.resolution) +
+    throw Error(path + ": inconsistent header: a " + shortestNumber(c.size.x()) + " x " +
+                shortestNumber(c.size.y()) + " m grid at " + shortestNumber(c.resolution) +
                 " m has " + std::to_string(grid->width()) + " x " +
                 std::to_string(grid->height()) + " cells, the header says " +
                 std::to_string(width) + " x " + std::to_string(height));

@@ -134,7 +134,9 @@ std::set<std::string> filesUnder(const fs::path& dir) {
 std::vector<std::string> temporariesUnder(const fs::path& dir) {
   std::vector<std::string> found;
   for (const std::string& file : filesUnder(dir)) {
-    if (file.size() >= 4 && file.compare(file.size() - 4, 4, ".tmp") == 0) found.push_back(file);
+    // The old fixed name, and AtomicFile's mkstemp names ("map.agm.Xa3b9Q").
+    static const std::regex kTemporary(R"(.*(\.tmp|\.(agm|png|json|pgm|yaml|bt)\.[A-Za-z0-9]{6}))");
+    if (std::regex_match(file, kTemporary)) found.push_back(file);
   }
   return found;
 }
@@ -452,6 +454,29 @@ TEST(CliMap, RobotSizeAppliesThePapersRule) {
   expectSameTree(cli, library);
 }
 
+// Issue 14, item 3: a map too large for its pictures at their default scale (500 m at 5 cm:
+// 10000 px, and 20000 px for map_cells.png at 40 px/m) is drawn at a scale that fits 2^26
+// pixels, and summary.json says so, instead of failing after map.agm is written.
+TEST(CliMap, LargeWorldsPicturesAreScaledToFitAndTheSummarySaysSo) {
+  const Scratch scratch;
+  const fs::path world = scratch.in() / "big.yaml";
+  writeText(world, "name: big\nmap:\n  size: [500, 500]\nrobot:\n  start: [1, 1, 0]\n"
+                   "trajectory:\n  waypoints: [[2, 1]]\n");
+  const fs::path dir = scratch.out() / "big";
+  const CliRun run = runAgm(scratch, {"map", world.string(), "-o", dir.string()});
+  ASSERT_EQ(run.exit_code, 0) << describe(run);
+  EXPECT_NE(run.err.find("agm: warning: the map is too large for its pictures"), std::string::npos) << run.err;
+  EXPECT_EQ(filesUnder(dir), (std::set<std::string>{"map.agm", "map.png", "map_cells.png", "summary.json"}));
+  // sqrt(2^26) / 500 m = 16.38 px/m, less 0.1%: 8184 px a side.
+  for (const char* name : {"map.png", "map_cells.png"}) {
+    const cv::Mat png = cv::imread((dir / name).string(), cv::IMREAD_UNCHANGED);
+    EXPECT_EQ(png.cols, 8184) << name;
+    EXPECT_EQ(png.rows, 8184) << name;
+  }
+  const std::string summary = readText(dir / "summary.json");
+  EXPECT_NE(summary.find("\"scaled_down_to_fit\": true"), std::string::npos) << summary;
+}
+
 TEST(CliMap, MaxLikelihoodFileIsSmallerWithTheSameClasses) {
   const Scratch scratch;
   const fs::path lossless = mapSmallRoom(scratch, {}, "lossless");
@@ -719,6 +744,8 @@ std::vector<BadCase> badCases() {
   return {
       // agm map
       {"map_missing_world", {"map", "{in}/no_such_world.yaml", "-o", "{out}/run"}, 2, "does not exist"},
+      {"map_output_file_is_a_symlink", {"map", "{world}", "-o", "{out}/linked_run"}, 1,
+       "output '{out}/linked_run/map.agm' is a symbolic link"},
       {"map_world_is_a_folder", {"map", "{in}/folder", "-o", "{out}/run"}, 2, "directory"},
       {"map_pgm_as_world", {"map", "{pgm}", "-o", "{out}/run"}, 1, "map.pgm"},
       {"map_unknown_flag", {"map", "{world}", "-o", "{out}/run", "--bogus"}, 2, "--bogus"},
@@ -729,6 +756,18 @@ std::vector<BadCase> badCases() {
       {"map_output_is_a_file", {"map", "{world}", "-o", "{out}/existing_file"}, 1, "is a file"},
       // agm log
       {"log_missing_log", {"log", "{in}/no_such.log", "-o", "{out}/run"}, 2, "does not exist"},
+      // Issue 14, item 8: --fov and --angle-min are checked in the degrees they are given in.
+      {"log_negative_fov", {"log", "{in}/same.log", "--fov", "-5", "-o", "{out}/run"}, 2,
+       "expected a field of view in (0, 360] degrees, got '-5'"},
+      {"log_angle_min_nan", {"log", "{in}/same.log", "--angle-min", "nan", "-o", "{out}/run"}, 2,
+       "expected a bearing in [-360, 360] degrees, got 'nan'"},
+      // Issue 14, item 6: a log that would map nothing is an error, not an empty map.
+      {"log_all_no_returns", {"log", "{in}/sick.log", "-o", "{out}/run"}, 1,
+       "{in}/sick.log: all 3600 readings are no-returns (at or above the ceiling 81.83 m), so the map "
+       "would be empty; expected a log with returns"},
+      {"log_all_below_max_range", {"log", "{in}/same.log", "--max-range", "4", "-o", "{out}/run"}, 1,
+       "all 3600 readings are no-returns (at or above the ceiling 4 m), so the map would be empty; "
+       "expected a log with returns or a higher --max-range"},
       {"log_log_is_a_folder", {"log", "{in}/folder", "-o", "{out}/run"}, 2, "directory"},
       {"log_world_as_log", {"log", "{world}", "-o", "{out}/run"}, 1, "no FLASER or ROBOTLASER1 line"},
       {"log_unknown_flag", {"log", "{log}", "-o", "{out}/run", "--bogus"}, 2, "--bogus"},
@@ -746,6 +785,22 @@ std::vector<BadCase> badCases() {
       {"render_map_is_a_folder", {"render", "{in}/folder", "-o", "{out}/map.png"}, 2, "directory"},
       {"render_garbage_map", {"render", "{in}/garbage.agm", "-o", "{out}/map.png"}, 1, "not an .agm map file"},
       {"render_output_is_a_folder", {"render", "{in}/good.agm", "-o", "{out}/existing_folder"}, 1, "is a folder"},
+      {"render_deep_map", {"render", "{in}/deep.agm", "-o", "{out}/map.png"}, 1,
+       "renderMap: a 387420489 x 387420489 picture exceeds 2^28 pixels"},
+      {"render_deep_map_side_by_side", {"render", "{in}/deep.agm", "--side-by-side", "-o", "{out}/map.png"}, 1,
+       "render --side-by-side: the uniform grid of this map would be 387420489 x 387420489 cells"},
+      {"render_wide_map", {"render", "{in}/wide1500.agm", "-o", "{out}/map.png"}, 1,
+       "renderMap: a 30000 x 30000 picture exceeds 2^28 pixels"},
+      {"render_300m_side_by_side", {"render", "{in}/wide300.agm", "--side-by-side", "-o", "{out}/map.png"}, 1,
+       "the uniform grid of this map would be 6000 x 6000 cells of 0.05 m, more than the 2^24"},
+      {"render_output_is_its_input", {"render", "{in}/good.agm", "-o", "{in}/good.agm"}, 1,
+       "output '{in}/good.agm' is the input '{in}/good.agm'"},
+      {"render_output_is_its_input_by_another_name", {"render", "{in}/good.agm", "-o", "{in}/folder/../good.agm"},
+       1, "is the input '{in}/good.agm'"},
+      {"render_output_is_a_symlink", {"render", "{in}/good.agm", "-o", "{out}/link"}, 1,
+       "output '{out}/link' is a symbolic link"},
+      {"render_output_is_a_device", {"render", "{in}/good.agm", "-o", "/dev/null"}, 1,
+       "output '/dev/null' is a character device"},
       {"render_output_ends_in_slash", {"render", "{in}/good.agm", "-o", "{out}/run/"}, 1, "is a folder"},
       // A missing folder is made (as map -o makes its folder); a file in its place is an error.
       {"render_output_under_a_file", {"render", "{in}/good.agm", "-o", "{out}/existing_file/map.png"}, 1,
@@ -765,8 +820,24 @@ std::vector<BadCase> badCases() {
       {"export_octomap_under_a_file", {"export", "{in}/good.agm", "--octomap", "{out}/existing_file/map.bt"}, 1,
        "existing_file' is a file, expected a folder"},
       {"export_unknown_flag", {"export", "{in}/good.agm", "--ros", "{out}/map", "--bogus"}, 2, "--bogus"},
+      {"export_ros_huge_map", {"export", "{in}/wide1500.agm", "--ros", "{out}/map"}, 1,
+       "toRosMap: the map is 30000 x 30000 cells of 0.05 m, more than the 2^28 pixels"},
+      // The root leaf covers 3^8 = 6561 cells a side: 43,046,721 voxels.
+      {"export_octomap_huge_map", {"export", "{in}/wide300.agm", "--octomap", "{out}/map.bt"}, 1,
+       "the map has 43046721 known cells of 0.05 m, more than the 8388608 voxels"},
+      {"export_octomap_over_its_input", {"export", "{in}/good.agm", "--octomap", "{in}/good.agm"}, 1,
+       "is the input"},
+      {"export_ros_yaml_is_a_symlink", {"export", "{in}/good.agm", "--ros", "{out}/link_base"}, 1,
+       "output '{out}/link_base.yaml' is a symbolic link"},
       // agm import
       {"import_missing_yaml", {"import", "{in}/no_such.yaml", "-o", "{out}/map.agm"}, 2, "does not exist"},
+      // Issue 14, item 4: an output that is an input, a link or a device is refused.
+      {"import_output_is_its_yaml", {"import", "{in}/ros/map.yaml", "-o", "{in}/ros/map.yaml"}, 1,
+       "is the input"},
+      {"import_output_is_its_image", {"import", "{in}/ros/map.yaml", "-o", "{in}/ros/map.pgm"}, 1,
+       "output '{in}/ros/map.pgm' is the input '{in}/ros/map.pgm'"},
+      {"import_output_is_a_symlink", {"import", "{in}/ros/map.yaml", "-o", "{out}/link"}, 1,
+       "output '{out}/link' is a symbolic link"},
       {"import_yaml_is_a_folder", {"import", "{in}/folder", "-o", "{out}/map.agm"}, 2, "directory"},
       {"import_output_is_a_folder", {"import", "{rosmap}", "-o", "{out}/existing_folder"}, 1, "is a folder"},
       {"import_output_under_a_file", {"import", "{rosmap}", "-o", "{out}/existing_file/map.agm"}, 1,
@@ -805,12 +876,47 @@ void makeBadInputs(const Scratch& scratch) {
   writeText(scratch.in() / "garbage.agm", "this is not a map\n\x01\x02\xff");
   writeText(scratch.in() / "truncated.agm", good.substr(0, good.size() / 2));
   fs::create_directories(scratch.in() / "folder");
+  // Issue 14, item 2: 146-byte trees of one free leaf that stand for huge pictures: 1 m at
+  // depth 18 (3^18 cells a side), 1,500 m and 300 m at 5 cm.
+  const auto oneLeaf = [&](const char* name, double size, double resolution) {
+    GridConfig c;
+    c.size = {size, size};
+    c.resolution = resolution;
+    const AdaptiveGrid<9> probe(c);
+    const AdaptiveGrid<9> tree = AdaptiveGrid<9>::fromPreorder(c, probe.depth(), probe.rootMinKey(), [&] {
+      return std::make_pair(false, probe.rules().clampMin());
+    });
+    io::saveMap(tree, (scratch.in() / name).string());
+  };
+  oneLeaf("deep.agm", 1.0, 1.0 / 387420489.0);
+  oneLeaf("wide1500.agm", 1500.0, 0.05);
+  oneLeaf("wide300.agm", 300.0, 0.05);
+  // A ROS map of our own, so that a case that wrongly overwrote it would not touch the dataset.
+  // Logs of identical readings: at a SICK no-echo value (all no-returns), and at 5 m.
+  for (const auto& [name, value] : {std::pair<const char*, const char*>{"sick.log", "81.83"}, {"same.log", "5"}}) {
+    std::string log;
+    for (int k = 0; k < 20; ++k) {
+      log += "FLASER 180";
+      for (int i = 0; i < 180; ++i) log += std::string(" ") + value;
+      log += " " + std::to_string(0.1 * k) + " 2 0.5 " + std::to_string(0.1 * k) + " 2 0.5 " +
+             std::to_string(100 + k) + " host " + std::to_string(k) + "\n";
+    }
+    writeText(scratch.in() / name, log);
+  }
+  fs::create_directories(scratch.in() / "ros");
+  fs::copy_file(kTurtlebotMap, scratch.in() / "ros/map.yaml");
+  fs::copy_file(kTurtlebotPgm, scratch.in() / "ros/map.pgm");
 }
 
 void resetBadOutputs(const Scratch& scratch) {
   fs::remove_all(scratch.out());
   fs::create_directories(scratch.out() / "existing_folder");
   writeText(scratch.out() / "existing_file", "precious");
+  // Links planted where an output goes: agm must not write through them to existing_file.
+  fs::create_symlink("existing_file", scratch.out() / "link");
+  fs::create_symlink("existing_file", scratch.out() / "link_base.yaml");
+  fs::create_directories(scratch.out() / "linked_run");
+  fs::create_symlink("../existing_file", scratch.out() / "linked_run/map.agm");
 }
 
 // Runs every case whose name starts with 'command' + "_", each against a fresh output folder.
@@ -846,6 +952,9 @@ void checkBadCases(const std::string& command) {
     EXPECT_EQ(readText(scratch.out() / "existing_file"), "precious");
     EXPECT_EQ(filesUnder(scratch.in()), inputs);
     EXPECT_EQ(readText(scratch.in() / "good.agm"), good);
+    EXPECT_EQ(readText(scratch.in() / "ros/map.yaml"), readText(kTurtlebotMap));
+    EXPECT_EQ(readText(scratch.in() / "ros/map.pgm"), readText(kTurtlebotPgm));
+    EXPECT_TRUE(fs::is_symlink(scratch.out() / "link"));
     EXPECT_EQ(temporariesUnder(scratch.root()), std::vector<std::string>{});
   }
   EXPECT_GE(cases, 2u) << "no bad-input cases for '" << command << "'";

@@ -256,6 +256,22 @@ void expectLosslessRoundTrip(unsigned seed) {
   EXPECT_EQ(encodeMap(back), encodeMap(grid));
 }
 
+// Issue 14, item 8: a file cut to below an eighth of its size was called "corrupted"; its
+// counts now say how many bytes it needs, and the message names both possible causes.
+TEST(AgmFile, FileCutShortBelowAnEighthSaysTruncatedOrCorrupted) {
+  const AdaptiveGrid<9> grid = randomMap<9>(3);
+  TempDir dir;
+  const std::string path = dir / "map.agm";
+  saveMap(grid, path);
+  const std::string bytes = encodeMap(grid);
+  ASSERT_GT(bytes.size(), 8u * 200u);
+  const std::string cut = dir / "cut.agm";
+  std::ofstream(cut, std::ios::binary).write(bytes.data(), 200);
+  EXPECT_EQ(errorOf([&] { (void)loadMap(cut); }),
+            cut + ": truncated or corrupted: the header's counts need " + std::to_string(bytes.size()) +
+                " bytes, the file has 200, and its CRC-32 does not match");
+}
+
 TEST(AgmFile, LosslessRoundTripIsExactForRandomQuadtrees) {
   for (unsigned seed = 1; seed <= 5; ++seed) expectLosslessRoundTrip<4>(seed);
 }
@@ -423,6 +439,24 @@ TEST(AgmFile, WrongBranchingFactorIsNamed) {
   bytes[6] = 5;
   const std::string path = dir.write("n5.agm", recrc(bytes));
   expectContains(errorOf([&] { (void)loadMap(path); }), {"n5.agm", "N = 5"});
+}
+
+// Issue 14, item 8: an N = 16 file whose max depth (header byte 9) is past the limit, beside a
+// good depth, blamed "depth 2"; the message names the max depth.
+TEST(AgmFile, BadMaxDepthIsNamedNotTheDepth) {
+  TempDir dir;
+  GridConfig config;
+  config.size = {4.0, 4.0};
+  config.resolution = 0.25;  // 16 cells a side: depth 2 for N = 16 (side 4).
+  AdaptiveGrid<16> grid(config);
+  grid.update(CellKey{1, 1}, LogOddsDelta{900});
+  std::string bytes = encodeMap(grid);
+  ASSERT_EQ(static_cast<int>(bytes[8]), 2);  // The depth.
+  bytes[9] = static_cast<char>(40);          // The max depth.
+  const std::string path = dir.write("n16.agm", recrc(bytes));
+  EXPECT_EQ(errorOf([&] { (void)loadMap(path); }),
+            path + ": inconsistent header: max depth 40 (depth 2) is past the limit " +
+                std::to_string(AdaptiveGrid<16>::kMaxDepth) + " for N = 16");
 }
 
 TEST(AgmFile, InnerNodeAtTheFinestDepthIsInconsistent) {

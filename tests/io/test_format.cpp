@@ -1,4 +1,5 @@
 // Tests for agm/io/format.hpp: every figure below is worked out by hand (SI: 1 kB = 1000 B).
+#include "agm/core/error.hpp"
 #include "agm/io/format.hpp"
 
 #include <gtest/gtest.h>
@@ -50,10 +51,10 @@ TEST(FormatNumbers, FixedAndShortest) {
   EXPECT_EQ(formatFixed(7.0, 0), "7");
   EXPECT_EQ(formatFixed(std::numeric_limits<double>::quiet_NaN(), 2), "nan");
   EXPECT_EQ(formatFixed(-std::numeric_limits<double>::infinity(), 2), "-inf");
-  EXPECT_EQ(formatShortest(0.05), "0.05");
-  EXPECT_EQ(formatShortest(-0.445999), "-0.445999");
-  EXPECT_EQ(formatShortest(4294970000.0), "4294970000");
-  EXPECT_EQ(formatShortest(0.0), "0");
+  EXPECT_EQ(shortestNumber(0.05), "0.05");
+  EXPECT_EQ(shortestNumber(-0.445999), "-0.445999");
+  EXPECT_EQ(shortestNumber(4294970000.0), "4294970000");
+  EXPECT_EQ(shortestNumber(0.0), "0");
 }
 
 }  // namespace

@@ -19,9 +19,8 @@ namespace agm::io {
 // for values that are not finite. 'decimals' must be in [0, 17].
 [[nodiscard]] std::string formatFixed(double value, int decimals);
 
-// The shortest text that reads back as exactly 'value' (std::to_chars): "0.05", "81.83",
-// "1e+300". For numbers quoted in messages.
-[[nodiscard]] std::string formatShortest(double value);
+// Numbers quoted in messages: agm::shortestNumber (agm/core/error.hpp), the one shortest
+// round-trip formatter, which every layer can reach.
 
 // How 'size' compares with 'baseline', one decimal: "14.9x smaller" when size < baseline
 // (baseline / size), "3.0x larger" when size > baseline (size / baseline), and "same size"
