@@ -28,11 +28,17 @@ def kb(n):
     return f"{n / 1000:.1f} kB" if n < 1e6 else f"{n / 1e6:.2f} MB"
 
 
-def insert_table(by):
+def cases_of(by, kind):
+    """The datasets (name_cell) that 'kind' ran on, in the run's order."""
     cases = []
-    for kind, case in by:
-        if kind == "insertTextbook" and case not in cases:
+    for k, case in by:
+        if k == kind and case not in cases:
             cases.append(case)
+    return cases
+
+
+def insert_table(by):
+    cases = cases_of(by, "insertTextbook")
     rows = ["| data, cell | textbook flat grid (CPU) | agm UniformGrid | AdaptiveGrid<9> | AdaptiveGrid<4> "
             "| flat memory (4 B a cell) | N=9 as built / compacted | flat / N=9 as built | agreement N=9, N=4 |",
             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
@@ -57,10 +63,7 @@ def insert_table(by):
 
 
 def query_table(by):
-    cases = []
-    for kind, case in by:
-        if kind == "pointUniform" and case not in cases:
-            cases.append(case)
+    cases = cases_of(by, "pointUniform")
     rows = ["| data, cell | random points: flat | N=9 | N=4 | scan points: flat | N=9 accessor | N=4 accessor "
             "| castRay: flat | N=9 | N=4 |",
             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
