@@ -59,7 +59,13 @@ add_library(agm::sensor ALIAS agm_sensor)
 set_target_properties(agm_sensor PROPERTIES EXPORT_NAME sensor)
 target_link_libraries(agm_sensor INTERFACE agm_core)
 
-set(AGM_EXPORTED_TARGETS agm_core agm_sensor)
+# agm::planning: clearance, path planning, frontiers. Header-only, on agm::core and agm::sensor.
+add_library(agm_planning INTERFACE)
+add_library(agm::planning ALIAS agm_planning)
+set_target_properties(agm_planning PROPERTIES EXPORT_NAME planning)
+target_link_libraries(agm_planning INTERFACE agm_sensor)
+
+set(AGM_EXPORTED_TARGETS agm_core agm_sensor agm_planning)
 if(AGM_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/CMakeLists.txt)
   add_subdirectory(src/sim)
   list(APPEND AGM_EXPORTED_TARGETS agm_sim)

@@ -1,0 +1,426 @@
+#pragma once
+// planPath: A* over a tree's free leaves, with the robot's radius as clearance, then smoothing
+// by line of sight.
+//
+// The search graph is the tree's free space at the tree's own sizes. Each free leaf is a node
+// when its whole square is a clear position for the robot (Clearance::squareClear: no blocking
+// cell within the radius of it); a free leaf that is not is divided, as if split, into its k x k
+// sub-squares, recursively, down to the finest cells, which are nodes when their centres are
+// clear. Open space is therefore a few large nodes, and only the rim within the radius of a
+// wall is searched cell by cell, as a flat grid would be. Two nodes are neighbours when their
+// squares share a border or a corner (at any sizes; found through the tree with
+// forEachLeafIn); an edge goes from one node's centre to the midpoint of the shared border and
+// on to the other's centre, costs that length, and needs no collision test between two wholly
+// clear squares (each half lies inside one of them). Other edges are tested with
+// Clearance::segmentClear. The start and goal take the place of their nodes' centres.
+
+#include "agm/core/adaptive_grid.hpp"
+#include "agm/planning/clearance.hpp"
+#include "agm/planning/smooth_path.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace agm::planning {
+
+enum class PlanStatus : std::uint8_t { Found, StartBlocked, GoalBlocked, Unreachable, OutsideMap };
+
+[[nodiscard]] constexpr const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::Found: return "found";
+    case PlanStatus::StartBlocked: return "start blocked";
+    case PlanStatus::GoalBlocked: return "goal blocked";
+    case PlanStatus::Unreachable: return "unreachable";
+    default: return "outside the map";
+  }
+}
+
+struct PlanOptions {
+  double radius = 0.2;               // The robot's radius, metres: the clearance kept.
+  bool unknown_blocks = false;       // Keep the radius from unknown cells too.
+  bool smooth = true;                // Smooth the path by line of sight.
+  std::size_t max_expansions = 5'000'000;  // Give up (Unreachable) after this many.
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::Unreachable;
+  std::string message;                    // Why, when status is not Found.
+  std::vector<Eigen::Vector2d> waypoints; // Start to goal (smoothed when asked).
+  std::vector<Eigen::Vector2d> raw;       // The searched path: centres and border midpoints.
+  double length = 0.0;                    // Of 'waypoints', metres.
+  std::size_t expanded = 0;               // Nodes taken from the open list.
+  std::size_t generated = 0;              // Nodes ever put on it.
+
+  [[nodiscard]] bool ok() const { return status == PlanStatus::Found; }
+};
+
+// A square of finest cells of a map: its minimum cell and its side in cells.
+struct Square {
+  CellKey min;
+  std::int64_t cells = 1;
+  bool operator==(const Square& o) const { return min == o.min && cells == o.cells; }
+  bool operator!=(const Square& o) const { return !(*this == o); }
+  [[nodiscard]] bool containsKey(CellKey key) const {
+    return key.x >= min.x && key.y >= min.y && key.x - min.x < cells && key.y - min.y < cells;
+  }
+};
+struct SquareHash {
+  std::size_t operator()(const Square& s) const {
+    return CellKeyHash()(s.min) ^ (static_cast<std::size_t>(s.cells) * 0x9e3779b97f4a7c15ull);
+  }
+};
+
+namespace detail {
+
+template <int N>
+class TreePlanner {
+ public:
+  TreePlanner(const AdaptiveGrid<N>& map, const PlanOptions& options)
+      : map_(map), lattice_(map.lattice()),
+        clearance_(map, ClearanceOptions{options.radius, options.unknown_blocks}), options_(options) {}
+
+  PlanResult run(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+    PlanResult result;
+    if (!map_.contains(start) || !map_.contains(goal)) {
+      result.status = PlanStatus::OutsideMap;
+      result.message = std::string(map_.contains(start) ? "goal " + Lattice::toString(goal)
+                                                        : "start " + Lattice::toString(start)) +
+                       " is outside the map " + Lattice::toString(map_.bounds().min()) + " .. " +
+                       Lattice::toString(map_.bounds().max());
+      return result;
+    }
+    if (const std::string why = blockedWhy(start); !why.empty()) {
+      result.status = PlanStatus::StartBlocked;
+      result.message = "start " + Lattice::toString(start) + " " + why;
+      return result;
+    }
+    if (const std::string why = blockedWhy(goal); !why.empty()) {
+      result.status = PlanStatus::GoalBlocked;
+      result.message = "goal " + Lattice::toString(goal) + " " + why;
+      return result;
+    }
+    start_ = start;
+    goal_ = goal;
+    const Square start_square = squareAt(start);
+    const Square goal_square = squareAt(goal);
+    start_sq_ = start_square;
+    goal_sq_ = goal_square;
+    if (start_sq_ == goal_sq_) {
+      if (clearance_.segmentClear(start, goal)) {
+        result.status = PlanStatus::Found;
+        result.raw = {start, goal};
+        result.waypoints = result.raw;
+        result.length = pathLength(result.waypoints);
+        return result;
+      }
+    }
+    search(result);
+    return result;
+  }
+
+ private:
+  struct Record {
+    Square square;
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    Eigen::Vector2d via = Eigen::Vector2d::Zero();  // The border point on the way from the parent.
+    double g = 0.0;
+    int parent = -1;
+    bool clear = false;   // The whole square is a clear position.
+    bool closed = false;
+    bool lazy = false;    // The parent is not a neighbour: the straight segment is unchecked.
+  };
+
+  // Empty when a robot may stand at 'p' (checked: inside the map), else why not.
+  std::string blockedWhy(const Eigen::Vector2d& p) const {
+    const Occupancy kind = map_.occupancy(p);
+    if (kind != Occupancy::Free) return std::string("lies in ") + agm::toString(kind) + " space";
+    if (!clearance_.pointClear(p)) {
+      return "is within the robot's radius " + std::to_string(options_.radius) + " m of a blocking cell";
+    }
+    return {};
+  }
+
+  [[nodiscard]] Eigen::Vector2d centreOf(const Square& s) const {
+    return lattice_.cornerOf(s.min) +
+           Eigen::Vector2d::Constant(0.5 * lattice_.resolution() * static_cast<double>(s.cells));
+  }
+  [[nodiscard]] Eigen::AlignedBox2d boxOf(const Square& s) const { return lattice_.boxOf(s.min, s.cells); }
+
+  bool squareClear(const Square& s) {
+    auto [it, inserted] = square_clear_.try_emplace(s, false);
+    if (inserted) it->second = clearance_.squareClear(boxOf(s));
+    return it->second;
+  }
+  bool centreClear(const Square& s) {
+    auto [it, inserted] = centre_clear_.try_emplace(s, false);
+    if (inserted) it->second = clearance_.pointClear(centreOf(s));
+    return it->second;
+  }
+
+  // Calls emit(square, wholly_clear) for the graph nodes inside the free leaf square 'leaf'
+  // that overlap the key range [lo, hi] (inclusive).
+  template <class Emit>
+  void decompose(const Square& q, CellKey lo, CellKey hi, Emit& emit) {
+    if (q.min.x > hi.x || q.min.y > hi.y || q.min.x + q.cells - 1 < lo.x || q.min.y + q.cells - 1 < lo.y) return;
+    if (squareClear(q)) {
+      emit(q, true);
+      return;
+    }
+    if (q.cells == 1) {
+      if (q == start_sq_ || q == goal_sq_ || centreClear(q)) emit(q, false);
+      return;
+    }
+    const std::int64_t child = q.cells / AdaptiveGrid<N>::kSide;
+    for (int i = 0; i < N; ++i) {
+      const Square c{CellKey{static_cast<std::int32_t>(q.min.x + (i % AdaptiveGrid<N>::kSide) * child),
+                             static_cast<std::int32_t>(q.min.y + (i / AdaptiveGrid<N>::kSide) * child)},
+                     child};
+      decompose(c, lo, hi, emit);
+    }
+  }
+
+  // Calls emit(square, wholly_clear) for every graph node overlapping the keys [lo, hi].
+  template <class Emit>
+  void nodesIn(CellKey lo, CellKey hi, Emit&& emit) {
+    const double shrink = 0.25 * lattice_.resolution();
+    Eigen::AlignedBox2d box(lattice_.cornerOf(lo), lattice_.cornerOf(CellKey{hi.x + 1, hi.y + 1}));
+    box.min() += Eigen::Vector2d::Constant(shrink);
+    box.max() -= Eigen::Vector2d::Constant(shrink);
+    leaves_.clear();
+    map_.forEachLeafIn(box, [&](const LeafInfo<N>& leaf) {
+      if (leaf.occupancy == Occupancy::Free) leaves_.push_back(Square{leaf.min_key, leaf.cells});
+    });
+    for (const Square& leaf : leaves_) decompose(leaf, lo, hi, emit);
+  }
+
+  // The node square holding 'p' (a free point), or its finest cell when no node holds it.
+  // Called before the start and goal squares are set (no cell is special yet).
+  Square squareAt(const Eigen::Vector2d& p) {
+    const CellKey key = lattice_.keyAt(p);
+    Square found{key, 1};
+    nodesIn(key, key, [&](const Square& s, bool) {
+      if (s.containsKey(key)) found = s;
+    });
+    return found;
+  }
+
+  int recordOf(const Square& s, bool clear) {
+    auto [it, inserted] = index_.try_emplace(s, static_cast<int>(records_.size()));
+    if (inserted) {
+      Record r;
+      r.square = s;
+      r.position = s == start_sq_ ? start_ : s == goal_sq_ ? goal_ : centreOf(s);
+      r.g = std::numeric_limits<double>::infinity();
+      r.clear = clear;
+      records_.push_back(r);
+    }
+    return it->second;
+  }
+
+  // The midpoint of the border (or the corner) squares 'a' and 'b' share.
+  [[nodiscard]] Eigen::Vector2d sharedPoint(const Square& a, const Square& b) const {
+    Eigen::Vector2d mid;
+    for (int axis = 0; axis < 2; ++axis) {
+      const std::int64_t amin = axis == 0 ? a.min.x : a.min.y;
+      const std::int64_t bmin = axis == 0 ? b.min.x : b.min.y;
+      const double lo = static_cast<double>(std::max(amin, bmin));
+      const double hi = static_cast<double>(std::min(amin + a.cells, bmin + b.cells));
+      mid[axis] = lattice_.origin()[axis] + lattice_.resolution() * 0.5 * (lo + hi);
+    }
+    return mid;
+  }
+
+  // The edge from node 'a' to its neighbour 'b': whether it is clear, its length, and the
+  // point it passes on the way (the shared border's midpoint, or the straight segment's when
+  // the straight line between their positions is clear).
+  struct Edge {
+    bool clear = false;
+    double length = 0.0;
+    Eigen::Vector2d via = Eigen::Vector2d::Zero();
+  };
+  Edge edge(const Record& a, const Record& b) {
+    Edge e;
+    e.via = sharedPoint(a.square, b.square);
+    if (a.clear && b.clear) {  // Each half lies inside one wholly clear square.
+      e.clear = true;
+      e.length = (e.via - a.position).norm() + (b.position - e.via).norm();
+      return e;
+    }
+    if (clearance_.segmentClear(a.position, b.position)) {
+      e.clear = true;
+      e.via = 0.5 * (a.position + b.position);
+      e.length = (b.position - a.position).norm();
+      return e;
+    }
+    e.clear = clearance_.segmentClear(a.position, e.via) && clearance_.segmentClear(e.via, b.position);
+    e.length = (e.via - a.position).norm() + (b.position - e.via).norm();
+    return e;
+  }
+
+  // A* with lazy line-of-sight parents (Lazy Theta*, Nash, Koenig and Tovey 2010): a node
+  // reached from 'current' takes current's parent as its own when that is shorter, and the
+  // straight segment from that parent is checked only when the node is expanded; if it is
+  // blocked the node falls back to its best expanded neighbour over a checked edge.
+  void search(PlanResult& result) {
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    const int s = recordOf(start_sq_, squareClear(start_sq_));
+    records_[static_cast<std::size_t>(s)].g = 0.0;
+    open.emplace((start_ - goal_).norm(), s);
+    result.generated = 1;
+    std::vector<std::pair<Square, bool>> neighbours;
+    std::vector<int> neighbour_index;
+    while (!open.empty()) {
+      const auto [f, index] = open.top();
+      open.pop();
+      if (records_[static_cast<std::size_t>(index)].closed) continue;
+      records_[static_cast<std::size_t>(index)].closed = true;
+      ++result.expanded;
+      const Square sq = records_[static_cast<std::size_t>(index)].square;
+      neighbours.clear();
+      nodesIn(CellKey{sq.min.x - 1, sq.min.y - 1},
+              CellKey{static_cast<std::int32_t>(sq.min.x + sq.cells), static_cast<std::int32_t>(sq.min.y + sq.cells)},
+              [&](const Square& n, bool n_clear) {
+                if (n != sq) neighbours.emplace_back(n, n_clear);
+              });
+      neighbour_index.clear();
+      for (const auto& [n, n_clear] : neighbours) neighbour_index.push_back(recordOf(n, n_clear));
+      Record* current = &records_[static_cast<std::size_t>(index)];
+      if (current->lazy) {  // Check the line of sight assumed when it was reached.
+        const Record& parent = records_[static_cast<std::size_t>(current->parent)];
+        if (!clearance_.segmentClear(parent.position, current->position)) {
+          current->g = std::numeric_limits<double>::infinity();
+          current->parent = -1;
+          for (const int ni : neighbour_index) {
+            const Record& n = records_[static_cast<std::size_t>(ni)];
+            if (!n.closed || !(n.g < current->g)) continue;
+            Edge e;
+            Eigen::Vector2d position = current->position;
+            if (current->clear && current->square != goal_sq_) {
+              position = e.via = sharedPoint(n.square, current->square);
+              e.length = (position - n.position).norm();
+              e.clear = n.clear || clearance_.segmentClear(n.position, position);
+            } else {
+              e = edge(n, *current);
+            }
+            if (e.clear && n.g + e.length < current->g) {
+              current->g = n.g + e.length;
+              current->parent = ni;
+              current->via = e.via;
+              current->position = position;
+            }
+          }
+          current->lazy = false;
+          if (current->parent < 0) {  // Not reachable this way after all.
+            current->closed = false;
+            --result.expanded;
+            continue;
+          }
+        }
+      }
+      if (current->square == goal_sq_) {
+        finish(result, index);
+        return;
+      }
+      if (result.expanded >= options_.max_expansions) break;
+      for (const int ni : neighbour_index) {
+        current = &records_[static_cast<std::size_t>(index)];
+        Record& next = records_[static_cast<std::size_t>(ni)];
+        if (next.closed) continue;
+        const Eigen::Vector2d shared = sharedPoint(current->square, next.square);
+        // A wholly clear square is entered where the path crosses into it: its position is
+        // that border point, so a path across a large square costs its true straight length.
+        const bool entered = next.clear && next.square != goal_sq_;
+        const Eigen::Vector2d position = entered ? shared : next.position;
+        const double straight = (position - current->position).norm();
+        if (!(current->g + straight < next.g)) continue;  // Not even the best case improves it.
+        Edge e;
+        if (entered) {
+          e.via = shared;
+          e.length = straight;
+          e.clear = current->clear || clearance_.segmentClear(current->position, shared);
+        } else {
+          e = edge(*current, next);
+        }
+        if (!e.clear) continue;
+        double g = current->g + e.length;
+        int parent = index;
+        bool lazy = false;
+        if (current->parent >= 0) {
+          const Record& grand = records_[static_cast<std::size_t>(current->parent)];
+          const double through = grand.g + (position - grand.position).norm();
+          if (through < g) {
+            g = through;
+            parent = current->parent;
+            lazy = true;
+          }
+        }
+        if (!(g < next.g)) continue;
+        next.g = g;
+        next.parent = parent;
+        next.via = e.via;
+        next.lazy = lazy;
+        next.position = position;
+        open.emplace(g + (position - goal_).norm(), ni);
+        ++result.generated;
+      }
+    }
+    result.status = PlanStatus::Unreachable;
+    result.message = result.expanded >= options_.max_expansions
+                         ? "no path found within " + std::to_string(options_.max_expansions) + " expansions"
+                         : "no collision-free path from " + Lattice::toString(start_) + " to " +
+                               Lattice::toString(goal_) + " through free space";
+  }
+
+  void finish(PlanResult& result, int goal_index) {
+    std::vector<Eigen::Vector2d> reversed;
+    for (int i = goal_index; i >= 0; i = records_[static_cast<std::size_t>(i)].parent) {
+      const Record& r = records_[static_cast<std::size_t>(i)];
+      reversed.push_back(r.position);
+      if (r.parent >= 0 && !r.lazy && r.via != r.position) reversed.push_back(r.via);
+    }
+    result.raw.assign(reversed.rbegin(), reversed.rend());
+    result.status = PlanStatus::Found;
+    result.waypoints = options_.smooth
+                           ? smoothPath(result.raw, [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+                               return clearance_.segmentClear(a, b);
+                             })
+                           : result.raw;
+    result.length = pathLength(result.waypoints);
+  }
+
+  const AdaptiveGrid<N>& map_;
+  const Lattice& lattice_;
+  Clearance<N> clearance_;
+  PlanOptions options_;
+  Eigen::Vector2d start_ = Eigen::Vector2d::Zero(), goal_ = Eigen::Vector2d::Zero();
+  Square start_sq_{CellKey{0, 0}, 0}, goal_sq_{CellKey{0, 0}, 0};
+  std::unordered_map<Square, bool, SquareHash> square_clear_, centre_clear_;
+  std::unordered_map<Square, int, SquareHash> index_;
+  std::vector<Record> records_;
+  std::vector<Square> leaves_;
+};
+
+}  // namespace detail
+
+// A collision-free path for a disc of radius options.radius from 'start' to 'goal' on 'map',
+// or the reason there is none: a point outside the map (OutsideMap), a start or goal that is
+// not free or is within the radius of a blocking cell (StartBlocked, GoalBlocked), or no path
+// through the free leaves (Unreachable).
+template <int N>
+[[nodiscard]] PlanResult planPath(const AdaptiveGrid<N>& map, const Eigen::Vector2d& start,
+                                  const Eigen::Vector2d& goal, const PlanOptions& options = PlanOptions()) {
+  detail::TreePlanner<N> planner(map, options);
+  return planner.run(start, goal);
+}
+
+}  // namespace agm::planning

@@ -1,0 +1,120 @@
+// planPath on the tree against the flat-grid A* reference (bench/flat_astar.hpp) on generated
+// maps: the same queries succeed, the tree's paths never collide (every segment checked by the
+// reference's own clearance test) and are at most 3% longer, and the search expands fewer nodes.
+#include "agm/planning/plan_path.hpp"
+
+#include "flat_astar.hpp"
+#include "planning_maps.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace agm::planning {
+namespace {
+
+constexpr double kRadius = 0.27;  // Off the lattice's distances, so no test sits on a tie.
+
+template <int N>
+void compareWithFlat(const AdaptiveGrid<N>& tree, const test::PlanningMaps& maps, unsigned seed,
+                     bool unknown_blocks, std::size_t& tree_expanded, std::size_t& flat_expanded,
+                     int& found, double& worst) {
+  const bench::FlatPlanner flat(maps.flat, kRadius, unknown_blocks);
+  PlanOptions options;
+  options.radius = kRadius;
+  options.unknown_blocks = unknown_blocks;
+  std::mt19937 rng(seed * 7919u);
+  std::uniform_real_distribution<double> u(0.3, 19.7);
+  for (int query = 0; query < 12; ++query) {
+    const Eigen::Vector2d start(u(rng), u(rng)), goal(u(rng), u(rng));
+    const bench::FlatPlanResult expected = flat.plan(start, goal);
+    const PlanResult got = planPath(tree, start, goal, options);
+    const bool start_ok = flat.pointClear(start) && maps.flat.occupancy(start) == Occupancy::Free;
+    const bool goal_ok = flat.pointClear(goal) && maps.flat.occupancy(goal) == Occupancy::Free;
+    if (!start_ok) {
+      EXPECT_EQ(got.status, PlanStatus::StartBlocked) << got.message;
+      continue;
+    }
+    if (!goal_ok) {
+      EXPECT_EQ(got.status, PlanStatus::GoalBlocked) << got.message;
+      continue;
+    }
+    ASSERT_EQ(got.ok(), expected.found) << "seed " << seed << " query " << query << ": " << got.message;
+    if (!got.ok()) {
+      EXPECT_EQ(got.status, PlanStatus::Unreachable);
+      continue;
+    }
+    ++found;
+    ASSERT_GE(got.waypoints.size(), 2u);
+    EXPECT_EQ(got.waypoints.front(), start);
+    EXPECT_EQ(got.waypoints.back(), goal);
+    for (std::size_t i = 1; i < got.waypoints.size(); ++i) {
+      EXPECT_TRUE(flat.segmentClear(got.waypoints[i - 1], got.waypoints[i]))
+          << "seed " << seed << " query " << query << " segment " << i;
+    }
+    for (std::size_t i = 1; i < got.raw.size(); ++i) {
+      EXPECT_TRUE(flat.segmentClear(got.raw[i - 1], got.raw[i])) << "raw segment " << i;
+    }
+    EXPECT_LE(got.length, expected.length * 1.03 + 1e-9)
+        << "seed " << seed << " query " << query << " from " << start.transpose() << " to " << goal.transpose();
+    EXPECT_NEAR(got.length, pathLength(got.waypoints), 1e-9);
+    if (expected.length > 0.0) worst = std::max(worst, got.length / expected.length);
+    tree_expanded += got.expanded;
+    flat_expanded += expected.expanded;
+  }
+}
+
+TEST(PlanPath, MatchesTheFlatReferenceOnGeneratedMaps) {
+  for (bool unknown_blocks : {false, true}) {
+    std::size_t tree9 = 0, tree4 = 0, flat9 = 0, flat4 = 0;
+    int found9 = 0, found4 = 0;
+    double worst = 0.0;
+    for (unsigned seed = 1; seed <= 8; ++seed) {
+      const test::PlanningMaps maps = test::generatedMap(seed);
+      compareWithFlat(maps.tree9, maps, seed, unknown_blocks, tree9, flat9, found9, worst);
+      compareWithFlat(maps.tree4, maps, seed, unknown_blocks, tree4, flat4, found4, worst);
+    }
+    EXPECT_GT(found9, 30);
+    EXPECT_EQ(found9, found4);
+    // "Several times fewer": at least 3x on these maps.
+    EXPECT_LT(3 * tree9, flat9) << tree9 << " against " << flat9;
+    EXPECT_LT(3 * tree4, flat4) << tree4 << " against " << flat4;
+    std::cout << "unknown_blocks " << unknown_blocks << ": expanded N=9 " << tree9 << ", N=4 " << tree4
+              << ", flat " << flat9 << " over " << found9 << " paths; longest tree/flat length ratio "
+              << worst << "\n";
+  }
+}
+
+TEST(PlanPath, NamesWhyThereIsNoPath) {
+  test::PlanningMaps maps = test::generatedMap(1);
+  // A closed room: walls round [2, 4] x [2, 4] m.
+  maps.fill(20, 20, 40, 21, Occupancy::Occupied);
+  maps.fill(20, 39, 40, 40, Occupancy::Occupied);
+  maps.fill(20, 20, 21, 40, Occupancy::Occupied);
+  maps.fill(39, 20, 40, 40, Occupancy::Occupied);
+  maps.fill(22, 22, 38, 38, Occupancy::Free);
+  maps.fill(100, 100, 110, 110, Occupancy::Occupied);
+  maps.fill(150, 150, 160, 160, Occupancy::Unknown);
+  maps.fill(60, 60, 70, 70, Occupancy::Free);
+  maps.commit();
+  PlanOptions options;
+  options.radius = kRadius;
+  const Eigen::Vector2d inside(3.0, 3.0), outside(6.5, 6.5);
+  EXPECT_EQ(planPath(maps.tree9, inside, outside, options).status, PlanStatus::Unreachable);
+  EXPECT_EQ(planPath(maps.tree9, Eigen::Vector2d(10.5, 10.5), outside, options).status, PlanStatus::StartBlocked);
+  EXPECT_EQ(planPath(maps.tree9, outside, Eigen::Vector2d(10.5, 10.5), options).status, PlanStatus::GoalBlocked);
+  const PlanResult unknown = planPath(maps.tree9, outside, Eigen::Vector2d(15.5, 15.5), options);
+  EXPECT_EQ(unknown.status, PlanStatus::GoalBlocked);
+  EXPECT_NE(unknown.message.find("unknown"), std::string::npos) << unknown.message;
+  // Next to a wall: the point is free but the robot's disc reaches the wall.
+  EXPECT_EQ(planPath(maps.tree9, outside, Eigen::Vector2d(2.35, 3.0), options).status, PlanStatus::GoalBlocked);
+  const PlanResult far = planPath(maps.tree9, outside, Eigen::Vector2d(-30.0, 5.0), options);
+  EXPECT_EQ(far.status, PlanStatus::OutsideMap);
+  EXPECT_FALSE(far.message.empty());
+  const PlanResult same = planPath(maps.tree9, outside, outside, options);
+  ASSERT_TRUE(same.ok());
+  EXPECT_DOUBLE_EQ(same.length, 0.0);
+}
+
+}  // namespace
+}  // namespace agm::planning
