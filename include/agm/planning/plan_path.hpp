@@ -86,7 +86,12 @@ class TreePlanner {
  public:
   TreePlanner(const AdaptiveGrid<N>& map, const PlanOptions& options)
       : map_(map), lattice_(map.lattice()),
-        clearance_(map, ClearanceOptions{options.radius, options.unknown_blocks}), options_(options) {}
+        clearance_(map, ClearanceOptions{options.radius + kMargin, options.unknown_blocks}), options_(options) {}
+
+  // The planner keeps this much (metres) more than the radius, so that smoothing, whose corner
+  // cuts end where a segment just clears an obstacle, never leaves a segment that a test with
+  // the plain radius refuses by a rounding error.
+  static constexpr double kMargin = 1e-6;
 
   PlanResult run(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
     PlanResult result;
