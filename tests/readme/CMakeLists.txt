@@ -13,6 +13,19 @@ target_link_libraries(readme_example PRIVATE agm_sensor agm_warnings)
 add_test(NAME readme_example COMMAND readme_example)
 set_tests_properties(readme_example PROPERTIES PASS_REGULAR_EXPRESSION "is occupied" LABELS readme)
 
+# The README's planning example, the same way.
+string(REGEX MATCH "<!-- readme-planning-example -->\n```cpp\n(.*)" AGM_PLANNING_TAIL "${AGM_README}")
+string(FIND "${CMAKE_MATCH_1}" "```" AGM_PLANNING_END)
+if(AGM_PLANNING_END LESS 0)
+  message(FATAL_ERROR "README.md: no ```cpp block after <!-- readme-planning-example -->")
+endif()
+string(SUBSTRING "${CMAKE_MATCH_1}" 0 ${AGM_PLANNING_END} AGM_PLANNING_EXAMPLE)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_planning_example.cpp "${AGM_PLANNING_EXAMPLE}")
+add_executable(readme_planning_example ${CMAKE_CURRENT_BINARY_DIR}/readme_planning_example.cpp)
+target_link_libraries(readme_planning_example PRIVATE agm_planning agm_warnings)
+add_test(NAME readme_planning_example COMMAND readme_planning_example)
+set_tests_properties(readme_planning_example PROPERTIES PASS_REGULAR_EXPRESSION "a path of" LABELS readme)
+
 # The README's Table 1 block against the recorded run (fast) and the recorded run against the
 # command (slow: it maps the whole office50 tour, about a minute).
 if(TARGET agm_cli AND TARGET agm_io)
