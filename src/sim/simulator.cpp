@@ -76,10 +76,24 @@ std::optional<ScanRecord> Simulator::next() {
     const bool tour_over = follower_.finished();
     step();
     if (step_ % steps_per_scan_ == 0) {
-      done_ = tour_over;
+      done_ = tour_over && !keep_running_;
       return record();
     }
   } while (true);
+}
+
+void Simulator::setWaypoints(std::vector<Eigen::Vector2d> waypoints) {
+  past_events_.insert(past_events_.end(), follower_.events().begin(), follower_.events().end());
+  Trajectory tour = world_.trajectory;
+  tour.waypoints = std::move(waypoints);
+  follower_ = WaypointFollower(tour, world_.robot);
+  done_ = false;
+}
+
+std::vector<WaypointEvent> Simulator::allEvents() const {
+  std::vector<WaypointEvent> all = past_events_;
+  all.insert(all.end(), follower_.events().begin(), follower_.events().end());
+  return all;
 }
 
 RunSummary Simulator::run(const std::function<void(const ScanRecord&)>& on_scan) {

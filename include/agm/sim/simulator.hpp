@@ -52,12 +52,28 @@ class Simulator {
   // Calls 'on_scan' with every record of the rest of the run, in order.
   RunSummary run(const std::function<void(const ScanRecord&)>& on_scan);
 
+  // Replaces the rest of the tour with 'waypoints' (the world's tolerance and blocked timeout
+  // apply): an explorer steering the robot to the goals it chooses. Events and indices of the
+  // new tour start again from 0 (events() keeps the earlier ones).
+  void setWaypoints(std::vector<Eigen::Vector2d> waypoints);
+  // With 'on', the run does not end when the tour is over: the robot stands and scans until
+  // new waypoints come (the explorer ends the run itself).
+  void keepRunning(bool on) { keep_running_ = on; }
+  // True while the current tour has waypoints left.
+  [[nodiscard]] bool driving() const { return !follower_.finished(); }
+  // Index of the waypoint being driven to, in the current tour.
+  [[nodiscard]] std::size_t currentWaypoint() const { return follower_.current(); }
+  // The current tour's events (Reached, Blocked).
+  [[nodiscard]] const std::vector<WaypointEvent>& tourEvents() const { return follower_.events(); }
+
   [[nodiscard]] const World& world() const { return world_; }
   [[nodiscard]] const PhysicsWorld& physics() const { return physics_; }
   [[nodiscard]] const Lidar& lidar() const { return lidar_; }
   [[nodiscard]] double time() const;
   [[nodiscard]] Pose2D truePose() const { return robot_.pose(); }
   [[nodiscard]] const std::vector<WaypointEvent>& events() const { return follower_.events(); }
+  // Every tour's events, those replaced by setWaypoints() first.
+  [[nodiscard]] std::vector<WaypointEvent> allEvents() const;
   [[nodiscard]] bool finished() const { return done_; }
   // Length of the true path so far, metres.
   [[nodiscard]] double distance() const { return distance_; }
@@ -80,6 +96,8 @@ class Simulator {
   std::size_t scans_ = 0;
   double distance_ = 0.0;
   bool done_ = false;
+  bool keep_running_ = false;
+  std::vector<WaypointEvent> past_events_;  // Of tours replaced by setWaypoints().
 };
 
 }  // namespace agm::sim

@@ -1,0 +1,82 @@
+#pragma once
+// agm::explore: the paper's map-building loop (its section 3.2) in the simulator. The robot
+// maps every scan into a tree, picks the next frontier region of the map, plans to it on the
+// tree (agm::planning), drives there with the simulator's waypoint follower, and replans when
+// the map blocks its path or the follower reports it blocked, until no reachable frontier is
+// left. The simulator knows nothing of the tree: this layer joins them.
+//
+// The order of the goals (the paper explores the unknown squares of its first 3 x 3 division
+// in detail, one after another): the world's extent is divided into 3 x 3 coarse squares, and
+// the robot takes the reachable frontier nearest along its planned path inside the coarse
+// square it is in; only when that square has none left does it go to the nearest frontier of
+// another square. Goals already reached or given up are not chosen again.
+
+#include "agm/core/adaptive_grid.hpp"
+#include "agm/sim/world.hpp"
+
+#include <cstddef>
+#include <functional>
+#include <utility>
+#include <vector>
+
+namespace agm::explore {
+
+struct ExploreOptions {
+  double max_time = 3600.0;        // Simulated seconds before the run is stopped.
+  double clearance_margin = 0.05;  // Kept beyond the robot's radius when planning, metres.
+  double min_frontier = 0.3;       // Frontier regions shorter than this (metres) are ignored.
+  double coverage_period = 10.0;   // Simulated seconds between coverage samples.
+  // Seconds the robot stands and scans at the start (the first look round) and wherever it
+  // finds no goal, before it concludes that no reachable frontier is left.
+  double settle = 2.0;
+  double dwell = 1.0;  // Seconds the robot stands and scans at each goal it reaches.
+};
+
+struct ExploreProgress {
+  double sim_time = 0.0;
+  double coverage = 0.0;
+  std::size_t goals = 0;
+};
+
+struct ExploreResult {
+  bool finished = false;        // Stopped because no reachable frontier was left.
+  double coverage = 0.0;        // Share of the reachable free space the map calls free.
+  std::size_t collisions = 0;   // Times the robot's disc came into contact with an obstacle.
+  double path_length_m = 0.0;   // Driven, true path.
+  double sim_time_s = 0.0;
+  std::size_t goals = 0;        // Frontier goals chosen.
+  std::size_t replans = 0;      // Plans made again on the way to a goal.
+  double wall_time_s = 0.0;
+  std::size_t scans = 0;
+  std::vector<std::pair<double, double>> coverage_over_time;  // (sim seconds, coverage).
+};
+
+// The world's free space a disc of 'radius' can reach from the robot's start, at 'resolution':
+// the centres of the cells of the world's extent whose disc clears every obstacle, joined
+// 8-connected from the start's cell. Coverage of a map is the share of these centres it calls
+// free.
+class ReachableSpace {
+ public:
+  ReachableSpace(const sim::World& world, double resolution, double radius);
+  [[nodiscard]] const std::vector<Eigen::Vector2d>& centres() const { return centres_; }
+  template <int N>
+  [[nodiscard]] double coverage(const AdaptiveGrid<N>& map) const {
+    if (centres_.empty()) return 0.0;
+    auto accessor = map.accessor();
+    std::size_t free = 0;
+    for (const Eigen::Vector2d& c : centres_) free += accessor.occupancy(map.lattice().keyAt(c)) == Occupancy::Free;
+    return static_cast<double>(free) / static_cast<double>(centres_.size());
+  }
+
+ private:
+  std::vector<Eigen::Vector2d> centres_;
+};
+
+// Explores 'world' (its trajectory is ignored) with a tree made from 'config', mapping the true
+// poses' scans with the beam model. 'progress', when set, is called at every coverage sample.
+// Throws agm::Error for a world the simulator refuses.
+template <int N>
+ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const ExploreOptions& options = ExploreOptions(),
+                      const std::function<void(const ExploreProgress&)>& progress = {});
+
+}  // namespace agm::explore

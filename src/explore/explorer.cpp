@@ -1,0 +1,247 @@
+#include "agm/explore/explorer.hpp"
+
+#include "agm/planning/clearance.hpp"
+#include "agm/planning/frontiers.hpp"
+#include "agm/planning/plan_path.hpp"
+#include "agm/sensor/beam_model.hpp"
+#include "agm/sensor/scan_inserter.hpp"
+#include "agm/sim/geometry.hpp"
+#include "agm/sim/simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+
+namespace agm::explore {
+namespace {
+
+// Distance from 'p' to the nearest obstacle of 'world', looking no farther than 'reach'.
+double obstacleDistance(const sim::World& world, const Eigen::Vector2d& p, double reach) {
+  double best = reach;
+  for (const sim::Obstacle& obstacle : world.obstacles) {
+    const sim::Bounds b = sim::bounds(obstacle);
+    if (p.x() < b.min.x() - best || p.y() < b.min.y() - best || p.x() > b.max.x() + best || p.y() > b.max.y() + best) {
+      continue;
+    }
+    best = std::min(best, sim::distanceTo(obstacle, p));
+  }
+  if (world.image) best = std::min(best, sim::distanceTo(*world.image, p, best));
+  return best;
+}
+
+}  // namespace
+
+ReachableSpace::ReachableSpace(const sim::World& world, double resolution, double radius) {
+  const Eigen::Vector2d origin = world.map.origin;
+  const auto cols = static_cast<std::int32_t>(std::floor(world.map.size.x() / resolution));
+  const auto rows = static_cast<std::int32_t>(std::floor(world.map.size.y() / resolution));
+  if (cols <= 0 || rows <= 0) return;
+  auto centre = [&](std::int32_t x, std::int32_t y) {
+    return Eigen::Vector2d(origin + resolution * Eigen::Vector2d(x + 0.5, y + 0.5));
+  };
+  const auto index = [&](std::int32_t x, std::int32_t y) {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(x);
+  };
+  std::vector<std::uint8_t> state(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), 0);  // 1 clear, 2 reached.
+  for (std::int32_t y = 0; y < rows; ++y) {
+    for (std::int32_t x = 0; x < cols; ++x) {
+      const Eigen::Vector2d c = centre(x, y);
+      if (world.map.contains(c, radius) && obstacleDistance(world, c, radius) >= radius) state[index(x, y)] = 1;
+    }
+  }
+  const auto sx = static_cast<std::int32_t>(std::floor((world.robot.start.x - origin.x()) / resolution));
+  const auto sy = static_cast<std::int32_t>(std::floor((world.robot.start.y - origin.y()) / resolution));
+  if (sx < 0 || sy < 0 || sx >= cols || sy >= rows || state[index(sx, sy)] != 1) return;
+  std::vector<std::pair<std::int32_t, std::int32_t>> stack{{sx, sy}};
+  state[index(sx, sy)] = 2;
+  while (!stack.empty()) {
+    const auto [x, y] = stack.back();
+    stack.pop_back();
+    centres_.push_back(centre(x, y));
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const std::int32_t nx = x + dx, ny = y + dy;
+        if (nx < 0 || ny < 0 || nx >= cols || ny >= rows || state[index(nx, ny)] != 1) continue;
+        state[index(nx, ny)] = 2;
+        stack.emplace_back(nx, ny);
+      }
+    }
+  }
+}
+
+template <int N>
+ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const ExploreOptions& options,
+                      const std::function<void(const ExploreProgress&)>& progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double radius = world.robot.diameter / 2.0;
+  const double plan_radius = radius + options.clearance_margin;
+  const ReachableSpace reachable(world, map.resolution(), radius);
+  sim::Simulator simulator(world);
+  simulator.keepRunning(true);
+  simulator.setWaypoints({});
+  InsertOptions insert;
+  insert.no_return_free_length = world.lidar.range_max;
+  ScanInserter<BeamModel> inserter(BeamModel(), insert);
+
+  ExploreResult result;
+  std::vector<Eigen::Vector2d> path;  // The plan being driven, start first.
+  std::optional<Eigen::Vector2d> goal;
+  std::vector<Eigen::Vector2d> spent;  // Goals reached or given up.
+  bool in_contact = false;
+  double next_sample = 0.0;
+  double next_check = 0.0;
+  std::size_t blocked_seen = 0;
+  double arrived_at = -1.0;  // When the robot stopped driving; negative while it drives.
+  double idle_since = -1.0;  // When the robot began to find no goal; negative while it finds one.
+
+  // The coarse square (of the paper's 3 x 3 division of the world) holding 'p'.
+  auto coarse = [&](const Eigen::Vector2d& p) {
+    const Eigen::Vector2d t = (p - world.map.origin).cwiseQuotient(world.map.size);
+    const int col = std::clamp(static_cast<int>(t.x() * 3.0), 0, 2), row = std::clamp(static_cast<int>(t.y() * 3.0), 0, 2);
+    return row * 3 + col;
+  };
+  // Plans from 'from' to 'to'. A robot that has drifted within the clearance of a wall (the
+  // follower does not track its path exactly) plans with its bare radius, and failing that
+  // from the nearest clear point within 0.3 m, which it first backs out to.
+  auto planTo = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+    planning::PlanOptions plan;
+    plan.radius = plan_radius;
+    planning::PlanResult result_plan = planning::planPath(map, from, to, plan);
+    if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
+    plan.radius = radius;
+    result_plan = planning::planPath(map, from, to, plan);
+    if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
+    for (const double step : {0.05, 0.1, 0.15, 0.2, 0.3}) {
+      for (int k = 0; k < 16; ++k) {
+        const double a = k * (2.0 * 3.141592653589793 / 16.0);
+        const Eigen::Vector2d escape = from + step * Eigen::Vector2d(std::cos(a), std::sin(a));
+        if (!map.contains(escape) || map.occupancy(escape) != Occupancy::Free) continue;
+        planning::PlanResult escaped = planning::planPath(map, escape, to, plan);
+        if (escaped.status == planning::PlanStatus::StartBlocked) continue;
+        if (escaped.ok()) escaped.waypoints.insert(escaped.waypoints.begin(), from);
+        return escaped;
+      }
+    }
+    return result_plan;
+  };
+  auto drive = [&](const planning::PlanResult& plan) {
+    path = plan.waypoints;
+    simulator.setWaypoints(std::vector<Eigen::Vector2d>(path.begin() + 1, path.end()));
+    blocked_seen = 0;
+    arrived_at = -1.0;
+  };
+  // Chooses and plans to the next goal; false when no reachable frontier is left.
+  auto chooseGoal = [&](const Eigen::Vector2d& from) {
+    planning::FrontierOptions frontier;
+    frontier.radius = plan_radius;
+    frontier.min_length = options.min_frontier;
+    const auto regions = planning::findFrontiers(map, frontier);
+    const int here = coarse(from);
+    struct Choice {
+      double score;
+      Eigen::Vector2d goal;
+    };
+    std::vector<Choice> choices;
+    for (const planning::FrontierRegion& region : regions) {
+      if (!region.has_goal) continue;
+      const Eigen::Vector2d g = region.goal.position();
+      bool used = false;
+      for (const Eigen::Vector2d& s : spent) used = used || (s - g).norm() < 0.5;
+      if (used) continue;
+      const double penalty = coarse(g) == here ? 0.0 : 1e6;
+      choices.push_back({penalty + (g - from).norm(), g});
+    }
+    std::sort(choices.begin(), choices.end(), [](const Choice& a, const Choice& b) { return a.score < b.score; });
+    for (const Choice& choice : choices) {
+      const planning::PlanResult plan = planTo(from, choice.goal);
+      if (plan.status == planning::PlanStatus::StartBlocked) return false;  // Stand; look again.
+      if (!plan.ok()) {
+        spent.push_back(choice.goal);
+        continue;
+      }
+      goal = choice.goal;
+      ++result.goals;
+      drive(plan);
+      return true;
+    }
+    return false;
+  };
+
+  while (const std::optional<ScanRecord> record = simulator.next()) {
+    ++result.scans;
+    inserter.insertScan(map, record->true_pose, record->scan);
+    const Eigen::Vector2d at = record->true_pose.position();
+    const bool contact = obstacleDistance(world, at, radius) < radius - 0.01;
+    if (contact && !in_contact) ++result.collisions;
+    in_contact = contact;
+    if (record->time >= next_sample) {
+      result.coverage_over_time.emplace_back(record->time, reachable.coverage(map));
+      next_sample += options.coverage_period;
+      if (progress) progress({record->time, result.coverage_over_time.back().second, result.goals});
+    }
+    if (record->time >= options.max_time) break;
+    const auto& events = simulator.tourEvents();
+    bool blocked = false;
+    for (std::size_t i = blocked_seen; i < events.size(); ++i) blocked = blocked || events[i].kind == sim::WaypointEvent::Kind::Blocked;
+    blocked_seen = events.size();
+    if (!simulator.driving() || blocked) {
+      // At a goal the robot dwells a moment, so that what it sees from there is scanned often
+      // enough to count as free.
+      if (arrived_at < 0.0) arrived_at = record->time;
+      if (!blocked && goal && record->time - arrived_at < options.dwell) continue;
+      if (goal) spent.push_back(*goal);
+      goal.reset();
+      // The first look round, and a pause wherever no goal is left: the robot stands and
+      // scans (its lidar sees all round), since one scan leaves the cells it crosses only
+      // probably free; it stops when 'settle' seconds of standing still show no frontier.
+      if (record->time < options.settle) continue;
+      if (chooseGoal(at)) {
+        idle_since = -1.0;
+        continue;
+      }
+      if (idle_since < 0.0) idle_since = record->time;
+      if (record->time - idle_since >= options.settle) {
+        result.finished = true;
+        break;
+      }
+      continue;
+    }
+    if (record->time < next_check) continue;
+    next_check = record->time + 0.5;
+    // Replan when the map now blocks the rest of the path, or the goal stopped being free.
+    const planning::Clearance<N> clearance(map, planning::ClearanceOptions{radius, false});
+    const std::size_t next = simulator.currentWaypoint() + 1;  // Into 'path'.
+    bool clear = map.occupancy(*goal) == Occupancy::Free;
+    Eigen::Vector2d from = at;
+    for (std::size_t i = next; clear && i < path.size(); ++i) {
+      clear = clearance.segmentClear(from, path[i]);
+      from = path[i];
+    }
+    if (clear) continue;
+    ++result.replans;
+    const planning::PlanResult plan = planTo(at, *goal);
+    if (plan.ok()) {
+      drive(plan);
+    } else if (plan.status != planning::PlanStatus::StartBlocked) {
+      spent.push_back(*goal);
+      goal.reset();
+      if (!chooseGoal(at)) simulator.setWaypoints({});  // Stand; the next scan looks again.
+    }
+  }
+  result.sim_time_s = simulator.time();
+  result.path_length_m = simulator.distance();
+  result.coverage = reachable.coverage(map);
+  result.coverage_over_time.emplace_back(result.sim_time_s, result.coverage);
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+template ExploreResult explore<9>(const sim::World&, AdaptiveGrid<9>&, const ExploreOptions&,
+                                  const std::function<void(const ExploreProgress&)>&);
+template ExploreResult explore<4>(const sim::World&, AdaptiveGrid<4>&, const ExploreOptions&,
+                                  const std::function<void(const ExploreProgress&)>&);
+
+}  // namespace agm::explore
