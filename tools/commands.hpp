@@ -64,5 +64,6 @@ CommandRunner addInfoCommand(CLI::App& app);
 CommandRunner addRenderCommand(CLI::App& app);
 CommandRunner addExportCommand(CLI::App& app);
 CommandRunner addImportCommand(CLI::App& app);
+CommandRunner addExploreCommand(CLI::App& app);
 
 }  // namespace agm::cli

@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   add(agm::cli::addRenderCommand);
   add(agm::cli::addExportCommand);
   add(agm::cli::addImportCommand);
+  add(agm::cli::addExploreCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

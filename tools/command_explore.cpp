@@ -1,0 +1,128 @@
+// agm explore WORLD.yaml -o OUT_DIR: the robot maps the world by itself (agm::explore), with no
+// tour: frontier goals chosen on the tree, planned on it and driven with the follower.
+#include "commands.hpp"
+#include "progress_bar.hpp"
+
+#include "agm/explore/explorer.hpp"
+#include "agm/io/agm_file.hpp"
+#include "agm/io/atomic_file.hpp"
+#include "agm/io/map_image.hpp"
+#include "agm/sim/world_file.hpp"
+
+#include <charconv>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+namespace agm::cli {
+namespace {
+
+// Shortest round-trip text of 'value' (std::to_chars); "null" when it is not finite.
+std::string number(double value) {
+  if (!std::isfinite(value)) return "null";
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string exploreJson(const std::string& world, const std::string& tree, double resolution,
+                        const explore::ExploreResult& r) {
+  std::string json = "{\n";
+  auto field = [&](const std::string& key, const std::string& value, bool last = false) {
+    json += "  \"" + key + "\": " + value + (last ? "\n" : ",\n");
+  };
+  std::string quoted_world;
+  for (const char c : world) {
+    if (c == '"' || c == '\\') quoted_world += '\\';
+    quoted_world += c;
+  }
+  field("world", "\"" + quoted_world + "\"");
+  field("tree", "\"" + tree + "\"");
+  field("resolution_m", number(resolution));
+  field("finished", r.finished ? "true" : "false");
+  field("coverage", number(r.coverage));
+  field("collisions", std::to_string(r.collisions));
+  field("path_length_m", number(r.path_length_m));
+  field("sim_time_s", number(r.sim_time_s));
+  field("goals", std::to_string(r.goals));
+  field("replans", std::to_string(r.replans));
+  field("scans", std::to_string(r.scans));
+  field("wall_time_s", number(r.wall_time_s));
+  std::string samples = "[";
+  for (std::size_t i = 0; i < r.coverage_over_time.size(); ++i) {
+    samples += (i == 0 ? "" : ", ") + std::string("[") + number(r.coverage_over_time[i].first) + ", " +
+               number(r.coverage_over_time[i].second) + "]";
+  }
+  field("coverage_over_time", samples + "]", true);
+  return json + "}\n";
+}
+
+template <int N>
+void runExplore(const sim::World& world, const std::string& source, const std::string& out_dir, double resolution,
+                double max_time) {
+  GridConfig config;
+  config.origin = world.map.origin;
+  config.size = world.map.size;
+  config.resolution = resolution;
+  AdaptiveGrid<N> map(config);
+  explore::ExploreOptions options;
+  options.max_time = max_time;
+  ProgressBar bar("exploring " + world.name, 1000);
+  const explore::ExploreResult result = explore::explore(world, map, options, [&](const explore::ExploreProgress& p) {
+    bar.update(static_cast<std::size_t>(p.coverage * 1000.0));
+  });
+  bar.finish();
+  map.compact();
+  prepareOutputDir(out_dir);
+  const std::filesystem::path dir(out_dir);
+  io::saveMap(map, (dir / "map.agm").string(), io::SaveMode::Lossless);
+  io::writePng(io::renderMap(map), (dir / "map.png").string());
+  io::RenderOptions cells;
+  cells.draw_cells = true;
+  cells.pixels_per_metre = std::max(40.0, 1.0 / resolution);
+  io::writePng(io::renderMap(map, cells), (dir / "map_cells.png").string());
+  io::writeFileAtomically((dir / "explore.json").string(), exploreJson(source, std::to_string(N), resolution, result));
+  std::cout << world.name << ": " << (result.finished ? "explored" : "stopped at --max-time") << " in "
+            << number(result.sim_time_s) << " s simulated (" << number(result.wall_time_s) << " s wall), coverage "
+            << number(std::round(result.coverage * 10000.0) / 100.0) << "%, " << result.collisions
+            << " collisions, path " << number(std::round(result.path_length_m * 100.0) / 100.0) << " m, "
+            << result.goals << " goals, " << result.replans << " replans; wrote " << out_dir << "\n";
+}
+
+}  // namespace
+
+CommandRunner addExploreCommand(CLI::App& app) {
+  struct State {
+    std::string world;
+    std::string out_dir;
+    std::string tree = "9";
+    double resolution = 0.05;
+    double max_time = 3600.0;
+  };
+  auto state = std::make_shared<State>();
+  CLI::App* command = app.add_subcommand(
+      "explore", "Let the robot map WORLD.yaml by itself: frontier goals chosen, planned and driven on the tree\n"
+                 "(the world's trajectory is not used). Writes OUT/map.agm, map.png, map_cells.png and explore.json.");
+  command->add_option("world", state->world, "World file (worlds/*.yaml)")->required()->check(CLI::ExistingFile);
+  command->add_option("-o,--out", state->out_dir, "Output folder")->required();
+  command->add_option("--tree", state->tree, "Branching of the tree: 9 (the paper's) or 4 (a quadtree)")
+      ->check(CLI::IsMember({"9", "4"}));
+  command->add_option("--resolution", state->resolution, "Finest cell size, metres")->check(finiteNumber(false));
+  command->add_option("--max-time", state->max_time, "Simulated seconds before the run is stopped")
+      ->check(finiteNumber(false));
+  return [state] {
+    std::error_code error;
+    if (std::filesystem::exists(state->out_dir, error) && !std::filesystem::is_directory(state->out_dir, error)) {
+      throw Error("output folder '" + state->out_dir + "' is a file, expected a folder");
+    }
+    const sim::World world = sim::loadWorld(state->world);
+    if (state->tree == "4") {
+      runExplore<4>(world, state->world, state->out_dir, state->resolution, state->max_time);
+    } else {
+      runExplore<9>(world, state->world, state->out_dir, state->resolution, state->max_time);
+    }
+  };
+}
+
+}  // namespace agm::cli
