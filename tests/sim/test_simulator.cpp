@@ -173,6 +173,24 @@ TEST(Simulator, PhysicsRateMustBeAMultipleOfTheLidarRate) {
   EXPECT_NEAR(fast.next()->time, 0.1, 1e-12);
 }
 
+TEST(Simulator, KeepsRunningAndTakesNewWaypointsWhenAskedTo) {
+  Simulator simulator(smallRoom());
+  simulator.keepRunning(true);
+  simulator.setWaypoints({});  // Stand: the tour is over at once, but the run goes on.
+  for (int i = 0; i < 30; ++i) ASSERT_TRUE(simulator.next().has_value());
+  EXPECT_FALSE(simulator.driving());
+  EXPECT_NEAR(simulator.truePose().x, 1.2, 1e-3);
+  simulator.setWaypoints({Eigen::Vector2d(2.0, 1.2)});
+  EXPECT_TRUE(simulator.driving());
+  for (int i = 0; i < 200 && simulator.driving(); ++i) ASSERT_TRUE(simulator.next().has_value());
+  EXPECT_FALSE(simulator.driving());
+  EXPECT_NEAR(simulator.truePose().x, 2.0, 0.06);
+  ASSERT_EQ(simulator.tourEvents().size(), 1u);
+  EXPECT_EQ(simulator.tourEvents()[0].kind, WaypointEvent::Kind::Reached);
+  EXPECT_EQ(simulator.allEvents().size(), 1u);
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(simulator.next().has_value());  // Still running.
+}
+
 TEST(Simulator, EmptyTourGivesTwoScans) {
   World world = smallRoom();
   world.trajectory.waypoints.clear();
