@@ -94,6 +94,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   double next_sample = 0.0;
   double next_check = 0.0;
   std::size_t blocked_seen = 0;
+  std::size_t goal_replans = 0;  // Replans on the way to the current goal.
   double arrived_at = -1.0;  // When the robot stopped driving; negative while it drives.
   double idle_since = -1.0;  // When the robot began to find no goal; negative while it finds one.
 
@@ -132,6 +133,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     simulator.setWaypoints(std::vector<Eigen::Vector2d>(path.begin() + 1, path.end()));
     blocked_seen = 0;
     arrived_at = -1.0;
+    next_check = simulator.time() + 1.0;  // Let the robot set off before the path is checked.
   };
   // Chooses and plans to the next goal; false when no reachable frontier is left.
   auto chooseGoal = [&](const Eigen::Vector2d& from) {
@@ -163,6 +165,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
         continue;
       }
       goal = choice.goal;
+      goal_replans = 0;
       ++result.goals;
       drive(plan);
       return true;
@@ -214,14 +217,19 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     // Replan when the map now blocks the rest of the path, or the goal stopped being free.
     const planning::Clearance<N> clearance(map, planning::ClearanceOptions{radius, false});
     const std::size_t next = simulator.currentWaypoint() + 1;  // Into 'path'.
+    // The leg being driven is checked from the robot only when the robot itself is clear (it
+    // may have drifted close to a wall, or be backing out of one); the legs after it always.
     bool clear = map.occupancy(*goal) == Occupancy::Free;
-    Eigen::Vector2d from = at;
-    for (std::size_t i = next; clear && i < path.size(); ++i) {
-      clear = clearance.segmentClear(from, path[i]);
-      from = path[i];
-    }
+    if (clear && next < path.size() && clearance.pointClear(at)) clear = clearance.segmentClear(at, path[next]);
+    for (std::size_t i = next + 1; clear && i < path.size(); ++i) clear = clearance.segmentClear(path[i - 1], path[i]);
     if (clear) continue;
     ++result.replans;
+    if (++goal_replans > options.max_replans) {  // The map keeps moving the way: give it up.
+      spent.push_back(*goal);
+      goal.reset();
+      if (!chooseGoal(at)) simulator.setWaypoints({});
+      continue;
+    }
     const planning::PlanResult plan = planTo(at, *goal);
     if (plan.ok()) {
       drive(plan);

@@ -30,6 +30,7 @@ struct ExploreOptions {
   // finds no goal, before it concludes that no reachable frontier is left.
   double settle = 2.0;
   double dwell = 1.0;  // Seconds the robot stands and scans at each goal it reaches.
+  std::size_t max_replans = 8;  // Replans on the way to one goal before it is given up.
 };
 
 struct ExploreProgress {
