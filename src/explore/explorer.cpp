@@ -128,8 +128,20 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     }
     return result_plan;
   };
+  // Drives the plan. Waypoints closer than 0.3 m to the last one kept are dropped where the
+  // straight leg past them is clear for the bare radius (the follower slows down at every
+  // waypoint, and smoothing leaves a few close together round each corner).
   auto drive = [&](const planning::PlanResult& plan) {
-    path = plan.waypoints;
+    const planning::Clearance<N> bare(map, planning::ClearanceOptions{radius, false});
+    path.assign(1, plan.waypoints.front());
+    for (std::size_t i = 1; i < plan.waypoints.size(); ++i) {
+      const bool last = i + 1 == plan.waypoints.size();
+      if (!last && (plan.waypoints[i] - path.back()).norm() < 0.3 &&
+          bare.segmentClear(path.back(), plan.waypoints[i + 1])) {
+        continue;
+      }
+      path.push_back(plan.waypoints[i]);
+    }
     simulator.setWaypoints(std::vector<Eigen::Vector2d>(path.begin() + 1, path.end()));
     blocked_seen = 0;
     arrived_at = -1.0;

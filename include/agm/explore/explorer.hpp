@@ -24,7 +24,7 @@ namespace agm::explore {
 struct ExploreOptions {
   double max_time = 3600.0;        // Simulated seconds before the run is stopped.
   double clearance_margin = 0.05;  // Kept beyond the robot's radius when planning, metres.
-  double min_frontier = 0.3;       // Frontier regions shorter than this (metres) are ignored.
+  double min_frontier = 0.5;       // Frontier regions shorter than this (metres) are ignored.
   double coverage_period = 10.0;   // Simulated seconds between coverage samples.
   // Seconds the robot stands and scans at the start (the first look round) and wherever it
   // finds no goal, before it concludes that no reachable frontier is left.
