@@ -94,7 +94,8 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   double next_sample = 0.0;
   double next_check = 0.0;
   std::size_t blocked_seen = 0;
-  std::size_t goal_replans = 0;  // Replans on the way to the current goal.
+  std::size_t goal_replans = 0;
+  int retries = 0;               // Times the given-up goals were tried again.  // Replans on the way to the current goal.
   double arrived_at = -1.0;  // When the robot stopped driving; negative while it drives.
   double idle_since = -1.0;  // When the robot began to find no goal; negative while it finds one.
 
@@ -219,6 +220,14 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
       }
       if (idle_since < 0.0) idle_since = record->time;
       if (record->time - idle_since >= options.settle) {
+        // Goals given up (blocked, too many replans) may be reachable now that more of the map
+        // is known: try them again, a bounded number of times, before stopping.
+        if (retries < options.retries && !spent.empty()) {
+          ++retries;
+          spent.clear();
+          idle_since = -1.0;
+          continue;
+        }
         result.finished = true;
         break;
       }

@@ -31,6 +31,7 @@ struct ExploreOptions {
   double settle = 2.0;
   double dwell = 1.0;  // Seconds the robot stands and scans at each goal it reaches.
   std::size_t max_replans = 8;  // Replans on the way to one goal before it is given up.
+  int retries = 2;  // Times the goals given up are tried again before the run stops.
 };
 
 struct ExploreProgress {
