@@ -153,6 +153,8 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     planning::FrontierOptions frontier;
     frontier.radius = plan_radius;
     frontier.min_length = options.min_frontier;
+    const Eigen::Vector2d inset = Eigen::Vector2d::Constant(plan_radius);
+    frontier.goal_bounds = Eigen::AlignedBox2d(world.map.origin + inset, world.map.max() - inset);
     const auto regions = planning::findFrontiers(map, frontier);
     const int here = coarse(from);
     struct Choice {
@@ -163,6 +165,9 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     for (const planning::FrontierRegion& region : regions) {
       if (!region.has_goal) continue;
       const Eigen::Vector2d g = region.goal.position();
+      // Beams leave the world's extent where no wall bounds it: what lies out there is not
+      // the world to map, and the robot is not sent past its edge.
+      if (!world.map.contains(g, plan_radius)) continue;
       bool used = false;
       for (const Eigen::Vector2d& s : spent) used = used || (s - g).norm() < 0.5;
       if (used) continue;

@@ -57,6 +57,7 @@ struct FrontierOptions {
   double min_length = 0.0;       // Regions shorter than this (metres) are dropped.
   std::optional<Eigen::Vector2d> from;  // Plan to each goal from here (sets 'reachable').
   int goal_tries = 4;            // Candidate goals planned to per region before giving up.
+  std::optional<Eigen::AlignedBox2d> goal_bounds;  // Goals only inside this box, when set.
 };
 
 struct FrontierStats {
@@ -202,6 +203,7 @@ template <int N>
       for (const double along : {0.5, 0.25, 0.75}) {
         if (along != 0.5 && piece.length() < 4.0 * back) continue;
         const Eigen::Vector2d p = piece.a + along * (piece.b - piece.a) + back * piece.into_free;
+        if (options.goal_bounds && !options.goal_bounds->contains(p)) continue;
         if (map.occupancy(p) != Occupancy::Free || !clearance.pointClear(p)) continue;
         candidates.push_back({(p - region.centroid).norm(), p});
       }
