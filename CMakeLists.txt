@@ -59,7 +59,14 @@ add_library(agm::sensor ALIAS agm_sensor)
 set_target_properties(agm_sensor PROPERTIES EXPORT_NAME sensor)
 target_link_libraries(agm_sensor INTERFACE agm_core)
 
-set(AGM_EXPORTED_TARGETS agm_core agm_sensor)
+# agm::matching: scan-to-map matching (branch and bound, Gauss-Newton). Header-only, on
+# agm::core and agm::sensor.
+add_library(agm_matching INTERFACE)
+add_library(agm::matching ALIAS agm_matching)
+set_target_properties(agm_matching PROPERTIES EXPORT_NAME matching)
+target_link_libraries(agm_matching INTERFACE agm_core agm_sensor)
+
+set(AGM_EXPORTED_TARGETS agm_core agm_sensor agm_matching)
 if(AGM_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/CMakeLists.txt)
   add_subdirectory(src/sim)
   list(APPEND AGM_EXPORTED_TARGETS agm_sim)

@@ -1,0 +1,451 @@
+#pragma once
+// Scan-to-map matching: given the map so far, a scan and a pose guess, the pose in a window
+// around the guess that best explains the scan.
+//
+// Two stages, as real-time SLAM front ends do:
+// 1. A correlative search over (x, y, heading) with branch and bound (Cartographer's
+//    fast_correlative_scan_matcher_2d.cc). The scan's neighbourhood is read once from the map's
+//    leaves (a tree hands over whole leaves, so a large free leaf fills its cells at once) into
+//    a window of finest cells, and max-pooled into a pyramid whose level h holds, for each cell,
+//    the largest value in the 2^h x 2^h block above and to the right of it. A candidate that
+//    stands for a 2^h x 2^h block of translations is scored on level h, an upper bound of
+//    every translation below it, so whole blocks are dropped when their bound cannot beat the
+//    best full-resolution score found so far. The result is the exact best of the discrete
+//    search (searchExhaustive() is the brute-force reference it must agree with).
+// 2. A Gauss-Newton refinement on the bilinearly interpolated cell value (Hector SLAM's
+//    scan matcher), from the search's best, to sub-cell accuracy.
+//
+// Scoring: a scan point scores the occupancy probability of the cell it lands in; a cell never
+// observed scores MatchOptions::unknown_value. The score of a pose is the mean over the scan's
+// returns, in [0, 1].
+//
+// Works on any map with lattice(), logOdds(CellKey) and rules() (AdaptiveGrid<N>, UniformGrid);
+// maps with forEachLeafIn(box, visitor) are read leaf by leaf.
+
+#include "agm/core/cell_key.hpp"
+#include "agm/core/error.hpp"
+#include "agm/core/lattice.hpp"
+#include "agm/core/log_odds.hpp"
+#include "agm/sensor/laser_scan.hpp"
+#include "agm/sensor/pose2d.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace agm {
+
+struct MatchOptions {
+  // Half-widths of the search window around the guess: metres, and radians.
+  double linear_window = 0.3;
+  double angular_window = 10.0 * 3.14159265358979323846 / 180.0;
+  // Heading step, radians. 0: the step that moves the scan's farthest return by at most one
+  // cell, acos(1 - res^2 / (2 r^2)) (Cartographer's rule).
+  double angular_step = 0.0;
+  // Pyramid levels above the finest cells; -1: enough that one top candidate covers the
+  // linear window (at most 6).
+  int max_height = -1;
+  // What a scan point scores in a cell never observed.
+  double unknown_value = 0.0;
+  // A search result scoring below this is "not found" (the guess is returned).
+  double min_score = 0.0;
+  // Returns used: beams are taken at a stride so at most this many remain (0: all).
+  std::size_t max_points = 0;
+  // Refinement: Gauss-Newton iterations, and its stopping rule (a step smaller than both).
+  bool refine = true;
+  int max_iterations = 20;
+  double stop_translation = 1e-4;  // metres
+  double stop_rotation = 1e-5;     // radians
+};
+
+struct MatchResult {
+  Pose2D pose;                 // The matched pose (the guess when !found).
+  bool found = false;          // Whether the search scored at least min_score.
+  double score = 0.0;          // The search's best score, in [0, 1].
+  double refined_score = 0.0;  // Mean interpolated value at 'pose' after refinement.
+  int iterations = 0;          // Gauss-Newton iterations run.
+  std::size_t candidates = 0;  // Candidates scored by the search (all levels).
+  std::size_t points = 0;      // Scan returns used.
+  double angular_step = 0.0;   // The heading step searched, radians.
+};
+
+// The search's discretisation and its best: heading index, and translation in cells.
+struct SearchBest {
+  int angle = 0;  // In [-angles, angles]; the heading is guess.theta + angle * step.
+  int dx = 0;     // In [-linear_cells, linear_cells].
+  int dy = 0;
+  double score = -1.0;
+  std::size_t candidates = 0;
+};
+
+namespace detail {
+
+struct AnyLeafVisitor {
+  template <class Leaf>
+  void operator()(const Leaf&) const {}
+};
+template <class Map, class = void>
+struct HasLeafVisit : std::false_type {};
+template <class Map>
+struct HasLeafVisit<Map, std::void_t<decltype(std::declval<const Map&>().forEachLeafIn(
+                             std::declval<Eigen::AlignedBox2d>(), AnyLeafVisitor()))>>
+    : std::true_type {};
+
+}  // namespace detail
+
+// The scan's returns in the robot frame (mounting applied): finite readings with
+// range_min <= r < range_max, at a stride so at most 'max_points' remain (0: all).
+inline std::vector<Eigen::Vector2d> scanPoints(const LaserScan& scan, std::size_t max_points = 0) {
+  std::vector<Eigen::Vector2d> points;
+  std::size_t valid = 0;
+  for (float r : scan.ranges) valid += std::isfinite(r) && r >= scan.range_min && r < scan.range_max;
+  const std::size_t stride =
+      max_points == 0 || valid <= max_points ? 1 : (valid + max_points - 1) / max_points;
+  std::size_t seen = 0;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    const double r = scan.ranges[i];
+    if (!(std::isfinite(r) && r >= scan.range_min && r < scan.range_max)) continue;
+    if (seen++ % stride != 0) continue;
+    const double a = scan.angle(i);
+    points.push_back(scan.mounting.transform({r * std::cos(a), r * std::sin(a)}));
+  }
+  return points;
+}
+
+// One matching problem: the map's values around a guess, their max-pooled pyramid, and the
+// scan's points. Build it once per scan; search and refine on it.
+class MatchProblem {
+ public:
+  template <class Map>
+  MatchProblem(const Map& map, const std::vector<Eigen::Vector2d>& points, const Pose2D& guess,
+               const MatchOptions& options)
+      : points_(points), guess_(guess), options_(options), lattice_(map.lattice()) {
+    const double res = lattice_.resolution();
+    double reach = 0.0;
+    for (const auto& p : points_) reach = std::max(reach, p.norm());
+    angular_step_ = options.angular_step > 0.0 ? options.angular_step
+                    : reach > res ? std::acos(1.0 - res * res / (2.0 * reach * reach))
+                                  : options.angular_window;
+    angles_ = angular_step_ > 0.0
+                  ? static_cast<int>(std::floor(options.angular_window / angular_step_ + 1e-9))
+                  : 0;
+    linear_cells_ = std::max(0, static_cast<int>(std::ceil(options.linear_window / res - 1e-9)));
+    height_ = options.max_height;
+    if (height_ < 0) {
+      height_ = 0;
+      while ((1 << height_) < 2 * linear_cells_ + 1 && height_ < 6) ++height_;
+    }
+    // The window of cells: every point at every candidate, plus a margin of one cell.
+    const double margin = reach + options.linear_window + 2.0 * res;
+    const CellKey lo = lattice_.keyAt(guess.position() - Eigen::Vector2d::Constant(margin));
+    const CellKey hi = lattice_.keyAt(guess.position() + Eigen::Vector2d::Constant(margin));
+    min_ = lo;
+    width_ = hi.x - lo.x + 1;
+    rows_ = hi.y - lo.y + 1;
+    fill(map);
+    buildPyramid();
+    rotated_.resize(static_cast<std::size_t>(2 * angles_ + 1));
+    for (int a = -angles_; a <= angles_; ++a) {
+      const double theta = guess.theta + a * angular_step_;
+      const double c = std::cos(theta), s = std::sin(theta);
+      auto& cells = rotated_[static_cast<std::size_t>(a + angles_)];
+      cells.reserve(points_.size());
+      for (const auto& p : points_) {
+        const Eigen::Vector2d q(guess.x + c * p.x() - s * p.y(), guess.y + s * p.x() + c * p.y());
+        const CellKey key = lattice_.keyAt(q);
+        cells.push_back({key.x - min_.x, key.y - min_.y});
+      }
+    }
+  }
+
+  [[nodiscard]] int angles() const { return angles_; }
+  [[nodiscard]] int linearCells() const { return linear_cells_; }
+  [[nodiscard]] int height() const { return height_; }
+  [[nodiscard]] double angularStep() const { return angular_step_; }
+  [[nodiscard]] std::size_t pointCount() const { return points_.size(); }
+
+  // The discrete score of heading index 'a' and translation (dx, dy) cells, on pyramid level
+  // 'h' (0: the exact score; h > 0: an upper bound of every (dx..dx+2^h-1, dy..dy+2^h-1)).
+  [[nodiscard]] double score(int a, int dx, int dy, int h = 0) const {
+    if (points_.empty()) return 0.0;
+    const auto& cells = rotated_[static_cast<std::size_t>(a + angles_)];
+    const std::vector<float>& level = pyramid_[static_cast<std::size_t>(h)];
+    double sum = 0.0;
+    for (const auto& c : cells) sum += at(level, c[0] + dx, c[1] + dy);
+    return sum / static_cast<double>(points_.size());
+  }
+
+  [[nodiscard]] Pose2D poseOf(int a, int dx, int dy) const {
+    const double res = lattice_.resolution();
+    return {guess_.x + dx * res, guess_.y + dy * res,
+            Pose2D::normalizeAngle(guess_.theta + a * angular_step_)};
+  }
+
+  // Branch and bound over the whole window: the exact best of score(a, dx, dy).
+  [[nodiscard]] SearchBest searchBranchAndBound() const {
+    SearchBest best;
+    best.score = -1.0;
+    const int step = 1 << height_;
+    std::vector<Candidate> top;
+    for (int a = -angles_; a <= angles_; ++a) {
+      for (int dx = -linear_cells_; dx <= linear_cells_; dx += step) {
+        for (int dy = -linear_cells_; dy <= linear_cells_; dy += step) {
+          top.push_back({a, dx, dy, score(a, dx, dy, height_)});
+        }
+      }
+    }
+    best.candidates = top.size();
+    sortDescending(top);
+    descend(top, height_, best);
+    return best;
+  }
+
+  // The reference: every candidate scored at full resolution; ties go to the first in
+  // (angle, dx, dy) order.
+  [[nodiscard]] SearchBest searchExhaustive() const {
+    SearchBest best;
+    for (int a = -angles_; a <= angles_; ++a) {
+      for (int dx = -linear_cells_; dx <= linear_cells_; ++dx) {
+        for (int dy = -linear_cells_; dy <= linear_cells_; ++dy) {
+          const double s = score(a, dx, dy);
+          ++best.candidates;
+          if (s > best.score) best = {a, dx, dy, s, best.candidates};
+        }
+      }
+    }
+    return best;
+  }
+
+  // The bilinearly interpolated cell value at 'p' (metres) and its gradient; cell values sit at
+  // cell centres.
+  [[nodiscard]] double interpolate(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const {
+    const double res = lattice_.resolution();
+    const Eigen::Vector2d g = (p - lattice_.origin()) / res - Eigen::Vector2d(0.5, 0.5);
+    const double fx = std::floor(g.x()), fy = std::floor(g.y());
+    const int x0 = static_cast<int>(fx) - min_.x, y0 = static_cast<int>(fy) - min_.y;
+    const double tx = g.x() - fx, ty = g.y() - fy;
+    const std::vector<float>& base = pyramid_[0];
+    const double v00 = at(base, x0, y0), v10 = at(base, x0 + 1, y0);
+    const double v01 = at(base, x0, y0 + 1), v11 = at(base, x0 + 1, y0 + 1);
+    if (gradient) {
+      *gradient = Eigen::Vector2d(((1 - ty) * (v10 - v00) + ty * (v11 - v01)) / res,
+                                  ((1 - tx) * (v01 - v00) + tx * (v11 - v10)) / res);
+    }
+    return (1 - ty) * ((1 - tx) * v00 + tx * v10) + ty * ((1 - tx) * v01 + tx * v11);
+  }
+
+  // The mean interpolated value of the scan at 'pose'.
+  [[nodiscard]] double smoothScore(const Pose2D& pose) const {
+    if (points_.empty()) return 0.0;
+    double sum = 0.0;
+    for (const auto& p : points_) sum += interpolate(pose.transform(p), nullptr);
+    return sum / static_cast<double>(points_.size());
+  }
+
+  // The refinement's cost at 'pose': sum_i (1 - M(T(pose) p_i))^2.
+  [[nodiscard]] double cost(const Pose2D& pose) const {
+    double sum = 0.0;
+    for (const auto& p : points_) sum += std::pow(1.0 - interpolate(pose.transform(p), nullptr), 2);
+    return sum;
+  }
+
+  // Gauss-Newton on cost() from 'start' (Hector SLAM). A step that does not lower the cost is
+  // halved (up to four times); the refinement stops when a step is below both thresholds of
+  // the stopping rule, after 'max_iterations', or when no halving helps. It never leaves the
+  // search window. Returns the pose and the iterations run.
+  [[nodiscard]] std::pair<Pose2D, int> refine(const Pose2D& start) const {
+    Pose2D pose = start;
+    double current = cost(pose);
+    int iterations = 0;
+    while (iterations < options_.max_iterations) {
+      ++iterations;
+      Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+      const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+      for (const auto& p : points_) {
+        Eigen::Vector2d grad;
+        const double value = interpolate(pose.transform(p), &grad);
+        const Eigen::Vector3d jacobian(grad.x(), grad.y(),
+                                       grad.x() * (-s * p.x() - c * p.y()) +
+                                           grad.y() * (c * p.x() - s * p.y()));
+        hessian += jacobian * jacobian.transpose();
+        rhs += jacobian * (1.0 - value);
+      }
+      // A small damping keeps the step finite where the map is flat in some direction.
+      hessian.diagonal().array() += 1e-9 + 1e-6 * hessian.diagonal().maxCoeff();
+      Eigen::Vector3d delta = hessian.ldlt().solve(rhs);
+      if (!delta.allFinite()) break;
+      bool improved = false;
+      for (int halving = 0; halving < 5 && !improved; ++halving, delta *= 0.5) {
+        const Pose2D next{pose.x + delta.x(), pose.y + delta.y(),
+                          Pose2D::normalizeAngle(pose.theta + delta.z())};
+        if (!insideWindow(next)) continue;
+        const double next_cost = cost(next);
+        if (next_cost < current) {
+          pose = next;
+          current = next_cost;
+          improved = true;
+        }
+      }
+      if (!improved) break;
+      if (delta.head<2>().norm() < options_.stop_translation && std::abs(delta.z()) < options_.stop_rotation) break;
+    }
+    return {pose, iterations};
+  }
+
+ private:
+  struct Candidate {
+    int a, dx, dy;
+    double score;
+  };
+
+  template <class Map>
+  void fill(const Map& map) {
+    const std::size_t count = static_cast<std::size_t>(width_) * static_cast<std::size_t>(rows_);
+    std::vector<float> base(count, static_cast<float>(options_.unknown_value));
+    const auto valueOf = [&](LogOdds v) {
+      return v.isUnknown() ? static_cast<float>(options_.unknown_value)
+                           : static_cast<float>(v.probability());
+    };
+    if constexpr (detail::HasLeafVisit<Map>::value) {
+      const Eigen::AlignedBox2d box = lattice_.boxOf(min_).extend(
+          lattice_.boxOf(CellKey{min_.x + width_ - 1, min_.y + rows_ - 1}));
+      map.forEachLeafIn(box, [&](const auto& leaf) {
+        if (leaf.value.isUnknown()) return;
+        const float v = valueOf(leaf.value);
+        const std::int64_t x0 = std::max<std::int64_t>(leaf.min_key.x - min_.x, 0);
+        const std::int64_t y0 = std::max<std::int64_t>(leaf.min_key.y - min_.y, 0);
+        const std::int64_t x1 = std::min<std::int64_t>(leaf.min_key.x - min_.x + leaf.cells, width_);
+        const std::int64_t y1 = std::min<std::int64_t>(leaf.min_key.y - min_.y + leaf.cells, rows_);
+        for (std::int64_t y = y0; y < y1; ++y) {
+          float* row = base.data() + y * width_;
+          std::fill(row + x0, row + std::max(x0, x1), v);
+        }
+      });
+    } else {
+      for (int y = 0; y < rows_; ++y) {
+        for (int x = 0; x < width_; ++x) {
+          base[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)] =
+              valueOf(map.logOdds(CellKey{min_.x + x, min_.y + y}));
+        }
+      }
+    }
+    pyramid_.clear();
+    pyramid_.push_back(std::move(base));
+  }
+
+  // Level h: each cell the max of level h-1 at (x, y), (x+s, y), (x, y+s), (x+s, y+s),
+  // s = 2^(h-1), so it is the max over the 2^h x 2^h block from (x, y).
+  void buildPyramid() {
+    for (int h = 1; h <= height_; ++h) {
+      const std::vector<float>& below = pyramid_.back();
+      const int s = 1 << (h - 1);
+      std::vector<float> level(below.size());
+      for (int y = 0; y < rows_; ++y) {
+        for (int x = 0; x < width_; ++x) {
+          level[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)] =
+              std::max(std::max(at(below, x, y), at(below, x + s, y)),
+                       std::max(at(below, x, y + s), at(below, x + s, y + s)));
+        }
+      }
+      pyramid_.push_back(std::move(level));
+    }
+  }
+
+  [[nodiscard]] float at(const std::vector<float>& level, int x, int y) const {
+    if (x < 0 || y < 0 || x >= width_ || y >= rows_) return static_cast<float>(options_.unknown_value);
+    return level[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)];
+  }
+
+  [[nodiscard]] bool insideWindow(const Pose2D& pose) const {
+    const double slack = lattice_.resolution();
+    return std::abs(pose.x - guess_.x) <= options_.linear_window + slack &&
+           std::abs(pose.y - guess_.y) <= options_.linear_window + slack &&
+           std::abs(Pose2D::normalizeAngle(pose.theta - guess_.theta)) <=
+               options_.angular_window + angular_step_;
+  }
+
+  static void sortDescending(std::vector<Candidate>& candidates) {
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate& l, const Candidate& r) { return l.score > r.score; });
+  }
+
+  void descend(const std::vector<Candidate>& candidates, int h, SearchBest& best) const {
+    for (const Candidate& c : candidates) {
+      if (c.score <= best.score) break;  // Sorted: nothing after it can do better.
+      if (h == 0) {
+        best.angle = c.a;
+        best.dx = c.dx;
+        best.dy = c.dy;
+        best.score = c.score;
+        continue;
+      }
+      const int half = 1 << (h - 1);
+      std::vector<Candidate> children;
+      children.reserve(4);
+      for (int ox = 0; ox <= half; ox += half) {
+        for (int oy = 0; oy <= half; oy += half) {
+          const int dx = c.dx + ox, dy = c.dy + oy;
+          if (dx > linear_cells_ || dy > linear_cells_) continue;
+          children.push_back({c.a, dx, dy, score(c.a, dx, dy, h - 1)});
+        }
+      }
+      best.candidates += children.size();
+      sortDescending(children);
+      descend(children, h - 1, best);
+    }
+  }
+
+  std::vector<Eigen::Vector2d> points_;
+  Pose2D guess_;
+  MatchOptions options_;
+  Lattice lattice_;
+  double angular_step_ = 0.0;
+  int angles_ = 0;
+  int linear_cells_ = 0;
+  int height_ = 0;
+  CellKey min_;
+  int width_ = 0;
+  int rows_ = 0;
+  std::vector<std::vector<float>> pyramid_;             // Level h at index h.
+  std::vector<std::vector<std::array<int, 2>>> rotated_;  // Per heading: cells, window-relative.
+};
+
+// Matches 'scan' against 'map' in the window of 'options' around 'guess' (both poses are the
+// robot's; the scan's mounting is applied). Throws agm::Error for a non-finite guess.
+template <class Map>
+[[nodiscard]] MatchResult matchScan(const Map& map, const LaserScan& scan, const Pose2D& guess,
+                                    const MatchOptions& options = MatchOptions()) {
+  MatchResult result;
+  result.pose = guess;
+  if (!guess.isFinite()) throw Error("matchScan: the guess pose is not finite");
+  const MatchProblem problem(map, scanPoints(scan, options.max_points), guess, options);
+  result.points = problem.pointCount();
+  result.angular_step = problem.angularStep();
+  if (result.points == 0) return result;
+  const SearchBest best = problem.searchBranchAndBound();
+  result.candidates = best.candidates;
+  result.score = best.score;
+  if (!(best.score >= options.min_score) || best.score <= options.unknown_value) return result;
+  result.found = true;
+  result.pose = problem.poseOf(best.angle, best.dx, best.dy);
+  if (options.refine) {
+    const auto [pose, iterations] = problem.refine(result.pose);
+    result.pose = pose;
+    result.iterations = iterations;
+  }
+  result.refined_score = problem.smoothScore(result.pose);
+  return result;
+}
+
+}  // namespace agm

@@ -1,0 +1,2 @@
+agm_add_test(test_matching SOURCES test_scan_matcher.cpp
+  LIBS agm_matching LABELS matching)
