@@ -1,0 +1,56 @@
+#pragma once
+// Positioning while mapping: each scan's pose is predicted from the previous one by the
+// odometry increment, then matched against the map built so far (scan_matcher.hpp). The
+// caller inserts the scan at the returned pose, so the map and the poses grow together.
+
+#include "agm/matching/scan_matcher.hpp"
+#include "agm/sensor/laser_scan.hpp"
+#include "agm/sensor/pose2d.hpp"
+
+#include <cmath>
+#include <optional>
+
+namespace agm {
+
+// The pose 'to' in the frame of 'from': from^-1 * to.
+[[nodiscard]] inline Pose2D relativePose(const Pose2D& from, const Pose2D& to) {
+  const double c = std::cos(from.theta), s = std::sin(from.theta);
+  const double dx = to.x - from.x, dy = to.y - from.y;
+  return {c * dx + s * dy, -s * dx + c * dy, Pose2D::normalizeAngle(to.theta - from.theta)};
+}
+
+class PoseTracker {
+ public:
+  explicit PoseTracker(MatchOptions options = MatchOptions()) : options_(options) {}
+
+  // The pose to insert 'scan' at, given the robot's odometry pose when it was taken. The first
+  // scan is placed at its odometry pose (the map frame is the odometry's); each later one at
+  // the previous tracked pose composed with the odometry increment, then matched against 'map'.
+  // When the match finds nothing (an empty map, no returns) the prediction is kept.
+  template <class Map>
+  Pose2D track(const Map& map, const LaserScan& scan, const Pose2D& odometry) {
+    Pose2D guess = odometry;
+    if (previous_odometry_) guess = pose_.compose(relativePose(*previous_odometry_, odometry));
+    last_ = matchScan(map, scan, guess, options_);
+    pose_ = last_.found ? last_.pose : guess;
+    previous_odometry_ = odometry;
+    ++scans_;
+    matched_ += last_.found;
+    return pose_;
+  }
+
+  [[nodiscard]] const MatchResult& lastMatch() const { return last_; }
+  [[nodiscard]] const Pose2D& pose() const { return pose_; }
+  [[nodiscard]] std::size_t scans() const { return scans_; }
+  [[nodiscard]] std::size_t matched() const { return matched_; }
+
+ private:
+  MatchOptions options_;
+  std::optional<Pose2D> previous_odometry_;
+  Pose2D pose_;
+  MatchResult last_;
+  std::size_t scans_ = 0;
+  std::size_t matched_ = 0;
+};
+
+}  // namespace agm

@@ -1,0 +1,67 @@
+#include "agm/matching/pose_tracker.hpp"
+#include "agm/core/adaptive_grid.hpp"
+#include "agm/sensor/scan_inserter.hpp"
+#include "../sensor/synthetic_room.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace agm {
+namespace {
+
+TEST(RelativePose, ComposingTheRelativePoseGivesTheTarget) {
+  const Pose2D a{1.0, -2.0, 0.7}, b{-0.5, 3.0, -2.9};
+  const Pose2D back = a.compose(relativePose(a, b));
+  EXPECT_NEAR(back.x, b.x, 1e-12);
+  EXPECT_NEAR(back.y, b.y, 1e-12);
+  EXPECT_NEAR(Pose2D::normalizeAngle(back.theta - b.theta), 0.0, 1e-12);
+  const Pose2D zero = relativePose(b, b);
+  EXPECT_NEAR(std::hypot(zero.x, zero.y), 0.0, 1e-12);
+}
+
+// A tour of the room with drifting odometry: mapping at the tracked poses keeps them on the
+// truth, where the odometry strays.
+TEST(PoseTracker, TrackedPosesStayOnTheTruthWhileOdometryDrifts) {
+  test::Room room;
+  room.walls = Eigen::AlignedBox2d(Eigen::Vector2d(0.3, 0.4), Eigen::Vector2d(11.7, 8.3));
+  room.boxes.emplace_back(Eigen::Vector2d(3.0, 3.0), Eigen::Vector2d(4.2, 3.7));
+  room.boxes.emplace_back(Eigen::Vector2d(8.0, 5.5), Eigen::Vector2d(8.6, 7.9));
+  GridConfig config;
+  config.size = {12.0, 8.7};
+  config.origin = {-0.021, -0.043};
+  config.resolution = 0.05;
+  AdaptiveGrid<9> map(config);
+  ScanInserter<BeamModel> inserter(BeamModel(), InsertOptions{8.0});
+  PoseTracker tracker;
+  std::mt19937 random(7);
+  std::normal_distribution<double> step_noise(0.0, 0.01), turn_noise(0.0, 0.01);
+  Pose2D truth{1.5, 1.6, 0.0}, odometry = truth;
+  double pos_sq = 0.0, odo_sq = 0.0;
+  const int steps = 150;
+  for (int i = 0; i < steps; ++i) {
+    if (i > 0) {
+      const double s = i / static_cast<double>(steps - 1);
+      const Pose2D next{1.5 + 9.0 * s, 1.6 + 5.0 * std::sin(s * 3.0) * s, 0.05 * i};
+      const Pose2D increment = relativePose(truth, next);
+      odometry = odometry.compose({increment.x + step_noise(random), increment.y + step_noise(random),
+                                   increment.theta + turn_noise(random)});
+      truth = next;
+    }
+    const LaserScan scan = room.scan(truth, 360, 8.0);
+    const Pose2D pose = tracker.track(map, scan, odometry);
+    (void)inserter.insertScan(map, pose, scan);
+    pos_sq += std::pow(pose.x - truth.x, 2) + std::pow(pose.y - truth.y, 2);
+    odo_sq += std::pow(odometry.x - truth.x, 2) + std::pow(odometry.y - truth.y, 2);
+  }
+  const double rms = std::sqrt(pos_sq / steps), odo_rms = std::sqrt(odo_sq / steps);
+  std::printf("RMS position error: tracked %.4f m, odometry %.4f m\n", rms, odo_rms);
+  EXPECT_LT(rms, 0.05);
+  EXPECT_GT(odo_rms, 2 * rms);
+  EXPECT_EQ(tracker.scans(), static_cast<std::size_t>(steps));
+  EXPECT_EQ(tracker.matched(), static_cast<std::size_t>(steps - 1));  // All but the first.
+}
+
+}  // namespace
+}  // namespace agm
