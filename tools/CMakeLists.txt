@@ -14,5 +14,5 @@ add_executable(agm_cli
 set_target_properties(agm_cli PROPERTIES OUTPUT_NAME agm)
 # `agm --version` prints the project's version, from project(agm VERSION ...).
 target_compile_definitions(agm_cli PRIVATE AGM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(agm_cli PRIVATE agm_io agm_sim CLI11::CLI11 agm_warnings)
+target_link_libraries(agm_cli PRIVATE agm_io agm_sim agm_matching CLI11::CLI11 agm_warnings)
 install(TARGETS agm_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

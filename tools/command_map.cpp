@@ -14,6 +14,7 @@ CommandRunner addMapCommand(CLI::App& app) {
   struct State {
     std::string world;
     MappingOptions options;
+    std::string odometry;  // "paper", "default", "none"; empty: the world's own.
   };
   auto state = std::make_shared<State>();
   CLI::App* command = app.add_subcommand(
@@ -22,15 +23,23 @@ CommandRunner addMapCommand(CLI::App& app) {
              "space to the lidar's range_max (the simulated lidar has no false no-returns).");
   command->add_option("world", state->world, "World file (worlds/*.yaml)")->required()->check(CLI::ExistingFile);
   state->options.addTo(*command);
+  command->add_option("--odometry", state->odometry,
+                      "Odometry noise, overriding the world's: paper (the paper's full Q), default (Q at "
+                      "a hundredth) or none")
+      ->check(CLI::IsMember({"paper", "default", "none"}));
   return [state] {
     state->options.validate();
-    const sim::World world = sim::loadWorld(state->world);
+    sim::World world = sim::loadWorld(state->world);
+    if (state->odometry == "paper") world.odometry = sim::OdometryNoise::paper();
+    if (state->odometry == "default") world.odometry = sim::OdometryNoise();
+    if (state->odometry == "none") world.odometry = sim::OdometryNoise::none();
     MappingInput input;
     input.source = state->world;
     input.origin = world.map.origin;
     input.size = world.map.size;
     input.robot_size = world.robot.diameter;
     input.insert.no_return_free_length = world.lidar.range_max;
+    input.truth_known = true;
     sim::Simulator simulator(world);
     const sim::RunSummary summary = simulator.run([&](const ScanRecord& record) { input.records.push_back(record); });
     input.seconds = summary.duration;

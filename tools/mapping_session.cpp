@@ -7,7 +7,9 @@
 #include "agm/io/agm_file.hpp"
 #include "agm/io/atomic_file.hpp"
 #include "agm/io/map_image.hpp"
+#include "agm/io/format.hpp"
 #include "agm/io/report.hpp"
+#include "agm/matching/pose_tracker.hpp"
 #include "agm/sensor/beam_model.hpp"
 #include "agm/sensor/paper_model.hpp"
 #include "commands.hpp"
@@ -24,22 +26,64 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Inserts every record into 'map', timing the insertion alone.
+// Inserts every record into 'map', timing the insertion (and with --pose matched, the matching)
+// alone. The poses mapped with go to 'poses' when it is given.
 template <class Map, class Model>
 double insertAll(Map& map, const MappingInput& input, const MappingOptions& options, const Model& model,
-                 const InsertOptions& insert, const std::string& label, InsertStats& stats) {
+                 const InsertOptions& insert, const std::string& label, InsertStats& stats,
+                 std::vector<Pose2D>* poses = nullptr) {
   ScanInserter<Model> inserter(model, insert);
+  PoseTracker tracker;
   ProgressBar progress("mapping " + label, input.records.size());
   const bool odometry = options.pose == "odometry";
+  const bool matched = options.pose == "matched";
   double seconds = 0.0;
+  if (poses) poses->clear();
   for (std::size_t i = 0; i < input.records.size(); ++i) {
     const ScanRecord& record = input.records[i];
     const auto start = std::chrono::steady_clock::now();
-    stats += inserter.insertScan(map, odometry ? record.odometry_pose : record.true_pose, record.scan);
+    const Pose2D pose = matched    ? tracker.track(map, record.scan, record.odometry_pose)
+                        : odometry ? record.odometry_pose
+                                   : record.true_pose;
+    stats += inserter.insertScan(map, pose, record.scan);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (poses) poses->push_back(pose);
     progress.update(i + 1);
   }
   return seconds;
+}
+
+// The RMS position and heading errors of 'poses' against the records' true poses.
+struct PoseError {
+  double position_m = 0.0;
+  double heading_deg = 0.0;
+};
+PoseError poseError(const MappingInput& input, const std::vector<Pose2D>& poses) {
+  double position = 0.0, heading = 0.0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Pose2D& truth = input.records[i].true_pose;
+    position += std::pow(poses[i].x - truth.x, 2) + std::pow(poses[i].y - truth.y, 2);
+    heading += std::pow(Pose2D::normalizeAngle(poses[i].theta - truth.theta), 2);
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(poses.size(), 1));
+  return {std::sqrt(position / n), std::sqrt(heading / n) * 180.0 / 3.14159265358979323846};
+}
+
+// OUT_DIR/poses.csv: one row per scan, index,time,x,y,theta (+ the truth when known).
+void writePosesCsv(const std::string& path, const MappingInput& input, const std::vector<Pose2D>& poses) {
+  std::string text = input.truth_known ? "index,time,x,y,theta,true_x,true_y,true_theta\n"
+                                       : "index,time,x,y,theta\n";
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const ScanRecord& record = input.records[i];
+    text += std::to_string(i) + "," + io::formatShortest(record.time) + "," + io::formatShortest(poses[i].x) +
+            "," + io::formatShortest(poses[i].y) + "," + io::formatShortest(poses[i].theta);
+    if (input.truth_known) {
+      text += "," + io::formatShortest(record.true_pose.x) + "," + io::formatShortest(record.true_pose.y) +
+              "," + io::formatShortest(record.true_pose.theta);
+    }
+    text += "\n";
+  }
+  io::writeFileAtomically(path, text);
 }
 
 template <class Model>
@@ -49,6 +93,7 @@ struct Maps {
   std::optional<AdaptiveGrid<4>> tree4;
   std::vector<io::MapFigures> rows;
   InsertStats stats;  // Of the chosen map.
+  std::vector<Pose2D> poses;  // The chosen map's poses, one per record.
 };
 
 template <int N>
@@ -84,11 +129,12 @@ void build(const MappingInput& input, const MappingOptions& options, const Model
   const bool want9 = options.tree == "9" || options.compare;
   const bool want4 = options.tree == "4" || options.compare;
   // The chosen map first, so its statistics are the ones reported.
+  auto poses_of = [&](const char* tree) { return options.tree == tree ? &maps.poses : nullptr; };
   auto run_uniform = [&](InsertStats& stats) {
     maps.uniform.emplace(config);
     io::MapFigures row;
     row.label = "uniform grid";
-    row.build_seconds = insertAll(*maps.uniform, input, options, model, insert, "uniform", stats);
+    row.build_seconds = insertAll(*maps.uniform, input, options, model, insert, "uniform", stats, poses_of("uniform"));
     row.memory_bytes = maps.uniform->memoryBytes();
     row.file_bytes = io::serializedSize(*maps.uniform);
     return row;
@@ -99,13 +145,13 @@ void build(const MappingInput& input, const MappingOptions& options, const Model
   if (want9) {
     maps.tree9.emplace(config);
     const double s = insertAll(*maps.tree9, input, options, model, insert, "N=9",
-                               options.tree == "9" ? maps.stats : ignored);
+                               options.tree == "9" ? maps.stats : ignored, poses_of("9"));
     rows.push_back(treeFigures("adaptive N=9", *maps.tree9, s));
   }
   if (want4) {
     maps.tree4.emplace(config);
     const double s = insertAll(*maps.tree4, input, options, model, insert, "N=4",
-                               options.tree == "4" ? maps.stats : ignored);
+                               options.tree == "4" ? maps.stats : ignored, poses_of("4"));
     rows.push_back(treeFigures("quadtree N=4", *maps.tree4, s));
   }
   if (maps.uniform) {
@@ -119,7 +165,8 @@ void build(const MappingInput& input, const MappingOptions& options, const Model
 
 void writeSummaryJson(const std::string& path, const MappingInput& input, const MappingOptions& options,
                       const GridConfig& config, const InsertStats& stats, std::size_t beams,
-                      const std::vector<io::MapFigures>& rows) {
+                      const std::vector<io::MapFigures>& rows, const std::optional<PoseError>& error,
+                      const std::optional<double>& truth_agreement) {
   io::JsonWriter json;
   json.begin();
   json.field("source", input.source);
@@ -141,6 +188,11 @@ void writeSummaryJson(const std::string& path, const MappingInput& input, const 
   json.begin("maps");
   for (const io::MapFigures& row : rows) json.field(row.label, row);
   json.end();
+  if (error) {
+    json.begin("pose_error").field("rms_position_m", error->position_m).field("rms_heading_deg", error->heading_deg);
+    if (truth_agreement) json.field("truth_map_agreement", *truth_agreement);
+    json.end();
+  }
   json.end();
   io::writeFileAtomically(path, json.str());
 }
@@ -182,7 +234,25 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
   if (options.tree == "9") write_tree(*maps.tree9);
   if (options.tree == "4") write_tree(*maps.tree4);
   if (options.tree == "uniform") write_tree(treeOf(*maps.uniform));
-  writeSummaryJson((dir / "summary.json").string(), input, options, config, maps.stats, beams, maps.rows);
+  // The poses against the truth, and the map against the map built from the true poses.
+  std::optional<PoseError> error;
+  std::optional<double> truth_agreement;
+  if (input.truth_known) {
+    error = poseError(input, maps.poses);
+    if (options.pose != "truth") {
+      UniformGrid truth_map(config);
+      MappingOptions truth_options = options;
+      truth_options.pose = "truth";
+      InsertStats unused;
+      (void)insertAll(truth_map, input, truth_options, model, insert, "truth", unused);
+      if (options.tree == "9") truth_agreement = agreementWithMap(truth_map, *maps.tree9);
+      if (options.tree == "4") truth_agreement = agreementWithMap(truth_map, *maps.tree4);
+      if (options.tree == "uniform") truth_agreement = agreementWithMap(truth_map, *maps.uniform);
+    }
+  }
+  writePosesCsv((dir / "poses.csv").string(), input, maps.poses);
+  writeSummaryJson((dir / "summary.json").string(), input, options, config, maps.stats, beams, maps.rows, error,
+                   truth_agreement);
 
   const io::MapFigures* chosen = nullptr;
   for (const auto& row : maps.rows) {
@@ -207,13 +277,20 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
         << io::formatBytes(chosen->memory_bytes) << ", file " << io::formatBytes(file_bytes) << " ("
         << (options.max_likelihood ? "max-likelihood" : "lossless") << (chosen->nodes ? "" : ", as a tree") << ")\n";
   }
+  if (error) {
+    out << "  pose error (RMS against the truth): position " << formatFixed(error->position_m, 4) << " m, heading "
+        << formatFixed(error->heading_deg, 3) << " deg"
+        << (truth_agreement ? ", agreement with the truth-pose map " + formatFixed(100.0 * *truth_agreement, 2) + " %"
+                            : std::string())
+        << "\n";
+  }
   // Table 1 goes to table1.txt exactly as printed, so scripts/readme_table1.sh can put the
   // run's own figures into the README.
   const std::string table =
       options.compare ? io::formatTable1(io::kCliTable1Title, maps.rows) : std::string();
   if (options.compare) io::writeFileAtomically((dir / "table1.txt").string(), table);
   out << "  wrote " << (dir / "map.agm").string() << ", map.png, map_cells.png, "
-      << (maps.uniform ? "side_by_side.png, " : "") << "summary.json" << (options.compare ? ", table1.txt" : "")
+      << (maps.uniform ? "side_by_side.png, " : "") << "summary.json, poses.csv" << (options.compare ? ", table1.txt" : "")
       << "\n";
   if (options.compare) out << "\n" << table;
 }
@@ -234,8 +311,9 @@ void MappingOptions::addTo(CLI::App& command) {
   command.add_flag("--robot-size", robot_size_rule,
                    "Cells stop splitting at half the robot's size (the paper's rule) instead of --resolution")
       ->excludes(res);
-  command.add_option("--pose", pose, "Poses to map with: truth or odometry")
-      ->check(CLI::IsMember({"truth", "odometry"}))
+  command.add_option("--pose", pose,
+                     "Poses to map with: truth, odometry, or matched (odometry increment, then scan-to-map matching)")
+      ->check(CLI::IsMember({"truth", "odometry", "matched"}))
       ->capture_default_str();
   command.add_flag("--compare", compare, "Also map with the uniform grid and the other tree; print Table 1");
   command.add_flag("--ml", max_likelihood, "Save map.agm max-likelihood (classes only, smallest file)");

@@ -21,7 +21,7 @@ struct MappingOptions {
   std::string model = "beam";    // "beam" or "paper".
   double resolution = 0.05;      // Metres; ignored with --robot-size.
   bool robot_size_rule = false;  // The paper's rule: cells stop at half the robot's size.
-  std::string pose = "truth";    // "truth" or "odometry".
+  std::string pose = "truth";    // "truth", "odometry" or "matched" (odometry, then scan matching).
   bool compare = false;
   bool max_likelihood = false;   // Save map.agm without log-odds.
   std::string no_return;         // "skip" or "free:METRES"; empty: the command's default.
@@ -43,12 +43,13 @@ struct MappingInput {
   double robot_size = 0.42;
   double seconds = 0.0;             // Simulated (or logged) seconds; NaN when unknown.
   InsertOptions insert;             // The command's default no-return handling.
+  bool truth_known = false;         // Whether records' true_pose is ground truth (simulation).
 };
 
 // Parses --no-return: "skip" -> -1, "free:METRES" -> METRES. Throws agm::Error otherwise.
 [[nodiscard]] double parseNoReturn(const std::string& text);
 
-// Builds the maps, writes OUT_DIR/map.agm, map.png, map_cells.png, summary.json (and with
+// Builds the maps, writes OUT_DIR/map.agm, map.png, map_cells.png, summary.json, poses.csv (and with
 // --compare side_by_side.png and table1.txt, Table 1 as printed, titled io::kCliTable1Title),
 // and prints the summary to 'out'. Throws agm::Error on bad options or when an output cannot
 // be written; files already written are complete. OUT_DIR is made only once the maps are
