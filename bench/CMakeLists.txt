@@ -14,8 +14,8 @@ target_link_libraries(agm_bench_support PUBLIC agm_sensor agm_io agm_sim ${OCTOM
 target_compile_definitions(agm_bench_support PUBLIC
   AGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AGM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 
-add_executable(agm_bench bench_insert.cpp bench_queries.cpp)
-target_link_libraries(agm_bench PRIVATE agm_bench_support benchmark::benchmark_main agm_warnings)
+add_executable(agm_bench bench_insert.cpp bench_queries.cpp bench_matching.cpp)
+target_link_libraries(agm_bench PRIVATE agm_bench_support agm_matching benchmark::benchmark_main agm_warnings)
 
 add_executable(agm_table1 table1.cpp)
 target_link_libraries(agm_table1 PRIVATE agm_bench_support agm_warnings)

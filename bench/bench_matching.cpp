@@ -1,0 +1,66 @@
+// Scan-to-map matching (agm::matching): one 400-beam scan matched against a map of the whole
+// tour, from a guess 0.1 m and 3 degrees off the true pose, on each map type. The map is built
+// once from the true poses; the timing covers matchScan alone (window read, pyramid, branch and
+// bound, refinement). The target: at most 10 ms a scan on one core.
+#include "agm/core/adaptive_grid.hpp"
+#include "agm/core/uniform_grid.hpp"
+#include "agm/matching/scan_matcher.hpp"
+#include "agm/sensor/scan_inserter.hpp"
+#include "datasets.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+namespace agm::bench {
+namespace {
+
+template <class Map>
+const Map& truthMap(const Dataset& data, double resolution) {
+  static const Map map = [&] {
+    Map built(data.config(resolution));
+    ScanInserter<BeamModel> inserter(BeamModel(), data.options);
+    for (const ScanRecord& record : data.records) (void)inserter.insertScan(built, record.true_pose, record.scan);
+    return built;
+  }();
+  return map;
+}
+
+template <class Map>
+void matchScans(benchmark::State& state, const char* name, double resolution) {
+  const Dataset& data = dataset(name);
+  const Map& map = truthMap<Map>(data, resolution);
+  constexpr double kDegree = 3.14159265358979323846 / 180.0;
+  std::size_t i = 0, candidates = 0, points = 0, scans = 0;
+  double error_sq = 0.0;
+  for (auto _ : state) {
+    const ScanRecord& record = data.records[i];
+    i = (i + 7) % data.records.size();
+    const Pose2D& truth = record.true_pose;
+    const Pose2D guess{truth.x + 0.1, truth.y - 0.08, truth.theta + 3.0 * kDegree};
+    const MatchResult result = matchScan(map, record.scan, guess);
+    benchmark::DoNotOptimize(result.pose);
+    candidates += result.candidates;
+    points += result.points;
+    error_sq += std::pow(result.pose.x - truth.x, 2) + std::pow(result.pose.y - truth.y, 2);
+    ++scans;
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(scans, 1));
+  state.counters["scans_per_s"] = benchmark::Counter(static_cast<double>(scans), benchmark::Counter::kIsRate);
+  state.counters["points"] = static_cast<double>(points) / n;
+  state.counters["candidates"] = static_cast<double>(candidates) / n;
+  state.counters["rms_error_m"] = std::sqrt(error_sq / n);
+}
+
+}  // namespace
+}  // namespace agm::bench
+
+// One capture per map type: the same scans, the same guesses.
+namespace {
+void matchTree9(benchmark::State& state) { agm::bench::matchScans<agm::AdaptiveGrid<9>>(state, "small_room", 0.05); }
+void matchTree4(benchmark::State& state) { agm::bench::matchScans<agm::AdaptiveGrid<4>>(state, "small_room", 0.05); }
+void matchUniform(benchmark::State& state) { agm::bench::matchScans<agm::UniformGrid>(state, "small_room", 0.05); }
+}  // namespace
+BENCHMARK(matchTree9)->Name("match_small_room_0.05/tree9")->Unit(benchmark::kMillisecond);
+BENCHMARK(matchTree4)->Name("match_small_room_0.05/tree4")->Unit(benchmark::kMillisecond);
+BENCHMARK(matchUniform)->Name("match_small_room_0.05/uniform")->Unit(benchmark::kMillisecond);
