@@ -6,6 +6,7 @@
 
 #include <iostream>
 #include <limits>
+#include <map>
 #include <memory>
 
 namespace agm::cli {
@@ -16,6 +17,7 @@ CommandRunner addLogCommand(CLI::App& app) {
     MappingOptions options;
     std::optional<double> fov_degrees, angle_min_degrees, max_range;
     double margin = 10.0;
+    std::string reference;
   };
   auto state = std::make_shared<State>();
   CLI::App* command = app.add_subcommand(
@@ -34,6 +36,10 @@ CommandRunner addLogCommand(CLI::App& app) {
   command->add_option("--margin", state->margin, "Map margin around the poses, metres")
       ->check(finiteNumber(true))
       ->capture_default_str();
+  command->add_option("--reference", state->reference,
+                      "A corrected log of the same run: its scans are paired with this log's by identical "
+                      "range vectors, and the mapping poses scored against its poses after one rigid alignment")
+      ->check(CLI::ExistingFile);
   return [state] {
     state->options.validate();
     constexpr double kDegree = 3.14159265358979323846 / 180.0;
@@ -57,6 +63,21 @@ CommandRunner addLogCommand(CLI::App& app) {
     }
     input.origin = lo - Eigen::Vector2d::Constant(state->margin);
     input.size = hi - lo + Eigen::Vector2d::Constant(2 * state->margin);
+    if (!state->reference.empty()) {
+      const io::CarmenLog reference = io::readCarmenLog(state->reference, options);
+      // Each reference scan pairs with the first unpaired record whose readings are equal.
+      std::map<std::vector<float>, std::vector<std::size_t>> by_ranges;
+      for (std::size_t i = log.records.size(); i-- > 0;) by_ranges[log.records[i].scan.ranges].push_back(i);
+      for (const ScanRecord& record : reference.records) {
+        auto found = by_ranges.find(record.scan.ranges);
+        if (found == by_ranges.end() || found->second.empty()) continue;
+        input.reference.emplace_back(found->second.back(), record.true_pose);
+        found->second.pop_back();
+      }
+      input.reference_source = state->reference;
+      std::cout << "agm: " << state->reference << ": " << input.reference.size() << " of "
+                << reference.records.size() << " scans paired with the log's by identical ranges\n";
+    }
     std::cout << "agm: " << state->log << ": " << log.records.size() << " scans, no-return ceiling "
               << log.range_max << " m" << (state->max_range ? " (set)" : " (detected)") << "\n";
     runMapping(input, state->options, std::cout);

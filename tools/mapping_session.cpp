@@ -10,6 +10,7 @@
 #include "agm/io/format.hpp"
 #include "agm/io/report.hpp"
 #include "agm/matching/pose_tracker.hpp"
+#include "agm/matching/trajectory_alignment.hpp"
 #include "agm/sensor/beam_model.hpp"
 #include "agm/sensor/paper_model.hpp"
 #include "commands.hpp"
@@ -166,7 +167,9 @@ void build(const MappingInput& input, const MappingOptions& options, const Model
 void writeSummaryJson(const std::string& path, const MappingInput& input, const MappingOptions& options,
                       const GridConfig& config, const InsertStats& stats, std::size_t beams,
                       const std::vector<io::MapFigures>& rows, const std::optional<PoseError>& error,
-                      const std::optional<double>& truth_agreement) {
+                      const std::optional<double>& truth_agreement,
+                      const std::optional<AlignedError>& against_reference,
+                      const std::optional<AlignedError>& odometry_against_reference) {
   io::JsonWriter json;
   json.begin();
   json.field("source", input.source);
@@ -192,6 +195,14 @@ void writeSummaryJson(const std::string& path, const MappingInput& input, const 
     json.begin("pose_error").field("rms_position_m", error->position_m).field("rms_heading_deg", error->heading_deg);
     if (truth_agreement) json.field("truth_map_agreement", *truth_agreement);
     json.end();
+  }
+  if (against_reference) {
+    constexpr double kDeg = 180.0 / 3.14159265358979323846;
+    json.begin("reference").field("source", input.reference_source).field("pairs", against_reference->pairs)
+        .field("rms_position_m", against_reference->rms_position)
+        .field("rms_heading_deg", against_reference->rms_heading * kDeg)
+        .field("odometry_rms_position_m", odometry_against_reference->rms_position)
+        .field("odometry_rms_heading_deg", odometry_against_reference->rms_heading * kDeg).end();
   }
   json.end();
   io::writeFileAtomically(path, json.str());
@@ -250,9 +261,21 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
       if (options.tree == "uniform") truth_agreement = agreementWithMap(truth_map, *maps.uniform);
     }
   }
+  // The poses against a reference in its own frame, after one rigid alignment.
+  std::optional<AlignedError> against_reference, odometry_against_reference;
+  if (!input.reference.empty()) {
+    std::vector<Pose2D> mapped, odometry, reference;
+    for (const auto& [index, pose] : input.reference) {
+      mapped.push_back(maps.poses.at(index));
+      odometry.push_back(input.records.at(index).odometry_pose);
+      reference.push_back(pose);
+    }
+    against_reference = alignedError(mapped, reference);
+    odometry_against_reference = alignedError(odometry, reference);
+  }
   writePosesCsv((dir / "poses.csv").string(), input, maps.poses);
   writeSummaryJson((dir / "summary.json").string(), input, options, config, maps.stats, beams, maps.rows, error,
-                   truth_agreement);
+                   truth_agreement, against_reference, odometry_against_reference);
 
   const io::MapFigures* chosen = nullptr;
   for (const auto& row : maps.rows) {
@@ -283,6 +306,12 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
         << (truth_agreement ? ", agreement with the truth-pose map " + formatFixed(100.0 * *truth_agreement, 2) + " %"
                             : std::string())
         << "\n";
+  }
+  if (against_reference) {
+    out << "  against " << input.reference_source << " (" << against_reference->pairs
+        << " scans paired, one rigid alignment): RMS position " << formatFixed(against_reference->rms_position, 4)
+        << " m, heading " << formatFixed(against_reference->rms_heading * 180.0 / 3.14159265358979323846, 3)
+        << " deg; the log's odometry " << formatFixed(odometry_against_reference->rms_position, 4) << " m\n";
   }
   // Table 1 goes to table1.txt exactly as printed, so scripts/readme_table1.sh can put the
   // run's own figures into the README.

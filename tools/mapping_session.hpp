@@ -10,6 +10,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace agm::cli {
@@ -44,6 +45,11 @@ struct MappingInput {
   double seconds = 0.0;             // Simulated (or logged) seconds; NaN when unknown.
   InsertOptions insert;             // The command's default no-return handling.
   bool truth_known = false;         // Whether records' true_pose is ground truth (simulation).
+  // Reference poses for some records (e.g. a corrected log's, paired by identical ranges):
+  // record index and pose, in the reference's own frame. The mapping poses are scored against
+  // them after one rigid alignment.
+  std::vector<std::pair<std::size_t, Pose2D>> reference;
+  std::string reference_source;
 };
 
 // Parses --no-return: "skip" -> -1, "free:METRES" -> METRES. Throws agm::Error otherwise.
