@@ -46,10 +46,12 @@ Map mappedRoom(const test::Room& room, double resolution) {
 }
 
 // The test's own reference: every discrete candidate scored straight from the map's cells
-// (no window, no pyramid), the cell of a point being the cell at the guess plus the offset.
+// (no window, no pyramid), the cell of a point being the cell at the guess plus the offset,
+// less the prior's penalty.
 template <class Map>
 double referenceScore(const Map& map, const std::vector<Eigen::Vector2d>& points,
-                      const Pose2D& guess, double theta, int dx, int dy, double unknown) {
+                      const Pose2D& guess, double theta, int dx, int dy, const MatchOptions& options) {
+  const double unknown = options.unknown_value;
   const double c = std::cos(theta), s = std::sin(theta);
   double sum = 0.0;
   for (const auto& p : points) {
@@ -58,7 +60,9 @@ double referenceScore(const Map& map, const std::vector<Eigen::Vector2d>& points
     const LogOdds v = map.logOdds(CellKey{key.x + dx, key.y + dy});
     sum += v.isUnknown() ? unknown : static_cast<double>(static_cast<float>(v.probability()));
   }
-  return sum / static_cast<double>(points.size());
+  const double res = map.resolution(), turn = theta - guess.theta;
+  return sum / static_cast<double>(points.size()) -
+         options.translation_penalty * res * res * (dx * dx + dy * dy) - options.rotation_penalty * turn * turn;
 }
 
 template <class Map>
@@ -75,7 +79,7 @@ void expectBranchAndBoundIsExhaustiveBest(const Map& map, const LaserScan& scan,
       for (int dy = -problem.linearCells(); dy <= problem.linearCells(); ++dy) {
         reference = std::max(reference, referenceScore(map, points, guess,
                                                        guess.theta + a * problem.angularStep(),
-                                                       dx, dy, options.unknown_value));
+                                                       dx, dy, options));
       }
     }
   }

@@ -59,6 +59,12 @@ struct MatchOptions {
   double unknown_value = 0.0;
   // A search result scoring below this is "not found" (the guess is returned).
   double min_score = 0.0;
+  // A prior on the guess: the score of a candidate loses translation_penalty * d^2 (d its
+  // offset from the guess, metres) and rotation_penalty * a^2 (a radians), so where the scan
+  // leaves a direction unconstrained (a long corridor) the search keeps the prediction rather
+  // than picking any offset along it. The refinement carries the same prior. 0 turns it off.
+  double translation_penalty = 0.5;
+  double rotation_penalty = 0.5;
   // Returns used: beams are taken at a stride so at most this many remain (0: all).
   std::size_t max_points = 0;
   // Refinement: Gauss-Newton iterations, and its stopping rule (a step smaller than both).
@@ -176,13 +182,22 @@ class MatchProblem {
 
   // The discrete score of heading index 'a' and translation (dx, dy) cells, on pyramid level
   // 'h' (0: the exact score; h > 0: an upper bound of every (dx..dx+2^h-1, dy..dy+2^h-1)).
+  // The penalty of MatchOptions is included: for a block, its least value over the block.
   [[nodiscard]] double score(int a, int dx, int dy, int h = 0) const {
     if (points_.empty()) return 0.0;
     const auto& cells = rotated_[static_cast<std::size_t>(a + angles_)];
     const std::vector<float>& level = pyramid_[static_cast<std::size_t>(h)];
     double sum = 0.0;
     for (const auto& c : cells) sum += at(level, c[0] + dx, c[1] + dy);
-    return sum / static_cast<double>(points_.size());
+    return sum / static_cast<double>(points_.size()) - penalty(a, dx, dy, (1 << h) - 1);
+  }
+
+  // The prior's least penalty over translations (dx..dx+extra, dy..dy+extra) at heading 'a'.
+  [[nodiscard]] double penalty(int a, int dx, int dy, int extra = 0) const {
+    const auto nearest = [&](int lo) { return lo > 0 ? lo : lo + extra < 0 ? lo + extra : 0; };
+    const double res = lattice_.resolution();
+    const double tx = nearest(dx) * res, ty = nearest(dy) * res, r = a * angular_step_;
+    return options_.translation_penalty * (tx * tx + ty * ty) + options_.rotation_penalty * r * r;
   }
 
   [[nodiscard]] Pose2D poseOf(int a, int dx, int dy) const {
@@ -252,11 +267,15 @@ class MatchProblem {
     return sum / static_cast<double>(points_.size());
   }
 
-  // The refinement's cost at 'pose': sum_i (1 - M(T(pose) p_i))^2.
+  // The refinement's cost at 'pose': sum_i (1 - M(T(pose) p_i))^2, plus the prior on the
+  // guess scaled by the number of points.
   [[nodiscard]] double cost(const Pose2D& pose) const {
     double sum = 0.0;
     for (const auto& p : points_) sum += std::pow(1.0 - interpolate(pose.transform(p), nullptr), 2);
-    return sum;
+    const double n = static_cast<double>(points_.size());
+    const double dx = pose.x - guess_.x, dy = pose.y - guess_.y;
+    const double da = Pose2D::normalizeAngle(pose.theta - guess_.theta);
+    return sum + n * (options_.translation_penalty * (dx * dx + dy * dy) + options_.rotation_penalty * da * da);
   }
 
   // Gauss-Newton on cost() from 'start' (Hector SLAM). A step that does not lower the cost is
@@ -281,6 +300,12 @@ class MatchProblem {
         hessian += jacobian * jacobian.transpose();
         rhs += jacobian * (1.0 - value);
       }
+      const double n = static_cast<double>(points_.size());
+      const Eigen::Vector3d prior(n * options_.translation_penalty, n * options_.translation_penalty,
+                                  n * options_.rotation_penalty);
+      hessian.diagonal() += prior;
+      rhs -= prior.cwiseProduct(Eigen::Vector3d(pose.x - guess_.x, pose.y - guess_.y,
+                                                Pose2D::normalizeAngle(pose.theta - guess_.theta)));
       // A small damping keeps the step finite where the map is flat in some direction.
       hessian.diagonal().array() += 1e-9 + 1e-6 * hessian.diagonal().maxCoeff();
       Eigen::Vector3d delta = hessian.ldlt().solve(rhs);
@@ -436,7 +461,9 @@ template <class Map>
   const SearchBest best = problem.searchBranchAndBound();
   result.candidates = best.candidates;
   result.score = best.score;
-  if (!(best.score >= options.min_score) || best.score <= options.unknown_value) return result;
+  if (!(best.score >= options.min_score) || best.score + problem.penalty(best.angle, best.dx, best.dy) <= options.unknown_value) {
+    return result;
+  }
   result.found = true;
   result.pose = problem.poseOf(best.angle, best.dx, best.dy);
   if (options.refine) {
