@@ -27,12 +27,32 @@ class PoseTracker {
   // scan is placed at its odometry pose (the map frame is the odometry's); each later one at
   // the previous tracked pose composed with the odometry increment, then matched against 'map'.
   // When the match finds nothing (an empty map, no returns) the prediction is kept.
+  //
+  // Logged odometry can stall and then catch up (mit-csail.clf repeats one pose for four scans
+  // of a turn, then jumps 54 degrees), so when the odometry's prediction and a constant-velocity
+  // one (the last tracked increment again) are more than half a window apart, both are matched
+  // and the better score wins.
   template <class Map>
   Pose2D track(const Map& map, const LaserScan& scan, const Pose2D& odometry) {
     Pose2D guess = odometry;
     if (previous_odometry_) guess = pose_.compose(relativePose(*previous_odometry_, odometry));
     last_ = matchScan(map, scan, guess, options_);
-    pose_ = last_.found ? last_.pose : guess;
+    Pose2D chosen_guess = guess;
+    if (previous_odometry_) {
+      const Pose2D steady = pose_.compose(increment_);
+      const Pose2D apart = relativePose(guess, steady);
+      if (std::hypot(apart.x, apart.y) > 0.5 * options_.linear_window ||
+          std::abs(apart.theta) > 0.5 * options_.angular_window) {
+        const MatchResult other = matchScan(map, scan, steady, options_);
+        if (other.found && (!last_.found || other.score > last_.score)) {
+          last_ = other;
+          chosen_guess = steady;
+        }
+      }
+    }
+    const Pose2D previous = pose_;
+    pose_ = last_.found ? last_.pose : chosen_guess;
+    increment_ = previous_odometry_ ? relativePose(previous, pose_) : Pose2D();
     previous_odometry_ = odometry;
     ++scans_;
     matched_ += last_.found;
@@ -48,6 +68,7 @@ class PoseTracker {
   MatchOptions options_;
   std::optional<Pose2D> previous_odometry_;
   Pose2D pose_;
+  Pose2D increment_;  // The last tracked motion, for the constant-velocity prediction.
   MatchResult last_;
   std::size_t scans_ = 0;
   std::size_t matched_ = 0;
