@@ -291,7 +291,7 @@ TEST(CliMap, SmallRoomCompareIsTheLibrarysMap) {
   ASSERT_EQ(run.exit_code, 0) << describe(run);
   EXPECT_EQ(run.err, "");
   EXPECT_EQ(filesUnder(dir), (std::set<std::string>{"map.agm", "map.png", "map_cells.png", "side_by_side.png",
-                                                     "summary.json", "table1.txt"}));
+                                                     "summary.json", "poses.csv", "table1.txt"}));
   EXPECT_NE(run.out.find("Table 1"), std::string::npos) << run.out;
   // table1.txt is the table exactly as printed, the last lines of stdout.
   const std::string table = readText(dir / "table1.txt");
@@ -368,6 +368,43 @@ TEST(CliMap, SmallRoomCompareIsTheLibrarysMap) {
     for (int col = 0; col < plain.cols; ++col) black += plain.at<cv::Vec3b>(row, col) == cv::Vec3b(0, 0, 0);
   }
   EXPECT_EQ(black, cellsOf(cli, Occupancy::Occupied, kRoomCols, kRoomRows).size());
+}
+
+// --pose matched with the paper's full odometry noise: poses.csv has a row per scan with the
+// truth beside it, and its RMS error is the one summary.json reports; --pose truth scores 0.
+TEST(CliMap, MatchedPosesAreWrittenAndScoredAgainstTheTruth) {
+  const Scratch scratch;
+  const fs::path dir = scratch.out() / "matched";
+  const CliRun run = runAgm(scratch, {"map", "worlds/small_room.yaml", "-o", dir.string(), "--pose", "matched",
+                                      "--odometry", "paper"});
+  ASSERT_EQ(run.exit_code, 0) << describe(run);
+  EXPECT_NE(run.out.find("pose error (RMS against the truth)"), std::string::npos) << run.out;
+  std::istringstream csv(readText(dir / "poses.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "index,time,x,y,theta,true_x,true_y,true_theta");
+  std::size_t rows = 0;
+  double sum_sq = 0.0;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) v.push_back(std::stod(field));
+    ASSERT_EQ(v.size(), 8u) << line;
+    EXPECT_EQ(v[0], static_cast<double>(rows));
+    sum_sq += (v[2] - v[5]) * (v[2] - v[5]) + (v[3] - v[6]) * (v[3] - v[6]);
+    ++rows;
+  }
+  const Json summary = readSummary(dir / "summary.json");
+  EXPECT_EQ(rows, summary["scans"].count());
+  const double rms = summary["pose_error"]["rms_position_m"].number;
+  EXPECT_NEAR(rms, std::sqrt(sum_sq / static_cast<double>(rows)), 1e-9);
+  EXPECT_LT(rms, 0.05);
+  EXPECT_GT(summary["pose_error"]["truth_map_agreement"].number, 0.95);
+
+  const fs::path truth = scratch.out() / "truth";
+  const CliRun truth_run = runAgm(scratch, {"map", "worlds/small_room.yaml", "-o", truth.string()});
+  ASSERT_EQ(truth_run.exit_code, 0) << describe(truth_run);
+  EXPECT_EQ(readSummary(truth / "summary.json")["pose_error"]["rms_position_m"].number, 0.0);
 }
 
 TEST(CliMap, QuadtreeIsTheLibrarysQuadtree) {
@@ -487,7 +524,8 @@ TEST(CliLog, IntelResearchLabIsTheLibrarysMapWithClosedWalls) {
   ASSERT_EQ(run.exit_code, 0) << describe(run);
   EXPECT_EQ(run.err, "");
   EXPECT_NE(run.out.find("no-return ceiling 81.83 m (detected)"), std::string::npos) << run.out;
-  EXPECT_EQ(filesUnder(dir), (std::set<std::string>{"map.agm", "map.png", "map_cells.png", "summary.json"}));
+  EXPECT_EQ(filesUnder(dir), (std::set<std::string>{"map.agm", "map.png", "map_cells.png", "summary.json",
+                                                     "poses.csv"}));
   const AdaptiveGrid<9> cli = io::loadMapAs<9>((dir / "map.agm").string());
 
   // The library: every laser line, poses as logged, a 10 m margin round the poses, no-returns
