@@ -63,5 +63,36 @@ TEST(PoseTracker, TrackedPosesStayOnTheTruthWhileOdometryDrifts) {
   EXPECT_EQ(tracker.matched(), static_cast<std::size_t>(steps - 1));  // All but the first.
 }
 
+// Odometry that stalls for four scans of a turn and then catches up at once (as mit-csail.clf's
+// does): the catch-up is past the angular window, so only the constant-velocity prediction can
+// be matched; the tracked heading must stay within 2 degrees of the truth (the catch-up alone is
+// 28 degrees off; the rotation prior pulls the stalled scans' matches towards the stalled guess
+// by about a degree).
+TEST(PoseTracker, SurvivesOdometryThatStallsAndThenJumps) {
+  test::Room room;
+  room.walls = Eigen::AlignedBox2d(Eigen::Vector2d(0.3, 0.4), Eigen::Vector2d(11.7, 8.3));
+  room.boxes.emplace_back(Eigen::Vector2d(3.0, 3.0), Eigen::Vector2d(4.2, 3.7));
+  room.boxes.emplace_back(Eigen::Vector2d(8.0, 5.5), Eigen::Vector2d(8.6, 7.9));
+  GridConfig config;
+  config.size = {12.0, 8.7};
+  config.resolution = 0.05;
+  AdaptiveGrid<9> map(config);
+  ScanInserter<BeamModel> inserter(BeamModel(), InsertOptions{8.0});
+  PoseTracker tracker;
+  const double turn = 0.12;  // Radians a scan, about 7 degrees.
+  Pose2D odometry{5.0, 5.0, 0.0};
+  double worst = 0.0;
+  for (int i = 0; i < 30; ++i) {
+    const Pose2D truth{5.0, 5.0, Pose2D::normalizeAngle(turn * i)};
+    const bool stalled = i % 6 >= 1 && i % 6 <= 4;  // Scans 1-4 of every 6 repeat the last pose.
+    if (!stalled) odometry = truth;
+    const LaserScan scan = room.scan(truth, 360, 8.0);
+    const Pose2D pose = tracker.track(map, scan, odometry);
+    (void)inserter.insertScan(map, pose, scan);
+    worst = std::max(worst, std::abs(Pose2D::normalizeAngle(pose.theta - truth.theta)));
+  }
+  EXPECT_LT(worst, 2.0 * 3.14159265358979323846 / 180.0);
+}
+
 }  // namespace
 }  // namespace agm
