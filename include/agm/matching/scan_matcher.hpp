@@ -64,7 +64,7 @@ struct MatchOptions {
   // leaves a direction unconstrained (a long corridor) the search keeps the prediction rather
   // than picking any offset along it. The refinement carries the same prior. 0 turns it off.
   double translation_penalty = 0.5;
-  double rotation_penalty = 0.5;
+  double rotation_penalty = 2.0;
   // Returns used: beams are taken at a stride so at most this many remain (0: all).
   std::size_t max_points = 0;
   // Refinement: Gauss-Newton iterations, and its stopping rule (a step smaller than both).
