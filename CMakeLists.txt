@@ -65,7 +65,14 @@ add_library(agm::planning ALIAS agm_planning)
 set_target_properties(agm_planning PROPERTIES EXPORT_NAME planning)
 target_link_libraries(agm_planning INTERFACE agm_sensor)
 
-set(AGM_EXPORTED_TARGETS agm_core agm_sensor agm_planning)
+# agm::matching: scan-to-map matching (branch and bound, Gauss-Newton). Header-only, on
+# agm::core and agm::sensor.
+add_library(agm_matching INTERFACE)
+add_library(agm::matching ALIAS agm_matching)
+set_target_properties(agm_matching PROPERTIES EXPORT_NAME matching)
+target_link_libraries(agm_matching INTERFACE agm_core agm_sensor)
+
+set(AGM_EXPORTED_TARGETS agm_core agm_sensor agm_planning agm_matching)
 if(AGM_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/CMakeLists.txt)
   add_subdirectory(src/sim)
   list(APPEND AGM_EXPORTED_TARGETS agm_sim)
