@@ -79,11 +79,11 @@ void writePosesCsv(const std::string& path, const MappingInput& input, const std
                                        : "index,time,x,y,theta\n";
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const ScanRecord& record = input.records[i];
-    text += std::to_string(i) + "," + io::formatShortest(record.time) + "," + io::formatShortest(poses[i].x) +
-            "," + io::formatShortest(poses[i].y) + "," + io::formatShortest(poses[i].theta);
+    text += std::to_string(i) + "," + shortestNumber(record.time) + "," + shortestNumber(poses[i].x) +
+            "," + shortestNumber(poses[i].y) + "," + shortestNumber(poses[i].theta);
     if (input.truth_known) {
-      text += "," + io::formatShortest(record.true_pose.x) + "," + io::formatShortest(record.true_pose.y) +
-              "," + io::formatShortest(record.true_pose.theta);
+      text += "," + shortestNumber(record.true_pose.x) + "," + shortestNumber(record.true_pose.y) +
+              "," + shortestNumber(record.true_pose.theta);
     }
     text += "\n";
   }

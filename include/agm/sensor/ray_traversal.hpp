@@ -220,7 +220,8 @@ void walkRay(const AdaptiveGrid<N>& grid, const RayParam& ray, Visit&& visit) {
   if (!ray.valid()) return;
   const auto clipped = ray.clip(grid.bounds());
   if (!clipped) return;
-  const auto [t0, t1] = *clipped;
+  // Not a structured binding: the lambdas below use t1, which C++17 does not let them capture.
+  const double t0 = clipped->first, t1 = clipped->second;
   CellKey key = ray.keyAt(t0, ray.startKey());
   double t = t0;
   // Rounding may put the clipped start just outside: step to the next cell.
