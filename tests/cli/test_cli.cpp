@@ -503,7 +503,7 @@ TEST(CliMap, LargeWorldsPicturesAreScaledToFitAndTheSummarySaysSo) {
   const CliRun run = runAgm(scratch, {"map", world.string(), "-o", dir.string()});
   ASSERT_EQ(run.exit_code, 0) << describe(run);
   EXPECT_NE(run.err.find("agm: warning: the map is too large for its pictures"), std::string::npos) << run.err;
-  EXPECT_EQ(filesUnder(dir), (std::set<std::string>{"map.agm", "map.png", "map_cells.png", "summary.json"}));
+  EXPECT_EQ(filesUnder(dir), (std::set<std::string>{"map.agm", "map.png", "map_cells.png", "poses.csv", "summary.json"}));
   // sqrt(2^26) / 500 m = 16.38 px/m, less 0.1%: 8184 px a side.
   for (const char* name : {"map.png", "map_cells.png"}) {
     const cv::Mat png = cv::imread((dir / name).string(), cv::IMREAD_UNCHANGED);
