@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -19,6 +20,17 @@ namespace agm::io::test {
 // The shared datasets folder (/work/shared/datasets in the team's checkout).
 inline std::filesystem::path datasets() {
   return std::filesystem::path(AGM_SHARED_DIR) / "datasets";
+}
+
+// A file in the shared datasets folder, as a path string.
+inline std::string sharedPath(const char* relative) { return (datasets() / relative).string(); }
+
+// The whole contents of the file at 'path' (empty when it cannot be read).
+inline std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 // A fresh, empty folder for the running test, removed again when the test ends.

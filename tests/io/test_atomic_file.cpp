@@ -26,15 +26,9 @@ namespace {
 
 using test::errorOf;
 using test::expectContains;
+using test::readAll;
 using test::TempDir;
 namespace fs = std::filesystem;
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 TEST(AtomicFile, WritesBytesExactly) {
   const TempDir dir;

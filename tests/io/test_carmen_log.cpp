@@ -24,6 +24,7 @@ namespace {
 
 using test::errorOf;
 using test::expectContains;
+using test::sharedPath;
 using test::TempDir;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -77,8 +78,6 @@ const std::vector<SharedLog> kSharedLogs = {
     {"mit_killian_court/infinite-corridor-corrected.log", lines(1941, 18191, 1941, 0, 0), 180,
      {-210.65, 21.03, -64.53, 133.21}, 51.1, 0.1, 4600, 4684, -0.445999, 4.29497e+09},
 };
-
-std::string sharedPath(const char* path) { return (test::datasets() / path).string(); }
 
 TEST(CarmenShared, EveryLogMatchesSources) {
   for (const SharedLog& expected : kSharedLogs) {

@@ -15,15 +15,15 @@ using test::errorOf;
 using test::expectContains;
 using test::TempDir;
 
-struct Counts {
+struct CellCounts {
   std::size_t occupied = 0;
   std::size_t free = 0;
 };
 
 // The grid's finest cells by class, expanding every leaf.
 template <int N>
-Counts cellCounts(const AdaptiveGrid<N>& grid) {
-  Counts counts;
+CellCounts cellCounts(const AdaptiveGrid<N>& grid) {
+  CellCounts counts;
   grid.forEachLeaf([&](const LeafInfo<N>& leaf) {
     const auto cells = static_cast<std::size_t>(leaf.cells * leaf.cells);
     if (leaf.occupancy == Occupancy::Occupied) counts.occupied += cells;
@@ -59,13 +59,13 @@ void expectOctomapMatches(const AdaptiveGrid<N>& grid, const std::string& path) 
   octomap::OcTree tree(0.1);
   ASSERT_TRUE(tree.readBinary(path));
   EXPECT_DOUBLE_EQ(tree.getResolution(), grid.resolution());
-  Counts voxels;
+  CellCounts voxels;
   for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
     EXPECT_EQ(it.getDepth(), 16u);  // Finest voxels only: one layer never prunes.
     EXPECT_NEAR(it.getZ(), grid.resolution() / 2, 1e-9);
     (tree.isNodeOccupied(*it) ? voxels.occupied : voxels.free) += 1;
   }
-  const Counts cells = cellCounts(grid);
+  const CellCounts cells = cellCounts(grid);
   EXPECT_GT(cells.occupied, 0u);
   EXPECT_GT(cells.free, 0u);
   EXPECT_EQ(voxels.occupied, cells.occupied);

@@ -22,6 +22,8 @@ namespace {
 
 using test::errorOf;
 using test::expectContains;
+using test::readAll;
+using test::sharedPath;
 using test::TempDir;
 namespace fs = std::filesystem;
 
@@ -72,8 +74,6 @@ const std::array<SharedMap, 7> kSharedMaps = {{
     {"linorobot_house/house.yaml", 1984, 1984, 0.05, -50, -50, 0.65, 0.196,
      {1447, 12308, 3922501}},
 }};
-
-std::string sharedPath(const char* yaml) { return (test::datasets() / yaml).string(); }
 
 TEST(RosMapShared, EveryMapMatchesTheSourcesTable) {
   for (const SharedMap& expected : kSharedMaps) {
@@ -213,13 +213,6 @@ TEST(MapSaverValue, ValuesAreMapSaversAndReadBackAsTheirState) {
   EXPECT_EQ(map.classify(0, 0), Occupancy::Occupied);
   EXPECT_EQ(map.classify(1, 0), Occupancy::Free);
   EXPECT_EQ(map.classify(2, 0), Occupancy::Unknown);
-}
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // Writes 'map', reads it back and checks that every pixel keeps its state.

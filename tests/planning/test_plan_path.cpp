@@ -9,28 +9,47 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <vector>
 
 namespace agm::planning {
 namespace {
 
 constexpr double kRadius = 0.27;  // Off the lattice's distances, so no test sits on a tie.
 
+// One query's flat-grid answer, computed once and checked against both trees.
+struct FlatQuery {
+  Eigen::Vector2d start, goal;
+  bool start_ok = false, goal_ok = false;
+  bench::FlatPlanResult expected;
+};
+
+// Twelve random queries on 'maps', answered by the flat reference.
+std::vector<FlatQuery> flatQueries(const bench::FlatPlanner& flat, const test::PlanningMaps& maps,
+                                   unsigned seed) {
+  std::mt19937 rng(seed * 7919u);
+  std::uniform_real_distribution<double> u(0.3, 19.7);
+  std::vector<FlatQuery> queries(12);
+  for (FlatQuery& query : queries) {
+    query.start = Eigen::Vector2d(u(rng), u(rng));
+    query.goal = Eigen::Vector2d(u(rng), u(rng));
+    query.expected = flat.plan(query.start, query.goal);
+    query.start_ok = flat.pointClear(query.start) && maps.flat.occupancy(query.start) == Occupancy::Free;
+    query.goal_ok = flat.pointClear(query.goal) && maps.flat.occupancy(query.goal) == Occupancy::Free;
+  }
+  return queries;
+}
+
 template <int N>
-void compareWithFlat(const AdaptiveGrid<N>& tree, const test::PlanningMaps& maps, unsigned seed,
-                     bool unknown_blocks, std::size_t& tree_expanded, std::size_t& flat_expanded,
-                     int& found, double& worst) {
-  const bench::FlatPlanner flat(maps.flat, kRadius, unknown_blocks);
+void compareWithFlat(const AdaptiveGrid<N>& tree, const bench::FlatPlanner& flat,
+                     const std::vector<FlatQuery>& queries, unsigned seed, bool unknown_blocks,
+                     std::size_t& tree_expanded, std::size_t& flat_expanded, int& found,
+                     double& worst) {
   PlanOptions options;
   options.radius = kRadius;
   options.unknown_blocks = unknown_blocks;
-  std::mt19937 rng(seed * 7919u);
-  std::uniform_real_distribution<double> u(0.3, 19.7);
-  for (int query = 0; query < 12; ++query) {
-    const Eigen::Vector2d start(u(rng), u(rng)), goal(u(rng), u(rng));
-    const bench::FlatPlanResult expected = flat.plan(start, goal);
+  for (std::size_t query = 0; query < queries.size(); ++query) {
+    const auto& [start, goal, start_ok, goal_ok, expected] = queries[query];
     const PlanResult got = planPath(tree, start, goal, options);
-    const bool start_ok = flat.pointClear(start) && maps.flat.occupancy(start) == Occupancy::Free;
-    const bool goal_ok = flat.pointClear(goal) && maps.flat.occupancy(goal) == Occupancy::Free;
     if (!start_ok) {
       EXPECT_EQ(got.status, PlanStatus::StartBlocked) << got.message;
       continue;
@@ -71,8 +90,10 @@ TEST(PlanPath, MatchesTheFlatReferenceOnGeneratedMaps) {
     double worst = 0.0;
     for (unsigned seed = 1; seed <= 8; ++seed) {
       const test::PlanningMaps maps = test::generatedMap(seed);
-      compareWithFlat(maps.tree9, maps, seed, unknown_blocks, tree9, flat9, found9, worst);
-      compareWithFlat(maps.tree4, maps, seed, unknown_blocks, tree4, flat4, found4, worst);
+      const bench::FlatPlanner flat(maps.flat, kRadius, unknown_blocks);
+      const std::vector<FlatQuery> queries = flatQueries(flat, maps, seed);
+      compareWithFlat(maps.tree9, flat, queries, seed, unknown_blocks, tree9, flat9, found9, worst);
+      compareWithFlat(maps.tree4, flat, queries, seed, unknown_blocks, tree4, flat4, found4, worst);
     }
     EXPECT_GT(found9, 30);
     EXPECT_EQ(found9, found4);
