@@ -1,8 +1,10 @@
 # The agm command-line mapper: agm map | log | info | render | export | import.
 find_package(CLI11 REQUIRED)
 
-add_executable(agm_cli
-  main.cpp
+# The commands as a library (agm::cli::run in cli.hpp), so that the tests run them in their own
+# process; the binary is main.cpp alone.
+add_library(agm_cli_lib STATIC
+  cli.cpp
   progress_bar.cpp
   mapping_session.cpp
   command_map.cpp
@@ -12,13 +14,18 @@ add_executable(agm_cli
   command_export.cpp
   command_import.cpp
   command_explore.cpp)
-set_target_properties(agm_cli PROPERTIES OUTPUT_NAME agm)
 # `agm --version` prints the project's version, from project(agm VERSION ...).
-target_compile_definitions(agm_cli PRIVATE AGM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(agm_cli PRIVATE agm_io agm_sim agm_explore agm_matching CLI11::CLI11 agm_warnings)
+target_compile_definitions(agm_cli_lib PRIVATE AGM_VERSION="${PROJECT_VERSION}")
+target_include_directories(agm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(agm_cli_lib PUBLIC agm_io agm_sim agm_explore agm_matching CLI11::CLI11
+                      PRIVATE agm_warnings)
+
+add_executable(agm_cli main.cpp)
+set_target_properties(agm_cli PROPERTIES OUTPUT_NAME agm)
+target_link_libraries(agm_cli PRIVATE agm_cli_lib agm_warnings)
 install(TARGETS agm_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # CLI11 is header-only and slow to parse: once for every command file.
-target_precompile_headers(agm_cli PRIVATE <CLI/CLI.hpp> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
+target_precompile_headers(agm_cli_lib PRIVATE <CLI/CLI.hpp> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
 # The progress bar needs neither CLI11 nor Eigen: loading the 140 MB header image would take
 # it from 0.3 s to 6 s.
 set_source_files_properties(progress_bar.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

@@ -60,7 +60,7 @@ std::string exploreJson(const std::string& world, const std::string& tree, doubl
 
 template <int N>
 void runExplore(const sim::World& world, const std::string& source, const std::string& out_dir, double resolution,
-                double max_time) {
+                double max_time, std::ostream& out) {
   GridConfig config;
   config.origin = world.map.origin;
   config.size = world.map.size;
@@ -83,11 +83,11 @@ void runExplore(const sim::World& world, const std::string& source, const std::s
   cells.pixels_per_metre = std::max(40.0, 1.0 / resolution);
   io::writePng(io::renderMap(map, cells), (dir / "map_cells.png").string());
   io::writeFileAtomically((dir / "explore.json").string(), exploreJson(source, std::to_string(N), resolution, result));
-  std::cout << world.name << ": " << (result.finished ? "explored" : "stopped at --max-time") << " in "
-            << number(result.sim_time_s) << " s simulated (" << number(result.wall_time_s) << " s wall), coverage "
-            << number(std::round(result.coverage * 10000.0) / 100.0) << "%, " << result.collisions
-            << " collisions, path " << number(std::round(result.path_length_m * 100.0) / 100.0) << " m, "
-            << result.goals << " goals, " << result.replans << " replans; wrote " << out_dir << "\n";
+  out << world.name << ": " << (result.finished ? "explored" : "stopped at --max-time") << " in "
+      << number(result.sim_time_s) << " s simulated (" << number(result.wall_time_s) << " s wall), coverage "
+      << number(std::round(result.coverage * 10000.0) / 100.0) << "%, " << result.collisions
+      << " collisions, path " << number(std::round(result.path_length_m * 100.0) / 100.0) << " m, "
+      << result.goals << " goals, " << result.replans << " replans; wrote " << out_dir << "\n";
 }
 
 }  // namespace
@@ -111,16 +111,16 @@ CommandRunner addExploreCommand(CLI::App& app) {
   command->add_option("--resolution", state->resolution, "Finest cell size, metres")->check(finiteNumber(false));
   command->add_option("--max-time", state->max_time, "Simulated seconds before the run is stopped")
       ->check(finiteNumber(false));
-  return [state] {
+  return [state](const Streams& streams) {
     std::error_code error;
     if (std::filesystem::exists(state->out_dir, error) && !std::filesystem::is_directory(state->out_dir, error)) {
       throw Error("output folder '" + state->out_dir + "' is a file, expected a folder");
     }
     const sim::World world = sim::loadWorld(state->world);
     if (state->tree == "4") {
-      runExplore<4>(world, state->world, state->out_dir, state->resolution, state->max_time);
+      runExplore<4>(world, state->world, state->out_dir, state->resolution, state->max_time, streams.out);
     } else {
-      runExplore<9>(world, state->world, state->out_dir, state->resolution, state->max_time);
+      runExplore<9>(world, state->world, state->out_dir, state->resolution, state->max_time, streams.out);
     }
   };
 }

@@ -26,7 +26,7 @@ CommandRunner addExportCommand(CLI::App& app) {
   output->add_option("--ros", state->ros, "ROS map base path (without extension)");
   output->add_option("--octomap", state->octomap, "OctoMap .bt file");
   output->require_option(1);
-  return [state] {
+  return [state](const Streams& streams) {
     if (state->ros.empty()) {
       requireOutputFile(state->octomap, {state->map});
     } else {
@@ -41,11 +41,11 @@ CommandRunner addExportCommand(CLI::App& app) {
             const io::RosMap ros = io::toRosMap(grid);
             makeParentFolder(state->ros);
             io::writeRosMap(ros, state->ros);
-            std::cout << "wrote " << state->ros << ".pgm and " << state->ros << ".yaml\n";
+            streams.out << "wrote " << state->ros << ".pgm and " << state->ros << ".yaml\n";
           } else {
             makeParentFolder(state->octomap);
             io::writeOctomap(grid, state->octomap);
-            std::cout << "wrote " << state->octomap << "\n";
+            streams.out << "wrote " << state->octomap << "\n";
           }
         },
         any);

@@ -24,7 +24,7 @@ CommandRunner addImportCommand(CLI::App& app) {
   command->add_option("-o,--out", state->out, "Map file to write (.agm)")->required();
   command->add_option("--tree", state->tree, "9 or 4")->check(CLI::IsMember({"9", "4"}))->capture_default_str();
   command->add_flag("--ml", state->ml, "Save max-likelihood (classes only)");
-  return [state] {
+  return [state](const Streams& streams) {
     requireOutputFile(state->out, {state->yaml});
     const io::RosMap ros = io::readRosMap(state->yaml);
     requireOutputFile(state->out, {ros.image_path});  // Known once the YAML is read.
@@ -34,7 +34,7 @@ CommandRunner addImportCommand(CLI::App& app) {
       makeParentFolder(state->out);
       io::saveMap(tree, state->out, mode);
       const io::StorageComparison storage = io::compareStorage(tree);
-      std::cout << state->yaml << ": " << ros.width() << " x " << ros.height() << " pixels -> " << tree.leafCount()
+      streams.out << state->yaml << ": " << ros.width() << " x " << ros.height() << " pixels -> " << tree.leafCount()
                 << " leaves; uniform float grid " << io::formatBytes(storage.uniform_bytes) << ", tree "
                 << io::formatBytes(storage.tree_bytes) << " in memory ("
                 << io::formatSizeRatio(static_cast<double>(storage.uniform_bytes),

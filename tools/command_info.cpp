@@ -16,7 +16,7 @@ CommandRunner addInfoCommand(CLI::App& app) {
       "info", "Print a map file's header, extent, counts and bytes. Leaf counts and areas are those\n"
               "within the map's extent (origin + size), not the whole root square the tree spans");
   command->add_option("map", *path, "Map file (.agm)")->required()->check(CLI::ExistingFile);
-  return [path] {
+  return [path](const Streams& streams) {
     using io::formatFixed;
     const io::MapFileHeader header = io::readMapHeader(*path);
     io::AnyAdaptiveGrid any = io::loadMap(*path);
@@ -39,7 +39,7 @@ CommandRunner addInfoCommand(CLI::App& app) {
             ++counts[kind];
             area[kind] += inside.volume();
           });
-          std::ostream& out = std::cout;
+          std::ostream& out = streams.out;
           out << *path << "\n";
           out << "  format version " << header.version << ", N = " << grid.kBranching << ", "
               << (header.mode == io::SaveMode::Lossless ? "lossless" : "max-likelihood") << "\n";

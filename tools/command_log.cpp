@@ -61,7 +61,7 @@ CommandRunner addLogCommand(CLI::App& app) {
                       "A corrected log of the same run: its scans are paired with this log's by identical "
                       "range vectors, and the mapping poses scored against its poses after one rigid alignment")
       ->check(CLI::ExistingFile);
-  return [state] {
+  return [state](const Streams& streams) {
     state->options.validate();
     constexpr double kDegree = 3.14159265358979323846 / 180.0;
     io::CarmenOptions options;
@@ -72,7 +72,7 @@ CommandRunner addLogCommand(CLI::App& app) {
     MappingInput input;
     input.source = state->log;
     input.records = log.records;
-    for (const std::string& warning : log.warnings) std::cerr << "agm: warning: " << warning << "\n";
+    for (const std::string& warning : log.warnings) streams.err << "agm: warning: " << warning << "\n";
     // Only the sane timestamps count; NaN prints "duration unknown".
     input.seconds = log.duration.value_or(std::numeric_limits<double>::quiet_NaN());
     input.insert.no_return_free_length = -1.0;
@@ -102,7 +102,7 @@ CommandRunner addLogCommand(CLI::App& app) {
                   (state->max_range ? " or a higher --max-range" : ""));
     }
     if (readings > 0 && shortest == longest) {
-      std::cerr << "agm: warning: " << state->log << ": all " << readings << " readings are "
+      streams.err << "agm: warning: " << state->log << ": all " << readings << " readings are "
                 << shortestNumber(longest) << " m; no no-return ceiling can be told apart from them, "
                 << "so they are mapped as returns (--max-range " << shortestNumber(longest)
                 << " would make them no-returns)\n";
@@ -119,15 +119,15 @@ CommandRunner addLogCommand(CLI::App& app) {
         found->second.pop_back();
       }
       input.reference_source = state->reference;
-      std::cout << "agm: " << state->reference << ": " << input.reference.size() << " of "
+      streams.out << "agm: " << state->reference << ": " << input.reference.size() << " of "
                 << reference.records.size() << " scans paired with the log's by identical ranges\n";
     }
-    std::cout << "agm: " << state->log << ": " << log.records.size() << " scans, no-return ceiling "
+    streams.out << "agm: " << state->log << ": " << log.records.size() << " scans, no-return ceiling "
               << (state->max_range || log.detected_max_range ? shortestNumber(static_cast<float>(log.range_max)) + " m"
                                                              : std::string("none"))
               << (state->max_range ? " (set)" : log.detected_max_range ? " (detected)" : " (none detected: every reading is a return)")
               << "\n";
-    runMapping(input, state->options, std::cout);
+    runMapping(input, state->options, streams);
   };
 }
 

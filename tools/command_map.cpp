@@ -27,7 +27,7 @@ CommandRunner addMapCommand(CLI::App& app) {
                       "Odometry noise, overriding the world's: paper (the paper's full Q), default (Q at "
                       "a hundredth) or none")
       ->check(CLI::IsMember({"paper", "default", "none"}));
-  return [state] {
+  return [state](const Streams& streams) {
     state->options.validate();
     sim::World world = sim::loadWorld(state->world);
     if (state->odometry == "paper") world.odometry = sim::OdometryNoise::paper();
@@ -45,11 +45,11 @@ CommandRunner addMapCommand(CLI::App& app) {
     input.seconds = summary.duration;
     for (const sim::WaypointEvent& event : summary.events) {
       if (event.kind == sim::WaypointEvent::Kind::Blocked) {
-        std::cerr << "agm: warning: " << state->world << ": waypoint " << event.index
+        streams.err << "agm: warning: " << state->world << ": waypoint " << event.index
                   << " was not reached (blocked)\n";
       }
     }
-    runMapping(input, state->options, std::cout);
+    runMapping(input, state->options, streams);
   };
 }
 

@@ -61,7 +61,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
   command->add_flag("--side-by-side", state->side_by_side, "Uniform grid (Figure 5(a)) and tree (5(b))");
   command->add_option("--scale", state->scale, "Pixels per metre (default: one pixel per finest cell)")
       ->check(finiteNumber(false));
-  return [state] {
+  return [state](const Streams& /*streams: render prints nothing*/) {
     requireOutputFile(state->out, {state->map});
     const io::AnyAdaptiveGrid any = io::loadMap(state->map);
     std::visit(

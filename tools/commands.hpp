@@ -4,6 +4,7 @@
 
 #include "agm/core/error.hpp"
 #include "agm/io/atomic_file.hpp"
+#include "streams.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -16,7 +17,7 @@
 
 namespace agm::cli {
 
-using CommandRunner = std::function<void()>;
+using CommandRunner = std::function<void(const Streams& streams)>;
 
 // A CLI11 check for a finite number above 0 (or, with 'allow_zero', at least 0). Its message
 // says what was expected, where CLI::PositiveNumber prints a range up to DBL_MAX in full.

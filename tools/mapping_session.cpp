@@ -235,7 +235,8 @@ void writeSummaryJson(const std::string& path, const MappingInput& input, const 
 }
 
 template <class Model>
-void runWith(const MappingInput& input, const MappingOptions& options, const Model& model, std::ostream& out) {
+void runWith(const MappingInput& input, const MappingOptions& options, const Model& model, const Streams& streams) {
+  std::ostream& out = streams.out;
   GridConfig config;
   config.origin = input.origin;
   config.size = input.size;
@@ -309,7 +310,7 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
   writeSummaryJson((dir / "summary.json").string(), input, options, config, maps.stats, beams, maps.rows, scales, error,
                    truth_agreement, against_reference, odometry_against_reference);
   if (scales.fitted) {
-    std::cerr << "agm: warning: the map is too large for its pictures at their default scale; map.png is drawn at "
+    streams.err << "agm: warning: the map is too large for its pictures at their default scale; map.png is drawn at "
               << shortestNumber(scales.map) << " and map_cells.png at " << shortestNumber(scales.cells)
               << " pixels a metre (summary.json, \"pictures\")\n";
   }
@@ -418,7 +419,7 @@ void MappingOptions::validate() const {
   }
 }
 
-void runMapping(const MappingInput& input, const MappingOptions& options, std::ostream& out) {
+void runMapping(const MappingInput& input, const MappingOptions& options, const Streams& streams) {
   if (input.records.empty()) throw Error(input.source + ": no scans to map");
   options.validate();
   // Before any mapping: no output may be a link, a device or the input itself.
@@ -426,9 +427,9 @@ void runMapping(const MappingInput& input, const MappingOptions& options, std::o
     requireOutputFile((fs::path(options.out_dir) / name).string(), {input.source});
   }
   if (options.model == "paper") {
-    runWith(input, options, PaperModel(), out);
+    runWith(input, options, PaperModel(), streams);
   } else {
-    runWith(input, options, BeamModel(), out);
+    runWith(input, options, BeamModel(), streams);
   }
 }
 

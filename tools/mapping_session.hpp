@@ -5,10 +5,10 @@
 #include "agm/core/grid_config.hpp"
 #include "agm/sensor/laser_scan.hpp"
 #include "agm/sensor/scan_inserter.hpp"
+#include "streams.hpp"
 
 #include <CLI/CLI.hpp>
 
-#include <iosfwd>
 #include <string>
 #include <utility>
 #include <vector>
@@ -57,9 +57,9 @@ struct MappingInput {
 
 // Builds the maps, writes OUT_DIR/map.agm, map.png, map_cells.png, summary.json, poses.csv (and with
 // --compare side_by_side.png and table1.txt, Table 1 as printed, titled io::kCliTable1Title),
-// and prints the summary to 'out'. Throws agm::Error on bad options or when an output cannot
+// and prints the summary to 'streams.out' (warnings to 'streams.err'). Throws agm::Error on bad options or when an output cannot
 // be written; files already written are complete. OUT_DIR is made only once the maps are
 // built, so a run that fails before that leaves nothing.
-void runMapping(const MappingInput& input, const MappingOptions& options, std::ostream& out);
+void runMapping(const MappingInput& input, const MappingOptions& options, const Streams& streams);
 
 }  // namespace agm::cli

@@ -22,7 +22,6 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -44,6 +43,7 @@
 #include <vector>
 
 #include "cli_files.hpp"
+#include "cli_run.hpp"
 #include "json_reader.hpp"
 
 namespace agm {
@@ -96,25 +96,17 @@ class Scratch {
   fs::path root_;
 };
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using test::CliRun;
 
-// Runs `agm args...` from the source folder (so "worlds/small_room.yaml" works as in the
-// README), stdin closed, stdout and stderr captured to files.
-CliRun runAgm(const Scratch& scratch, const std::vector<std::string>& args) {
-  std::string command = "cd " + quoted(kSourceDir) + " && " + quoted(AGM_CLI_PATH);
-  for (const std::string& arg : args) command += " " + quoted(arg);
-  const fs::path out = scratch.capture() / "stdout", err = scratch.capture() / "stderr";
-  command += " >" + quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  run.out = readText(out);
-  run.err = readText(err);
-  return run;
+// Runs `agm args...` in this process from the source folder (so "worlds/small_room.yaml"
+// works as in the README). 'scratch' is where the test's outputs go.
+CliRun runAgm(const Scratch& /*scratch*/, const std::vector<std::string>& args) {
+  return test::runAgmInProcess(kSourceDir, args);
+}
+
+// The same, as the binary this build made: for the smoke tests of the process itself.
+CliRun runAgmBinary(const Scratch& scratch, const std::vector<std::string>& args) {
+  return test::runAgmBinary(AGM_CLI_PATH, kSourceDir, args, scratch.capture());
 }
 
 std::string describe(const CliRun& run) {
@@ -1014,10 +1006,36 @@ TEST(CliVersion, PrintsTheProjectVersion) {
   const Scratch scratch;
   const std::string version = projectVersion();
   ASSERT_FALSE(version.empty());
-  const CliRun run = runAgm(scratch, {"--version"});
+  const CliRun run = runAgmBinary(scratch, {"--version"});
   EXPECT_EQ(run.exit_code, 0) << describe(run);
   EXPECT_EQ(run.out, "agm " + version + "\n");
   EXPECT_EQ(run.err, "");
+}
+
+// The binary itself, as a user starts it: its exit codes and streams are the function's. The
+// other tests call agm::cli::run in this process; these few check that main() is that function.
+TEST(CliBinary, ExitCodesAndStreamsAreTheInProcessRunsOnes) {
+  const Scratch scratch;
+  const fs::path dir = scratch.out() / "room";
+  const std::vector<std::string> map = {"map", "worlds/small_room.yaml", "-o", dir.string(), "--resolution", "0.1"};
+  const CliRun binary_map = runAgmBinary(scratch, map);
+  ASSERT_EQ(binary_map.exit_code, 0) << describe(binary_map);
+  EXPECT_EQ(binary_map.err, "");
+  EXPECT_NE(binary_map.out.find("wrote " + (dir / "map.agm").string()), std::string::npos) << binary_map.out;
+  const std::vector<std::string> info = {"info", (dir / "map.agm").string()};
+  const CliRun binary_info = runAgmBinary(scratch, info), library_info = runAgm(scratch, info);
+  EXPECT_EQ(binary_info.exit_code, 0) << describe(binary_info);
+  EXPECT_EQ(binary_info.out, library_info.out);
+  EXPECT_EQ(binary_info.err, library_info.err);
+  for (const std::vector<std::string>& bad : {std::vector<std::string>{"info", "no_such_map.agm"},
+                                              std::vector<std::string>{"mapp", "worlds/small_room.yaml"},
+                                              std::vector<std::string>{"info", "worlds/small_room.yaml"}}) {
+    const CliRun from_binary = runAgmBinary(scratch, bad), in_process = runAgm(scratch, bad);
+    EXPECT_NE(from_binary.exit_code, 0) << describe(from_binary);
+    EXPECT_EQ(from_binary.exit_code, in_process.exit_code) << bad[0] << " " << bad[1];
+    EXPECT_EQ(from_binary.out, in_process.out);
+    EXPECT_EQ(from_binary.err, in_process.err);
+  }
 }
 
 TEST(CliOutputs, EveryCommandMakesTheFolderOfItsFile) {

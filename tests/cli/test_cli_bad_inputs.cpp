@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,6 +17,7 @@
 #include <vector>
 
 #include "cli_files.hpp"
+#include "cli_run.hpp"
 
 namespace agm {
 namespace {
@@ -25,18 +25,12 @@ namespace {
 namespace fs = std::filesystem;
 using test::BadInputCase;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-using test::quoted;
+using Outcome = test::CliRun;
 using test::readText;
 using test::writeText;
 
-// A fresh folder for one test, with 'out' (where commands write) and 'capture' (their
-// stdout and stderr) inside; removed when the test ends.
+// A fresh folder for one test, with 'out' (where commands write) inside; removed when the
+// test ends.
 class Scratch {
  public:
   Scratch() {
@@ -48,7 +42,6 @@ class Scratch {
     root_ = fs::temp_directory_path() / ("agm_cli_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_ / "out");
-    fs::create_directories(root_ / "capture");
   }
   ~Scratch() {
     std::error_code ignored;
@@ -58,24 +51,14 @@ class Scratch {
   Scratch& operator=(const Scratch&) = delete;
 
   [[nodiscard]] fs::path out() const { return root_ / "out"; }
-  [[nodiscard]] fs::path capture() const { return root_ / "capture"; }
 
  private:
   fs::path root_;
 };
 
-// Runs agm with 'args' in the folder 'cwd'.
-Outcome runAgm(const Scratch& scratch, const fs::path& cwd, const std::vector<std::string>& args) {
-  std::string command = "cd " + quoted(cwd.string()) + " && " + quoted(AGM_CLI_PATH);
-  for (const std::string& arg : args) command += " " + quoted(arg);
-  const fs::path out = scratch.capture() / "stdout", err = scratch.capture() / "stderr";
-  command += " >" + quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
-  const int status = std::system(command.c_str());
-  Outcome run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  run.out = readText(out);
-  run.err = readText(err);
-  return run;
+// Runs agm with 'args' in the folder 'cwd', in this process (agm::cli::run).
+Outcome runAgm(const Scratch& /*scratch*/, const fs::path& cwd, const std::vector<std::string>& args) {
+  return test::runAgmInProcess(cwd, args);
 }
 
 std::vector<std::string> filesUnder(const fs::path& dir) {
@@ -96,7 +79,7 @@ struct Command {
 
 std::vector<Command> commandsFor(const BadInputCase& c, const fs::path& out) {
   // info reads the header before the map; render and export (--ros, --octomap) load the map
-  // alike, so one of them stands for all (every start of agm costs 0.2 s of loading OpenCV).
+  // alike, so one of them stands for all.
   if (c.reader == "agm") {
     return {{{"info", c.file}, {}},
             {{"export", c.file, "--ros", (out / "map").string()}, out / "map.pgm"}};
@@ -113,7 +96,6 @@ class CliBadInput : public ::testing::TestWithParam<BadInputCase> {};
 TEST_P(CliBadInput, ExitsOneWithOneLineAndWritesNothing) {
   const BadInputCase& c = GetParam();
   SCOPED_TRACE("tests/data/bad/cases.txt:" + std::to_string(c.line) + ": " + c.file);
-  ASSERT_TRUE(fs::exists(AGM_CLI_PATH)) << "build the agm command (target agm_cli) first";
   const Scratch scratch;
   for (const Command& command : commandsFor(c, scratch.out())) {
     SCOPED_TRACE("agm " + command.args[0]);
