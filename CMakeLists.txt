@@ -40,7 +40,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Warnings apply to agm's own targets only, never to its consumers.
 add_library(agm_warnings INTERFACE)
+# (clang's -Wpedantic also rejects GoogleTest's own TYPED_TEST_SUITE(Suite, Types) expansion.)
 target_compile_options(agm_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<CXX_COMPILER_ID:Clang>:-Wno-gnu-zero-variadic-macro-arguments>
                        $<$<BOOL:${AGM_WARNINGS_AS_ERRORS}>:-Werror>)
 
 # agm::core: the tree, codes and log-odds. Header-only; standard library and Eigen.

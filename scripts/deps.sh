@@ -4,7 +4,7 @@
 set -euo pipefail
 
 AGM_PACKAGES=(
-  build-essential cmake pkg-config python3
+  build-essential cmake ninja-build pkg-config python3
   libeigen3-dev liboctomap-dev libopencv-dev libbox2d-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
@@ -25,4 +25,11 @@ agm_install_deps() {
   if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
   $sudo apt-get update
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
+}
+
+# Prints the generator flag for a new build folder DIR: Ninja, whose schedule starts a target's
+# files before the libraries it links are linked (Make's waits), keeping both cores busy. A
+# folder configured before keeps its generator (CMake refuses to switch it).
+agm_generator_args() {
+  if [ ! -f "$1/CMakeCache.txt" ]; then echo "-G Ninja"; fi
 }

@@ -23,10 +23,14 @@ jobs="${AGM_JOBS:-2}"
 build="${AGM_FUZZ_BUILD_DIR:-build-fuzz}"
 
 # -O1 with line tables (-g1) and without NDEBUG: asserts stay on and stack traces name lines.
-# Tests, benchmarks and the CLI are not needed here.
-cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DAGM_BUILD_FUZZ=ON -DAGM_BUILD_TESTS=OFF \
-  -DAGM_BUILD_BENCH=OFF -DAGM_BUILD_TOOLS=OFF -DAGM_INSTALL=OFF >/dev/null
+# Tests, benchmarks and the CLI are not needed here. A folder that is a fuzz build already
+# (scripts/test.sh's sanitizer build, which has the tests too) keeps its configuration.
+if ! grep -q '^AGM_BUILD_FUZZ:BOOL=ON$' "$build/CMakeCache.txt" 2>/dev/null; then
+  cmake -S . -B "$build" $(agm_generator_args "$build") -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DAGM_BUILD_FUZZ=ON \
+    -DAGM_BUILD_TESTS=OFF -DAGM_BUILD_BENCH=OFF -DAGM_BUILD_TOOLS=OFF -DAGM_BUILD_PYTHON=OFF \
+    -DAGM_INSTALL=OFF >/dev/null
+fi
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}"

@@ -1,4 +1,7 @@
 find_package(GTest REQUIRED)
+# The sanitizer build of scripts/test.sh runs without the tests labelled 'slow' (whole simulated
+# tours), so it does not build them either.
+option(AGM_BUILD_SLOW_TESTS "Build the tests labelled 'slow' (whole simulated tours)" ON)
 include(GoogleTest)
 
 # agm_add_test(NAME SOURCES... [LIBS ...] [LABELS ...]) builds one test binary from a folder's
@@ -14,6 +17,7 @@ function(agm_add_test name)
     target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
                               <string> <vector> <functional>)
   endif()
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     AGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AGM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -1,4 +1,6 @@
-agm_add_test(test_explore SOURCES test_explorer.cpp LIBS agm_explore LABELS "explore;slow")
+if(AGM_BUILD_SLOW_TESTS)
+  agm_add_test(test_explore SOURCES test_explorer.cpp LIBS agm_explore LABELS "explore;slow")
+endif()
 
 # One real run of `agm explore` on the small room (the loop itself is tested in-process above).
 if(TARGET agm_cli)

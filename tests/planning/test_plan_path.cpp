@@ -5,6 +5,7 @@
 
 #include "flat_astar.hpp"
 #include "planning_maps.hpp"
+#include "sanitized_build.hpp"
 
 #include <gtest/gtest.h>
 
@@ -88,14 +89,15 @@ TEST(PlanPath, MatchesTheFlatReferenceOnGeneratedMaps) {
     std::size_t tree9 = 0, tree4 = 0, flat9 = 0, flat4 = 0;
     int found9 = 0, found4 = 0;
     double worst = 0.0;
-    for (unsigned seed = 1; seed <= 8; ++seed) {
+    const unsigned seeds = test::kSanitizedBuild ? 2 : 8;
+    for (unsigned seed = 1; seed <= seeds; ++seed) {
       const test::PlanningMaps maps = test::generatedMap(seed);
       const bench::FlatPlanner flat(maps.flat, kRadius, unknown_blocks);
       const std::vector<FlatQuery> queries = flatQueries(flat, maps, seed);
       compareWithFlat(maps.tree9, flat, queries, seed, unknown_blocks, tree9, flat9, found9, worst);
       compareWithFlat(maps.tree4, flat, queries, seed, unknown_blocks, tree4, flat4, found4, worst);
     }
-    EXPECT_GT(found9, 30);
+    EXPECT_GT(found9, static_cast<int>(4 * seeds));
     EXPECT_EQ(found9, found4);
     // "Several times fewer": at least 3x on these maps.
     EXPECT_LT(3 * tree9, flat9) << tree9 << " against " << flat9;

@@ -6,9 +6,13 @@ agm_add_test(test_sim SOURCES
   test_robot.cpp test_waypoint_follower.cpp test_world_file.cpp test_simulator.cpp
   test_image_obstacles.cpp
   LIBS agm_sim opencv_core opencv_imgcodecs LABELS sim)
-agm_add_test(test_worlds SOURCES test_worlds.cpp LIBS agm_sim LABELS slow)
+if(AGM_BUILD_SLOW_TESTS)
+  agm_add_test(test_worlds SOURCES test_worlds.cpp LIBS agm_sim LABELS slow)
+endif()
 if(TARGET agm_io)
   foreach(test test_sim test_worlds)
-    target_compile_definitions(${test} PRIVATE AGM_TEST_HAVE_IO=1)
+    if(TARGET ${test})
+      target_compile_definitions(${test} PRIVATE AGM_TEST_HAVE_IO=1)
+    endif()
   endforeach()
 endif()
