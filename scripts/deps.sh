@@ -8,6 +8,7 @@ AGM_PACKAGES=(
   libeigen3-dev liboctomap-dev libopencv-dev libbox2d-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 agm_install_deps() {

@@ -26,7 +26,7 @@ build="${AGM_FUZZ_BUILD_DIR:-build-fuzz}"
 # Tests, benchmarks and the CLI are not needed here.
 cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DAGM_BUILD_FUZZ=ON -DAGM_BUILD_TESTS=OFF \
-  -DAGM_BUILD_BENCH=OFF -DAGM_BUILD_TOOLS=OFF -DAGM_INSTALL=OFF >/dev/null
+  -DAGM_BUILD_BENCH=OFF -DAGM_BUILD_TOOLS=OFF -DAGM_INSTALL=OFF -DAGM_BUILD_PYTHON=OFF >/dev/null
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}"

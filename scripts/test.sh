@@ -35,7 +35,7 @@ sanitize="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover
 cmake -S . -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-Og -g1" \
   -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
   -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" -DAGM_WARNINGS_AS_ERRORS=ON \
-  -DAGM_BUILD_BENCH=OFF -DAGM_BUILD_TOOLS=ON -DAGM_INSTALL=OFF
+  -DAGM_BUILD_BENCH=OFF -DAGM_BUILD_TOOLS=ON -DAGM_INSTALL=OFF -DAGM_BUILD_PYTHON=OFF
 cmake --build "$asan" -j "$jobs"
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1" \
 UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \

@@ -1,0 +1,95 @@
+#pragma once
+// What the binding files share: the grid wrapper each Python map object holds, NumPy input
+// checks that name the argument and what was expected, and the functions that add each
+// file's bindings to the module.
+
+#include "agm/core/adaptive_grid.hpp"
+#include "agm/core/error.hpp"
+#include "agm/core/uniform_grid.hpp"
+#include "agm/sensor/beam_model.hpp"
+#include "agm/sensor/pose2d.hpp"
+#include "agm/sensor/scan_inserter.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <mutex>
+#include <shared_mutex>
+#include <string>
+#include <utility>
+
+namespace agm::python {
+
+namespace py = pybind11;
+
+// A map as Python holds it: the map, the scan inserter whose buffers every insert_scan
+// reuses (as a C++ caller keeping one ScanInserter does), and a lock. Inserts and bulk queries
+// run without the GIL, so two Python threads may reach one map at once: updates take the lock
+// exclusively, queries shared.
+template <class Map>
+struct Grid {
+  explicit Grid(Map m) : map(std::move(m)) {}
+  Map map;
+  ScanInserter<BeamModel> inserter;
+  mutable std::shared_mutex mutex;
+
+  [[nodiscard]] std::shared_lock<std::shared_mutex> reading() const { return std::shared_lock(mutex); }
+  [[nodiscard]] std::unique_lock<std::shared_mutex> writing() const { return std::unique_lock(mutex); }
+};
+
+using Grid9 = Grid<AdaptiveGrid<9>>;
+using Grid4 = Grid<AdaptiveGrid<4>>;
+using GridU = Grid<UniformGrid>;
+
+// The Python names of the map classes.
+template <class Map>
+constexpr const char* className();
+template <>
+constexpr const char* className<AdaptiveGrid<9>>() { return "AdaptiveGrid9"; }
+template <>
+constexpr const char* className<AdaptiveGrid<4>>() { return "AdaptiveGrid4"; }
+template <>
+constexpr const char* className<UniformGrid>() { return "UniformGrid"; }
+
+// Raised as Python's ValueError (module.cpp registers the translation): an argument of the
+// right type but a wrong value or shape.
+class ValueError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+// Raised as TypeError: an array of the wrong dtype, an object that is not an array.
+class TypeError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// "(3, 3)", as NumPy prints a shape.
+std::string shapeString(const py::array& array);
+
+// 'object' as a C-contiguous N x 2 float64 array (float32 is converted; a list is read as
+// float64). Throws TypeError/ValueError: "points: expected an N x 2 float64 array, got shape
+// (3, 3)".
+py::array_t<double, py::array::c_style> pointsArg(const py::object& object, const char* name);
+// 'object' as a C-contiguous 1-D float32 array (float64 is converted). Throws as pointsArg.
+py::array_t<float, py::array::c_style> rangesArg(const py::object& object, const char* name);
+// A pose (x, y, theta) from any sequence of three numbers; throws ValueError naming 'name'
+// when it is not three finite numbers.
+Pose2D poseArg(const py::object& object, const char* name);
+// A point (x, y); same rules.
+Eigen::Vector2d pointArg(const py::object& object, const char* name);
+// A file path from a str or an os.PathLike.
+std::string pathArg(const py::object& object);
+
+// The pose as a Python tuple (x, y, theta).
+py::tuple poseTuple(const Pose2D& pose);
+
+// Each file's part of the module.
+void bindGrids(py::module_& m);
+void bindIo(py::module_& m);
+void bindSim(py::module_& m);
+void bindBench(py::module_& m);
+
+}  // namespace agm::python

@@ -1,0 +1,196 @@
+// The simulator, the planner and the explorer in Python: load a world file, run it scan by
+// scan or whole, plan paths and find frontiers on a tree, and let the robot explore a world.
+
+#include "bindings.hpp"
+
+#include "agm/explore/explorer.hpp"
+#include "agm/planning/frontiers.hpp"
+#include "agm/planning/plan_path.hpp"
+#include "agm/sim/simulator.hpp"
+#include "agm/sim/world.hpp"
+#include "agm/sim/world_file.hpp"
+
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace agm::python {
+namespace {
+
+py::array_t<double> pointsArray(const std::vector<Eigen::Vector2d>& points) {
+  py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t{2}});
+  double* d = out.mutable_data();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    d[2 * i] = points[i].x();
+    d[2 * i + 1] = points[i].y();
+  }
+  return out;
+}
+
+py::tuple boxTuple(const Eigen::AlignedBox2d& b) {
+  return py::make_tuple(py::make_tuple(b.min().x(), b.min().y()), py::make_tuple(b.max().x(), b.max().y()));
+}
+
+void bindWorld(py::module_& m) {
+  py::class_<sim::World>(m, "World", "A simulated world (worlds/*.yaml): geometry, robot, lidar, tour.")
+      .def_readonly("name", &sim::World::name)
+      .def_readonly("source", &sim::World::source)
+      .def_property_readonly("origin", [](const sim::World& w) { return py::make_tuple(w.map.origin.x(), w.map.origin.y()); })
+      .def_property_readonly("size", [](const sim::World& w) { return py::make_tuple(w.map.size.x(), w.map.size.y()); })
+      .def_property_readonly("start", [](const sim::World& w) { return poseTuple(w.robot.start); })
+      .def_property_readonly("robot_diameter", [](const sim::World& w) { return w.robot.diameter; })
+      .def_property_readonly("lidar_beams", [](const sim::World& w) { return w.lidar.beams; })
+      .def_property_readonly("lidar_range_max", [](const sim::World& w) { return w.lidar.range_max; })
+      .def_property_readonly("waypoints", [](const sim::World& w) { return pointsArray(w.trajectory.waypoints); })
+      .def_readwrite("seed", &sim::World::seed);
+  m.def(
+      "load_world",
+      [](const py::object& path) {
+        const std::string file = pathArg(path);
+        py::gil_scoped_release release;
+        return sim::loadWorld(file);
+      },
+      py::arg("path"), "Reads a world file (agm.Error naming the file, line and field when it is wrong).");
+
+  py::class_<sim::Simulator>(m, "Simulator", "Runs a World: Box2D physics, the robot on its tour, one scan at a time.")
+      .def(py::init([](const sim::World& world) { return std::make_unique<sim::Simulator>(world); }), py::arg("world"))
+      .def(
+          "next",
+          [](sim::Simulator& s) -> py::object {
+            std::optional<ScanRecord> record;
+            {
+              py::gil_scoped_release release;
+              record = s.next();
+            }
+            return record ? py::cast(std::move(*record)) : py::none();
+          },
+          "The next scan (an agm.ScanRecord), or None when the run is over.")
+      .def(
+          "run",
+          [](sim::Simulator& s) {
+            std::vector<ScanRecord> records;
+            {
+              py::gil_scoped_release release;
+              s.run([&](const ScanRecord& r) { records.push_back(r); });
+            }
+            py::list out;
+            for (ScanRecord& r : records) out.append(py::cast(std::move(r)));
+            return out;
+          },
+          "Every remaining scan of the run, as a list of agm.ScanRecord.")
+      .def_property_readonly("time", &sim::Simulator::time)
+      .def_property_readonly("true_pose", [](const sim::Simulator& s) { return poseTuple(s.truePose()); })
+      .def_property_readonly("finished", &sim::Simulator::finished)
+      .def_property_readonly("distance", &sim::Simulator::distance);
+}
+
+template <int N>
+void bindPlanning(py::module_& m) {
+  using G = Grid<AdaptiveGrid<N>>;
+  auto cls = py::reinterpret_borrow<py::class_<G>>(m.attr(className<AdaptiveGrid<N>>()));
+  cls.def(
+      "plan_path",
+      [](const G& g, const py::object& start_object, const py::object& goal_object, double radius,
+         bool unknown_blocks, bool smooth, std::size_t max_expansions) {
+        const Eigen::Vector2d start = pointArg(start_object, "start"), goal = pointArg(goal_object, "goal");
+        planning::PlanOptions options;
+        options.radius = radius;
+        options.unknown_blocks = unknown_blocks;
+        options.smooth = smooth;
+        options.max_expansions = max_expansions;
+        planning::PlanResult plan;
+        {
+          py::gil_scoped_release release;
+          const auto lock = g.reading();
+          plan = planning::planPath(g.map, start, goal, options);
+        }
+        py::dict d;
+        d["status"] = planning::toString(plan.status);
+        d["ok"] = plan.ok();
+        d["message"] = plan.message;
+        d["waypoints"] = pointsArray(plan.waypoints);
+        d["raw"] = pointsArray(plan.raw);
+        d["length"] = plan.length;
+        d["expanded"] = plan.expanded;
+        return d;
+      },
+      py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("radius") = planning::PlanOptions{}.radius,
+      py::arg("unknown_blocks") = false, py::arg("smooth") = true,
+      py::arg("max_expansions") = planning::PlanOptions{}.max_expansions,
+      "A* on the tree's free leaves with 'radius' of clearance: a dict with status ('found', 'start\n"
+      "blocked', 'goal blocked', 'unreachable', 'outside the map'), ok, message, waypoints (N x 2),\n"
+      "raw, length and expanded.");
+  cls.def(
+      "find_frontiers",
+      [](const G& g, double radius, double min_length, const py::object& from, int goal_tries) {
+        planning::FrontierOptions options;
+        options.radius = radius;
+        options.min_length = min_length;
+        if (!from.is_none()) options.from = pointArg(from, "from_");
+        options.goal_tries = goal_tries;
+        std::vector<planning::FrontierRegion> regions;
+        {
+          py::gil_scoped_release release;
+          const auto lock = g.reading();
+          regions = planning::findFrontiers(g.map, options);
+        }
+        py::list out;
+        for (const planning::FrontierRegion& r : regions) {
+          py::dict d;
+          d["length"] = r.length_m;
+          d["cells"] = r.cells;
+          d["centroid"] = py::make_tuple(r.centroid.x(), r.centroid.y());
+          d["bounds"] = boxTuple(r.bounds);
+          d["has_goal"] = r.has_goal;
+          d["reachable"] = r.reachable;
+          d["goal"] = r.has_goal ? py::object(poseTuple(r.goal)) : py::none();
+          d["path_length"] = r.path_length_m;
+          out.append(d);
+        }
+        return out;
+      },
+      py::kw_only(), py::arg("radius") = planning::FrontierOptions{}.radius, py::arg("min_length") = 0.0,
+      py::arg("from_") = py::none(), py::arg("goal_tries") = planning::FrontierOptions{}.goal_tries,
+      "The borders between free and unknown space, as dicts (length, cells, centroid, bounds, has_goal,\n"
+      "reachable, goal, path_length); with from_, each goal is planned to from there.");
+  m.def(
+      "explore",
+      [](const sim::World& world, G& g, double max_time, double min_frontier) {
+        explore::ExploreOptions options;
+        options.max_time = max_time;
+        options.min_frontier = min_frontier;
+        explore::ExploreResult result;
+        {
+          py::gil_scoped_release release;
+          const auto lock = g.writing();
+          result = explore::explore(world, g.map, options);
+        }
+        py::dict d;
+        d["finished"] = result.finished;
+        d["coverage"] = result.coverage;
+        d["collisions"] = result.collisions;
+        d["path_length"] = result.path_length_m;
+        d["sim_time"] = result.sim_time_s;
+        d["goals"] = result.goals;
+        d["replans"] = result.replans;
+        d["scans"] = result.scans;
+        d["coverage_over_time"] = result.coverage_over_time;
+        return d;
+      },
+      py::arg("world"), py::arg("grid"), py::kw_only(), py::arg("max_time") = explore::ExploreOptions{}.max_time,
+      py::arg("min_frontier") = explore::ExploreOptions{}.min_frontier,
+      "Lets the robot map 'world' by itself into 'grid' (frontier goals planned and driven on the tree).");
+}
+
+}  // namespace
+
+void bindSim(py::module_& m) {
+  bindWorld(m);
+  bindPlanning<9>(m);
+  bindPlanning<4>(m);
+}
+
+}  // namespace agm::python
