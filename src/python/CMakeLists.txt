@@ -23,13 +23,3 @@ set(AGM_PYTHON_INSTALL_DIR
 if(AGM_INSTALL)
   install(TARGETS agm_python LIBRARY DESTINATION ${AGM_PYTHON_INSTALL_DIR})
 endif()
-
-if(AGM_BUILD_TESTS)
-  # The pytest suite, run by the interpreter the module was built for, against the build tree.
-  add_test(NAME python_tests
-           COMMAND ${Python_EXECUTABLE} -m pytest ${PROJECT_SOURCE_DIR}/tests/python -q
-                   -p no:cacheprovider
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python_tests PROPERTIES LABELS python ENVIRONMENT
-    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};AGM_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;AGM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-endif()

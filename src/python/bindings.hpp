@@ -72,9 +72,9 @@ std::string shapeString(const py::array& array);
 // 'object' as a C-contiguous N x 2 float64 array (float32 is converted; a list is read as
 // float64). Throws TypeError/ValueError: "points: expected an N x 2 float64 array, got shape
 // (3, 3)".
-py::array_t<double, py::array::c_style> pointsArg(const py::object& object, const char* name);
+py::array_t<double, py::array::c_style | py::array::forcecast> pointsArg(const py::object& object, const char* name);
 // 'object' as a C-contiguous 1-D float32 array (float64 is converted). Throws as pointsArg.
-py::array_t<float, py::array::c_style> rangesArg(const py::object& object, const char* name);
+py::array_t<float, py::array::c_style | py::array::forcecast> rangesArg(const py::object& object, const char* name);
 // A pose (x, y, theta) from any sequence of three numbers; throws ValueError naming 'name'
 // when it is not three finite numbers.
 Pose2D poseArg(const py::object& object, const char* name);

@@ -36,7 +36,7 @@ std::string dtypeName(const py::array& array) { return py::str(array.dtype()); }
 
 }  // namespace
 
-py::array_t<double, py::array::c_style> pointsArg(const py::object& object, const char* name) {
+py::array_t<double, py::array::c_style | py::array::forcecast> pointsArg(const py::object& object, const char* name) {
   const char* expected = "an N x 2 float64 array";
   const py::array array = asArray(object, name, expected, py::dtype::of<double>());
   if (array.ndim() != 2 || array.shape(1) != 2) {
@@ -46,10 +46,12 @@ py::array_t<double, py::array::c_style> pointsArg(const py::object& object, cons
     throw TypeError(std::string(name) + ": expected " + expected + ", got dtype " + dtypeName(array));
   }
   // A float64 C-contiguous array is used as it is; anything else is copied once.
-  return py::array_t<double, py::array::c_style>::ensure(array);
+  auto converted = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
+  if (!converted) throw py::error_already_set();
+  return converted;
 }
 
-py::array_t<float, py::array::c_style> rangesArg(const py::object& object, const char* name) {
+py::array_t<float, py::array::c_style | py::array::forcecast> rangesArg(const py::object& object, const char* name) {
   const char* expected = "a 1-D float32 array";
   const py::array array = asArray(object, name, expected, py::dtype::of<float>());
   if (array.ndim() != 1) {
@@ -59,7 +61,9 @@ py::array_t<float, py::array::c_style> rangesArg(const py::object& object, const
     throw TypeError(std::string(name) + ": expected " + expected + " (float64 is converted), got dtype " +
                     dtypeName(array));
   }
-  return py::array_t<float, py::array::c_style>::ensure(array);
+  auto converted = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
+  if (!converted) throw py::error_already_set();
+  return converted;
 }
 
 namespace {

@@ -437,6 +437,50 @@ void bindGrid(py::module_& m, const char* doc) {
   cls.def("probability", [](const G& g, const py::object& points) {
     return bulk<double>(g, points, [](const Map& map, const Eigen::Vector2d& p) { return map.probability(p); });
   }, py::arg("points"), "The occupancy probability at each row of an N x 2 array; 0.5 where unknown.");
+  // The scalar forms, as in C++ (one point a call, with the GIL held).
+  cls.def("occupancy_at", [](const G& g, double x, double y) {
+    const auto lock = g.reading();
+    return static_cast<int>(g.map.occupancy(Eigen::Vector2d(x, y)));
+  }, py::arg("x"), py::arg("y"), "The class at one point: 0 unknown, 1 free, 2 occupied.");
+  cls.def("log_odds_at", [](const G& g, double x, double y) {
+    const auto lock = g.reading();
+    const LogOdds v = g.map.logOdds(Eigen::Vector2d(x, y));
+    return v.isUnknown() ? kNaN : v.value();
+  }, py::arg("x"), py::arg("y"), "The log-odds at one point; NaN where never observed.");
+  cls.def("probability_at", [](const G& g, double x, double y) {
+    const auto lock = g.reading();
+    return g.map.probability(Eigen::Vector2d(x, y));
+  }, py::arg("x"), py::arg("y"));
+  cls.def("cast_ray", [](const G& g, const py::object& origin_object, const py::object& direction_object,
+                         double max_range, bool unknown_is_occupied) -> py::object {
+    const Eigen::Vector2d origin = pointArg(origin_object, "origin");
+    const Eigen::Vector2d direction = pointArg(direction_object, "direction");
+    CastOptions options;
+    options.unknown_is_occupied = unknown_is_occupied;
+    const auto lock = g.reading();
+    const auto hit = castRay(g.map, origin, direction, max_range, options);
+    if (!hit) return py::none();
+    return py::make_tuple(hit->distance, py::make_tuple(hit->point.x(), hit->point.y()));
+  }, py::arg("origin"), py::arg("direction"), py::arg("max_range"), py::kw_only(),
+     py::arg("unknown_is_occupied") = false, "(distance, (x, y)) of the first occupied cell, or None.");
+  cls.def("set", [](G& g, const py::object& points_object, const py::object& values_object) {
+    const auto points = pointsArg(points_object, "points");
+    const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values_object);
+    if (!values || values.ndim() != 1 || values.shape(0) != points.shape(0)) {
+      throw ValueError("values: expected " + std::to_string(points.shape(0)) +
+                       " log-odds (a 1-D float array, NaN for unknown), got " + std::string(py::repr(values_object)));
+    }
+    const double* p = points.data();
+    const double* v = values.data();
+    py::gil_scoped_release release;
+    const auto lock = g.writing();
+    for (py::ssize_t i = 0; i < points.shape(0); ++i) {
+      const Eigen::Vector2d point(p[2 * i], p[2 * i + 1]);
+      const LogOdds value = std::isnan(v[i]) ? LogOdds::unknown() : LogOdds::fromValue(v[i]);
+      g.map.set(g.map.lattice().keyAt(point), value);
+    }
+  }, py::arg("points"), py::arg("values"),
+     "Sets the finest cell of each point to a log-odds value (rounded to agm's 1/1024 steps; NaN: unknown).");
   cls.def("cast_rays", &castRays<Map>, py::arg("origins"), py::arg("directions"), py::arg("max_range"),
           py::kw_only(), py::arg("unknown_is_occupied") = false,
           "The first occupied cell along each ray (rows of two N x 2 arrays; max_range a number or N):\n"

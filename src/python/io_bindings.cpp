@@ -91,6 +91,16 @@ py::dict carmenLogDict(io::CarmenLog&& log) {
   d["last_time"] = log.last_time;
   d["duration"] = log.duration ? py::cast(*log.duration) : py::none();
   d["warnings"] = log.warnings;
+  py::dict lines;
+  lines["flaser"] = log.lines.flaser;
+  lines["robotlaser1"] = log.lines.robotlaser1;
+  lines["odom"] = log.lines.odom;
+  lines["neff"] = log.lines.neff;
+  lines["param"] = log.lines.param;
+  lines["comment"] = log.lines.comment;
+  lines["blank"] = log.lines.blank;
+  lines["other"] = log.lines.other;
+  d["lines"] = lines;
   return d;
 }
 

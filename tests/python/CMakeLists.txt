@@ -1,0 +1,11 @@
+# The Python module's pytest suite, run by the interpreter the module was built for
+# (Debian's /usr/bin/python3), against the module in the build tree. agm_py_reference does
+# the same work through the C++ API, for the tests to compare with.
+add_executable(agm_py_reference reference.cpp)
+target_link_libraries(agm_py_reference PRIVATE agm_sensor agm_planning agm_io agm_sim agm_warnings)
+
+add_test(NAME python_tests
+         COMMAND ${Python_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR} -q -p no:cacheprovider
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
+  "PYTHONPATH=$<TARGET_FILE_DIR:agm_python>;AGM_PY_REFERENCE=$<TARGET_FILE:agm_py_reference>;AGM_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;AGM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
