@@ -197,7 +197,7 @@ py::array_t<std::int8_t> toNumpy(const Grid<Map>& grid, const py::object& box_ob
   const std::int64_t width = x1 - x0, height = y1 - y0;
   if (width * height > kMaxPictureCells) {
     throw ValueError("box: " + std::to_string(width) + " x " + std::to_string(height) +
-                     " cells, more than the " + std::to_string(kMaxPictureCells) + " to_numpy() draws");
+                     " cells, more than the " + std::to_string(kMaxPictureCells) + " cells to_numpy() draws");
   }
   py::array_t<std::int8_t> out({static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width)});
   std::int8_t* data = out.mutable_data();
@@ -297,6 +297,7 @@ py::tuple castRays(const Grid<Map>& grid, const py::object& origins_object, cons
   }
   // max_range: one number for every ray, or one per ray.
   std::vector<double> ranges;
+  bool one_range = false;
   if (py::isinstance<py::array>(max_range_object) || py::isinstance<py::sequence>(max_range_object)) {
     const auto r = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(max_range_object);
     if (!r || r.ndim() != 1 || r.shape(0) != n) {
@@ -306,12 +307,13 @@ py::tuple castRays(const Grid<Map>& grid, const py::object& origins_object, cons
     ranges.assign(r.data(), r.data() + n);
   } else {
     ranges.assign(static_cast<std::size_t>(n), max_range_object.cast<double>());
+    one_range = true;
   }
   for (py::ssize_t i = 0; i < n; ++i) {
     const double r = ranges[static_cast<std::size_t>(i)];
     if (!(r >= 0.0) || !std::isfinite(r)) {
       throw ValueError("max_range: expected finite ranges >= 0 in metres, got " + shortestNumber(r) +
-                       (ranges.size() > 1 ? " for ray " + std::to_string(i) : std::string()));
+                       (!one_range ? " for ray " + std::to_string(i) : std::string()));
     }
   }
   py::array_t<double> distances(n);

@@ -1,0 +1,104 @@
+"""The module against the C++ API on the same input: agm_py_reference (reference.cpp) maps,
+queries and plans through C++ only, and the Python results must be the same bit for bit."""
+
+import numpy as np
+import pytest
+
+import agm
+from conftest import log_extent, shared, SOURCE_DIR
+
+SCANS = 300  # Of the Intel log's 910: enough to map most of the building.
+
+
+@pytest.fixture(scope="module")
+def intel_extent(intel_log):
+    return log_extent(intel_log)
+
+
+@pytest.mark.parametrize("tree", ["9", "4", "uniform"])
+def test_the_intel_log_maps_to_the_same_file(tree, intel_log, intel_extent, reference, tmp_path):
+    (ox, oy), (a, b) = intel_extent
+    cpp_file, py_file = tmp_path / "cpp.agm", tmp_path / "py.agm"
+    reference("map-log", intel_log["path"], SCANS, tree, ox, oy, a, b, 0.05, cpp_file)
+    Map = {"9": agm.AdaptiveGrid9, "4": agm.AdaptiveGrid4, "uniform": agm.UniformGrid}[tree]
+    g = Map(origin=(ox, oy), size=(a, b), resolution=0.05)
+    for record in intel_log["records"][:SCANS]:
+        scan = record.scan
+        g.insert_scan(record.true_pose, scan.ranges, angle_min=scan.angle_min,
+                      angle_increment=scan.angle_increment, range_min=scan.range_min,
+                      range_max=scan.range_max)
+    g.save(py_file)
+    assert py_file.read_bytes() == cpp_file.read_bytes()
+    # And the map read back from the C++ file answers as the Python one.
+    cpp = Map.load(cpp_file)
+    np.testing.assert_array_equal(cpp.to_numpy(), g.to_numpy())
+    assert (g.to_numpy() >= 0).mean() > 0.2
+
+
+@pytest.fixture(scope="module")
+def intel_map(intel_log, intel_extent, reference, tmp_path_factory):
+    (ox, oy), (a, b) = intel_extent
+    path = tmp_path_factory.mktemp("intel") / "intel.agm"
+    reference("map-log", intel_log["path"], SCANS, "9", ox, oy, a, b, 0.05, path)
+    return path, agm.load(path)
+
+
+def test_queries_equal_the_cpp_queries(intel_map, intel_extent, reference, tmp_path):
+    path, g = intel_map
+    (ox, oy), (a, b) = intel_extent
+    rng = np.random.default_rng(11)
+    points = np.column_stack([rng.uniform(ox - 1, ox + a + 1, 5000), rng.uniform(oy - 1, oy + b + 1, 5000)])
+    points_file = tmp_path / "points.txt"
+    np.savetxt(points_file, points, fmt="%.17g")
+    rows = [line.split() for line in reference("query", path, points_file).splitlines()]
+    classes = np.array([int(r[0]) for r in rows], np.uint8)
+    log_odds = np.array([float(r[1]) for r in rows])
+    np.testing.assert_array_equal(g.occupancy(points), classes)
+    np.testing.assert_array_equal(g.log_odds(points), log_odds)
+    assert set(classes.tolist()) == {0, 1, 2}
+
+
+def test_cast_rays_equal_the_cpp_cast_ray(intel_map, intel_log, reference, tmp_path):
+    path, g = intel_map
+    origins = np.array([r.true_pose[:2] for r in intel_log["records"][:SCANS:3]])
+    angles = np.linspace(0, 40 * np.pi, len(origins))
+    directions = np.column_stack([np.cos(angles), np.sin(angles)])
+    rays_file = tmp_path / "rays.txt"
+    np.savetxt(rays_file, np.column_stack([origins, directions, np.full(len(origins), 10.0)]), fmt="%.17g")
+    rows = reference("cast", path, rays_file).splitlines()
+    distances, points = g.cast_rays(origins, directions, 10.0)
+    hits = 0
+    for row, d, p in zip(rows, distances, points):
+        if row == "none":
+            assert np.isinf(d) and np.isnan(p).all()
+        else:
+            hits += 1
+            expected = [float(v) for v in row.split()]
+            assert [d, p[0], p[1]] == expected
+    assert hits > len(rows) // 2
+
+
+def test_plan_path_equals_the_cpp_plan(intel_map, intel_log, reference):
+    path, g = intel_map
+    start = intel_log["records"][0].true_pose[:2]
+    goal = intel_log["records"][SCANS // 2].true_pose[:2]
+    lines = reference("plan", path, *start, *goal, 0.2).splitlines()
+    plan = g.plan_path(start, goal, radius=0.2)
+    assert plan["ok"] and plan["status"] == lines[0] == "found"
+    assert plan["length"] == float(lines[1]) and plan["expanded"] == int(lines[2])
+    expected = np.array([[float(v) for v in line.split()] for line in lines[3:]]).reshape(-1, 2)
+    np.testing.assert_array_equal(plan["waypoints"], expected)
+
+
+def test_a_simulated_world_maps_as_in_cpp(reference, tmp_path):
+    world_file = SOURCE_DIR / "worlds" / "small_room.yaml"
+    cpp_file, py_file = tmp_path / "cpp.agm", tmp_path / "py.agm"
+    reference("map-world", world_file, 50, 0.05, cpp_file)
+    world = agm.load_world(world_file)
+    g = agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05)
+    simulator = agm.Simulator(world)
+    for _ in range(50):
+        record = simulator.next()
+        g.insert_scan(record.true_pose, record.scan)
+    g.save(py_file)
+    assert py_file.read_bytes() == cpp_file.read_bytes()

@@ -1,0 +1,82 @@
+"""The simulator, the planner and the explorer from Python."""
+
+import numpy as np
+import pytest
+
+import agm
+from conftest import SOURCE_DIR
+
+SMALL_ROOM = SOURCE_DIR / "worlds" / "small_room.yaml"
+
+
+def test_a_world_runs_the_same_twice_and_maps():
+    world = agm.load_world(SMALL_ROOM)
+    assert world.name and world.size[0] > 0 and world.lidar_beams > 0
+    first, second = agm.Simulator(world), agm.Simulator(world)
+    a = [first.next() for _ in range(20)]
+    b = second.run()
+    assert second.finished and first.next() is not None
+    assert len(b) > 20
+    for x, y in zip(a, b):
+        assert x.time == y.time and x.true_pose == y.true_pose
+        np.testing.assert_array_equal(x.scan.ranges, y.scan.ranges)
+    g = agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05)
+    for record in b:
+        g.insert_scan(record.true_pose, record.scan)
+    picture = g.to_numpy()
+    assert (picture >= 90).sum() > 100 and (picture == 12).sum() > 1000
+    # The robot's start is free once mapped.
+    assert g.occupancy_at(*world.start[:2]) == agm.FREE
+
+
+def walled_floor(Map):
+    """The README's planning example: a free floor with a wall at x = 10 m, open above 15 m."""
+    g = Map(size=(20.0, 20.0), resolution=0.05)
+    xs, ys = np.meshgrid(np.arange(400), np.arange(400))
+    wall = (xs >= 200) & (xs < 204) & (ys < 300)
+    centres = np.column_stack([xs.ravel() * 0.05 + 0.025, ys.ravel() * 0.05 + 0.025])
+    free, occupied = np.log(0.1 / 0.9), np.log(0.95 / 0.05)
+    g.set(centres, np.where(wall.ravel(), occupied, free))
+    return g
+
+
+@pytest.mark.parametrize("Map", [agm.AdaptiveGrid9, agm.AdaptiveGrid4])
+def test_plan_path_goes_round_the_wall(Map):
+    g = walled_floor(Map)
+    plan = g.plan_path((5.0, 5.0), (15.0, 5.0), radius=0.21)
+    assert plan["ok"] and plan["status"] == "found" and plan["message"] == ""
+    w = plan["waypoints"]
+    np.testing.assert_allclose(w[0], [5.0, 5.0])
+    np.testing.assert_allclose(w[-1], [15.0, 5.0])
+    assert w[:, 1].max() >= 15.0 + 0.21 - 1e-6  # Over the wall's end, with the clearance.
+    assert plan["length"] == pytest.approx(np.linalg.norm(np.diff(w, axis=0), axis=1).sum())
+    # The length is at least that of going via the wall's end.
+    assert plan["length"] >= np.hypot(5.0, 10.0) * 2
+    # Every segment keeps clear of the wall: samples along it are free.
+    for a, b in zip(w[:-1], w[1:]):
+        t = np.linspace(0, 1, 200)[:, None]
+        assert (g.occupancy(a + t * (b - a)) == agm.FREE).all()
+    blocked = g.plan_path((10.1, 5.0), (15.0, 5.0), radius=0.21)
+    assert not blocked["ok"] and blocked["status"] == "start blocked" and blocked["message"]
+
+
+def test_frontiers_border_the_known_floor():
+    g = agm.AdaptiveGrid9(size=(20.0, 20.0), resolution=0.05)
+    xs, ys = np.meshgrid(np.arange(100, 300), np.arange(100, 300))
+    g.set(np.column_stack([xs.ravel() * 0.05 + 0.025, ys.ravel() * 0.05 + 0.025]), np.full(xs.size, -2.0))
+    regions = g.find_frontiers(radius=0.2, from_=(10.0, 10.0))
+    assert len(regions) >= 1
+    assert sum(r["length"] for r in regions) == pytest.approx(4 * 10.0, rel=0.05)
+    assert all(r["has_goal"] and r["reachable"] for r in regions)
+    for r in regions:
+        assert g.occupancy_at(*r["goal"][:2]) == agm.FREE
+
+
+def test_the_robot_explores_the_small_room():
+    world = agm.load_world(SMALL_ROOM)
+    g = agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05)
+    result = agm.explore(world, g, max_time=300.0)
+    # README: small_room is mapped in about 60 s simulated.
+    assert result["finished"] and result["coverage"] > 0.95 and result["collisions"] == 0
+    assert result["sim_time"] < 300.0 and result["goals"] >= 1
+    assert (g.to_numpy() == 12).sum() > 1000
