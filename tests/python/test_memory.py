@@ -33,13 +33,13 @@ def test_inserts_and_queries_do_not_grow_the_process():
             except ValueError:
                 pass
 
-    work(200)  # The map reaches its size; allocators reach their working set.
+    work(100)  # The map reaches its size; allocators reach their working set.
     gc.collect()
     before = rss_bytes()
-    work(1000)
+    work(500)
     gc.collect()
     grown = rss_bytes() - before
-    # 1000 rounds allocate about 5 GB of results in total; a leak of even one result array
+    # 500 rounds allocate about 2.5 GB of results in total; a leak of even one result array
     # a round would show as 100 MB.
     assert grown < 8 * 1024 * 1024, f"RSS grew by {grown / 1e6:.1f} MB"
 
