@@ -39,8 +39,8 @@ def test_inserts_and_queries_do_not_grow_the_process():
     work(500)
     gc.collect()
     grown = rss_bytes() - before
-    # 500 rounds allocate about 2.5 GB of results in total; a leak of even one result array
-    # a round would show as 100 MB.
+    # 500 rounds allocate about 2.5 GB of results in total; leaking one 100,000-point result
+    # a round would show as 50 MB or more.
     assert grown < 8 * 1024 * 1024, f"RSS grew by {grown / 1e6:.1f} MB"
 
 
