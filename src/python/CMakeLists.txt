@@ -1,6 +1,9 @@
 # The 'agm' Python module: pybind11 bindings of the grids, the scan inserter, the queries, the
 # files, the simulator, the planner and the explorer. One source per job.
-pybind11_add_module(agm_python MODULE
+# NO_EXTRAS: without pybind11's link-time optimisation, which doubles the module's build time
+# (a serial LTO link of a minute on this 2-core machine) for no measured gain: the hot code is
+# agm's header templates, compiled into the module either way (bench/python_bench.py).
+pybind11_add_module(agm_python MODULE NO_EXTRAS
   module.cpp
   convert.cpp
   grid_bindings.cpp
@@ -10,6 +13,7 @@ pybind11_add_module(agm_python MODULE
 # 'import agm' loads agm<suffix>.so, so the file is named after the module, not the target.
 set_target_properties(agm_python PROPERTIES OUTPUT_NAME agm
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_definitions(agm_python PRIVATE AGM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(agm_python PRIVATE agm_core agm_sensor agm_planning agm_io agm_sim
                       agm_explore agm_warnings)
 # The static libraries the module links must be position independent (agm_explore already is).

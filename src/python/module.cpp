@@ -28,6 +28,7 @@ void translateErrors(py::module_& m) {
 PYBIND11_MODULE(agm, m) {
   namespace ap = agm::python;
   m.doc() = "agm: adaptive 2D occupancy grid maps on a multiway tree (Zhou et al.)";
+  m.attr("__version__") = AGM_VERSION;
   ap::translateErrors(m);
   ap::bindGrids(m);
   ap::bindIo(m);

@@ -268,3 +268,32 @@ def test_threads_share_a_map_while_the_gil_is_released():
         alone.insert_scan(pose, **ring_scan())
     np.testing.assert_array_equal(g.to_numpy(), alone.to_numpy())
     assert (g.to_numpy() == 97).sum() > 100
+
+
+def test_bulk_queries_and_inserts_let_other_threads_run():
+    # While one thread is in a long call, the main thread spins and stamps the time. With the
+    # GIL held for the call, the main thread would stop for all of it but one switch interval
+    # (5 ms): one gap as long as the call. Released, the stamps cover the call.
+    import threading
+    import time
+    g = agm.AdaptiveGrid9(size=(20.0, 20.0), resolution=0.05)
+    g.insert_scan((10.0, 10.0, 0.0), **ring_scan())
+    points = np.random.default_rng(9).uniform(0, 20, (4_000_000, 2))
+    for call in (lambda: g.occupancy(points), lambda: g.insert_point_cloud((10.0, 10.0), points[:400_000] * 0.3 + 7.0)):
+        span = []
+
+        def work():
+            start = time.perf_counter()
+            call()
+            span.extend([start, time.perf_counter()])
+
+        thread = threading.Thread(target=work)
+        stamps = []
+        thread.start()
+        while thread.is_alive():
+            stamps.append(time.perf_counter())
+        thread.join()
+        start, end = span
+        inside = [start] + [t for t in stamps if start < t < end] + [end]
+        longest_gap = max(b - a for a, b in zip(inside[:-1], inside[1:]))
+        assert end - start > 0.05 and longest_gap < 0.5 * (end - start), (end - start, longest_gap)
