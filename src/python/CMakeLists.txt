@@ -6,7 +6,9 @@
 pybind11_add_module(agm_python MODULE NO_EXTRAS
   module.cpp
   convert.cpp
+  scan_bindings.cpp
   grid_bindings.cpp
+  query_bindings.cpp
   io_bindings.cpp
   sim_bindings.cpp
   bench_bindings.cpp)

@@ -7,6 +7,7 @@
 #include "agm/core/error.hpp"
 #include "agm/core/uniform_grid.hpp"
 #include "agm/sensor/beam_model.hpp"
+#include "agm/sensor/laser_scan.hpp"
 #include "agm/sensor/pose2d.hpp"
 #include "agm/sensor/scan_inserter.hpp"
 
@@ -16,9 +17,11 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <limits>
 #include <mutex>
 #include <shared_mutex>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace agm::python {
@@ -54,6 +57,17 @@ constexpr const char* className<AdaptiveGrid<4>>() { return "AdaptiveGrid4"; }
 template <>
 constexpr const char* className<UniformGrid>() { return "UniformGrid"; }
 
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+template <class Map>
+inline constexpr bool kIsTree = !std::is_same_v<Map, UniformGrid>;
+
+// The class object a map type is bound as (by bindGrids), to add methods to it elsewhere.
+template <class Map>
+py::class_<Grid<Map>> classOf(py::module_& m) {
+  return py::reinterpret_borrow<py::class_<Grid<Map>>>(m.attr(className<Map>()));
+}
+
 // Raised as Python's ValueError (module.cpp registers the translation): an argument of the
 // right type but a wrong value or shape.
 class ValueError : public std::runtime_error {
@@ -83,11 +97,19 @@ Eigen::Vector2d pointArg(const py::object& object, const char* name);
 // A file path from a str or an os.PathLike.
 std::string pathArg(const py::object& object);
 
+// The scan of insert_scan's (and LaserScan's) arguments: 'ranges' an agm.LaserScan (the other
+// arguments None), or the readings with LaserScan's fields.
+LaserScan scanArg(const py::object& ranges, const py::object& angle_min, const py::object& angle_increment,
+                  const py::object& range_min, const py::object& range_max, const py::object& angles,
+                  const py::object& mounting);
+
 // The pose as a Python tuple (x, y, theta).
 py::tuple poseTuple(const Pose2D& pose);
 
 // Each file's part of the module.
+void bindScanTypes(py::module_& m);
 void bindGrids(py::module_& m);
+void bindQueries(py::module_& m);
 void bindIo(py::module_& m);
 void bindSim(py::module_& m);
 void bindBench(py::module_& m);

@@ -3,8 +3,10 @@
 
 #include "bindings.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace agm::python {
 
@@ -113,6 +115,42 @@ Eigen::Vector2d pointArg(const py::object& object, const char* name) {
 
 std::string pathArg(const py::object& object) {
   return py::str(py::module_::import("os").attr("fspath")(object));
+}
+
+// The scan of insert_scan's arguments: an agm.LaserScan, or the ranges and LaserScan's fields.
+LaserScan scanArg(const py::object& ranges, const py::object& angle_min, const py::object& angle_increment,
+                  const py::object& range_min, const py::object& range_max, const py::object& angles,
+                  const py::object& mounting) {
+  if (py::isinstance<LaserScan>(ranges)) {
+    for (const auto& [name, value] : {std::pair{"angle_min", &angle_min}, {"angle_increment", &angle_increment},
+                                      {"range_min", &range_min}, {"range_max", &range_max},
+                                      {"angles", &angles}, {"mounting", &mounting}}) {
+      if (!value->is_none()) {
+        throw ValueError(std::string(name) + ": expected None when the scan is an agm.LaserScan (it has its own)");
+      }
+    }
+    return ranges.cast<LaserScan>();
+  }
+  LaserScan scan;
+  const auto r = rangesArg(ranges, "ranges");
+  scan.ranges.assign(r.data(), r.data() + r.size());
+  if (!angles.is_none()) {
+    const auto a = rangesArg(angles, "angles");
+    if (a.size() != r.size()) {
+      throw ValueError("angles: expected one bearing per range (" + std::to_string(r.size()) + "), got " +
+                       std::to_string(a.size()));
+    }
+    scan.angles.assign(a.data(), a.data() + a.size());
+  } else if (angle_increment.is_none()) {
+    throw ValueError("angle_increment: expected the bearing step in radians (or per-beam angles), got None");
+  }
+  if (range_max.is_none()) throw ValueError("range_max: expected the no-return range in metres, got None");
+  scan.angle_min = angle_min.is_none() ? 0.0 : angle_min.cast<double>();
+  scan.angle_increment = angle_increment.is_none() ? 0.0 : angle_increment.cast<double>();
+  scan.range_min = range_min.is_none() ? 0.0 : range_min.cast<double>();
+  scan.range_max = range_max.cast<double>();
+  if (!mounting.is_none()) scan.mounting = poseArg(mounting, "mounting");
+  return scan;
 }
 
 py::tuple poseTuple(const Pose2D& pose) { return py::make_tuple(pose.x, pose.y, pose.theta); }

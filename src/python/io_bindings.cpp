@@ -25,12 +25,6 @@ io::SaveMode modeArg(const std::string& mode) {
   throw ValueError("mode: expected 'lossless' or 'max_likelihood', got '" + mode + "'");
 }
 
-// The class object a map type is bound as, to add methods to it here.
-template <class Map>
-py::class_<Grid<Map>> classOf(py::module_& m) {
-  return py::reinterpret_borrow<py::class_<Grid<Map>>>(m.attr(className<Map>()));
-}
-
 template <int N>
 void bindTreeFiles(py::module_& m) {
   using G = Grid<AdaptiveGrid<N>>;

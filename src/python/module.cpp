@@ -30,7 +30,9 @@ PYBIND11_MODULE(agm, m) {
   m.doc() = "agm: adaptive 2D occupancy grid maps on a multiway tree (Zhou et al.)";
   m.attr("__version__") = AGM_VERSION;
   ap::translateErrors(m);
+  ap::bindScanTypes(m);
   ap::bindGrids(m);
+  ap::bindQueries(m);
   ap::bindIo(m);
   ap::bindSim(m);
   ap::bindBench(m);

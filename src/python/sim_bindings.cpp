@@ -90,7 +90,7 @@ void bindWorld(py::module_& m) {
 template <int N>
 void bindPlanning(py::module_& m) {
   using G = Grid<AdaptiveGrid<N>>;
-  auto cls = py::reinterpret_borrow<py::class_<G>>(m.attr(className<AdaptiveGrid<N>>()));
+  auto cls = classOf<AdaptiveGrid<N>>(m);
   cls.def(
       "plan_path",
       [](const G& g, const py::object& start_object, const py::object& goal_object, double radius,
