@@ -1,5 +1,6 @@
 // NumPy and Python arguments into agm's types, checked first, so that a wrong shape or dtype
-// is an error naming the argument and what was expected, never a silent conversion.
+// is an error naming the argument and what was expected. Only float arrays are converted (to
+// float64 points, float32 ranges), never integers or strings.
 
 #include "bindings.hpp"
 
