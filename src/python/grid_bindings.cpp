@@ -7,6 +7,7 @@
 
 #include "agm/core/grid_config.hpp"
 #include "agm/sensor/laser_scan.hpp"
+#include "agm/sensor/paper_model.hpp"
 
 #include <pybind11/stl.h>
 
@@ -129,9 +130,18 @@ void bindGrid(py::module_& m, const char* doc) {
       [](G& g, const py::object& pose_object, const py::object& ranges, const py::object& angle_min,
          const py::object& angle_increment, const py::object& range_min, const py::object& range_max,
          const py::object& angles, const py::object& mounting, double no_return_free_length, double hit_probability,
-         double miss_probability) {
+         double miss_probability, const std::string& model, double paper_epsilon) {
         const Pose2D pose = poseArg(pose_object, "pose");
         const LaserScan scan = scanArg(ranges, angle_min, angle_increment, range_min, range_max, angles, mounting);
+        if (model == "paper") {
+          InsertOptions options;
+          options.no_return_free_length = no_return_free_length;
+          ScanInserter<PaperModel> inserter(PaperModel(paper_epsilon), options);
+          py::gil_scoped_release release;
+          const auto lock = g.writing();
+          return inserter.insertScan(g.map, pose, scan);
+        }
+        if (model != "beam") throw ValueError("model: expected 'beam' or 'paper', got '" + model + "'");
         py::gil_scoped_release release;
         return withInserter(g, hit_probability, miss_probability, no_return_free_length,
                             [&](ScanInserter<BeamModel>& inserter) { return inserter.insertScan(g.map, pose, scan); });
@@ -140,10 +150,13 @@ void bindGrid(py::module_& m, const char* doc) {
       py::arg("angle_increment") = py::none(), py::arg("range_min") = py::none(),
       py::arg("range_max") = py::none(), py::arg("angles") = py::none(), py::arg("mounting") = py::none(),
       py::arg("no_return_free_length") = -1.0, py::arg("hit_probability") = kDefaultHitProbability,
-      py::arg("miss_probability") = kDefaultMissProbability,
+      py::arg("miss_probability") = kDefaultMissProbability, py::arg("model") = "beam",
+      py::arg("paper_epsilon") = 0.02,
       "Inserts one scan taken at pose (x, y, theta): 'ranges' is a 1-D float32 array (float64 is\n"
       "converted) with sensor_msgs/LaserScan's fields as keywords, or an agm.LaserScan.\n"
-      "Each cell changes once per scan, a hit beats a miss (the beam model). Returns InsertStats.");
+      "Each cell changes once per scan. model 'beam' (BeamModel: hit_probability, miss_probability;\n"
+      "a hit beats a miss) or 'paper' (PaperModel, the paper's section 3.4: paper_epsilon).\n"
+      "Returns InsertStats.");
   cls.def(
       "insert_point_cloud",
       [](G& g, const py::object& origin_object, const py::object& points_object, double hit_probability,

@@ -1,9 +1,11 @@
 // The C++ side of the Python tests: the same work as the bindings do, through the C++ API only,
 // printed or saved, so that tests/python can compare the module against C++ on the same input.
 //
-//   agm_py_reference map-log LOG COUNT TREE OX OY A B RES OUT   first COUNT scans of a CARMEN log
+//   agm_py_reference map-log LOG COUNT TREE OX OY A B RES OUT [paper]
+//                                                               first COUNT scans of a CARMEN log
 //                                                               at their true poses; TREE 9, 4
-//                                                               or uniform; saves OUT
+//                                                               or uniform; the beam model or
+//                                                               PaperModel; saves OUT
 //   agm_py_reference map-world WORLD COUNT RES OUT.agm          first COUNT simulated scans into
 //                                                               an AdaptiveGrid<9> of the world's
 //                                                               extent
@@ -33,10 +35,15 @@ namespace {
 double number(const char* text) { return std::strtod(text, nullptr); }
 
 template <class Map>
-void mapLog(Map& map, const agm::io::CarmenLog& log, std::size_t count) {
-  agm::ScanInserter<agm::BeamModel> inserter;
+void mapLog(Map& map, const agm::io::CarmenLog& log, std::size_t count, bool paper) {
+  agm::ScanInserter<agm::BeamModel> beam;
+  agm::ScanInserter<agm::PaperModel> paper_model;
   for (std::size_t i = 0; i < count && i < log.records.size(); ++i) {
-    inserter.insertScan(map, log.records[i].true_pose, log.records[i].scan);
+    if (paper) {
+      paper_model.insertScan(map, log.records[i].true_pose, log.records[i].scan);
+    } else {
+      beam.insertScan(map, log.records[i].true_pose, log.records[i].scan);
+    }
   }
 }
 
@@ -44,7 +51,8 @@ void printNumber(double value) { std::printf("%.17g", value); }
 
 int run(int argc, char** argv) {
   const std::string command = argc > 1 ? argv[1] : "";
-  if (command == "map-log" && argc == 11) {
+  if (command == "map-log" && (argc == 11 || (argc == 12 && std::string(argv[11]) == "paper"))) {
+    const bool paper = argc == 12;
     const agm::io::CarmenLog log = agm::io::readCarmenLog(argv[2]);
     const auto count = static_cast<std::size_t>(std::strtoull(argv[3], nullptr, 10));
     const std::string tree = argv[4];
@@ -55,15 +63,15 @@ int run(int argc, char** argv) {
     const std::string out = argv[10];
     if (tree == "9") {
       agm::AdaptiveGrid<9> map(config);
-      mapLog(map, log, count);
+      mapLog(map, log, count, paper);
       agm::io::saveMap(map, out);
     } else if (tree == "4") {
       agm::AdaptiveGrid<4> map(config);
-      mapLog(map, log, count);
+      mapLog(map, log, count, paper);
       agm::io::saveMap(map, out);
     } else {
       agm::UniformGrid map(config);
-      mapLog(map, log, count);
+      mapLog(map, log, count, paper);
       agm::io::saveUniformGrid(map, out);
     }
     return 0;

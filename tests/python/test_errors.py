@@ -54,6 +54,10 @@ def test_scan_arguments(g):
         g.insert_scan((10.0, 10.0, 0.0), np.ones(3, np.float32), angle_increment=0.1, range_max=-1.0)
     with pytest.raises(agm.Error, match=r"^BeamModel: hit probability must be in \(0.5, 1\), got 0.3$"):
         g.insert_scan((10.0, 10.0, 0.0), **scan, hit_probability=0.3)
+    with pytest.raises(ValueError, match=r"^model: expected 'beam' or 'paper', got 'sonar'$"):
+        g.insert_scan((10.0, 10.0, 0.0), **scan, model="sonar")
+    with pytest.raises(agm.Error, match=r"^PaperModel: epsilon must be in \(0, 0.5\), got 0.7$"):
+        g.insert_scan((10.0, 10.0, 0.0), **scan, model="paper", paper_epsilon=0.7)
     with pytest.raises(ValueError, match=r"^origin: expected finite \(x, y\), got \(inf, 0\)$"):
         g.insert_point_cloud((np.inf, 0.0), np.zeros((1, 2)))
 

@@ -35,6 +35,21 @@ def test_the_intel_log_maps_to_the_same_file(tree, intel_log, intel_extent, refe
     assert (g.to_numpy() >= 0).mean() > 0.2
 
 
+def test_the_paper_model_maps_to_the_same_file(intel_log, intel_extent, reference, tmp_path):
+    (ox, oy), (a, b) = intel_extent
+    cpp_file, py_file = tmp_path / "cpp.agm", tmp_path / "py.agm"
+    reference("map-log", intel_log["path"], 60, "9", ox, oy, a, b, 0.05, cpp_file, "paper")
+    g = agm.AdaptiveGrid9(origin=(ox, oy), size=(a, b), resolution=0.05)
+    for record in intel_log["records"][:60]:
+        g.insert_scan(record.true_pose, record.scan, model="paper")
+    g.save(py_file)
+    assert py_file.read_bytes() == cpp_file.read_bytes()
+    beam = agm.AdaptiveGrid9(origin=(ox, oy), size=(a, b), resolution=0.05)
+    for record in intel_log["records"][:60]:
+        beam.insert_scan(record.true_pose, record.scan)
+    assert (beam.to_numpy() != g.to_numpy()).any()  # The model made a difference.
+
+
 @pytest.fixture(scope="module")
 def intel_map(intel_log, intel_extent, reference, tmp_path_factory):
     (ox, oy), (a, b) = intel_extent
