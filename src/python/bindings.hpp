@@ -31,7 +31,7 @@ namespace py = pybind11;
 // A map as Python holds it: the map, the scan inserter whose buffers every insert_scan
 // reuses (as a C++ caller keeping one ScanInserter does), and a lock. Inserts and bulk queries
 // run without the GIL, so two Python threads may reach one map at once: updates take the lock
-// exclusively, queries shared.
+// exclusively, queries shared. A method that holds the lock never calls into Python.
 template <class Map>
 struct Grid {
   explicit Grid(Map m) : map(std::move(m)) {}
@@ -39,8 +39,29 @@ struct Grid {
   ScanInserter<BeamModel> inserter;
   mutable std::shared_mutex mutex;
 
-  [[nodiscard]] std::shared_lock<std::shared_mutex> reading() const { return std::shared_lock(mutex); }
-  [[nodiscard]] std::unique_lock<std::shared_mutex> writing() const { return std::unique_lock(mutex); }
+  // A caller holding the GIL waits for the lock without it: the thread that has the lock (an
+  // insert, explore()) runs without the GIL, and the interpreter's other threads go on.
+  [[nodiscard]] std::shared_lock<std::shared_mutex> reading() const {
+    std::shared_lock lock(mutex, std::try_to_lock);
+    if (!lock.owns_lock()) waitFor(lock);
+    return lock;
+  }
+  [[nodiscard]] std::unique_lock<std::shared_mutex> writing() const {
+    std::unique_lock lock(mutex, std::try_to_lock);
+    if (!lock.owns_lock()) waitFor(lock);
+    return lock;
+  }
+
+ private:
+  template <class Lock>
+  static void waitFor(Lock& lock) {
+    if (PyGILState_Check()) {
+      py::gil_scoped_release release;
+      lock.lock();
+    } else {
+      lock.lock();
+    }
+  }
 };
 
 using Grid9 = Grid<AdaptiveGrid<9>>;

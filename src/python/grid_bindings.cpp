@@ -112,8 +112,10 @@ void bindGrid(py::module_& m, const char* doc) {
     return py::make_tuple(g.map.config().size.x(), g.map.config().size.y());
   });
   cls.def_property_readonly("bounds", [](const G& g) {
-    const auto lock = g.reading();
-    const Eigen::AlignedBox2d b = g.map.bounds();
+    const Eigen::AlignedBox2d b = [&g] {
+      const auto lock = g.reading();
+      return g.map.bounds();
+    }();
     return py::make_tuple(py::make_tuple(b.min().x(), b.min().y()), py::make_tuple(b.max().x(), b.max().y()));
   }, "The square (tree: its root) or rectangle the map spans, ((xmin, ymin), (xmax, ymax)).");
   cls.def_property_readonly("memory_bytes", [](const G& g) {

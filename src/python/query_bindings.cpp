@@ -268,8 +268,10 @@ void bindQueriesOf(py::module_& m) {
     const Eigen::Vector2d direction = pointArg(direction_object, "direction");
     CastOptions options;
     options.unknown_is_occupied = unknown_is_occupied;
-    const auto lock = g.reading();
-    const auto hit = castRay(g.map, origin, direction, max_range, options);
+    const auto hit = [&] {
+      const auto lock = g.reading();
+      return castRay(g.map, origin, direction, max_range, options);
+    }();
     if (!hit) return py::none();
     return py::make_tuple(hit->distance, py::make_tuple(hit->point.x(), hit->point.y()));
   }, py::arg("origin"), py::arg("direction"), py::arg("max_range"), py::kw_only(),

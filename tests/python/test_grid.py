@@ -297,3 +297,37 @@ def test_bulk_queries_and_inserts_let_other_threads_run():
         inside = [start] + [t for t in stamps if start < t < end] + [end]
         longest_gap = max(b - a for a, b in zip(inside[:-1], inside[1:]))
         assert end - start > 0.05 and longest_gap < 0.5 * (end - start), (end - start, longest_gap)
+
+
+def test_a_call_waiting_for_a_busy_map_lets_other_threads_run():
+    # One thread inserts a long point cloud (the map's lock held, the GIL released); a second
+    # calls a scalar query on the same map, which must wait for the lock: it waits without the
+    # GIL, so the main thread keeps running all along.
+    import threading
+    import time
+    g = agm.AdaptiveGrid9(size=(20.0, 20.0), resolution=0.05)
+    cloud = np.random.default_rng(4).uniform(7, 13, (600_000, 2))
+    span, answers = [], []
+
+    def insert():
+        start = time.perf_counter()
+        g.insert_point_cloud((10.0, 10.0), cloud)
+        span.extend([start, time.perf_counter()])
+
+    def query():
+        time.sleep(0.01)
+        answers.append(g.occupancy_at(10.0, 10.0))
+
+    threads = [threading.Thread(target=insert), threading.Thread(target=query)]
+    stamps = []
+    for t in threads:
+        t.start()
+    while any(t.is_alive() for t in threads):
+        stamps.append(time.perf_counter())
+    for t in threads:
+        t.join()
+    start, end = span
+    inside = [start] + [t for t in stamps if start < t < end] + [end]
+    longest_gap = max(b - a for a, b in zip(inside[:-1], inside[1:]))
+    assert end - start > 0.05 and longest_gap < 0.5 * (end - start), (end - start, longest_gap)
+    assert len(answers) == 1
