@@ -6,6 +6,7 @@
 
 #include "agm/io/agm_file.hpp"
 #include "agm/io/carmen_log.hpp"
+#include "agm/io/map_image.hpp"
 #include "agm/io/ros_export.hpp"
 #include "agm/io/ros_map.hpp"
 
@@ -23,6 +24,41 @@ io::SaveMode modeArg(const std::string& mode) {
   if (mode == "lossless") return io::SaveMode::Lossless;
   if (mode == "max_likelihood") return io::SaveMode::MaxLikelihood;
   throw ValueError("mode: expected 'lossless' or 'max_likelihood', got '" + mode + "'");
+}
+
+// The picture of a map as the CLI's 'render' draws it, written as a PNG.
+template <class Map>
+void renderPng(const Grid<Map>& g, const py::object& path, bool cells, double pixels_per_metre,
+               const py::object& box) {
+  const std::string file = pathArg(path);
+  io::RenderOptions options;
+  options.draw_cells = cells;
+  options.pixels_per_metre = pixels_per_metre;
+  if (!box.is_none()) {
+    if (!py::isinstance<py::sequence>(box) || py::len(box) != 2) {
+      throw ValueError("box: expected ((xmin, ymin), (xmax, ymax)) in metres, got " + std::string(py::repr(box)));
+    }
+    const py::sequence corners = py::reinterpret_borrow<py::sequence>(box);
+    options.region = Eigen::AlignedBox2d(pointArg(corners[0], "box[0]"), pointArg(corners[1], "box[1]"));
+  }
+  py::gil_scoped_release release;
+  const cv::Mat picture = [&] {
+    const auto lock = g.reading();
+    if constexpr (kIsTree<Map>) {
+      return io::renderMap(g.map, options);
+    } else {
+      return io::renderUniform(g.map, options);
+    }
+  }();
+  io::writePng(picture, file);
+}
+
+template <class Map>
+void bindRender(py::module_& m) {
+  classOf<Map>(m).def("render", &renderPng<Map>, py::arg("path"), py::kw_only(), py::arg("cells") = false,
+                      py::arg("pixels_per_metre") = 0.0, py::arg("box") = py::none(),
+                      "Writes the map as a PNG, as 'agm render' draws it: free white, occupied black, unknown\n"
+                      "grey, north up; cells=True outlines the leaves; pixels_per_metre 0 is a pixel a cell.");
 }
 
 template <int N>
@@ -103,6 +139,9 @@ py::dict carmenLogDict(io::CarmenLog&& log) {
 void bindIo(py::module_& m) {
   bindTreeFiles<9>(m);
   bindTreeFiles<4>(m);
+  bindRender<AdaptiveGrid<9>>(m);
+  bindRender<AdaptiveGrid<4>>(m);
+  bindRender<UniformGrid>(m);
   classOf<UniformGrid>(m)
       .def(
           "save",

@@ -158,3 +158,26 @@ def test_every_bad_input_raises_agms_exact_message(bad_cases, monkeypatch):
         with pytest.raises(agm.Error) as error:
             readers[reader](name)
         assert str(error.value) == message, name
+
+
+def read_png_size(path):
+    data = pathlib.Path(path).read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    return int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+
+
+@pytest.mark.parametrize("Map", [agm.AdaptiveGrid9, agm.AdaptiveGrid4, agm.UniformGrid])
+def test_render_writes_the_clis_picture(Map, tmp_path):
+    g = random_map(Map)
+    g.render(tmp_path / "map.png")
+    assert read_png_size(tmp_path / "map.png") == (400, 400)  # A pixel a cell over 20 m x 20 m.
+    # Free white, occupied black, unknown grey 205, north up: the classes of to_numpy().
+    from PIL import Image
+    pixels = np.asarray(Image.open(tmp_path / "map.png").convert("L"))[::-1]
+    xs, ys = np.meshgrid(np.arange(0.025, 20, 0.05), np.arange(0.025, 20, 0.05))
+    classes = g.occupancy(np.column_stack([xs.ravel(), ys.ravel()])).reshape(400, 400)
+    np.testing.assert_array_equal(pixels, np.choose(classes, [205, 255, 0]))
+    g.render(tmp_path / "cells.png", cells=True, pixels_per_metre=40.0, box=((5.0, 5.0), (15.0, 10.0)))
+    assert read_png_size(tmp_path / "cells.png") == (400, 200)
+    with pytest.raises(agm.Error, match="pixels_per_metre"):
+        g.render(tmp_path / "bad.png", pixels_per_metre=-1.0)
