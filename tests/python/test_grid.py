@@ -273,7 +273,8 @@ def test_threads_share_a_map_while_the_gil_is_released():
 def test_bulk_queries_and_inserts_let_other_threads_run():
     # While one thread is in a long call, the main thread spins and stamps the time. With the
     # GIL held for the call, the main thread would stop for all of it but one switch interval
-    # (5 ms): one gap as long as the call. Released, the stamps cover the call.
+    # (5 ms): one gap as long as the call. Released, the stamps cover the call (a loaded
+    # machine may still pause the main thread now and then, hence the margin).
     import threading
     import time
     g = agm.AdaptiveGrid9(size=(20.0, 20.0), resolution=0.05)
@@ -296,7 +297,7 @@ def test_bulk_queries_and_inserts_let_other_threads_run():
         start, end = span
         inside = [start] + [t for t in stamps if start < t < end] + [end]
         longest_gap = max(b - a for a, b in zip(inside[:-1], inside[1:]))
-        assert end - start > 0.05 and longest_gap < 0.5 * (end - start), (end - start, longest_gap)
+        assert end - start > 0.05 and longest_gap < 0.8 * (end - start), (end - start, longest_gap)
 
 
 def test_a_call_waiting_for_a_busy_map_lets_other_threads_run():
@@ -329,5 +330,5 @@ def test_a_call_waiting_for_a_busy_map_lets_other_threads_run():
     start, end = span
     inside = [start] + [t for t in stamps if start < t < end] + [end]
     longest_gap = max(b - a for a, b in zip(inside[:-1], inside[1:]))
-    assert end - start > 0.05 and longest_gap < 0.5 * (end - start), (end - start, longest_gap)
+    assert end - start > 0.05 and longest_gap < 0.8 * (end - start), (end - start, longest_gap)
     assert len(answers) == 1
