@@ -131,6 +131,7 @@ py::tuple poseTuple(const Pose2D& pose);
 void bindScanTypes(py::module_& m);
 void bindGrids(py::module_& m);
 void bindQueries(py::module_& m);
+void bindMatching(py::module_& m);
 void bindIo(py::module_& m);
 void bindSim(py::module_& m);
 void bindBench(py::module_& m);

@@ -33,6 +33,7 @@ PYBIND11_MODULE(agm, m) {
   ap::bindScanTypes(m);
   ap::bindGrids(m);
   ap::bindQueries(m);
+  ap::bindMatching(m);
   ap::bindIo(m);
   ap::bindSim(m);
   ap::bindBench(m);

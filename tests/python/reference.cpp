@@ -13,11 +13,20 @@
 //   agm_py_reference cast MAP.agm RAYS                          per "ox oy dx dy max" line:
 //                                                               distance x y, or "none"
 //   agm_py_reference plan MAP.agm SX SY GX GY RADIUS            status, length, waypoints
+//   agm_py_reference match MAP.agm LOG INDEX DX DY DTHETA       record INDEX's scan matched from
+//                                                               its true pose moved by DX DY
+//                                                               DTHETA: x y theta found score
+//   agm_py_reference track LOG COUNT OX OY A B RES              PoseTracker over the first COUNT
+//                                                               scans (odometry poses), each
+//                                                               inserted at its tracked pose:
+//                                                               x y theta per scan
 // Numbers are printed with 17 significant digits, so they read back as exactly the same doubles.
 
 #include "agm/agm.hpp"
 #include "agm/io/agm_file.hpp"
 #include "agm/io/carmen_log.hpp"
+#include "agm/matching/pose_tracker.hpp"
+#include "agm/matching/scan_matcher.hpp"
 #include "agm/planning.hpp"
 #include "agm/sim/simulator.hpp"
 #include "agm/sim/world_file.hpp"
@@ -142,6 +151,45 @@ int run(int argc, char** argv) {
       printNumber(p.x());
       std::printf(" ");
       printNumber(p.y());
+      std::printf("\n");
+    }
+    return 0;
+  }
+  if (command == "match" && argc == 8) {
+    const agm::AdaptiveGrid<9> map = agm::io::loadMapAs<9>(argv[2]);
+    const agm::io::CarmenLog log = agm::io::readCarmenLog(argv[3]);
+    const agm::ScanRecord& record = log.records.at(std::strtoull(argv[4], nullptr, 10));
+    const agm::Pose2D guess{record.true_pose.x + number(argv[5]), record.true_pose.y + number(argv[6]),
+                            record.true_pose.theta + number(argv[7])};
+    const agm::MatchResult match = agm::matchScan(map, record.scan, guess);
+    printNumber(match.pose.x);
+    std::printf(" ");
+    printNumber(match.pose.y);
+    std::printf(" ");
+    printNumber(match.pose.theta);
+    std::printf(" %d ", match.found ? 1 : 0);
+    printNumber(match.score);
+    std::printf("\n");
+    return 0;
+  }
+  if (command == "track" && argc == 9) {
+    const agm::io::CarmenLog log = agm::io::readCarmenLog(argv[2]);
+    const auto count = static_cast<std::size_t>(std::strtoull(argv[3], nullptr, 10));
+    agm::GridConfig config;
+    config.origin = {number(argv[4]), number(argv[5])};
+    config.size = {number(argv[6]), number(argv[7])};
+    config.resolution = number(argv[8]);
+    agm::AdaptiveGrid<9> map(config);
+    agm::ScanInserter<agm::BeamModel> inserter;
+    agm::PoseTracker tracker;
+    for (std::size_t i = 0; i < count && i < log.records.size(); ++i) {
+      const agm::Pose2D pose = tracker.track(map, log.records[i].scan, log.records[i].odometry_pose);
+      inserter.insertScan(map, pose, log.records[i].scan);
+      printNumber(pose.x);
+      std::printf(" ");
+      printNumber(pose.y);
+      std::printf(" ");
+      printNumber(pose.theta);
       std::printf("\n");
     }
     return 0;

@@ -117,3 +117,34 @@ def test_a_simulated_world_maps_as_in_cpp(reference, tmp_path):
         g.insert_scan(record.true_pose, record.scan)
     g.save(py_file)
     assert py_file.read_bytes() == cpp_file.read_bytes()
+
+
+def test_match_scan_equals_the_cpp_match(intel_map, intel_log, reference):
+    path, g = intel_map
+    index, offset = 100, (0.12, -0.08, 0.03)
+    cpp = [float(v) for v in reference("match", path, intel_log["path"], index, *offset).split()]
+    record = intel_log["records"][index]
+    guess = tuple(p + d for p, d in zip(record.true_pose, offset))
+    match = g.match_scan(record.scan, guess)
+    assert list(match["pose"]) + [float(match["found"]), match["score"]] == cpp
+    # The scan was mapped at its true pose: the match finds it back.
+    assert match["found"] and np.hypot(match["pose"][0] - record.true_pose[0],
+                                       match["pose"][1] - record.true_pose[1]) < 0.05
+    assert abs(match["pose"][2] - record.true_pose[2]) < 0.01
+
+
+def test_pose_tracker_tracks_as_in_cpp(intel_log, intel_extent, reference):
+    # Mapping with the tracker from the log's odometry poses, each scan inserted at its tracked
+    # pose: the same poses as the C++ tracker's, bit for bit.
+    (ox, oy), (a, b) = intel_extent
+    cpp = np.array([[float(v) for v in line.split()]
+                    for line in reference("track", intel_log["path"], 60, ox, oy, a, b, 0.05).splitlines()])
+    g = agm.AdaptiveGrid9(origin=(ox, oy), size=(a, b), resolution=0.05)
+    tracker = agm.PoseTracker()
+    poses = []
+    for record in intel_log["records"][:60]:
+        pose = tracker.track(g, record.scan, record.odometry_pose)
+        g.insert_scan(pose, record.scan)
+        poses.append(pose)
+    np.testing.assert_array_equal(np.array(poses), cpp)
+    assert tracker.scans == 60 and tracker.matched >= 50 and tracker.last_match["found"]

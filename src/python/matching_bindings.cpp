@@ -1,0 +1,112 @@
+// Scan-to-map matching in Python: match_scan on any map, and PoseTracker (predict by odometry,
+// match, return the pose to insert the scan at), as agm::matching does in C++.
+
+#include "bindings.hpp"
+
+#include "agm/matching/pose_tracker.hpp"
+#include "agm/matching/scan_matcher.hpp"
+
+#include <string>
+
+namespace agm::python {
+namespace {
+
+MatchOptions matchOptions(double linear_window, double angular_window, double translation_penalty,
+                          double rotation_penalty, std::size_t max_points, bool refine) {
+  MatchOptions options;
+  options.linear_window = linear_window;
+  options.angular_window = angular_window;
+  options.translation_penalty = translation_penalty;
+  options.rotation_penalty = rotation_penalty;
+  options.max_points = max_points;
+  options.refine = refine;
+  return options;
+}
+
+py::dict resultDict(const MatchResult& r) {
+  py::dict d;
+  d["pose"] = poseTuple(r.pose);
+  d["found"] = r.found;
+  d["score"] = r.score;
+  d["refined_score"] = r.refined_score;
+  d["iterations"] = r.iterations;
+  d["candidates"] = r.candidates;
+  d["points"] = r.points;
+  return d;
+}
+
+// The keyword arguments of MatchOptions, with its defaults.
+#define AGM_MATCH_ARGS                                                                               \
+  py::arg("linear_window") = MatchOptions{}.linear_window,                                          \
+      py::arg("angular_window") = MatchOptions{}.angular_window,                                    \
+      py::arg("translation_penalty") = MatchOptions{}.translation_penalty,                          \
+      py::arg("rotation_penalty") = MatchOptions{}.rotation_penalty,                                \
+      py::arg("max_points") = MatchOptions{}.max_points, py::arg("refine") = MatchOptions{}.refine
+
+template <class Map>
+void bindMatchScan(py::module_& m) {
+  using G = Grid<Map>;
+  classOf<Map>(m).def(
+      "match_scan",
+      [](const G& g, const LaserScan& scan, const py::object& guess_object, double linear_window,
+         double angular_window, double translation_penalty, double rotation_penalty, std::size_t max_points,
+         bool refine) {
+        const Pose2D guess = poseArg(guess_object, "guess");
+        const MatchOptions options =
+            matchOptions(linear_window, angular_window, translation_penalty, rotation_penalty, max_points, refine);
+        MatchResult result;
+        {
+          py::gil_scoped_release release;
+          const auto lock = g.reading();
+          result = matchScan(g.map, scan, guess, options);
+        }
+        return resultDict(result);
+      },
+      py::arg("scan"), py::arg("guess"), py::kw_only(), AGM_MATCH_ARGS,
+      "Matches an agm.LaserScan against the map around the robot pose 'guess' (x, y, theta): branch\n"
+      "and bound over the window, then Gauss-Newton. A dict: pose, found, score, refined_score, ...");
+}
+
+// PoseTracker::track for a map type, as an overload of the Python method.
+template <class Map>
+void addTrack(py::class_<PoseTracker>& cls) {
+  cls.def(
+      "track",
+      [](PoseTracker& tracker, const Grid<Map>& g, const LaserScan& scan, const py::object& odometry_object) {
+        const Pose2D odometry = poseArg(odometry_object, "odometry");
+        Pose2D pose;
+        {
+          py::gil_scoped_release release;
+          const auto lock = g.reading();
+          pose = tracker.track(g.map, scan, odometry);
+        }
+        return poseTuple(pose);
+      },
+      py::arg("grid"), py::arg("scan"), py::arg("odometry"),
+      "The pose to insert 'scan' at: the previous tracked pose moved by the odometry increment, then\n"
+      "matched against 'grid' (the first scan: its odometry pose).");
+}
+
+}  // namespace
+
+void bindMatching(py::module_& m) {
+  bindMatchScan<AdaptiveGrid<9>>(m);
+  bindMatchScan<AdaptiveGrid<4>>(m);
+  bindMatchScan<UniformGrid>(m);
+  py::class_<PoseTracker> tracker(m, "PoseTracker", "Positioning while mapping (agm::PoseTracker).");
+  tracker.def(py::init([](double linear_window, double angular_window, double translation_penalty,
+                          double rotation_penalty, std::size_t max_points, bool refine) {
+                return PoseTracker(matchOptions(linear_window, angular_window, translation_penalty,
+                                                rotation_penalty, max_points, refine));
+              }),
+              py::kw_only(), AGM_MATCH_ARGS);
+  addTrack<AdaptiveGrid<9>>(tracker);
+  addTrack<AdaptiveGrid<4>>(tracker);
+  addTrack<UniformGrid>(tracker);
+  tracker.def_property_readonly("pose", [](const PoseTracker& t) { return poseTuple(t.pose()); });
+  tracker.def_property_readonly("scans", &PoseTracker::scans);
+  tracker.def_property_readonly("matched", &PoseTracker::matched);
+  tracker.def_property_readonly("last_match", [](const PoseTracker& t) { return resultDict(t.lastMatch()); });
+}
+
+}  // namespace agm::python
