@@ -12,7 +12,7 @@ option(AGM_BUILD_TESTS "Build the agm tests" ${AGM_MASTER_PROJECT})
 option(AGM_BUILD_BENCH "Build the agm benchmarks" ${AGM_MASTER_PROJECT})
 option(AGM_BUILD_TOOLS "Build the agm command-line mapper" ${AGM_MASTER_PROJECT})
 option(AGM_BUILD_SIM "Build agm::sim (Box2D simulator)" ON)
-option(AGM_BUILD_IO "Build agm::io (files, images, OctoMap export)" ON)
+option(AGM_BUILD_IO "Build agm::io (.agm, CARMEN logs) and agm::interop (ROS maps, images, OctoMap)" ON)
 option(AGM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(AGM_INSTALL "Generate the install target" ${AGM_MASTER_PROJECT})
 option(AGM_BUILD_FUZZ "Build the libFuzzer targets (clang only; instruments every target)" OFF)
@@ -101,16 +101,23 @@ add_library(agm::matching ALIAS agm_matching)
 set_target_properties(agm_matching PROPERTIES EXPORT_NAME matching)
 target_link_libraries(agm_matching INTERFACE agm_core agm_sensor)
 
+# Three export sets, by what their consumers must have installed: the standard library and
+# Eigen (agmTargets), OpenCV, yaml-cpp and OctoMap (agmInteropTargets), Box2D as well
+# (agmSimTargets). agmConfig.cmake loads the last two only when those packages are found, so
+# a consumer of agm::io alone needs none of them.
 set(AGM_EXPORTED_TARGETS agm_core agm_sensor agm_planning agm_matching)
+set(AGM_INTEROP_TARGETS "")
+set(AGM_SIM_TARGETS "")
 if(AGM_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/CMakeLists.txt)
   add_subdirectory(src/sim)
-  list(APPEND AGM_EXPORTED_TARGETS agm_sim)
   add_subdirectory(src/explore)
-  list(APPEND AGM_EXPORTED_TARGETS agm_explore)
+  set(AGM_SIM_TARGETS agm_sim agm_explore)
 endif()
 if(AGM_BUILD_IO AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/CMakeLists.txt)
   add_subdirectory(src/io)
+  add_subdirectory(src/interop)
   list(APPEND AGM_EXPORTED_TARGETS agm_io)
+  set(AGM_INTEROP_TARGETS agm_interop)
 endif()
 if(AGM_BUILD_PYTHON)
   if(NOT pybind11_FOUND)
@@ -140,11 +147,22 @@ if(AGM_INSTALL)
   include(CMakePackageConfigHelpers)
   set(AGM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/agm)
   install(DIRECTORY include/agm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(TARGETS ${AGM_EXPORTED_TARGETS} EXPORT agmTargets
-          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  install(EXPORT agmTargets NAMESPACE agm:: DESTINATION ${AGM_CMAKE_DIR})
+  foreach(export_set agmTargets agmInteropTargets agmSimTargets)
+    if(export_set STREQUAL "agmTargets")
+      set(targets ${AGM_EXPORTED_TARGETS})
+    elseif(export_set STREQUAL "agmInteropTargets")
+      set(targets ${AGM_INTEROP_TARGETS})
+    else()
+      set(targets ${AGM_SIM_TARGETS})
+    endif()
+    if(targets)
+      install(TARGETS ${targets} EXPORT ${export_set}
+              ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+              LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+              RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+      install(EXPORT ${export_set} NAMESPACE agm:: DESTINATION ${AGM_CMAKE_DIR})
+    endif()
+  endforeach()
   configure_package_config_file(cmake/agmConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/agmConfig.cmake INSTALL_DESTINATION ${AGM_CMAKE_DIR})
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/agmConfigVersion.cmake

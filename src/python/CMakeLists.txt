@@ -17,10 +17,10 @@ pybind11_add_module(agm_python MODULE NO_EXTRAS
 set_target_properties(agm_python PROPERTIES OUTPUT_NAME agm
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(agm_python PRIVATE AGM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(agm_python PRIVATE agm_core agm_sensor agm_planning agm_matching agm_io agm_sim
+target_link_libraries(agm_python PRIVATE agm_core agm_sensor agm_planning agm_matching agm_io agm_interop agm_sim
                       agm_explore agm_warnings)
 # The static libraries the module links must be position independent (agm_explore already is).
-set_property(TARGET agm_io agm_sim PROPERTY POSITION_INDEPENDENT_CODE ON)
+set_property(TARGET agm_io agm_interop agm_sim PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 # Where Debian's python3 looks for packages under the install prefix (/usr/local:
 # /usr/local/lib/python3.11/dist-packages is on its sys.path; lib/python3/dist-packages is not).

@@ -30,10 +30,10 @@ target_link_libraries(agm_sim
   PRIVATE yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs $<BUILD_INTERFACE:agm_warnings>)
 target_compile_features(agm_sim PUBLIC cxx_std_17)
 
-# Worlds built from ROS map_server maps read them through agm::io. src/io is added after
-# src/sim, so its target does not exist yet here; the name is resolved at generate time.
-if(AGM_BUILD_IO AND EXISTS ${PROJECT_SOURCE_DIR}/src/io/CMakeLists.txt)
-  target_link_libraries(agm_sim PRIVATE agm_io)
+# Worlds built from ROS map_server maps read them through agm::interop. src/interop is added
+# after src/sim, so its target does not exist yet here; the name is resolved at generate time.
+if(AGM_BUILD_IO AND EXISTS ${PROJECT_SOURCE_DIR}/src/interop/CMakeLists.txt)
+  target_link_libraries(agm_sim PRIVATE agm_interop)
   target_compile_definitions(agm_sim PRIVATE AGM_SIM_HAVE_IO=1)
 endif()
 

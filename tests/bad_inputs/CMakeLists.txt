@@ -5,7 +5,7 @@
 # agm_add_test would register them, would spend more time starting than testing.
 if(TARGET agm_io AND TARGET agm_sim)
   add_executable(test_bad_inputs test_bad_inputs.cpp)
-  target_link_libraries(test_bad_inputs PRIVATE agm_io agm_sim agm_warnings GTest::gtest_main)
+  target_link_libraries(test_bad_inputs PRIVATE agm_interop agm_sim agm_warnings GTest::gtest_main)
   target_compile_definitions(test_bad_inputs PRIVATE AGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME test_bad_inputs COMMAND test_bad_inputs)
   set_tests_properties(test_bad_inputs PROPERTIES LABELS reliability)

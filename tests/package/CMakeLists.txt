@@ -16,3 +16,12 @@ set_tests_properties(package_consumer_build PROPERTIES FIXTURES_REQUIRED agm_con
                      FIXTURES_SETUP agm_consumer_bin LABELS package)
 set_tests_properties(package_consumer_run PROPERTIES FIXTURES_REQUIRED agm_consumer_bin
                      PASS_REGULAR_EXPRESSION "consumer ok" LABELS package)
+# The .agm round trip through agm::io alone (its consumer's configure fails if OpenCV, yaml-cpp
+# or OctoMap reach agm::io's link), and a ROS map through agm::interop.
+add_test(NAME package_io_consumer_run COMMAND ${AGM_CONSUMER_BUILD}/agm_io_consumer
+                                              ${AGM_CONSUMER_BUILD}/io_consumer.agm)
+set_tests_properties(package_io_consumer_run PROPERTIES FIXTURES_REQUIRED agm_consumer_bin
+                     PASS_REGULAR_EXPRESSION "io consumer ok" LABELS package)
+add_test(NAME package_interop_consumer_run COMMAND ${AGM_CONSUMER_BUILD}/agm_interop_consumer)
+set_tests_properties(package_interop_consumer_run PROPERTIES FIXTURES_REQUIRED agm_consumer_bin
+                     PASS_REGULAR_EXPRESSION "interop consumer ok" LABELS package)

@@ -2,7 +2,7 @@
 # (Debian's /usr/bin/python3), against the module in the build tree. agm_py_reference does
 # the same work through the C++ API, for the tests to compare with.
 add_executable(agm_py_reference reference.cpp)
-target_link_libraries(agm_py_reference PRIVATE agm_sensor agm_planning agm_matching agm_io agm_sim agm_warnings)
+target_link_libraries(agm_py_reference PRIVATE agm_sensor agm_planning agm_matching agm_io agm_interop agm_sim agm_warnings)
 
 add_test(NAME python_tests
          COMMAND ${Python_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR} -q -p no:cacheprovider
