@@ -29,6 +29,7 @@ namespace agm::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using mapping::MapKind;
 
 // Inserts every record into 'map', timing the insertion (and with --pose matched, the matching)
 // alone. The poses mapped with go to 'poses' when it is given.
@@ -95,16 +96,17 @@ struct Maps {
   std::optional<UniformGrid> uniform;
   std::optional<AdaptiveGrid<9>> tree9;
   std::optional<AdaptiveGrid<4>> tree4;
-  std::vector<io::MapFigures> rows;
+  std::vector<io::MapFigures> rows;  // Table 1's rows, in mapping::kMapKinds order.
+  std::size_t chosen_row = 0;        // The row of options.kind.
   InsertStats stats;  // Of the chosen map.
   std::vector<Pose2D> poses;  // The chosen map's poses, one per record.
 };
 
 template <int N>
-io::MapFigures treeFigures(const std::string& label, AdaptiveGrid<N>& tree, double seconds) {
+io::MapFigures treeFigures(MapKind kind, AdaptiveGrid<N>& tree, double seconds) {
   tree.compact();
   io::MapFigures row;
-  row.label = label;
+  row.label = std::string(mapping::mapKindLabel(kind));
   row.memory_bytes = tree.memoryBytes();
   row.file_bytes = io::serializedSize(tree, io::SaveMode::Lossless);
   row.ml_file_bytes = io::serializedSize(tree, io::SaveMode::MaxLikelihood);
@@ -129,42 +131,35 @@ AdaptiveGrid<9> treeOf(const UniformGrid& grid) {
 template <class Model>
 void build(const MappingInput& input, const MappingOptions& options, const Model& model, Maps<Model>& maps,
            const GridConfig& config, const InsertOptions& insert) {
-  const bool want_uniform = options.tree == "uniform" || options.compare;
-  const bool want9 = options.tree == "9" || options.compare;
-  const bool want4 = options.tree == "4" || options.compare;
-  // The chosen map first, so its statistics are the ones reported.
-  auto poses_of = [&](const char* tree) { return options.tree == tree ? &maps.poses : nullptr; };
-  auto run_uniform = [&](InsertStats& stats) {
-    maps.uniform.emplace(config);
-    io::MapFigures row;
-    row.label = "uniform grid";
-    row.build_seconds = insertAll(*maps.uniform, input, options, model, insert, "uniform", stats, poses_of("uniform"));
-    row.memory_bytes = maps.uniform->memoryBytes();
-    row.file_bytes = io::serializedSize(*maps.uniform);
-    return row;
-  };
-  std::vector<io::MapFigures> rows;
+  // The chosen map's statistics and poses are the ones reported; with --compare every kind is
+  // built, in Table 1's order (the flat grid first, so the trees' agreement with it is known).
   InsertStats ignored;
-  if (want_uniform) rows.push_back(run_uniform(options.tree == "uniform" ? maps.stats : ignored));
-  if (want9) {
-    maps.tree9.emplace(config);
-    const double s = insertAll(*maps.tree9, input, options, model, insert, "N=9",
-                               options.tree == "9" ? maps.stats : ignored, poses_of("9"));
-    rows.push_back(treeFigures("adaptive N=9", *maps.tree9, s));
-  }
-  if (want4) {
-    maps.tree4.emplace(config);
-    const double s = insertAll(*maps.tree4, input, options, model, insert, "N=4",
-                               options.tree == "4" ? maps.stats : ignored, poses_of("4"));
-    rows.push_back(treeFigures("quadtree N=4", *maps.tree4, s));
-  }
-  if (maps.uniform) {
-    for (io::MapFigures& row : rows) {
-      if (row.label == "adaptive N=9") row.agreement = agreementWithMap(*maps.uniform, *maps.tree9);
-      if (row.label == "quadtree N=4") row.agreement = agreementWithMap(*maps.uniform, *maps.tree4);
+  auto stats_of = [&](MapKind kind) -> InsertStats& { return kind == options.kind ? maps.stats : ignored; };
+  auto poses_of = [&](MapKind kind) { return kind == options.kind ? &maps.poses : nullptr; };
+  for (const MapKind kind : mapping::kMapKinds) {
+    if (kind != options.kind && !options.compare) continue;
+    if (kind == options.kind) maps.chosen_row = maps.rows.size();
+    const std::string name(mapping::mapKindName(kind));
+    if (kind == MapKind::Uniform) {
+      maps.uniform.emplace(config);
+      io::MapFigures row;
+      row.label = std::string(mapping::mapKindLabel(kind));
+      row.build_seconds = insertAll(*maps.uniform, input, options, model, insert, "uniform", stats_of(kind), poses_of(kind));
+      row.memory_bytes = maps.uniform->memoryBytes();
+      row.file_bytes = io::serializedSize(*maps.uniform);
+      maps.rows.push_back(row);
+    } else if (kind == MapKind::Tree9) {
+      maps.tree9.emplace(config);
+      const double s = insertAll(*maps.tree9, input, options, model, insert, "N=9", stats_of(kind), poses_of(kind));
+      maps.rows.push_back(treeFigures(kind, *maps.tree9, s));
+      if (maps.uniform) maps.rows.back().agreement = agreementWithMap(*maps.uniform, *maps.tree9);
+    } else {
+      maps.tree4.emplace(config);
+      const double s = insertAll(*maps.tree4, input, options, model, insert, "N=4", stats_of(kind), poses_of(kind));
+      maps.rows.push_back(treeFigures(kind, *maps.tree4, s));
+      if (maps.uniform) maps.rows.back().agreement = agreementWithMap(*maps.uniform, *maps.tree4);
     }
   }
-  maps.rows = rows;
 }
 
 // The scales the pictures were drawn at; below the wanted one when that would pass the limit.
@@ -196,7 +191,7 @@ void writeSummaryJson(const std::string& path, const MappingInput& input, const 
   io::JsonWriter json;
   json.begin();
   json.field("source", input.source);
-  json.field("tree", options.tree);
+  json.field("tree", std::string(mapping::mapKindName(options.kind)));
   json.field("model", options.model);
   json.field("pose", options.pose);
   json.field("resolution_m", config.resolution);
@@ -241,7 +236,7 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
   config.origin = input.origin;
   config.size = input.size;
   config.robot_size = input.robot_size;
-  config.resolution = options.robot_size_rule ? config.resolvedResolution(options.tree == "4" ? 2 : 3)
+  config.resolution = options.robot_size_rule ? config.resolvedResolution(mapping::splitSide(options.kind))
                                               : options.resolution;
   config.validate();
   InsertOptions insert = input.insert;
@@ -275,9 +270,11 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
       io::writePng(io::renderSideBySide(*maps.uniform, tree, cells), (dir / "side_by_side.png").string());
     }
   };
-  if (options.tree == "9") write_tree(*maps.tree9);
-  if (options.tree == "4") write_tree(*maps.tree4);
-  if (options.tree == "uniform") write_tree(treeOf(*maps.uniform));
+  switch (options.kind) {
+    case MapKind::Tree9: write_tree(*maps.tree9); break;
+    case MapKind::Tree4: write_tree(*maps.tree4); break;
+    case MapKind::Uniform: write_tree(treeOf(*maps.uniform)); break;
+  }
   // The poses against the truth, and the map against the map built from the true poses.
   std::optional<PoseError> error;
   std::optional<double> truth_agreement;
@@ -289,9 +286,11 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
       truth_options.pose = "truth";
       InsertStats unused;
       (void)insertAll(truth_map, input, truth_options, model, insert, "truth", unused);
-      if (options.tree == "9") truth_agreement = agreementWithMap(truth_map, *maps.tree9);
-      if (options.tree == "4") truth_agreement = agreementWithMap(truth_map, *maps.tree4);
-      if (options.tree == "uniform") truth_agreement = agreementWithMap(truth_map, *maps.uniform);
+      switch (options.kind) {
+        case MapKind::Tree9: truth_agreement = agreementWithMap(truth_map, *maps.tree9); break;
+        case MapKind::Tree4: truth_agreement = agreementWithMap(truth_map, *maps.tree4); break;
+        case MapKind::Uniform: truth_agreement = agreementWithMap(truth_map, *maps.uniform); break;
+      }
     }
   }
   // The poses against a reference in its own frame, after one rigid alignment.
@@ -315,19 +314,13 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
               << " pixels a metre (summary.json, \"pictures\")\n";
   }
 
-  const io::MapFigures* chosen = nullptr;
-  for (const auto& row : maps.rows) {
-    if ((options.tree == "9" && row.label == "adaptive N=9") || (options.tree == "4" && row.label == "quadtree N=4") ||
-        (options.tree == "uniform" && row.label == "uniform grid")) {
-      chosen = &row;
-    }
-  }
+  const io::MapFigures* chosen = maps.chosen_row < maps.rows.size() ? &maps.rows[maps.chosen_row] : nullptr;
   using io::formatFixed;
   out << "agm: " << input.source << "\n";
   out << "  scans " << input.records.size() << ", beams " << beams << " (" << maps.stats.beams_used << " used), "
       << (std::isfinite(input.seconds) ? formatFixed(input.seconds, 1) + " s of data" : "duration unknown") << "\n";
   out << "  map " << formatFixed(config.size.x(), 2) << " x " << formatFixed(config.size.y(), 2) << " m at "
-      << formatFixed(config.resolution, 4) << " m cells, tree " << options.tree << ", model " << options.model
+      << formatFixed(config.resolution, 4) << " m cells, tree " << mapping::mapKindName(options.kind) << ", model " << options.model
       << ", poses " << options.pose << "\n";
   if (chosen != nullptr) {
     // A flat grid has cells, not nodes; its map.agm is the tree of the same values.
@@ -366,9 +359,17 @@ void runWith(const MappingInput& input, const MappingOptions& options, const Mod
 
 void MappingOptions::addTo(CLI::App& command) {
   command.add_option("-o,--out", out_dir, "Output folder (made if missing)")->required();
-  command.add_option("--tree", tree, "Map type: 9 (the paper's 9-ary tree), 4 (quadtree) or uniform")
-      ->check(CLI::IsMember({"9", "4", "uniform"}))
-      ->capture_default_str();
+  // The name is checked against the kinds' names, then only the kind is kept.
+  std::vector<std::string> names;
+  for (const MapKind each : {MapKind::Tree9, MapKind::Tree4, MapKind::Uniform}) {
+    names.emplace_back(mapping::mapKindName(each));
+  }
+  command
+      .add_option_function<std::string>(
+          "--tree", [this](const std::string& name) { kind = mapping::parseMapKind(name).value_or(kind); },
+          "Map type: 9 (the paper's 9-ary tree), 4 (quadtree) or uniform")
+      ->check(CLI::IsMember(names))
+      ->default_str(std::string(mapping::mapKindName(kind)));
   command.add_option("--model", model, "Inverse sensor model: beam (log-odds, default) or paper (section 3.4)")
       ->check(CLI::IsMember({"beam", "paper"}))
       ->capture_default_str();

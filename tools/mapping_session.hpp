@@ -3,6 +3,7 @@
 // the others fed the same scans), outputs written, and the summary printed.
 
 #include "agm/core/grid_config.hpp"
+#include "agm/mapping/map_kind.hpp"
 #include "agm/sensor/laser_scan.hpp"
 #include "agm/sensor/scan_inserter.hpp"
 #include "streams.hpp"
@@ -18,7 +19,7 @@ namespace agm::cli {
 // The flags both mapping commands take.
 struct MappingOptions {
   std::string out_dir;
-  std::string tree = "9";        // "9", "4" or "uniform".
+  mapping::MapKind kind = mapping::MapKind::Tree9;  // --tree: 9, 4 or uniform.
   std::string model = "beam";    // "beam" or "paper".
   double resolution = 0.05;      // Metres; ignored with --robot-size.
   bool robot_size_rule = false;  // The paper's rule: cells stop at half the robot's size.
