@@ -1,7 +1,7 @@
 # Tests of the `agm` command. They run its commands in their own process (agm::cli::run, the
 # function the binary's main() calls, from agm_cli_lib); a few smoke tests start the binary
 # this build made, whose path they get as AGM_CLI_PATH.
-include_directories(${PROJECT_SOURCE_DIR}/tests/bad_inputs)
+include_directories(${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/tests/bad_inputs)
 
 # The bad-input corpus through every command (tests/data/bad/cases.txt). One ctest test for
 # the binary, as for test_bad_inputs: it runs the commands 130 times.

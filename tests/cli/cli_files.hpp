@@ -1,24 +1,11 @@
 #pragma once
 // Small file and shell helpers the CLI tests share.
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include "test_files.hpp"
+
 #include <string>
 
 namespace agm::test {
-
-inline std::string readText(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-inline void writeText(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
 
 // 'arg' quoted for /bin/sh, whatever it holds.
 inline std::string quoted(const std::string& arg) {

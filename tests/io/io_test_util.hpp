@@ -3,6 +3,7 @@
 // agm::Error says.
 
 #include "agm/core/error.hpp"
+#include "test_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -25,13 +25,8 @@ inline std::filesystem::path datasets() {
 // A file in the shared datasets folder, as a path string.
 inline std::string sharedPath(const char* relative) { return (datasets() / relative).string(); }
 
-// The whole contents of the file at 'path' (empty when it cannot be read).
-inline std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+// The whole contents of a file: the tests' one reader (tests/test_files.hpp).
+using agm::test::readText;
 
 // A fresh, empty folder for the running test, removed again when the test ends.
 class TempDir {

@@ -26,7 +26,7 @@ namespace {
 
 using test::errorOf;
 using test::expectContains;
-using test::readAll;
+using test::readText;
 using test::TempDir;
 namespace fs = std::filesystem;
 
@@ -34,7 +34,7 @@ TEST(AtomicFile, WritesBytesExactly) {
   const TempDir dir;
   const std::string bytes("a\0b\r\n\xff", 6);
   writeFileAtomically(dir / "f.bin", bytes);
-  EXPECT_EQ(readAll(dir / "f.bin"), bytes);
+  EXPECT_EQ(readText(dir / "f.bin"), bytes);
   EXPECT_FALSE(fs::exists(dir / "f.bin.tmp"));
 }
 
@@ -51,8 +51,8 @@ TEST(AtomicFile, ReplacesAnExistingFileAndLeavesAUsersTmpFileAlone) {
   dir.write("f.txt", "old contents that are longer");
   dir.write("f.txt.tmp", "the user's own file");  // Not ours: the old fixed temporary name.
   writeFileAtomically(dir / "f.txt", "new");
-  EXPECT_EQ(readAll(dir / "f.txt"), "new");
-  EXPECT_EQ(readAll(dir / "f.txt.tmp"), "the user's own file");
+  EXPECT_EQ(readText(dir / "f.txt"), "new");
+  EXPECT_EQ(readText(dir / "f.txt.tmp"), "the user's own file");
   EXPECT_EQ(namesIn(dir.path()), (std::vector<std::string>{"f.txt", "f.txt.tmp"}));
 }
 
@@ -75,13 +75,13 @@ TEST(AtomicFile, NeverWritesThroughASymbolicLink) {
   fs::create_symlink(dir / "victim.txt", dir / "out.txt");
   expectContains(errorOf([&] { writeFileAtomically(dir / "out.txt", "x"); }),
                  {"output '" + (dir / "out.txt") + "' is a symbolic link", "expected a regular file"});
-  EXPECT_EQ(readAll(dir / "victim.txt"), "precious");
+  EXPECT_EQ(readText(dir / "victim.txt"), "precious");
   EXPECT_TRUE(fs::is_symlink(dir / "out.txt"));
   // A link at the old temporary name is ignored: the temporary has a fresh name (O_EXCL).
   fs::create_symlink(dir / "victim.txt", dir / "new.txt.tmp");
   writeFileAtomically(dir / "new.txt", "mine");
-  EXPECT_EQ(readAll(dir / "new.txt"), "mine");
-  EXPECT_EQ(readAll(dir / "victim.txt"), "precious");
+  EXPECT_EQ(readText(dir / "new.txt"), "mine");
+  EXPECT_EQ(readText(dir / "victim.txt"), "precious");
   EXPECT_TRUE(fs::is_symlink(dir / "new.txt.tmp"));
 }
 
@@ -142,10 +142,10 @@ TEST(AtomicFile, NothingAppearsBeforeCommit) {
   AtomicFile file(dir / "f.txt");
   file.stream() << "new";
   file.stream().flush();
-  EXPECT_EQ(readAll(dir / "f.txt"), "old");  // Readers still see the old file.
+  EXPECT_EQ(readText(dir / "f.txt"), "old");  // Readers still see the old file.
   EXPECT_TRUE(fs::exists(file.temporaryPath()));
   file.commit();
-  EXPECT_EQ(readAll(dir / "f.txt"), "new");
+  EXPECT_EQ(readText(dir / "f.txt"), "new");
   EXPECT_FALSE(fs::exists(file.temporaryPath()));
 }
 
@@ -158,7 +158,7 @@ TEST(AtomicFile, AbandonedWriteLeavesTheOldFileAndNoTemporary) {
     throw std::runtime_error("writer failed");
   } catch (const std::runtime_error&) {
   }
-  EXPECT_EQ(readAll(dir / "f.txt"), "old");
+  EXPECT_EQ(readText(dir / "f.txt"), "old");
   EXPECT_FALSE(fs::exists(dir / "f.txt.tmp"));
 }
 

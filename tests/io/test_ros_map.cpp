@@ -22,7 +22,7 @@ namespace {
 
 using test::errorOf;
 using test::expectContains;
-using test::readAll;
+using test::readText;
 using test::sharedPath;
 using test::TempDir;
 namespace fs = std::filesystem;
@@ -257,14 +257,14 @@ TEST(WriteRosMap, FilesAreMapSaverStyle) {
   map.origin_x = -1.5;
   map.origin_y = 2.0;
   writeRosMap(map, dir / "small");
-  const std::string pgm = readAll(dir / "small.pgm");
+  const std::string pgm = readText(dir / "small.pgm");
   const std::string header = "P5\n2 3\n255\n";
   ASSERT_EQ(pgm.size(), header.size() + 6);
   EXPECT_EQ(pgm.substr(0, header.size()), header);
   // Top row first: 0 occupied, 254 free; 205 and 100 unknown; 255 free, 10 occupied.
   const std::vector<std::uint8_t> pixels(pgm.begin() + static_cast<long>(header.size()), pgm.end());
   EXPECT_EQ(pixels, (std::vector<std::uint8_t>{0, 254, 205, 205, 254, 0}));
-  EXPECT_EQ(readAll(dir / "small.yaml"),
+  EXPECT_EQ(readText(dir / "small.yaml"),
             "image: \"small.pgm\"\nresolution: 0.025\norigin: [-1.5, 2, 0]\nnegate: 0\n"
             "occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n");
 }

@@ -24,10 +24,7 @@ TEST(RelativePose, ComposingTheRelativePoseGivesTheTarget) {
 // A tour of the room with drifting odometry: mapping at the tracked poses keeps them on the
 // truth, where the odometry strays.
 TEST(PoseTracker, TrackedPosesStayOnTheTruthWhileOdometryDrifts) {
-  test::Room room;
-  room.walls = Eigen::AlignedBox2d(Eigen::Vector2d(0.3, 0.4), Eigen::Vector2d(11.7, 8.3));
-  room.boxes.emplace_back(Eigen::Vector2d(3.0, 3.0), Eigen::Vector2d(4.2, 3.7));
-  room.boxes.emplace_back(Eigen::Vector2d(8.0, 5.5), Eigen::Vector2d(8.6, 7.9));
+  const test::Room room = test::officeRoom();
   GridConfig config;
   config.size = {12.0, 8.7};
   config.origin = {-0.021, -0.043};
@@ -69,10 +66,7 @@ TEST(PoseTracker, TrackedPosesStayOnTheTruthWhileOdometryDrifts) {
 // 28 degrees off; the rotation prior pulls the stalled scans' matches towards the stalled guess
 // by about a degree).
 TEST(PoseTracker, SurvivesOdometryThatStallsAndThenJumps) {
-  test::Room room;
-  room.walls = Eigen::AlignedBox2d(Eigen::Vector2d(0.3, 0.4), Eigen::Vector2d(11.7, 8.3));
-  room.boxes.emplace_back(Eigen::Vector2d(3.0, 3.0), Eigen::Vector2d(4.2, 3.7));
-  room.boxes.emplace_back(Eigen::Vector2d(8.0, 5.5), Eigen::Vector2d(8.6, 7.9));
+  const test::Room room = test::officeRoom();
   GridConfig config;
   config.size = {12.0, 8.7};
   config.resolution = 0.05;

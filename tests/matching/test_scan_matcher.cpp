@@ -15,11 +15,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegree = kPi / 180.0;
 
+// The tests' office with a third, small box.
 test::Room officeRoom() {
-  test::Room room;
-  room.walls = Eigen::AlignedBox2d(Eigen::Vector2d(0.3, 0.4), Eigen::Vector2d(11.7, 8.3));
-  room.boxes.emplace_back(Eigen::Vector2d(3.0, 3.0), Eigen::Vector2d(4.2, 3.7));
-  room.boxes.emplace_back(Eigen::Vector2d(8.0, 5.5), Eigen::Vector2d(8.6, 7.9));
+  test::Room room = test::officeRoom();
   room.boxes.emplace_back(Eigen::Vector2d(5.5, 1.2), Eigen::Vector2d(5.9, 2.0));
   return room;
 }

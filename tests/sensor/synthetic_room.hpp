@@ -72,4 +72,13 @@ struct Room {
   }
 };
 
+// The tests' office: an 11.4 m x 7.9 m room with two boxes, in a 12 m x 8.7 m map.
+inline Room officeRoom() {
+  Room room;
+  room.walls = Eigen::AlignedBox2d(Eigen::Vector2d(0.3, 0.4), Eigen::Vector2d(11.7, 8.3));
+  room.boxes.emplace_back(Eigen::Vector2d(3.0, 3.0), Eigen::Vector2d(4.2, 3.7));
+  room.boxes.emplace_back(Eigen::Vector2d(8.0, 5.5), Eigen::Vector2d(8.6, 7.9));
+  return room;
+}
+
 }  // namespace agm::test

@@ -11,13 +11,7 @@
 namespace agm {
 namespace {
 
-test::Room officeRoom() {
-  test::Room room;
-  room.walls = Eigen::AlignedBox2d(Eigen::Vector2d(0.3, 0.4), Eigen::Vector2d(11.7, 8.3));
-  room.boxes.emplace_back(Eigen::Vector2d(3.0, 3.0), Eigen::Vector2d(4.2, 3.7));
-  room.boxes.emplace_back(Eigen::Vector2d(8.0, 5.5), Eigen::Vector2d(8.6, 7.9));
-  return room;
-}
+using test::officeRoom;
 
 GridConfig roomConfig(double resolution) {
   GridConfig config;
