@@ -9,7 +9,7 @@ add_library(agm_bench_support STATIC
   map_runs.cpp)
 target_include_directories(agm_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(agm_bench_support PUBLIC agm_sensor agm_interop agm_sim ${OCTOMAP_LIBRARIES}
+target_link_libraries(agm_bench_support PUBLIC agm_mapping ${OCTOMAP_LIBRARIES}
                       PRIVATE agm_warnings)
 target_compile_definitions(agm_bench_support PUBLIC
   AGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AGM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

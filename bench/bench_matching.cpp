@@ -6,7 +6,7 @@
 #include "agm/core/uniform_grid.hpp"
 #include "agm/matching/scan_matcher.hpp"
 #include "agm/sensor/scan_inserter.hpp"
-#include "datasets.hpp"
+#include "map_runs.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -19,8 +19,7 @@ template <class Map>
 const Map& truthMap(const Dataset& data, double resolution) {
   static const Map map = [&] {
     Map built(data.config(resolution));
-    ScanInserter<BeamModel> inserter(BeamModel(), data.options);
-    for (const ScanRecord& record : data.records) (void)inserter.insertScan(built, record.true_pose, record.scan);
+    (void)insertAll(built, data);
     return built;
   }();
   return map;

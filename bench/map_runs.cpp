@@ -7,12 +7,12 @@
 namespace agm::bench {
 
 void insertAll(OctomapSlice& map, const Dataset& data) {
-  for (const ScanRecord& record : data.records) map.insertScan(record.true_pose, record.scan, data.options);
+  for (const ScanRecord& record : data.records) map.insertScan(record.true_pose, record.scan, data.insert);
 }
 
 void insertAll(TextbookGrid& map, const Dataset& data) {
   for (const ScanRecord& record : data.records) {
-    map.insertScan(record.true_pose, record.scan, data.options.no_return_free_length);
+    map.insertScan(record.true_pose, record.scan, data.insert.no_return_free_length);
   }
 }
 

@@ -4,7 +4,7 @@
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/map_agreement.hpp"
 #include "agm/core/uniform_grid.hpp"
-#include "agm/sensor/scan_inserter.hpp"
+#include "agm/mapping/insert_run.hpp"
 #include "datasets.hpp"
 #include "octomap_slice.hpp"
 #include "textbook_grid.hpp"
@@ -18,10 +18,7 @@ namespace agm::bench {
 // Inserts every record of 'data' (true poses) into 'map' with the beam model.
 template <class Map>
 InsertStats insertAll(Map& map, const Dataset& data) {
-  ScanInserter<BeamModel> inserter(BeamModel(), data.options);
-  InsertStats stats;
-  for (const ScanRecord& record : data.records) stats += inserter.insertScan(map, record.true_pose, record.scan);
-  return stats;
+  return mapping::insertAll(map, data.records, BeamModel(), data.insert);
 }
 void insertAll(OctomapSlice& map, const Dataset& data);
 void insertAll(TextbookGrid& map, const Dataset& data);

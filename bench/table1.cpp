@@ -6,7 +6,7 @@
 
 #include "agm/io/atomic_file.hpp"
 #include "agm/io/map_image.hpp"
-#include "agm/io/report.hpp"
+#include "agm/mapping/report.hpp"
 #include "map_runs.hpp"
 
 #include <algorithm>
@@ -34,9 +34,9 @@ double medianSeconds(int repeats, Build&& build) {
 }
 
 template <int N>
-agm::io::MapFigures treeRow(const std::string& label, const Dataset& data, const agm::GridConfig& config,
+agm::mapping::MapFigures treeRow(const std::string& label, const Dataset& data, const agm::GridConfig& config,
                             const agm::UniformGrid& uniform, int repeats) {
-  agm::io::MapFigures row;
+  agm::mapping::MapFigures row;
   row.label = label;
   row.build_seconds = medianSeconds(repeats, [&] {
     agm::AdaptiveGrid<N> map(config);
@@ -78,8 +78,8 @@ int run(int argc, char** argv) {
   const Dataset data = agm::bench::simulatedDataset(world);
   const agm::GridConfig config = data.config(resolution);
 
-  std::vector<agm::io::MapFigures> rows;
-  agm::io::MapFigures uniform_row;
+  std::vector<agm::mapping::MapFigures> rows;
+  agm::mapping::MapFigures uniform_row;
   uniform_row.label = "uniform grid";
   uniform_row.build_seconds = medianSeconds(repeats, [&] {
     agm::UniformGrid map(config);
@@ -93,7 +93,7 @@ int run(int argc, char** argv) {
   rows.push_back(treeRow<9>("adaptive N=9", data, config, uniform, repeats));
   rows.push_back(treeRow<4>("quadtree N=4", data, config, uniform, repeats));
 
-  agm::io::MapFigures octo_row;
+  agm::mapping::MapFigures octo_row;
   octo_row.label = "OctoMap slice";
   octo_row.build_seconds = medianSeconds(repeats, [&] {
     agm::bench::OctomapSlice map(config.resolution);
@@ -114,13 +114,13 @@ int run(int argc, char** argv) {
                 "Table 1: %s, %.0f x %.0f m, %.3f m cells, %zu scans, %zu beams, %.0f s simulated "
                 "(build time: median of %d; file: lossless .agm / raw float grid / OctoMap .bt)",
                 data.name.c_str(), data.size.x(), data.size.y(), config.resolution, data.records.size(), data.beams,
-                data.simulated_seconds, repeats);
-  std::cout << agm::io::formatTable1(title, rows);
+                data.seconds, repeats);
+  std::cout << agm::mapping::formatTable1(title, rows);
   if (!out_dir.empty()) {
     std::filesystem::create_directories(out_dir);
-    agm::io::writePng(agm::io::plotFigures(data.name + ", " + std::to_string(config.resolution).substr(0, 5) + " m", rows),
+    agm::io::writePng(agm::mapping::plotFigures(data.name + ", " + std::to_string(config.resolution).substr(0, 5) + " m", rows),
                       out_dir + "/table1.png");
-    agm::io::writeFileAtomically(out_dir + "/table1.txt", agm::io::formatTable1(title, rows));
+    agm::io::writeFileAtomically(out_dir + "/table1.txt", agm::mapping::formatTable1(title, rows));
   }
   return 0;
 }

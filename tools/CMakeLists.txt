@@ -17,7 +17,7 @@ add_library(agm_cli_lib STATIC
 # `agm --version` prints the project's version, from project(agm VERSION ...).
 target_compile_definitions(agm_cli_lib PRIVATE AGM_VERSION="${PROJECT_VERSION}")
 target_include_directories(agm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(agm_cli_lib PUBLIC agm_interop agm_sim agm_explore agm_matching CLI11::CLI11
+target_link_libraries(agm_cli_lib PUBLIC agm_mapping agm_explore CLI11::CLI11
                       PRIVATE agm_warnings)
 
 add_executable(agm_cli main.cpp)

@@ -74,15 +74,20 @@ void runExplore(const sim::World& world, const std::string& source, const std::s
   });
   bar.finish();
   map.compact();
-  prepareOutputDir(out_dir);
+  // One set: a failure leaves the folder's old files (or no folder), never half of them.
+  io::OutputFolder made(out_dir);
+  io::AtomicFileSet files;
   const std::filesystem::path dir(out_dir);
-  io::saveMap(map, (dir / "map.agm").string(), io::SaveMode::Lossless);
-  io::writePng(io::renderMap(map), (dir / "map.png").string());
+  const std::string map_png = (dir / "map.png").string(), cells_png = (dir / "map_cells.png").string();
+  files.write((dir / "map.agm").string(), io::encodeMap(map, io::SaveMode::Lossless));
+  files.write(map_png, io::encodePng(io::renderMap(map), map_png));
   io::RenderOptions cells;
   cells.draw_cells = true;
   cells.pixels_per_metre = std::max(40.0, 1.0 / resolution);
-  io::writePng(io::renderMap(map, cells), (dir / "map_cells.png").string());
-  io::writeFileAtomically((dir / "explore.json").string(), exploreJson(source, std::to_string(N), resolution, result));
+  files.write(cells_png, io::encodePng(io::renderMap(map, cells), cells_png));
+  files.write((dir / "explore.json").string(), exploreJson(source, std::to_string(N), resolution, result));
+  files.commit();
+  made.keep();
   out << world.name << ": " << (result.finished ? "explored" : "stopped at --max-time") << " in "
       << number(result.sim_time_s) << " s simulated (" << number(result.wall_time_s) << " s wall), coverage "
       << number(std::round(result.coverage * 10000.0) / 100.0) << "%, " << result.collisions
@@ -115,6 +120,9 @@ CommandRunner addExploreCommand(CLI::App& app) {
     std::error_code error;
     if (std::filesystem::exists(state->out_dir, error) && !std::filesystem::is_directory(state->out_dir, error)) {
       throw Error("output folder '" + state->out_dir + "' is a file, expected a folder");
+    }
+    for (const char* name : {"map.agm", "map.png", "map_cells.png", "explore.json"}) {
+      io::checkWritableOutput((std::filesystem::path(state->out_dir) / name).string(), {state->world});
     }
     const sim::World world = sim::loadWorld(state->world);
     if (state->tree == "4") {

@@ -28,11 +28,11 @@ CommandRunner addExportCommand(CLI::App& app) {
   output->require_option(1);
   return [state](const Streams& streams) {
     if (state->ros.empty()) {
-      requireOutputFile(state->octomap, {state->map});
+      io::checkWritableOutput(state->octomap, {state->map});
     } else {
-      requireOutputFile(state->ros);
-      requireOutputFile(state->ros + ".pgm", {state->map});
-      requireOutputFile(state->ros + ".yaml", {state->map});
+      io::checkWritableOutput(state->ros);
+      io::checkWritableOutput(state->ros + ".pgm", {state->map});
+      io::checkWritableOutput(state->ros + ".yaml", {state->map});
     }
     const io::AnyAdaptiveGrid any = io::loadMap(state->map);
     std::visit(

@@ -3,7 +3,7 @@
 
 #include "agm/io/agm_file.hpp"
 #include "agm/io/format.hpp"
-#include "agm/io/report.hpp"
+#include "agm/io/format.hpp"
 #include "agm/io/ros_export.hpp"
 #include "agm/io/ros_map.hpp"
 
@@ -25,9 +25,9 @@ CommandRunner addImportCommand(CLI::App& app) {
   command->add_option("--tree", state->tree, "9 or 4")->check(CLI::IsMember({"9", "4"}))->capture_default_str();
   command->add_flag("--ml", state->ml, "Save max-likelihood (classes only)");
   return [state](const Streams& streams) {
-    requireOutputFile(state->out, {state->yaml});
+    io::checkWritableOutput(state->out, {state->yaml});
     const io::RosMap ros = io::readRosMap(state->yaml);
-    requireOutputFile(state->out, {ros.image_path});  // Known once the YAML is read.
+    io::checkWritableOutput(state->out, {ros.image_path});  // Known once the YAML is read.
     auto run = [&](auto tree) {
       tree.compact();
       const io::SaveMode mode = state->ml ? io::SaveMode::MaxLikelihood : io::SaveMode::Lossless;

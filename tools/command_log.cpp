@@ -3,6 +3,7 @@
 #include "mapping_session.hpp"
 
 #include "agm/io/carmen_log.hpp"
+#include "agm/mapping/runs.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace agm::cli {
 
@@ -68,22 +70,8 @@ CommandRunner addLogCommand(CLI::App& app) {
     if (state->fov_degrees) options.fov = *state->fov_degrees * kDegree;
     if (state->angle_min_degrees) options.angle_min = *state->angle_min_degrees * kDegree;
     options.max_range = state->max_range;
-    const io::CarmenLog log = io::readCarmenLog(state->log, options);
-    MappingInput input;
-    input.source = state->log;
-    input.records = log.records;
+    io::CarmenLog log = io::readCarmenLog(state->log, options);
     for (const std::string& warning : log.warnings) streams.err << "agm: warning: " << warning << "\n";
-    // Only the sane timestamps count; NaN prints "duration unknown".
-    input.seconds = log.duration.value_or(std::numeric_limits<double>::quiet_NaN());
-    input.insert.no_return_free_length = -1.0;
-    // The map covers the poses plus what the laser sees around them.
-    Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = Eigen::Vector2d::Constant(-1e300);
-    for (const ScanRecord& record : log.records) {
-      lo = lo.cwiseMin(record.true_pose.position());
-      hi = hi.cwiseMax(record.true_pose.position());
-    }
-    input.origin = lo - Eigen::Vector2d::Constant(state->margin);
-    input.size = hi - lo + Eigen::Vector2d::Constant(2 * state->margin);
     std::size_t readings = 0;
     float shortest = std::numeric_limits<float>::infinity(), longest = 0.0f;
     for (const ScanRecord& record : log.records) {
@@ -107,27 +95,23 @@ CommandRunner addLogCommand(CLI::App& app) {
                 << "so they are mapped as returns (--max-range " << shortestNumber(longest)
                 << " would make them no-returns)\n";
     }
+    const std::string ceiling =
+        "agm: " + state->log + ": " + std::to_string(log.records.size()) + " scans, no-return ceiling " +
+        (state->max_range || log.detected_max_range ? shortestNumber(static_cast<float>(log.range_max)) + " m"
+                                                    : std::string("none")) +
+        (state->max_range            ? " (set)"
+         : log.detected_max_range ? " (detected)"
+                                  : " (none detected: every reading is a return)");
+    // The map covers the poses plus what the laser sees around them.
+    mapping::MappingRun run = mapping::logRun(std::move(log), state->log, mapping::BoxOf::Poses, state->margin);
     if (!state->reference.empty()) {
       const io::CarmenLog reference = io::readCarmenLog(state->reference, options);
-      // Each reference scan pairs with the first unpaired record whose readings are equal.
-      std::map<std::vector<float>, std::vector<std::size_t>> by_ranges;
-      for (std::size_t i = log.records.size(); i-- > 0;) by_ranges[log.records[i].scan.ranges].push_back(i);
-      for (const ScanRecord& record : reference.records) {
-        auto found = by_ranges.find(record.scan.ranges);
-        if (found == by_ranges.end() || found->second.empty()) continue;
-        input.reference.emplace_back(found->second.back(), record.true_pose);
-        found->second.pop_back();
-      }
-      input.reference_source = state->reference;
-      streams.out << "agm: " << state->reference << ": " << input.reference.size() << " of "
-                << reference.records.size() << " scans paired with the log's by identical ranges\n";
+      const std::size_t paired = mapping::pairReference(run, reference, state->reference);
+      streams.out << "agm: " << state->reference << ": " << paired << " of " << reference.records.size()
+                  << " scans paired with the log's by identical ranges\n";
     }
-    streams.out << "agm: " << state->log << ": " << log.records.size() << " scans, no-return ceiling "
-              << (state->max_range || log.detected_max_range ? shortestNumber(static_cast<float>(log.range_max)) + " m"
-                                                             : std::string("none"))
-              << (state->max_range ? " (set)" : log.detected_max_range ? " (detected)" : " (none detected: every reading is a return)")
-              << "\n";
-    runMapping(input, state->options, streams);
+    streams.out << ceiling << "\n";
+    runMapping(run, state->options, streams);
   };
 }
 

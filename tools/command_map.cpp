@@ -2,7 +2,7 @@
 #include "commands.hpp"
 #include "mapping_session.hpp"
 
-#include "agm/sim/simulator.hpp"
+#include "agm/mapping/runs.hpp"
 #include "agm/sim/world_file.hpp"
 
 #include <iostream>
@@ -33,23 +33,8 @@ CommandRunner addMapCommand(CLI::App& app) {
     if (state->odometry == "paper") world.odometry = sim::OdometryNoise::paper();
     if (state->odometry == "default") world.odometry = sim::OdometryNoise();
     if (state->odometry == "none") world.odometry = sim::OdometryNoise::none();
-    MappingInput input;
-    input.source = state->world;
-    input.origin = world.map.origin;
-    input.size = world.map.size;
-    input.robot_size = world.robot.diameter;
-    input.insert.no_return_free_length = world.lidar.range_max;
-    input.truth_known = true;
-    sim::Simulator simulator(world);
-    const sim::RunSummary summary = simulator.run([&](const ScanRecord& record) { input.records.push_back(record); });
-    input.seconds = summary.duration;
-    for (const sim::WaypointEvent& event : summary.events) {
-      if (event.kind == sim::WaypointEvent::Kind::Blocked) {
-        streams.err << "agm: warning: " << state->world << ": waypoint " << event.index
-                  << " was not reached (blocked)\n";
-      }
-    }
-    runMapping(input, state->options, streams);
+    // The scans are simulated as they are mapped: memory does not grow with the tour.
+    runMapping(mapping::simulatedRun(world, state->world), state->options, streams);
   };
 }
 

@@ -62,7 +62,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
   command->add_option("--scale", state->scale, "Pixels per metre (default: one pixel per finest cell)")
       ->check(finiteNumber(false));
   return [state](const Streams& /*streams: render prints nothing*/) {
-    requireOutputFile(state->out, {state->map});
+    io::checkWritableOutput(state->out, {state->map});
     const io::AnyAdaptiveGrid any = io::loadMap(state->map);
     std::visit(
         [&](const auto& grid) {

@@ -12,7 +12,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
-#include <initializer_list>
 #include <string>
 
 namespace agm::cli {
@@ -34,42 +33,19 @@ inline CLI::Validator finiteNumber(bool allow_zero) {
       allow_zero ? "NON-NEGATIVE" : "POSITIVE");
 }
 
-// Throws agm::Error when the output file 'path' names a folder (an existing one, or a path
-// ending in '/'), anything else that is not a regular file (a symbolic link, a device, a FIFO:
-// agm never writes through them), or the same file as one of 'inputs' (by
-// std::filesystem::equivalent, so other spellings and hard links count), before anything is
-// computed or written.
-inline void requireOutputFile(const std::string& path, std::initializer_list<std::string> inputs = {}) {
-  std::error_code error;
-  if ((!path.empty() && path.back() == '/') ||
-      (!std::filesystem::is_symlink(path, error) && std::filesystem::is_directory(path, error))) {
-    throw Error("output '" + path + "' is a folder, expected a file");
-  }
-  io::checkWritableOutput(path);
-  for (const std::string& input : inputs) {
-    if (!input.empty() && std::filesystem::equivalent(path, input, error) && !error) {
-      throw Error("output '" + path + "' is the input '" + input +
-                  "'; expected a different file, so that the input is not overwritten");
-    }
-  }
-}
-
-// Makes the folder 'dir' (and its parents) if it is missing. Throws agm::Error naming it when
-// it is a file, or when it cannot be made (no permission, a file further up).
-inline void prepareOutputDir(const std::string& dir) {
+// Makes the folder that holds the output file 'path' (and its parents) when it is missing.
+// Call it just before writing, so a run that fails earlier leaves nothing. Throws agm::Error
+// naming the folder when it is a file or cannot be made.
+inline void makeParentFolder(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (parent.empty()) return;
+  const std::string dir = parent.string();
   std::error_code error;
   if (std::filesystem::exists(dir, error) && !std::filesystem::is_directory(dir, error)) {
     throw Error("output folder '" + dir + "' is a file, expected a folder");
   }
   std::filesystem::create_directories(dir, error);
   if (error) throw Error("cannot make output folder '" + dir + "': " + error.message());
-}
-
-// Makes the folder that holds the output file 'path', as `agm map -o DIR` makes DIR (see
-// prepareOutputDir). Call it just before writing, so a run that fails earlier leaves nothing.
-inline void makeParentFolder(const std::string& path) {
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) prepareOutputDir(parent.string());
 }
 
 CommandRunner addMapCommand(CLI::App& app);

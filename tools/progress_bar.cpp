@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <string>
 
 namespace agm::cli {
 
@@ -13,7 +15,8 @@ ProgressBar::~ProgressBar() { finish(); }
 
 void ProgressBar::update(std::size_t done) {
   if (!enabled_ || finished_) return;
-  const int percent = static_cast<int>(100 * done / total_);
+  // 'total' may be a guess (a simulated tour's length): the bar stops at 100%.
+  const int percent = static_cast<int>(100 * std::min(done, total_) / total_);
   if (percent == last_percent_) return;
   last_percent_ = percent;
   const int width = 30, filled = width * percent / 100;

@@ -1,5 +1,5 @@
 # agm::interop: agm's maps to and from other tools' formats: ROS map_server maps (PGM/PNG +
-# YAML), pictures (PNG through OpenCV), OctoMap .bt files, and the Table 1 report and plots.
+# YAML), pictures (PNG through OpenCV), and OctoMap .bt files.
 # On agm::io, OpenCV, yaml-cpp and OctoMap.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
@@ -8,7 +8,6 @@ find_package(octomap REQUIRED)
 set(AGM_INTEROP_SOURCES
   map_image.cpp
   octomap_export.cpp
-  report.cpp
   ros_export.cpp
   ros_map.cpp
 )

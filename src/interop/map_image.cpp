@@ -207,7 +207,7 @@ cv::Mat renderSideBySide(const UniformGrid& uniform, const AdaptiveGrid<N>& tree
   return canvas;
 }
 
-void writePng(const cv::Mat& image, const std::string& path) {
+std::string encodePng(const cv::Mat& image, const std::string& path) {
   if (image.empty()) throw Error("writePng('" + path + "'): the image is empty");
   std::vector<std::uint8_t> png;
   bool encoded = false;
@@ -219,8 +219,10 @@ void writePng(const cv::Mat& image, const std::string& path) {
                 std::to_string(image.depth()) + " as PNG: " + e.what());
   }
   if (!encoded || png.empty()) throw Error("writePng('" + path + "'): PNG encoding failed");
-  writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  return std::string(png.begin(), png.end());
 }
+
+void writePng(const cv::Mat& image, const std::string& path) { writeFileAtomically(path, encodePng(image, path)); }
 
 #define AGM_INSTANTIATE(N)                                                                   \
   template cv::Mat renderMap<N>(const AdaptiveGrid<N>&, const RenderOptions&);               \

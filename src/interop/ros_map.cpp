@@ -478,8 +478,11 @@ void writeRosMap(const RosMap& map, const std::string& out_base) {
           exact(map.origin_yaw) + "]\n";
   yaml += "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n";
 
-  writeFileAtomically(pgm_path, pgm);
-  writeFileAtomically(out_base + ".yaml", yaml);
+  // Both or neither: a failure leaves the old pair, never a new image beside an old origin.
+  AtomicFileSet files;
+  files.write(pgm_path, pgm);
+  files.write(out_base + ".yaml", yaml);
+  files.commit();
 }
 
 }  // namespace agm::io

@@ -186,7 +186,20 @@ void syncFolder(const std::string& path) {
 
 }  // namespace
 
-void checkWritableOutput(const std::string& path) { refuseNonRegular(path); }
+void checkWritableOutput(const std::string& path, const std::vector<std::string>& inputs) {
+  std::error_code error;
+  if ((!path.empty() && path.back() == '/') ||
+      (!std::filesystem::is_symlink(path, error) && std::filesystem::is_directory(path, error))) {
+    throw Error("output '" + path + "' is a folder, expected a file");
+  }
+  refuseNonRegular(path);
+  for (const std::string& input : inputs) {
+    if (!input.empty() && std::filesystem::equivalent(path, input, error) && !error) {
+      throw Error("output '" + path + "' is the input '" + input +
+                  "'; expected a different file, so that the input is not overwritten");
+    }
+  }
+}
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   refuseNonRegular(path_);
@@ -221,7 +234,9 @@ void AtomicFile::discard() noexcept {
   slot_ = -1;
 }
 
-void AtomicFile::commit() {
+void AtomicFile::finish() {
+  if (finished_) return;
+  if (committed_ || fd_ < 0) throw Error("'" + path_ + "': the file was already committed or discarded");
   out_->flush();
   const bool written = static_cast<bool>(*out_) && !buffer_->failed();
   const int write_error = buffer_->error();
@@ -235,6 +250,11 @@ void AtomicFile::commit() {
                 "; expected the disk to accept all bytes");
   }
   (void)synced;  // A file system without fsync still got every byte.
+  finished_ = true;
+}
+
+void AtomicFile::commit() {
+  finish();
   try {
     refuseNonRegular(path_);  // Something may have been put there while we wrote.
   } catch (...) {
@@ -251,6 +271,53 @@ void AtomicFile::commit() {
   slot_ = -1;
   const std::filesystem::path folder = std::filesystem::path(path_).parent_path();
   syncFolder(folder.empty() ? std::string(".") : folder.string());
+}
+
+std::ostream& AtomicFileSet::add(const std::string& path) {
+  for (const auto& file : files_) {
+    if (file->path() == path) throw Error("output '" + path + "' is named twice in one set of outputs");
+  }
+  files_.push_back(std::make_unique<AtomicFile>(path));
+  return files_.back()->stream();
+}
+
+void AtomicFileSet::write(const std::string& path, std::string_view bytes) {
+  add(path).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+void AtomicFileSet::commit() {
+  // Every file on disk first; only then the renames, which do not fail in a folder we could
+  // create files in (short of the disk failing or someone racing us).
+  for (const auto& file : files_) file->finish();
+  for (const auto& file : files_) file->commit();
+  files_.clear();
+}
+
+OutputFolder::OutputFolder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
+    throw Error("output folder '" + dir + "' is a file, expected a folder");
+  }
+  // The folders that are missing, outermost first, so that they are removed innermost first.
+  fs::path at = fs::path(dir).lexically_normal();
+  if (!at.has_filename()) at = at.parent_path();  // "out/" is the folder "out".
+  for (; !at.empty() && !fs::exists(at, error); at = at.parent_path()) {
+    made_.insert(made_.begin(), at.string());
+    if (at == at.parent_path()) break;
+  }
+  fs::create_directories(dir, error);
+  if (error) {
+    made_.clear();
+    throw Error("cannot make output folder '" + dir + "': " + error.message());
+  }
+}
+
+OutputFolder::~OutputFolder() {
+  std::error_code ignored;
+  for (auto made = made_.rbegin(); made != made_.rend(); ++made) {
+    std::filesystem::remove(*made, ignored);  // Only if empty: remove() never removes content.
+  }
 }
 
 void writeFileAtomically(const std::string& path, std::string_view bytes) {

@@ -8,7 +8,7 @@
 #include "agm/core/uniform_grid.hpp"
 #include "agm/io/agm_file.hpp"
 #include "agm/io/carmen_log.hpp"
-#include "agm/io/report.hpp"
+#include "agm/io/format.hpp"
 #include "agm/io/ros_export.hpp"
 #include "agm/io/ros_map.hpp"
 #include "agm/sensor/beam_model.hpp"

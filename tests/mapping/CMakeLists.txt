@@ -1,2 +1,3 @@
-# agm::mapping: the layer for a mapping run (so far the kinds of map it builds).
-agm_add_test(test_mapping SOURCES test_map_kind.cpp LIBS agm_core LABELS mapping)
+# agm::mapping: the pipeline (runs, the maps built in one pass, Table 1, the output folder).
+agm_add_test(test_mapping SOURCES test_map_kind.cpp test_report.cpp
+  LIBS agm_mapping LABELS mapping)

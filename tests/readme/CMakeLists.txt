@@ -30,7 +30,7 @@ set_tests_properties(readme_planning_example PROPERTIES PASS_REGULAR_EXPRESSION 
 # command (slow: it maps the whole office50 tour, about a minute).
 if(TARGET agm_cli AND TARGET agm_io)
   add_executable(test_readme_table1 test_readme_table1.cpp)
-  target_link_libraries(test_readme_table1 PRIVATE agm_interop agm_warnings GTest::gtest_main)
+  target_link_libraries(test_readme_table1 PRIVATE agm_mapping agm_warnings GTest::gtest_main)
   target_include_directories(test_readme_table1 PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/tests/cli)
   target_compile_definitions(test_readme_table1 PRIVATE AGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_definitions(test_readme_table1 PRIVATE AGM_CLI_PATH="$<TARGET_FILE:agm_cli>")

@@ -1,13 +1,13 @@
 // The README's Table 1 block is what `agm map worlds/office50.yaml --compare` prints: no figure
 // in it is typed by hand. scripts/readme_table1.sh writes the block and docs/office50_summary.json
 // from one run (scripts/demo.sh calls it).
-//  - ReadmeTable1.IsTheTableOfTheRecordedRun (fast): the block is exactly io::formatTable1 of
+//  - ReadmeTable1.IsTheTableOfTheRecordedRun (fast): the block is exactly mapping::formatTable1 of
 //    the figures recorded in docs/office50_summary.json, so a hand edit, a stale block or a
 //    change of the table's format fails.
 //  - ReadmeTable1.RecordedFiguresAreWhatTheCommandMeasures (slow, label 'slow'): runs the
 //    command and checks every figure that does not depend on the machine (bytes, nodes,
 //    leaves, depth, agreement, scans, beams) against the recorded ones; build times vary.
-#include "agm/io/report.hpp"
+#include "agm/mapping/report.hpp"
 
 #include <gtest/gtest.h>
 
@@ -44,10 +44,10 @@ std::string readmeBlock() {
 }
 
 // The rows of a summary.json's "maps", in the order the command wrote them.
-std::vector<io::MapFigures> rowsOf(const test::Json& summary) {
-  std::vector<io::MapFigures> rows;
+std::vector<mapping::MapFigures> rowsOf(const test::Json& summary) {
+  std::vector<mapping::MapFigures> rows;
   for (const auto& [label, map] : summary["maps"].members) {
-    io::MapFigures row;
+    mapping::MapFigures row;
     row.label = map["label"].text;
     row.memory_bytes = map["memory_bytes"].count();
     if (map.has("file_bytes")) row.file_bytes = map["file_bytes"].count();
@@ -67,7 +67,7 @@ TEST(ReadmeTable1, IsTheTableOfTheRecordedRun) {
   EXPECT_EQ(summary["source"].text, "worlds/office50.yaml");
   EXPECT_EQ(summary["tree"].text, "9");
   EXPECT_EQ(summary["maps"].members.size(), 3u);  // --compare: the flat grid and both trees.
-  EXPECT_EQ(readmeBlock(), io::formatTable1(io::kCliTable1Title, rowsOf(summary)))
+  EXPECT_EQ(readmeBlock(), mapping::formatTable1(mapping::kCliTable1Title, rowsOf(summary)))
       << "run `bash scripts/readme_table1.sh OUT` after `agm map worlds/office50.yaml --compare -o OUT`";
 }
 
@@ -82,7 +82,7 @@ TEST(ReadmeTable1, RecordedFiguresAreWhatTheCommandMeasures) {
   const test::Json run = readJson(out / "summary.json"), recorded = readJson(kRecorded);
   for (const char* key : {"source", "tree", "model", "pose"}) EXPECT_EQ(run[key].text, recorded[key].text) << key;
   for (const char* key : {"scans", "beams", "resolution_m"}) EXPECT_EQ(run[key].number, recorded[key].number) << key;
-  const std::vector<io::MapFigures> now = rowsOf(run), then = rowsOf(recorded);
+  const std::vector<mapping::MapFigures> now = rowsOf(run), then = rowsOf(recorded);
   ASSERT_EQ(now.size(), then.size());
   for (std::size_t i = 0; i < now.size(); ++i) {
     SCOPED_TRACE(now[i].label);

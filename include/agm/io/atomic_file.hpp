@@ -17,6 +17,7 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace agm::io {
 
@@ -46,6 +47,11 @@ class AtomicFile {
   // file, or the rename fails; the temporary is removed in that case. At most once.
   void commit();
 
+  // The first half of commit(): flushes the temporary, syncs it to disk and closes it, throwing
+  // (and removing it) as commit() does when a write failed; commit() then only renames. For
+  // sets of files (AtomicFileSet) that are all on disk before any is renamed.
+  void finish();
+
  private:
   void discard() noexcept;
 
@@ -56,13 +62,48 @@ class AtomicFile {
   std::unique_ptr<detail::FdStreamBuf> buffer_;
   std::unique_ptr<std::ostream> out_;
   bool committed_ = false;
+  bool finished_ = false;
+};
+
+// Several files that belong together (a map and its pictures and summary), written so that a
+// failure before commit() leaves the old set, or nothing, and no temporary. Each file is an
+// AtomicFile; commit() syncs every one to disk before it renames any.
+class AtomicFileSet {
+ public:
+  // A new member of the set; throws as AtomicFile does (refusing what is not a regular file,
+  // naming the folder when it is not writable) and when 'path' is already in the set.
+  std::ostream& add(const std::string& path);
+  void write(const std::string& path, std::string_view bytes);
+  // Puts every file in place. Throws agm::Error naming the file that failed.
+  void commit();
+
+ private:
+  std::vector<std::unique_ptr<AtomicFile>> files_;
+};
+
+// The folder a command writes its outputs in, made with its parents when missing; the folders
+// it made are removed again (each only if empty) when it is destroyed, unless keep() was called,
+// so that a command that fails leaves no empty folder behind. Throws agm::Error naming 'dir' when
+// it is a file or cannot be made.
+class OutputFolder {
+ public:
+  explicit OutputFolder(const std::string& dir);
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+  void keep() { made_.clear(); }
+
+ private:
+  std::vector<std::string> made_;  // Outermost first.
 };
 
 // Writes 'bytes' to 'path' atomically (see AtomicFile). Throws agm::Error on failure.
 void writeFileAtomically(const std::string& path, std::string_view bytes);
 
 // Throws agm::Error when 'path' exists and is not a regular file (a link, a device, a FIFO, a
-// folder): what AtomicFile refuses, for checking every output before work starts.
-void checkWritableOutput(const std::string& path);
+// folder) or ends in '/' (what AtomicFile refuses), or is the same file as one of 'inputs' (by
+// std::filesystem::equivalent: other spellings and hard links count), for checking every
+// output before work starts.
+void checkWritableOutput(const std::string& path, const std::vector<std::string>& inputs = {});
 
 }  // namespace agm::io

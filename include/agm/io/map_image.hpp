@@ -61,5 +61,8 @@ template <int N>
 // renamed into place). Throws agm::Error for an empty image, one PNG cannot hold, or a file
 // that cannot be written.
 void writePng(const cv::Mat& image, const std::string& path);
+// The PNG bytes writePng writes, for a file written some other way (one of an AtomicFileSet);
+// errors name 'path'.
+[[nodiscard]] std::string encodePng(const cv::Mat& image, const std::string& path);
 
 }  // namespace agm::io

@@ -1,6 +1,6 @@
-// Tests for agm/io/report.hpp: Table 1's units and ratios on rows whose figures are chosen so
+// Tests for agm/mapping/report.hpp: Table 1's units and ratios on rows whose figures are chosen so
 // that every ratio is worked out by hand.
-#include "agm/io/report.hpp"
+#include "agm/mapping/report.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace agm::io {
+namespace agm::mapping {
 namespace {
 
 std::vector<std::string> linesOf(const std::string& text) {
@@ -53,4 +53,4 @@ TEST(Table1, SiUnitsAndRatiosBothWays) {
 }
 
 }  // namespace
-}  // namespace agm::io
+}  // namespace agm::mapping

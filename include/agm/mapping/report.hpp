@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace agm::io {
+namespace agm::mapping {
 
 // The paper's Table 1: a 50 m x 50 m simulated office.
 struct PaperTable1 {
@@ -66,4 +66,4 @@ class JsonWriter {
   std::vector<bool> first_;  // Per open object: no field written yet.
 };
 
-}  // namespace agm::io
+}  // namespace agm::mapping

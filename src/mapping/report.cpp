@@ -1,4 +1,4 @@
-#include "agm/io/report.hpp"
+#include "agm/mapping/report.hpp"
 
 #include "agm/core/error.hpp"
 
@@ -9,7 +9,10 @@
 #include <cstdio>
 #include <sstream>
 
-namespace agm::io {
+namespace agm::mapping {
+using io::formatBytes;
+using io::formatFixed;
+using io::formatSizeRatio;
 namespace {
 
 // 'millions' of bytes as a byte count, for the paper's figures given in MB.
@@ -172,4 +175,4 @@ JsonWriter& JsonWriter::field(const std::string& name, const MapFigures& figures
   return end();
 }
 
-}  // namespace agm::io
+}  // namespace agm::mapping

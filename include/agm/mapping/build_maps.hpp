@@ -1,0 +1,90 @@
+#pragma once
+// The mapping pipeline: the maps a request asks for, built from one pass over a run's scans
+// (each scan goes into every map, then is dropped, so a simulated run is never held), with the
+// figures Table 1 reports and the poses' errors where a truth or a reference is known.
+
+#include "agm/core/adaptive_grid.hpp"
+#include "agm/core/grid_config.hpp"
+#include "agm/core/uniform_grid.hpp"
+#include "agm/mapping/insert_run.hpp"
+#include "agm/mapping/map_kind.hpp"
+#include "agm/mapping/mapping_run.hpp"
+#include "agm/mapping/report.hpp"
+#include "agm/matching/trajectory_alignment.hpp"
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace agm::mapping {
+
+// The inverse sensor model scans are inserted with.
+enum class SensorModelKind {
+  Beam,   // Log-odds beam model (BeamModel), agm's default.
+  Paper,  // The paper's section 3.4 model (PaperModel).
+};
+[[nodiscard]] constexpr std::string_view sensorModelName(SensorModelKind model) {
+  return model == SensorModelKind::Paper ? "paper" : "beam";
+}
+
+// What to build.
+struct MapRequest {
+  MapKind kind = MapKind::Tree9;  // The map reported, saved and drawn.
+  bool compare = false;           // Also build every other kind from the same scans (Table 1).
+  SensorModelKind model = SensorModelKind::Beam;
+  double resolution = 0.05;       // Finest cell, metres; ignored with robot_size_rule.
+  bool robot_size_rule = false;   // The paper's rule: cells stop at half the robot's size.
+  PoseSource pose = PoseSource::Truth;
+  std::optional<double> no_return_free_length;  // Overrides the run's InsertOptions when set.
+};
+
+// Root-mean-square errors of the mapping poses against the true ones.
+struct PoseError {
+  double position_m = 0.0;
+  double heading_deg = 0.0;
+};
+
+struct BuiltMaps {
+  GridConfig config;
+  InsertOptions insert;
+  // The kinds built: the requested one, and with compare every one.
+  std::optional<UniformGrid> uniform;
+  std::optional<AdaptiveGrid<9>> tree9;
+  std::optional<AdaptiveGrid<4>> tree4;
+  std::vector<MapFigures> rows;  // Table 1's rows, in kMapKinds order; trees compacted.
+  std::size_t chosen_row = 0;    // The requested kind's row.
+  InsertStats stats;             // The requested map's.
+  std::size_t scans = 0;
+  std::size_t beams = 0;         // Readings in all scans.
+  RunEnd end;                    // Seconds of data and the run's warnings.
+  std::optional<PoseError> pose_error;     // When the run's truth is known.
+  // The requested map's agreement with a flat grid built from the true poses: when the truth
+  // is known and the map was built from other poses.
+  std::optional<double> truth_agreement;
+  // The mapping poses and the odometry against the run's reference, after one rigid alignment.
+  std::optional<AlignedError> against_reference, odometry_against_reference;
+
+  [[nodiscard]] const MapFigures& chosen() const { return rows.at(chosen_row); }
+};
+
+// Called as the scans go in: 'done' records so far, of about 'expected' (0: unknown).
+using MappingProgress = std::function<void(std::size_t done, std::size_t expected)>;
+// The requested map's pose for each record, in order, as it was inserted.
+using PoseSink = std::function<void(std::size_t index, const ScanRecord& record, const Pose2D& pose)>;
+
+// The config of the requested map: the run's extent and robot, the request's cells. Throws
+// agm::Error (GridConfig::validate) when that map cannot be made.
+[[nodiscard]] GridConfig mapConfig(const MappingRun& run, const MapRequest& request);
+
+// Builds the requested maps from one pass over 'run's scans. Throws agm::Error when the config
+// is invalid or the run has no scans (as a log without laser lines has), and what producing the
+// scans throws.
+[[nodiscard]] BuiltMaps buildMaps(const MappingRun& run, const MapRequest& request,
+                                  const MappingProgress& progress = {}, const PoseSink& on_pose = {});
+
+// A tree holding exactly the flat grid's values (a uniform run still saves a .agm file).
+[[nodiscard]] AdaptiveGrid<9> treeOf(const UniformGrid& grid);
+
+}  // namespace agm::mapping

@@ -1,0 +1,81 @@
+#pragma once
+// Feeding a run's scans into one map: the pose each scan is inserted at (the truth, the
+// odometry, or the odometry corrected by scan-to-map matching), the insertion, and its time and
+// statistics. The one loop the CLI, the benchmarks and the tests map with.
+
+#include "agm/matching/pose_tracker.hpp"
+#include "agm/sensor/beam_model.hpp"
+#include "agm/sensor/laser_scan.hpp"
+#include "agm/sensor/scan_inserter.hpp"
+
+#include <chrono>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace agm::mapping {
+
+// Which of a record's poses a scan is inserted at.
+enum class PoseSource {
+  Truth,     // ScanRecord::true_pose: ground truth (simulation) or the log's corrected pose.
+  Odometry,  // ScanRecord::odometry_pose: dead reckoning.
+  Matched,   // The odometry increment from the last tracked pose, then matched to the map.
+};
+
+[[nodiscard]] constexpr std::string_view poseSourceName(PoseSource source) {
+  switch (source) {
+    case PoseSource::Odometry: return "odometry";
+    case PoseSource::Matched: return "matched";
+    case PoseSource::Truth: break;
+  }
+  return "truth";
+}
+[[nodiscard]] constexpr std::optional<PoseSource> parsePoseSource(std::string_view name) {
+  for (const PoseSource source : {PoseSource::Truth, PoseSource::Odometry, PoseSource::Matched}) {
+    if (poseSourceName(source) == name) return source;
+  }
+  return std::nullopt;
+}
+
+// Inserts records into one map, one at a time, timing the insertion (and with Matched, the
+// matching) alone.
+template <class Map, class Model = BeamModel>
+class RunInserter {
+ public:
+  RunInserter(Map& map, const Model& model = Model(), InsertOptions insert = InsertOptions(),
+              PoseSource pose = PoseSource::Truth)
+      : map_(map), inserter_(model, insert), pose_(pose) {}
+
+  // Inserts 'record' and returns the pose it was inserted at.
+  Pose2D insert(const ScanRecord& record) {
+    const auto start = std::chrono::steady_clock::now();
+    const Pose2D pose = pose_ == PoseSource::Matched    ? tracker_.track(map_, record.scan, record.odometry_pose)
+                        : pose_ == PoseSource::Odometry ? record.odometry_pose
+                                                        : record.true_pose;
+    stats_ += inserter_.insertScan(map_, pose, record.scan);
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return pose;
+  }
+
+  [[nodiscard]] const InsertStats& stats() const { return stats_; }
+  [[nodiscard]] double seconds() const { return seconds_; }
+
+ private:
+  Map& map_;
+  ScanInserter<Model> inserter_;
+  PoseSource pose_;
+  PoseTracker tracker_;
+  InsertStats stats_;
+  double seconds_ = 0.0;
+};
+
+// Inserts every record into 'map' at the 'pose' poses; returns the statistics.
+template <class Map, class Model = BeamModel>
+InsertStats insertAll(Map& map, const std::vector<ScanRecord>& records, const Model& model = Model(),
+                      InsertOptions insert = InsertOptions(), PoseSource pose = PoseSource::Truth) {
+  RunInserter<Map, Model> inserter(map, model, insert, pose);
+  for (const ScanRecord& record : records) (void)inserter.insert(record);
+  return inserter.stats();
+}
+
+}  // namespace agm::mapping

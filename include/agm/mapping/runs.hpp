@@ -1,0 +1,31 @@
+#pragma once
+// Where runs come from: a simulated world (scans produced while the simulator runs, so memory
+// does not grow with the tour) and a CARMEN log (scans held: the file is in memory anyway).
+
+#include "agm/io/carmen_log.hpp"
+#include "agm/mapping/mapping_run.hpp"
+#include "agm/sim/world.hpp"
+
+#include <cstddef>
+#include <string>
+
+namespace agm::mapping {
+
+// The simulation of 'world' as a run named 'source': the world's extent and robot, true poses
+// known, no-return readings cleared as free space to the lidar's range_max (the simulated lidar
+// has no false no-returns). Every forEachRecord() simulates the tour again from the start (the
+// same scans: the simulator is deterministic); its RunEnd has the simulated seconds and a
+// warning for each waypoint that was not reached. Throws agm::Error as sim::Simulator does.
+[[nodiscard]] MappingRun simulatedRun(const sim::World& world, const std::string& source);
+
+// 'log' as a run named 'source': its records held, no-returns skipped (clearing along a
+// sensor's false no-returns erases walls other scans see), the extent the 'box' of its records
+// plus 'margin' metres, and the seconds of its sane timestamps (NaN when they stand still).
+[[nodiscard]] MappingRun logRun(io::CarmenLog log, const std::string& source, BoxOf box, double margin);
+
+// Pairs each record of 'reference' (a corrected log of the same run) with the first unpaired
+// record of 'run' whose readings are identical, and keeps its pose as the reference for that
+// record (MappingRun::reference). Returns how many were paired.
+std::size_t pairReference(MappingRun& run, const io::CarmenLog& reference, const std::string& source);
+
+}  // namespace agm::mapping

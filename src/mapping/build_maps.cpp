@@ -1,0 +1,170 @@
+#include "agm/mapping/build_maps.hpp"
+
+#include "agm/core/error.hpp"
+#include "agm/core/map_agreement.hpp"
+#include "agm/io/agm_file.hpp"
+#include "agm/sensor/beam_model.hpp"
+#include "agm/sensor/paper_model.hpp"
+
+#include <cmath>
+#include <string>
+#include <unordered_map>
+
+namespace agm::mapping {
+namespace {
+
+constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
+
+template <int N>
+MapFigures treeFigures(MapKind kind, AdaptiveGrid<N>& tree, double seconds) {
+  tree.compact();
+  MapFigures row;
+  row.label = std::string(mapKindLabel(kind));
+  row.memory_bytes = tree.memoryBytes();
+  row.file_bytes = io::serializedSize(tree, io::SaveMode::Lossless);
+  row.ml_file_bytes = io::serializedSize(tree, io::SaveMode::MaxLikelihood);
+  row.nodes = tree.nodeCount();
+  row.leaves = tree.leafCount();
+  row.depth = tree.depth();
+  row.build_seconds = seconds;
+  return row;
+}
+
+// One pass: every scan into each requested map (in Table 1's order), and into a flat grid at
+// the true poses when the requested map is built from others and the truth is known.
+template <class Model>
+void build(const MappingRun& run, const MapRequest& request, const Model& model, BuiltMaps& maps,
+           const MappingProgress& progress, const PoseSink& on_pose) {
+  auto wanted = [&](MapKind kind) { return kind == request.kind || request.compare; };
+  if (wanted(MapKind::Uniform)) maps.uniform.emplace(maps.config);
+  if (wanted(MapKind::Tree9)) maps.tree9.emplace(maps.config);
+  if (wanted(MapKind::Tree4)) maps.tree4.emplace(maps.config);
+  std::optional<UniformGrid> truth_map;
+  if (run.truth_known && request.pose != PoseSource::Truth) truth_map.emplace(maps.config);
+
+  std::optional<RunInserter<UniformGrid, Model>> uniform, truth;
+  std::optional<RunInserter<AdaptiveGrid<9>, Model>> tree9;
+  std::optional<RunInserter<AdaptiveGrid<4>, Model>> tree4;
+  if (maps.uniform) uniform.emplace(*maps.uniform, model, maps.insert, request.pose);
+  if (maps.tree9) tree9.emplace(*maps.tree9, model, maps.insert, request.pose);
+  if (maps.tree4) tree4.emplace(*maps.tree4, model, maps.insert, request.pose);
+  if (truth_map) truth.emplace(*truth_map, model, maps.insert, PoseSource::Truth);
+
+  // Where each reference pose's record is, so only those records' poses are kept.
+  std::unordered_map<std::size_t, std::size_t> reference_slot;
+  for (std::size_t i = 0; i < run.reference.size(); ++i) reference_slot.emplace(run.reference[i].first, i);
+  std::vector<Pose2D> mapped(run.reference.size()), odometry(run.reference.size());
+  std::vector<bool> seen(run.reference.size(), false);
+  double position_sq = 0.0, heading_sq = 0.0;
+
+  maps.end = run.forEachRecord([&](const ScanRecord& record) {
+    std::optional<Pose2D> pose;
+    auto insert = [&](auto& inserter, MapKind kind) {
+      if (!inserter) return;
+      const Pose2D used = inserter->insert(record);
+      if (kind == request.kind) pose = used;
+    };
+    insert(uniform, MapKind::Uniform);
+    insert(tree9, MapKind::Tree9);
+    insert(tree4, MapKind::Tree4);
+    if (truth) (void)truth->insert(record);
+    maps.beams += record.scan.size();
+    const std::size_t index = maps.scans++;
+    if (run.truth_known) {
+      position_sq += (pose->position() - record.true_pose.position()).squaredNorm();
+      heading_sq += std::pow(Pose2D::normalizeAngle(pose->theta - record.true_pose.theta), 2);
+    }
+    if (const auto slot = reference_slot.find(index); slot != reference_slot.end()) {
+      mapped[slot->second] = *pose;
+      odometry[slot->second] = record.odometry_pose;
+      seen[slot->second] = true;
+    }
+    if (on_pose) on_pose(index, record, *pose);
+    if (progress) progress(maps.scans, run.produce ? run.expected_records : run.records.size());
+  });
+  if (maps.scans == 0) throw Error(run.source + ": no scans to map");
+
+  // Table 1's rows; the trees' agreement with the flat grid when it was built too.
+  if (uniform) {
+    MapFigures row;
+    row.label = std::string(mapKindLabel(MapKind::Uniform));
+    row.build_seconds = uniform->seconds();
+    row.memory_bytes = maps.uniform->memoryBytes();
+    row.file_bytes = io::serializedSize(*maps.uniform);
+    if (request.kind == MapKind::Uniform) {
+      maps.stats = uniform->stats();
+      maps.chosen_row = maps.rows.size();
+    }
+    maps.rows.push_back(row);
+  }
+  auto tree_row = [&](MapKind kind, auto& tree, const auto& inserter) {
+    if (!tree) return;
+    if (kind == request.kind) {
+      maps.stats = inserter->stats();
+      maps.chosen_row = maps.rows.size();
+    }
+    maps.rows.push_back(treeFigures(kind, *tree, inserter->seconds()));
+    if (maps.uniform) maps.rows.back().agreement = agreementWithMap(*maps.uniform, *tree);
+  };
+  tree_row(MapKind::Tree9, maps.tree9, tree9);
+  tree_row(MapKind::Tree4, maps.tree4, tree4);
+
+  if (run.truth_known) {
+    const double n = static_cast<double>(maps.scans);
+    maps.pose_error = PoseError{std::sqrt(position_sq / n), std::sqrt(heading_sq / n) * kDegreesPerRadian};
+  }
+  if (truth_map) {
+    switch (request.kind) {
+      case MapKind::Tree9: maps.truth_agreement = agreementWithMap(*truth_map, *maps.tree9); break;
+      case MapKind::Tree4: maps.truth_agreement = agreementWithMap(*truth_map, *maps.tree4); break;
+      case MapKind::Uniform: maps.truth_agreement = agreementWithMap(*truth_map, *maps.uniform); break;
+    }
+  }
+  if (!run.reference.empty()) {
+    std::vector<Pose2D> estimate, odometry_estimate, reference;
+    for (std::size_t i = 0; i < run.reference.size(); ++i) {
+      if (!seen[i]) continue;  // A reference index past the run's records.
+      estimate.push_back(mapped[i]);
+      odometry_estimate.push_back(odometry[i]);
+      reference.push_back(run.reference[i].second);
+    }
+    if (!reference.empty()) {
+      maps.against_reference = alignedError(estimate, reference);
+      maps.odometry_against_reference = alignedError(odometry_estimate, reference);
+    }
+  }
+}
+
+}  // namespace
+
+GridConfig mapConfig(const MappingRun& run, const MapRequest& request) {
+  if (!run.produce && run.records.empty()) throw Error(run.source + ": no scans to map");
+  GridConfig config = run.config(request.robot_size_rule ? 0.0 : request.resolution, splitSide(request.kind));
+  config.validate();
+  return config;
+}
+
+BuiltMaps buildMaps(const MappingRun& run, const MapRequest& request, const MappingProgress& progress,
+                    const PoseSink& on_pose) {
+  BuiltMaps maps;
+  maps.config = mapConfig(run, request);
+  maps.insert = run.insert;
+  if (request.no_return_free_length) maps.insert.no_return_free_length = *request.no_return_free_length;
+  if (request.model == SensorModelKind::Paper) {
+    build(run, request, PaperModel(), maps, progress, on_pose);
+  } else {
+    build(run, request, BeamModel(), maps, progress, on_pose);
+  }
+  return maps;
+}
+
+AdaptiveGrid<9> treeOf(const UniformGrid& grid) {
+  AdaptiveGrid<9> tree(grid.config());
+  grid.forEachCell([&](CellKey key, LogOdds value) {
+    if (!value.isUnknown()) tree.set(key, value);
+  });
+  tree.compact();
+  return tree;
+}
+
+}  // namespace agm::mapping
