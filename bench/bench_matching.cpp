@@ -3,6 +3,7 @@
 // once from the true poses; the timing covers matchScan alone (window read, pyramid, branch and
 // bound, refinement). The target: at most 10 ms a scan on one core.
 #include "agm/core/adaptive_grid.hpp"
+#include "agm/core/angle.hpp"
 #include "agm/core/uniform_grid.hpp"
 #include "agm/matching/scan_matcher.hpp"
 #include "agm/sensor/scan_inserter.hpp"
@@ -29,14 +30,13 @@ template <class Map>
 void matchScans(benchmark::State& state, const char* name, double resolution) {
   const Dataset& data = dataset(name);
   const Map& map = truthMap<Map>(data, resolution);
-  constexpr double kDegree = 3.14159265358979323846 / 180.0;
   std::size_t i = 0, candidates = 0, points = 0, scans = 0;
   double error_sq = 0.0;
   for (auto _ : state) {
     const ScanRecord& record = data.records[i];
     i = (i + 7) % data.records.size();
     const Pose2D& truth = record.true_pose;
-    const Pose2D guess{truth.x + 0.1, truth.y - 0.08, truth.theta + 3.0 * kDegree};
+    const Pose2D guess{truth.x + 0.1, truth.y - 0.08, truth.theta + radians(3.0)};
     const MatchResult result = matchScan(map, record.scan, guess);
     benchmark::DoNotOptimize(result.pose);
     candidates += result.candidates;

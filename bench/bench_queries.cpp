@@ -1,6 +1,7 @@
 // Queries on the built maps: random point look-ups, a scan's worth of nearby points through
 // the tree's accessor, and castRay.
 #include "map_runs.hpp"
+#include "agm/core/angle.hpp"
 
 #include "agm/sensor/cast_ray.hpp"
 
@@ -70,7 +71,7 @@ void accessorLookups(benchmark::State& state, const AdaptiveGrid<N>& map,
 template <class Map>
 void castRays(benchmark::State& state, const Map& map, const Dataset& data) {
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> rays;
   for (std::size_t r = 0; r < data.records.size() && rays.size() < 4096; r += 1 + data.records.size() / 64) {
     for (int i = 0; i < 64; ++i) {

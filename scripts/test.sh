@@ -9,6 +9,10 @@
 #      and 'package' (a consumer project built without the sanitizers);
 #   3. runs each fuzz target of that build for a few seconds (scripts/fuzz.sh runs them longer).
 # Exits non-zero on any failure. `--quick` runs step 1 only, without the tests labelled 'slow'.
+# Both builds are unity builds (AGM_UNITY_BUILD, the default) and register each test binary
+# with ctest once (or in a few shards) rather than once a case (AGM_TEST_EACH_CASE=OFF), so its
+# cases share what the binary makes once and ~360 processes do not each load OpenCV; a failing
+# binary prints its failing cases.
 #
 # Environment: AGM_JOBS (default 2); AGM_BUILD_DIR, AGM_ASAN_BUILD_DIR (default build,
 # build-asan); AGM_FUZZ_SMOKE_SECONDS (default 3, 0 skips step 3).
@@ -28,7 +32,7 @@ echo "agm: [1/3] Release build and the whole suite"
 # -O2, not CMake's -O3 for Release: the suite checks results, not speed (bench/ measures with
 # the default flags), and -O3 compiles slower here (tests/cli/test_cli.cpp: 30.4 s against 25.8 s).
 cmake -S . -B "$build" $(agm_generator_args "$build") -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" -DAGM_WARNINGS_AS_ERRORS=ON
+  -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" -DAGM_WARNINGS_AS_ERRORS=ON -DAGM_TEST_EACH_CASE=OFF
 cmake --build "$build" -j "$jobs"
 if [ "$quick" = 1 ]; then
   ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE "^slow$"
@@ -42,7 +46,7 @@ echo "agm: [2/3] clang AddressSanitizer + UndefinedBehaviorSanitizer build and s
 cmake -S . -B "$asan" $(agm_generator_args "$asan") -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DAGM_BUILD_FUZZ=ON -DAGM_WARNINGS_AS_ERRORS=ON -DAGM_BUILD_TESTS=ON -DAGM_BUILD_SLOW_TESTS=OFF \
-  -DAGM_BUILD_TOOLS=ON -DAGM_BUILD_BENCH=OFF -DAGM_BUILD_PYTHON=OFF -DAGM_INSTALL=OFF
+  -DAGM_BUILD_TOOLS=ON -DAGM_BUILD_BENCH=OFF -DAGM_BUILD_PYTHON=OFF -DAGM_INSTALL=OFF -DAGM_TEST_EACH_CASE=OFF
 cmake --build "$asan" -j "$jobs"
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1" \
 UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \

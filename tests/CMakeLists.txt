@@ -4,12 +4,18 @@ find_package(GTest REQUIRED)
 option(AGM_BUILD_SLOW_TESTS "Build the tests labelled 'slow' (whole simulated tours)" ON)
 include(GoogleTest)
 
-# agm_add_test(NAME SOURCES... [LIBS ...] [LABELS ...]) builds one test binary from a folder's
-# test files (one file per header under test) and registers each of its gtest cases with
-# ctest. One binary a folder, with GoogleTest and Eigen precompiled once for it, instead of one
-# a file: the build links and parses those headers a few times, not forty.
+# ctest runs each gtest case as its own process by default (a failure names its case). With
+# AGM_TEST_EACH_CASE=OFF (scripts/test.sh) it runs each binary once, in SHARDS processes
+# (GoogleTest's GTEST_TOTAL_SHARDS), so that a binary's cases share what it makes once (a
+# simulated run) and the suite does not start ~360 processes, each loading OpenCV.
+option(AGM_TEST_EACH_CASE "Register every gtest case as its own ctest test" ON)
+
+# agm_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [SHARDS n]) builds one test binary from a
+# folder's test files (one file per header under test) and registers its gtest cases with ctest.
+# One binary a folder, with GoogleTest and Eigen precompiled once for it, instead of one a file:
+# the build links and parses those headers a few times, not forty.
 function(agm_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "SHARDS" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} agm_warnings GTest::gtest_main)
   list(LENGTH ARG_SOURCES source_count)
@@ -21,8 +27,24 @@ function(agm_add_test name)
   target_compile_definitions(${name} PRIVATE
     AGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AGM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "${ARG_LABELS}")
+  if(AGM_TEST_EACH_CASE)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS "${ARG_LABELS}")
+  else()
+    if(NOT ARG_SHARDS)
+      set(ARG_SHARDS 1)
+    endif()
+    math(EXPR last "${ARG_SHARDS} - 1")
+    foreach(shard RANGE ${last})
+      set(test_name ${name})
+      if(ARG_SHARDS GREATER 1)
+        set(test_name ${name}_${shard})
+      endif()
+      add_test(NAME ${test_name} COMMAND ${name})
+      set_tests_properties(${test_name} PROPERTIES LABELS "${ARG_LABELS}"
+        ENVIRONMENT "GTEST_TOTAL_SHARDS=${ARG_SHARDS};GTEST_SHARD_INDEX=${shard}")
+    endforeach()
+  endif()
 endfunction()
 
 add_subdirectory(core)

@@ -1,5 +1,6 @@
 // agm log LOG -o OUT_DIR: map a real CARMEN laser log.
 #include "commands.hpp"
+#include "agm/core/angle.hpp"
 #include "mapping_session.hpp"
 
 #include "agm/io/carmen_log.hpp"
@@ -65,10 +66,9 @@ CommandRunner addLogCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   return [state](const Streams& streams) {
     state->options.validate();
-    constexpr double kDegree = 3.14159265358979323846 / 180.0;
     io::CarmenOptions options;
-    if (state->fov_degrees) options.fov = *state->fov_degrees * kDegree;
-    if (state->angle_min_degrees) options.angle_min = *state->angle_min_degrees * kDegree;
+    if (state->fov_degrees) options.fov = radians(*state->fov_degrees);
+    if (state->angle_min_degrees) options.angle_min = radians(*state->angle_min_degrees);
     options.max_range = state->max_range;
     io::CarmenLog log = io::readCarmenLog(state->log, options);
     for (const std::string& warning : log.warnings) streams.err << "agm: warning: " << warning << "\n";

@@ -1,4 +1,5 @@
 #include "mapping_session.hpp"
+#include "agm/core/angle.hpp"
 
 #include "agm/core/error.hpp"
 #include "agm/io/format.hpp"
@@ -49,7 +50,7 @@ void printSummary(const mapping::MappingRun& run, const MappingOptions& options,
   if (maps.against_reference) {
     out << "  against " << run.reference_source << " (" << maps.against_reference->pairs
         << " scans paired, one rigid alignment): RMS position " << formatFixed(maps.against_reference->rms_position, 4)
-        << " m, heading " << formatFixed(maps.against_reference->rms_heading * 180.0 / 3.14159265358979323846, 3)
+        << " m, heading " << formatFixed(degrees(maps.against_reference->rms_heading), 3)
         << " deg; the log's odometry " << formatFixed(maps.odometry_against_reference->rms_position, 4) << " m\n";
   }
   out << "  wrote " << (fs::path(options.out_dir) / folder.written.front()).string();

@@ -1,4 +1,5 @@
 #include "agm/explore/explorer.hpp"
+#include "agm/core/angle.hpp"
 
 #include "agm/planning/clearance.hpp"
 #include "agm/planning/frontiers.hpp"
@@ -118,7 +119,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
     for (const double step : {0.05, 0.1, 0.15, 0.2, 0.3}) {
       for (int k = 0; k < 16; ++k) {
-        const double a = k * (2.0 * 3.141592653589793 / 16.0);
+        const double a = k * (2.0 * kPi / 16.0);
         const Eigen::Vector2d escape = from + step * Eigen::Vector2d(std::cos(a), std::sin(a));
         if (!map.contains(escape) || map.occupancy(escape) != Occupancy::Free) continue;
         planning::PlanResult escaped = planning::planPath(map, escape, to, plan);

@@ -14,7 +14,9 @@
 #include <vector>
 
 namespace agm::io {
-namespace {
+// Named, not anonymous: the templates instantiated below capture Canvas, and a lambda of an
+// exported template may not hold a type with internal linkage (GCC -Wsubobject-linkage).
+namespace render_detail {
 
 constexpr double kMaxPixels = double(std::int64_t{1} << 28);
 
@@ -145,7 +147,8 @@ cv::Mat captioned(const cv::Mat& picture, const std::string& caption) {
   return column;
 }
 
-}  // namespace
+}  // namespace render_detail
+using namespace render_detail;
 
 template <int N>
 cv::Mat renderMap(const AdaptiveGrid<N>& grid, const RenderOptions& options) {

@@ -1,4 +1,5 @@
 #include "agm/io/carmen_log.hpp"
+#include "agm/core/angle.hpp"
 
 #include "agm/core/error.hpp"
 #include "agm/io/format.hpp"
@@ -21,7 +22,6 @@
 namespace agm::io {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // No robot logs poses 1,000 km from its origin; past that a pose is a glitch (and 1e300 would
 // only fail later, as a map no tree can hold, without a line number).
 constexpr double kMaxPoseCoordinate = 1e6;

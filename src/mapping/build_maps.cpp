@@ -1,4 +1,5 @@
 #include "agm/mapping/build_maps.hpp"
+#include "agm/core/angle.hpp"
 
 #include "agm/core/error.hpp"
 #include "agm/core/map_agreement.hpp"
@@ -12,8 +13,6 @@
 
 namespace agm::mapping {
 namespace {
-
-constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 template <int N>
 MapFigures treeFigures(MapKind kind, AdaptiveGrid<N>& tree, double seconds) {
@@ -111,7 +110,7 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
 
   if (run.truth_known) {
     const double n = static_cast<double>(maps.scans);
-    maps.pose_error = PoseError{std::sqrt(position_sq / n), std::sqrt(heading_sq / n) * kDegreesPerRadian};
+    maps.pose_error = PoseError{std::sqrt(position_sq / n), degrees(std::sqrt(heading_sq / n))};
   }
   if (truth_map) {
     switch (request.kind) {

@@ -1,4 +1,5 @@
 #include "agm/mapping/mapping_folder.hpp"
+#include "agm/core/angle.hpp"
 
 #include "agm/core/error.hpp"
 #include "agm/io/agm_file.hpp"
@@ -14,8 +15,6 @@ namespace agm::mapping {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 // 'wanted' pixels per metre, or less so that a 'size' picture has at most kMaxPicturePixels.
 double fittedScale(const Eigen::Vector2d& size, double wanted, bool& fitted) {
@@ -62,9 +61,9 @@ std::string summaryJson(const MappingRun& run, const MapRequest& request, const 
   if (maps.against_reference) {
     json.begin("reference").field("source", run.reference_source).field("pairs", maps.against_reference->pairs)
         .field("rms_position_m", maps.against_reference->rms_position)
-        .field("rms_heading_deg", maps.against_reference->rms_heading * kDegreesPerRadian)
+        .field("rms_heading_deg", degrees(maps.against_reference->rms_heading))
         .field("odometry_rms_position_m", maps.odometry_against_reference->rms_position)
-        .field("odometry_rms_heading_deg", maps.odometry_against_reference->rms_heading * kDegreesPerRadian).end();
+        .field("odometry_rms_heading_deg", degrees(maps.odometry_against_reference->rms_heading)).end();
   }
   json.end();
   return json.str();

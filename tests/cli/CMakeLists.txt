@@ -14,7 +14,7 @@ set_tests_properties(test_cli_bad_inputs PROPERTIES LABELS cli)
 # The commands on small_room.yaml and the Intel Research Lab log, checked against the library
 # fed the same input; the OctoMap export is read back with OctoMap itself.
 find_package(octomap REQUIRED)
-agm_add_test(test_cli SOURCES test_cli.cpp LIBS agm_cli_lib agm_interop agm_sim ${OCTOMAP_LIBRARIES} LABELS cli)
+agm_add_test(test_cli SOURCES test_cli.cpp LIBS agm_cli_lib ${OCTOMAP_LIBRARIES} LABELS cli SHARDS 3)
 target_include_directories(test_cli PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(test_cli PRIVATE AGM_CLI_PATH="$<TARGET_FILE:agm_cli>")
 add_dependencies(test_cli agm_cli)

@@ -11,10 +11,11 @@
 #include "agm/io/format.hpp"
 #include "agm/io/ros_export.hpp"
 #include "agm/io/ros_map.hpp"
+#include "agm/mapping/insert_run.hpp"
+#include "agm/mapping/runs.hpp"
 #include "agm/sensor/beam_model.hpp"
 #include "agm/sensor/paper_model.hpp"
 #include "agm/sensor/scan_inserter.hpp"
-#include "agm/sim/simulator.hpp"
 #include "agm/sim/world_file.hpp"
 
 #include <gtest/gtest.h>
@@ -158,11 +159,23 @@ struct SimulatedRun {
   std::vector<ScanRecord> records;
 };
 
-SimulatedRun simulate(const std::string& world_path) {
-  SimulatedRun run{sim::loadWorld(world_path), {}};
-  sim::Simulator simulator(run.world);
-  (void)simulator.run([&](const ScanRecord& record) { run.records.push_back(record); });
+// small_room, simulated once for the binary: its cases share it when they run in one process
+// (AGM_TEST_EACH_CASE=OFF, as scripts/test.sh runs them).
+const SimulatedRun& smallRoom() {
+  static const SimulatedRun run = [] {
+    SimulatedRun made{sim::loadWorld(kSmallRoom), {}};
+    made.records = mapping::heldRun(mapping::simulatedRun(made.world, kSmallRoom)).records;
+    return made;
+  }();
   return run;
+}
+
+// Clearing no-returns to 'length' metres, as `agm map` does to the lidar's range_max (a
+// negative length skips them, as `agm log` does).
+InsertOptions noReturnsTo(double length) {
+  InsertOptions options;
+  options.no_return_free_length = length;
+  return options;
 }
 
 // The config `agm map` documents: the world's a x b, its robot, the given cell size.
@@ -173,17 +186,6 @@ GridConfig worldConfig(const sim::World& world, double resolution) {
   config.robot_size = world.robot.diameter;
   config.resolution = resolution;
   return config;
-}
-
-template <class Map, class Model = BeamModel>
-InsertStats insertAll(Map& map, const std::vector<ScanRecord>& records, double no_return_free_length,
-                      const Model& model = Model()) {
-  InsertOptions options;
-  options.no_return_free_length = no_return_free_length;
-  ScanInserter<Model> inserter(model, options);
-  InsertStats stats;
-  for (const ScanRecord& record : records) stats += inserter.insertScan(map, record.true_pose, record.scan);
-  return stats;
 }
 
 // One leaf, comparable: its square and its exact value.
@@ -294,18 +296,18 @@ TEST(CliMap, SmallRoomCompareIsTheLibrarysMap) {
 
   // The CLI's map, and the library's from the same simulation and the same config.
   const AdaptiveGrid<9> cli = io::loadMapAs<9>((dir / "map.agm").string());
-  const SimulatedRun sim = simulate(kSmallRoom);
+  const SimulatedRun& sim = smallRoom();
   ASSERT_FALSE(sim.records.empty());
   const GridConfig config = worldConfig(sim.world, 0.05);
   AdaptiveGrid<9> library(config);
-  const InsertStats stats = insertAll(library, sim.records, sim.world.lidar.range_max);
+  const InsertStats stats = mapping::insertAll(library, sim.records, BeamModel(), noReturnsTo(sim.world.lidar.range_max));
   library.compact();
   expectSameTree(cli, library);
   AdaptiveGrid<4> quadtree(config);
-  (void)insertAll(quadtree, sim.records, sim.world.lidar.range_max);
+  (void)mapping::insertAll(quadtree, sim.records, BeamModel(), noReturnsTo(sim.world.lidar.range_max));
   quadtree.compact();
   UniformGrid uniform(config);
-  (void)insertAll(uniform, sim.records, sim.world.lidar.range_max);
+  (void)mapping::insertAll(uniform, sim.records, BeamModel(), noReturnsTo(sim.world.lidar.range_max));
 
   // The printed summary line and summary.json hold the map's own counts.
   EXPECT_EQ(numberAfter(run.out, "nodes "), static_cast<double>(cli.nodeCount())) << run.out;
@@ -406,9 +408,9 @@ TEST(CliMap, QuadtreeIsTheLibrarysQuadtree) {
   const fs::path dir = mapSmallRoom(scratch, {"--tree", "4"});
   const AdaptiveGrid<4> cli = io::loadMapAs<4>((dir / "map.agm").string());
   EXPECT_THROW((void)io::loadMapAs<9>((dir / "map.agm").string()), Error);
-  const SimulatedRun sim = simulate(kSmallRoom);
+  const SimulatedRun& sim = smallRoom();
   AdaptiveGrid<4> library(worldConfig(sim.world, 0.05));
-  (void)insertAll(library, sim.records, sim.world.lidar.range_max);
+  (void)mapping::insertAll(library, sim.records, BeamModel(), noReturnsTo(sim.world.lidar.range_max));
   expectSameTree(cli, library);
   const Json summary = readSummary(dir / "summary.json");
   EXPECT_EQ(summary["tree"].text, "4");
@@ -423,9 +425,9 @@ TEST(CliMap, UniformGridSavesATreeOfTheSameValues) {
   const CliRun run = runAgm(scratch, {"map", "worlds/small_room.yaml", "-o", dir.string(), "--tree", "uniform"});
   ASSERT_EQ(run.exit_code, 0) << describe(run);
   const AdaptiveGrid<9> cli = io::loadMapAs<9>((dir / "map.agm").string());
-  const SimulatedRun sim = simulate(kSmallRoom);
+  const SimulatedRun& sim = smallRoom();
   UniformGrid library(worldConfig(sim.world, 0.05));
-  (void)insertAll(library, sim.records, sim.world.lidar.range_max);
+  (void)mapping::insertAll(library, sim.records, BeamModel(), noReturnsTo(sim.world.lidar.range_max));
   ASSERT_EQ(library.width(), kRoomCols);
   ASSERT_EQ(library.height(), kRoomRows);
   std::size_t differing = 0, known = 0;
@@ -448,10 +450,10 @@ TEST(CliMap, PaperModelIsTheLibrarysPaperModel) {
   const Scratch scratch;
   const fs::path dir = mapSmallRoom(scratch, {"--model", "paper"});
   const AdaptiveGrid<9> cli = io::loadMapAs<9>((dir / "map.agm").string());
-  const SimulatedRun sim = simulate(kSmallRoom);
+  const SimulatedRun& sim = smallRoom();
   AdaptiveGrid<9> paper(worldConfig(sim.world, 0.05)), beam(worldConfig(sim.world, 0.05));
-  (void)insertAll(paper, sim.records, sim.world.lidar.range_max, PaperModel());
-  (void)insertAll(beam, sim.records, sim.world.lidar.range_max, BeamModel());
+  (void)mapping::insertAll(paper, sim.records, PaperModel(), noReturnsTo(sim.world.lidar.range_max));
+  (void)mapping::insertAll(beam, sim.records, BeamModel(), noReturnsTo(sim.world.lidar.range_max));
   expectSameTree(cli, paper);
   EXPECT_NE(leavesOf(cli), leavesOf(beam)) << "--model paper made the beam model's map";
   EXPECT_EQ(readSummary(dir / "summary.json")["model"].text, "paper");
@@ -476,10 +478,10 @@ TEST(CliMap, RobotSizeAppliesThePapersRule) {
   EXPECT_EQ(cli.depth(), 4);
   EXPECT_NEAR(cli.resolution(), 8.0 / 81.0, 1e-12);
   // And it is the library's map of that config.
-  const SimulatedRun sim = simulate(kSmallRoom);
+  const SimulatedRun& sim = smallRoom();
   ASSERT_DOUBLE_EQ(sim.world.robot.diameter, 0.42);
   AdaptiveGrid<9> library(GridConfig::forRobot(sim.world.map.origin, sim.world.map.size, 0.42));
-  (void)insertAll(library, sim.records, sim.world.lidar.range_max);
+  (void)mapping::insertAll(library, sim.records, BeamModel(), noReturnsTo(sim.world.lidar.range_max));
   expectSameTree(cli, library);
 }
 
@@ -549,17 +551,9 @@ TEST(CliLog, IntelResearchLabIsTheLibrarysMapWithClosedWalls) {
   // skipped.
   const io::CarmenLog log = io::readCarmenLog(kIntelLog);
   ASSERT_EQ(log.records.size(), 910u);
-  Eigen::Vector2d lo = log.records.front().true_pose.position(), hi = lo;
-  for (const ScanRecord& record : log.records) {
-    lo = lo.cwiseMin(record.true_pose.position());
-    hi = hi.cwiseMax(record.true_pose.position());
-  }
-  GridConfig config;
-  config.origin = lo - Eigen::Vector2d(10.0, 10.0);
-  config.size = hi - lo + Eigen::Vector2d(20.0, 20.0);
-  config.resolution = 0.05;
+  const GridConfig config = mapping::logRun(log, kIntelLog, mapping::BoxOf::Poses, 10.0).config(0.05);
   AdaptiveGrid<9> library(config);
-  const InsertStats stats = insertAll(library, log.records, -1.0);
+  const InsertStats stats = mapping::insertAll(library, log.records, BeamModel(), noReturnsTo(-1.0));
   expectSameTree(cli, library);
   const Json summary = readSummary(dir / "summary.json");
   EXPECT_EQ(summary["scans"].count(), 910u);

@@ -180,5 +180,90 @@ TEST(AtomicFile, AFolderIsRefusedAndNothingIsLeft) {
   EXPECT_TRUE(fs::is_directory(dir / "taken/inside"));
 }
 
+// ---- Sets of files ------------------------------------------------------------------------
+
+TEST(AtomicFileSet, CommitPutsEveryFileInPlace) {
+  const TempDir dir;
+  dir.write("a.txt", "old a");
+  AtomicFileSet files;
+  files.write(dir / "a.txt", "new a");
+  files.add(dir / "b.txt") << "new " << 'b';
+  // Nothing is in place before commit(): the old file is still there, the new one absent.
+  EXPECT_EQ(readText(dir / "a.txt"), "old a");
+  EXPECT_FALSE(fs::exists(dir / "b.txt"));
+  files.commit();
+  EXPECT_EQ(readText(dir / "a.txt"), "new a");
+  EXPECT_EQ(readText(dir / "b.txt"), "new b");
+  EXPECT_EQ(namesIn(dir.path()), (std::vector<std::string>{"a.txt", "b.txt"}));
+}
+
+TEST(AtomicFileSet, AFailureBeforeCommitLeavesTheOldSetAndNoTemporary) {
+  const TempDir dir;
+  dir.write("a.txt", "old a");
+  dir.write("b.txt", "old b");
+  fs::create_directory(dir / "c.txt");  // A folder where the third file should go.
+  {
+    AtomicFileSet files;
+    files.write(dir / "a.txt", "new a");
+    files.write(dir / "b.txt", "new b");
+    expectContains(errorOf([&] { files.write(dir / "c.txt", "new c"); }), {"c.txt", "is a folder"});
+  }  // Destroyed without commit().
+  EXPECT_EQ(readText(dir / "a.txt"), "old a");
+  EXPECT_EQ(readText(dir / "b.txt"), "old b");
+  EXPECT_EQ(namesIn(dir.path()), (std::vector<std::string>{"a.txt", "b.txt", "c.txt"}));
+}
+
+TEST(AtomicFileSet, RefusesTheSameFileTwice) {
+  const TempDir dir;
+  AtomicFileSet files;
+  files.write(dir / "a.txt", "one");
+  expectContains(errorOf([&] { files.write(dir / "a.txt", "two"); }), {"a.txt", "named twice"});
+  files.commit();
+  EXPECT_EQ(readText(dir / "a.txt"), "one");
+}
+
+TEST(OutputFolder, RemovesTheFoldersItMadeUnlessKept) {
+  const TempDir dir;
+  const fs::path deep = dir.path() / "new" / "deeper";
+  {
+    const OutputFolder made(deep.string());
+    EXPECT_TRUE(fs::is_directory(deep));
+  }
+  EXPECT_EQ(namesIn(dir.path()), std::vector<std::string>{});  // "new" was made too: gone.
+  {
+    OutputFolder made(deep.string() + "/");
+    made.keep();
+  }
+  EXPECT_TRUE(fs::is_directory(deep));
+}
+
+TEST(OutputFolder, NeverRemovesAFolderThatExistedOrHoldsFiles) {
+  const TempDir dir;
+  { const OutputFolder existing(dir.path().string()); }
+  EXPECT_TRUE(fs::is_directory(dir.path()));
+  {
+    const OutputFolder made((dir.path() / "out").string());
+    std::ofstream(dir.path() / "out" / "someone's.txt") << "kept";
+  }
+  EXPECT_EQ(readText((dir.path() / "out" / "someone's.txt").string()), "kept");
+}
+
+TEST(OutputFolder, NamesAFileInTheWay) {
+  const TempDir dir;
+  dir.write("file", "x");
+  expectContains(errorOf([&] { const OutputFolder made(dir / "file"); }), {"output folder", "file", "is a file"});
+  expectContains(errorOf([&] { const OutputFolder made(dir / "file/below"); }), {"cannot make output folder"});
+}
+
+TEST(CheckWritableOutput, RefusesAnOutputThatIsAnInput) {
+  const TempDir dir;
+  const std::string input = dir.write("in.yaml", "x");
+  fs::create_hard_link(input, dir / "link.yaml");
+  expectContains(errorOf([&] { checkWritableOutput(dir / "link.yaml", {input}); }),
+                 {"link.yaml", "is the input", "in.yaml"});
+  expectContains(errorOf([&] { checkWritableOutput(dir / "./in.yaml", {input}); }), {"is the input"});
+  checkWritableOutput(dir / "other.yaml", {input});  // A new name is fine.
+}
+
 }  // namespace
 }  // namespace agm::io

@@ -1,3 +1,3 @@
 # agm::mapping: the pipeline (runs, the maps built in one pass, Table 1, the output folder).
-agm_add_test(test_mapping SOURCES test_map_kind.cpp test_report.cpp
+agm_add_test(test_mapping SOURCES test_map_kind.cpp test_report.cpp test_build_maps.cpp test_mapping_folder.cpp
   LIBS agm_mapping LABELS mapping)

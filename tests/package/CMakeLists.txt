@@ -25,3 +25,7 @@ set_tests_properties(package_io_consumer_run PROPERTIES FIXTURES_REQUIRED agm_co
 add_test(NAME package_interop_consumer_run COMMAND ${AGM_CONSUMER_BUILD}/agm_interop_consumer)
 set_tests_properties(package_interop_consumer_run PROPERTIES FIXTURES_REQUIRED agm_consumer_bin
                      PASS_REGULAR_EXPRESSION "interop consumer ok" LABELS package)
+add_test(NAME package_mapping_consumer_run COMMAND ${AGM_CONSUMER_BUILD}/agm_mapping_consumer
+                                                   ${PROJECT_SOURCE_DIR}/worlds/small_room.yaml)
+set_tests_properties(package_mapping_consumer_run PROPERTIES FIXTURES_REQUIRED agm_consumer_bin
+                     PASS_REGULAR_EXPRESSION "mapping consumer ok" LABELS package)

@@ -5,7 +5,7 @@ agm_add_test(test_sim SOURCES
   test_random.cpp test_geometry.cpp test_odometry.cpp test_lidar.cpp test_box2d_world.cpp
   test_robot.cpp test_waypoint_follower.cpp test_world_file.cpp test_simulator.cpp
   test_image_obstacles.cpp
-  LIBS agm_sim opencv_core opencv_imgcodecs LABELS sim)
+  LIBS agm_sim opencv_core opencv_imgcodecs LABELS sim SHARDS 2)
 if(AGM_BUILD_SLOW_TESTS)
   agm_add_test(test_worlds SOURCES test_worlds.cpp LIBS agm_sim LABELS slow)
 endif()

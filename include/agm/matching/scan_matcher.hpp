@@ -23,6 +23,7 @@
 // maps with forEachLeafIn(box, visitor) are read leaf by leaf.
 
 #include "agm/core/cell_key.hpp"
+#include "agm/core/angle.hpp"
 #include "agm/core/error.hpp"
 #include "agm/core/lattice.hpp"
 #include "agm/core/log_odds.hpp"
@@ -48,7 +49,7 @@ namespace agm {
 struct MatchOptions {
   // Half-widths of the search window around the guess: metres, and radians.
   double linear_window = 0.3;
-  double angular_window = 10.0 * 3.14159265358979323846 / 180.0;
+  double angular_window = radians(10.0);
   // Heading step, radians. 0: the step that moves the scan's farthest return by at most one
   // cell, acos(1 - res^2 / (2 r^2)) (Cartographer's rule).
   double angular_step = 0.0;

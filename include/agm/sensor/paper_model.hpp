@@ -23,6 +23,7 @@
 // is here to reproduce the paper, BeamModel is the default for mapping.
 
 #include "agm/core/error.hpp"
+#include "agm/core/angle.hpp"
 #include "agm/core/log_odds.hpp"
 #include "agm/sensor/beam.hpp"
 
@@ -67,7 +68,7 @@ class PaperModel {
     double off_axis = 0.0;
     if (distance > 0.0) {
       off_axis = std::abs(std::remainder(std::atan2(offset.y(), offset.x()) - beam.bearing,
-                                         2.0 * 3.14159265358979323846));
+                                         2.0 * kPi));
     }
     return pool(rangeTerm(beam, distance), angleTerm(beam, off_axis));
   }

@@ -1,6 +1,8 @@
 #pragma once
 // A planar pose: position in metres and heading in radians, in the map frame.
 
+#include "agm/core/angle.hpp"
+
 #include <Eigen/Core>
 
 #include <cmath>
@@ -32,7 +34,6 @@ struct Pose2D {
 
   // Wraps 'angle' into [-pi, pi).
   [[nodiscard]] static double normalizeAngle(double angle) {
-    constexpr double kPi = 3.14159265358979323846;
     angle = std::fmod(angle + kPi, 2.0 * kPi);
     if (angle < 0.0) angle += 2.0 * kPi;
     return angle - kPi;

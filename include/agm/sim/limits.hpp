@@ -17,6 +17,8 @@
 //   buffer): thousands of shapes piled on one point make it quadratic, and past ~2^28 pairs it
 //   overflows. kMaxOverlappingPairs bounds it.
 
+#include "agm/core/angle.hpp"
+
 #include <cstddef>
 
 namespace agm::sim::limits {
@@ -28,7 +30,7 @@ inline constexpr double kMaxRange = 1000.0;         // lidar.range_max, metres.
 inline constexpr int kMaxBeams = 10000;             // A scan; real 2D lidars have <= ~6,500.
 // Noise sigmas. More bearing noise than pi is a random bearing, and 1e308 made a ray's end
 // infinite (found by fuzz_simulation); more range noise than the longest range is no reading.
-inline constexpr double kMaxBearingNoise = 3.141592653589793;  // Radians.
+inline constexpr double kMaxBearingNoise = kPi;  // Radians.
 inline constexpr double kMaxRangeNoise = kMaxRange;            // Metres.
 inline constexpr double kMinLidarRate = 0.1;        // Hz.
 inline constexpr double kMaxLidarRate = 100.0;      // Hz.

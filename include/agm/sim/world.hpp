@@ -3,6 +3,7 @@
 // and the tour. Plain data: world_file.hpp reads it from YAML and tests build it in code.
 // Units are metres, radians, seconds; every position is in the map frame.
 
+#include "agm/core/angle.hpp"
 #include "agm/sensor/pose2d.hpp"
 
 #include <Eigen/Core>
@@ -16,7 +17,6 @@
 
 namespace agm::sim {
 
-inline constexpr double kPi = 3.14159265358979323846;
 
 // The rectangle the map covers: [origin.x, origin.x + size.x] x [origin.y, origin.y + size.y].
 struct MapExtent {

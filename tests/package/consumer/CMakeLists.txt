@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
 project(agm_consumer LANGUAGES CXX)
-find_package(agm 0.1 REQUIRED COMPONENTS core io interop)
+find_package(agm 0.1 REQUIRED COMPONENTS core io interop mapping)
 
 # The tree alone.
 add_executable(agm_consumer main.cpp)
@@ -17,3 +17,7 @@ endif()
 # A ROS map through agm::interop (OpenCV's cv::Mat in its API).
 add_executable(agm_interop_consumer interop_main.cpp)
 target_link_libraries(agm_interop_consumer PRIVATE agm::interop)
+
+# The mapping pipeline (agm::mapping: the simulator's scans streamed into the maps).
+add_executable(agm_mapping_consumer mapping_main.cpp)
+target_link_libraries(agm_mapping_consumer PRIVATE agm::mapping)

@@ -1,0 +1,249 @@
+// Tests for agm/mapping/build_maps.hpp: every map the pipeline builds is the map a plain loop of
+// ScanInserter::insertScan builds from the same scans, its figures are the maps' own, the pose
+// errors are the ones worked out from the records, and a streamed run maps as a held one.
+#include "agm/mapping/build_maps.hpp"
+
+#include "agm/core/error.hpp"
+#include "agm/core/map_agreement.hpp"
+#include "agm/io/agm_file.hpp"
+#include "agm/mapping/runs.hpp"
+#include "agm/sensor/beam_model.hpp"
+#include "agm/sensor/paper_model.hpp"
+#include "agm/sim/world_file.hpp"
+#include "sensor/synthetic_room.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace agm::mapping {
+namespace {
+
+// The tests' office walked along a loop clear of its boxes: 48 scans, odometry drifting away.
+MappingRun officeRun() {
+  const test::Room room = test::officeRoom();
+  MappingRun run;
+  run.source = "office";
+  run.origin = Eigen::Vector2d(0.0, 0.0);
+  run.size = Eigen::Vector2d(12.0, 8.7);
+  run.insert.no_return_free_length = 8.0;
+  run.truth_known = true;
+  for (int i = 0; i < 48; ++i) {
+    const double t = 2.0 * 3.14159265358979323846 * i / 48.0;
+    ScanRecord record;
+    record.time = 0.1 * i;
+    record.true_pose = Pose2D{6.0 + 2.5 * std::cos(t), 5.0 + 0.6 * std::sin(t), t + 1.5};
+    record.odometry_pose = Pose2D{record.true_pose.x + 0.004 * i, record.true_pose.y - 0.002 * i,
+                                  record.true_pose.theta + 0.001 * i};
+    record.scan = room.scan(record.true_pose, 180, 8.0);
+    run.records.push_back(record);
+  }
+  return run;
+}
+
+// The reference: a plain loop over the records at 'pose' poses.
+template <class Map, class Model>
+InsertStats directLoop(Map& map, const MappingRun& run, const Model& model, bool odometry = false) {
+  ScanInserter<Model> inserter(model, run.insert);
+  InsertStats stats;
+  for (const ScanRecord& record : run.records) {
+    stats += inserter.insertScan(map, odometry ? record.odometry_pose : record.true_pose, record.scan);
+  }
+  return stats;
+}
+
+bool sameCells(const UniformGrid& a, const UniformGrid& b) {
+  if (a.width() != b.width() || a.height() != b.height()) return false;
+  // Bit for bit: an unknown cell is a NaN, which equals nothing, itself included.
+  return std::memcmp(a.cells().data(), b.cells().data(), a.cells().size() * sizeof(float)) == 0;
+}
+
+TEST(BuildMaps, EveryKindIsThePlainLoopsMapAndTheRowsAreItsFigures) {
+  const MappingRun run = officeRun();
+  MapRequest request;
+  request.kind = MapKind::Tree4;
+  request.compare = true;
+  request.resolution = 0.05;
+  const BuiltMaps maps = buildMaps(run, request);
+
+  GridConfig config;
+  config.origin = run.origin;
+  config.size = run.size;
+  config.robot_size = run.robot_size;
+  config.resolution = 0.05;
+  UniformGrid uniform(config);
+  AdaptiveGrid<9> tree9(config);
+  AdaptiveGrid<4> tree4(config);
+  (void)directLoop(uniform, run, BeamModel());
+  (void)directLoop(tree9, run, BeamModel());
+  const InsertStats stats4 = directLoop(tree4, run, BeamModel());
+  tree9.compact();
+  tree4.compact();
+
+  ASSERT_TRUE(maps.uniform && maps.tree9 && maps.tree4);
+  EXPECT_TRUE(sameCells(*maps.uniform, uniform));
+  EXPECT_TRUE(io::encodeMap(*maps.tree9) == io::encodeMap(tree9));
+  EXPECT_TRUE(io::encodeMap(*maps.tree4) == io::encodeMap(tree4));
+
+  // Rows in Table 1's order; the chosen one is the quadtree's, whose statistics are reported.
+  ASSERT_EQ(maps.rows.size(), 3u);
+  EXPECT_EQ(maps.rows[0].label, "uniform grid");
+  EXPECT_EQ(maps.rows[1].label, "adaptive N=9");
+  EXPECT_EQ(maps.rows[2].label, "quadtree N=4");
+  EXPECT_EQ(maps.chosen_row, 2u);
+  EXPECT_EQ(maps.stats.beams_used, stats4.beams_used);
+  EXPECT_EQ(maps.stats.cell_updates, stats4.cell_updates);
+  EXPECT_EQ(maps.rows[0].memory_bytes, uniform.memoryBytes());
+  EXPECT_EQ(*maps.rows[0].file_bytes, io::serializedSize(uniform));
+  EXPECT_EQ(*maps.rows[1].nodes, tree9.nodeCount());
+  EXPECT_EQ(*maps.rows[2].leaves, tree4.leafCount());
+  EXPECT_EQ(*maps.rows[2].file_bytes, io::serializedSize(tree4, io::SaveMode::Lossless));
+  EXPECT_EQ(*maps.rows[2].ml_file_bytes, io::serializedSize(tree4, io::SaveMode::MaxLikelihood));
+  EXPECT_DOUBLE_EQ(*maps.rows[1].agreement, agreementWithMap(uniform, tree9));
+  EXPECT_FALSE(maps.rows[0].agreement);
+  EXPECT_EQ(maps.scans, 48u);
+  EXPECT_EQ(maps.beams, 48u * 180u);
+  // Mapped at the truth: no pose error, no truth map to compare with.
+  ASSERT_TRUE(maps.pose_error);
+  EXPECT_EQ(maps.pose_error->position_m, 0.0);
+  EXPECT_FALSE(maps.truth_agreement);
+}
+
+TEST(BuildMaps, OnlyTheRequestedKindWithoutCompare) {
+  MapRequest request;
+  request.kind = MapKind::Uniform;
+  request.model = SensorModelKind::Paper;
+  const MappingRun run = officeRun();
+  const BuiltMaps maps = buildMaps(run, request);
+  EXPECT_TRUE(maps.uniform);
+  EXPECT_FALSE(maps.tree9);
+  EXPECT_FALSE(maps.tree4);
+  ASSERT_EQ(maps.rows.size(), 1u);
+  EXPECT_EQ(maps.chosen().label, "uniform grid");
+  UniformGrid paper(maps.config);
+  (void)directLoop(paper, run, PaperModel());
+  EXPECT_TRUE(sameCells(*maps.uniform, paper));
+}
+
+TEST(BuildMaps, OdometryPosesAreScoredAgainstTheTruthByHand) {
+  const MappingRun run = officeRun();
+  MapRequest request;
+  request.kind = MapKind::Tree9;
+  request.pose = PoseSource::Odometry;
+  std::vector<std::size_t> indices;
+  const BuiltMaps maps =
+      buildMaps(run, request, {}, [&](std::size_t index, const ScanRecord& record, const Pose2D& pose) {
+        indices.push_back(index);
+        EXPECT_EQ(pose.x, record.odometry_pose.x);
+      });
+  ASSERT_EQ(indices.size(), 48u);
+  for (std::size_t i = 0; i < indices.size(); ++i) EXPECT_EQ(indices[i], i);
+  // Record i is off by (0.004 i, -0.002 i) and 0.001 i rad.
+  double position = 0.0, heading = 0.0;
+  for (int i = 0; i < 48; ++i) {
+    position += std::pow(0.004 * i, 2) + std::pow(0.002 * i, 2);
+    heading += std::pow(0.001 * i, 2);
+  }
+  ASSERT_TRUE(maps.pose_error);
+  EXPECT_NEAR(maps.pose_error->position_m, std::sqrt(position / 48.0), 1e-9);
+  EXPECT_NEAR(maps.pose_error->heading_deg, std::sqrt(heading / 48.0) * 180.0 / 3.14159265358979323846, 1e-9);
+  // The map against a flat grid at the true poses: as agreementWithMap finds it.
+  UniformGrid truth(maps.config);
+  (void)directLoop(truth, run, BeamModel());
+  AdaptiveGrid<9> odometry(maps.config);
+  (void)directLoop(odometry, run, BeamModel(), /*odometry=*/true);
+  ASSERT_TRUE(maps.truth_agreement);
+  EXPECT_DOUBLE_EQ(*maps.truth_agreement, agreementWithMap(truth, odometry));
+  EXPECT_LT(*maps.truth_agreement, 1.0);
+}
+
+TEST(BuildMaps, ReferencePosesAreAlignedOnce) {
+  MappingRun run = officeRun();
+  run.truth_known = false;
+  // The reference: the true poses of every third record, in a frame turned by 0.3 rad and moved.
+  const Pose2D frame{5.0, -2.0, 0.3};
+  for (std::size_t i = 0; i < run.records.size(); i += 3) run.reference.emplace_back(i, frame.compose(run.records[i].true_pose));
+  run.reference_source = "reference";
+  MapRequest request;
+  const BuiltMaps maps = buildMaps(run, request);
+  EXPECT_FALSE(maps.pose_error);
+  ASSERT_TRUE(maps.against_reference && maps.odometry_against_reference);
+  EXPECT_EQ(maps.against_reference->pairs, 16u);
+  EXPECT_NEAR(maps.against_reference->rms_position, 0.0, 1e-9);  // One rigid motion apart.
+  EXPECT_GT(maps.odometry_against_reference->rms_position, 0.01);
+}
+
+TEST(BuildMaps, AStreamedSimulationMapsAsTheHeldOne) {
+  const std::string path = AGM_SOURCE_DIR "/worlds/small_room.yaml";
+  const MappingRun streamed = simulatedRun(sim::loadWorld(path), path);
+  ASSERT_TRUE(streamed.produce);
+  ASSERT_TRUE(streamed.records.empty());
+  const MappingRun held = heldRun(streamed);
+  ASSERT_FALSE(held.produce);
+  ASSERT_GT(held.records.size(), 100u);
+  MapRequest request;
+  request.robot_size_rule = true;
+  std::size_t progress_calls = 0, last_done = 0;
+  const BuiltMaps from_stream = buildMaps(streamed, request, [&](std::size_t done, std::size_t expected) {
+    ++progress_calls;
+    last_done = done;
+    EXPECT_EQ(expected, streamed.expected_records);
+  });
+  const BuiltMaps from_memory = buildMaps(held, request);
+  EXPECT_EQ(progress_calls, held.records.size());
+  EXPECT_EQ(last_done, held.records.size());
+  EXPECT_EQ(from_stream.scans, held.records.size());
+  EXPECT_TRUE(io::encodeMap(*from_stream.tree9) == io::encodeMap(*from_memory.tree9));
+  EXPECT_DOUBLE_EQ(from_stream.end.seconds, held.seconds);
+  // The paper's rule: cells of at most half the robot, a power of 3 below the map's side.
+  EXPECT_LE(from_stream.config.resolution, 0.21);
+  EXPECT_GT(from_stream.config.resolution, 0.21 / 3.0);
+}
+
+TEST(BuildMaps, ARunWithoutScansOrAnImpossibleMapIsAnError) {
+  MappingRun empty;
+  empty.source = "empty.log";
+  empty.size = Eigen::Vector2d(10.0, 10.0);
+  EXPECT_THROW(
+      {
+        try {
+          (void)buildMaps(empty, MapRequest());
+        } catch (const Error& e) {
+          EXPECT_STREQ(e.what(), "empty.log: no scans to map");
+          throw;
+        }
+      },
+      Error);
+  MappingRun produced_nothing = empty;
+  produced_nothing.produce = [](const RecordSink&) { return RunEnd(); };
+  EXPECT_THROW((void)buildMaps(produced_nothing, MapRequest()), Error);
+  MappingRun flat = officeRun();
+  flat.size = Eigen::Vector2d(0.0, 5.0);
+  EXPECT_THROW((void)buildMaps(flat, MapRequest()), Error);
+}
+
+TEST(MappingRun, LogExtentsAreTheBoxOfPosesOrReturnsPlusTheMargin) {
+  MappingRun run = officeRun();
+  const Eigen::AlignedBox2d poses = recordsBox(run.records, BoxOf::Poses);
+  EXPECT_NEAR(poses.min().x(), 3.5, 1e-9);  // The loop's x spans 6 +- 2.5.
+  EXPECT_NEAR(poses.max().x(), 8.5, 1e-9);
+  const Eigen::AlignedBox2d seen = recordsBox(run.records, BoxOf::PosesAndReturns);
+  // The returns reach the room's walls, at 0.3 .. 11.7 and 0.4 .. 8.3.
+  EXPECT_NEAR(seen.min().x(), 0.3, 1e-6);
+  EXPECT_NEAR(seen.max().y(), 8.3, 1e-6);
+  setExtent(run, poses, 10.0);
+  EXPECT_NEAR(run.origin.x(), -6.5, 1e-9);
+  EXPECT_NEAR(run.size.x(), 25.0, 1e-9);
+  // A snapped config keeps the size and moves the origin down onto the cell lattice.
+  run.origin = Eigen::Vector2d(-0.07, 0.12);
+  const GridConfig snapped = run.config(0.05, 3, true);
+  EXPECT_NEAR(snapped.origin.x(), -0.10, 1e-12);
+  EXPECT_NEAR(snapped.origin.y(), 0.10, 1e-12);
+  EXPECT_EQ(snapped.size, run.size);
+}
+
+}  // namespace
+}  // namespace agm::mapping
