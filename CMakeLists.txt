@@ -68,8 +68,14 @@ if(AGM_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "AGM_BUILD_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
+  # AGM_FUZZ_COVERAGE=OFF (scripts/test.sh, whose fuzz runs are a few seconds of smoke) leaves
+  # the libraries without the fuzzer's coverage: 10% less compile time, faster tests, and
+  # libFuzzer then steers by the fuzz targets' own coverage only.
+  option(AGM_FUZZ_COVERAGE "Instrument every agm library for the fuzzer's coverage too" ON)
+  if(AGM_FUZZ_COVERAGE)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -7,7 +7,8 @@
 #
 #   scripts/fuzz.sh [SECONDS] [TARGET...]     e.g. scripts/fuzz.sh 600 fuzz_agm_file
 #
-# Environment: AGM_FUZZ_BUILD_DIR (default build-fuzz), AGM_JOBS (default 2), AGM_FUZZ_RUNS
+# Environment: AGM_FUZZ_BUILD_DIR (default build-fuzz), AGM_JOBS (default 2: targets run two
+# at a time), AGM_FUZZ_RUNS
 # (stop each target after this many inputs, or SECONDS, whichever comes first).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,20 +37,37 @@ cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 mkdir -p "$build/artifacts" "$build/logs"
+# Runs one target on its working corpus; its exit status goes to $build/logs/<target>.status.
+fuzz_one() {
+  local target="$1" seeds="tests/fuzz/corpus/$1" work="$build/corpus/$1" log="$build/logs/$1.log"
+  mkdir -p "$work"
+  local limits=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+                -artifact_prefix="$build/artifacts/$target-")
+  if [ -n "${AGM_FUZZ_RUNS:-}" ]; then limits+=(-runs="$AGM_FUZZ_RUNS"); fi
+  local status=0
+  # The working corpus comes first: libFuzzer adds new inputs there, never to the seeds.
+  "$build/tests/fuzz/$target" "${limits[@]}" "$work" "$seeds" >"$log" 2>&1 || status=$?
+  echo "$status" > "$build/logs/$target.status"
+}
+
+# AGM_JOBS targets at a time (each fuzzer is one process on one core).
+running=0
+for target in "${targets[@]}"; do
+  echo "agm: fuzzing $target for ${seconds} s${AGM_FUZZ_RUNS:+ or $AGM_FUZZ_RUNS inputs} (log: $build/logs/$target.log)"
+  fuzz_one "$target" &
+  running=$((running + 1))
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait || true
+
 failed=()
 summary=()
 for target in "${targets[@]}"; do
-  seeds="tests/fuzz/corpus/$target"
-  work="$build/corpus/$target"
   log="$build/logs/$target.log"
-  mkdir -p "$work"
-  limits=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
-          -artifact_prefix="$build/artifacts/$target-")
-  if [ -n "${AGM_FUZZ_RUNS:-}" ]; then limits+=(-runs="$AGM_FUZZ_RUNS"); fi
-  echo "agm: fuzzing $target for ${seconds} s${AGM_FUZZ_RUNS:+ or $AGM_FUZZ_RUNS inputs} (log: $log)"
-  status=0
-  # The working corpus comes first: libFuzzer adds new inputs there, never to the seeds.
-  "$build/tests/fuzz/$target" "${limits[@]}" "$work" "$seeds" >"$log" 2>&1 || status=$?
+  status=$(cat "$build/logs/$target.status" 2>/dev/null || echo 1)
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   time_s=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log" | tail -1)
   if [ "$status" -ne 0 ] || grep -q -E "ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:" "$log"; then

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, then
-#   1. builds agm (Release at -O2, warnings as errors) with its tests and benchmarks and runs
+#   1. builds agm (Release at -O1, warnings as errors) with its tests and benchmarks and runs
 #      the whole suite;
 #   2. builds the tests, the CLI and the libFuzzer targets once more with clang,
 #      AddressSanitizer and UndefinedBehaviorSanitizer (any report is fatal; the libraries also
@@ -28,31 +28,45 @@ build="${AGM_BUILD_DIR:-build}"
 asan="${AGM_ASAN_BUILD_DIR:-build-asan}"
 smoke="${AGM_FUZZ_SMOKE_SECONDS:-3}"
 
+# Seconds since the script started, for the phase lines.
+phase_start=$SECONDS
+phase_done() { echo "agm: $1 took $((SECONDS - phase_start)) s (at $SECONDS s)"; phase_start=$SECONDS; }
+
 echo "agm: [1/3] Release build and the whole suite"
-# -O2, not CMake's -O3 for Release: the suite checks results, not speed (bench/ measures with
-# the default flags), and -O3 compiles slower here (tests/cli/test_cli.cpp: 30.4 s against 25.8 s).
+# -O1, not CMake's -O3 for Release: the suite checks results, not speed (bench/ measures with
+# CMake's Release flags), and every level above costs compile time on two cores: the Python
+# module's largest batch takes 31.6 s at -O1, 37.5 s at -O2.
 cmake -S . -B "$build" $(agm_generator_args "$build") -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" -DAGM_WARNINGS_AS_ERRORS=ON -DAGM_TEST_EACH_CASE=OFF
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DAGM_WARNINGS_AS_ERRORS=ON -DAGM_TEST_EACH_CASE=OFF
 cmake --build "$build" -j "$jobs"
+phase_done "the Release build"
 if [ "$quick" = 1 ]; then
   ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE "^slow$"
+  phase_done "the Release suite"
   exit 0
 fi
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
+phase_done "the Release suite"
 
 echo "agm: [2/3] clang AddressSanitizer + UndefinedBehaviorSanitizer build and suite (without 'slow', 'package')"
 # -O1 with line tables: clang inlines there (its -Og is -O1), so the instrumented suite runs
 # in a few minutes, and stack traces name lines. asserts stay on (no NDEBUG).
+# The libraries carry no fuzzer coverage here (AGM_FUZZ_COVERAGE=OFF: the smoke runs below are
+# seconds long; scripts/fuzz.sh's own build has it).
 cmake -S . -B "$asan" $(agm_generator_args "$asan") -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DAGM_BUILD_FUZZ=ON -DAGM_WARNINGS_AS_ERRORS=ON -DAGM_BUILD_TESTS=ON -DAGM_BUILD_SLOW_TESTS=OFF \
+  -DAGM_BUILD_FUZZ=ON -DAGM_FUZZ_COVERAGE=OFF -DAGM_WARNINGS_AS_ERRORS=ON -DAGM_BUILD_TESTS=ON -DAGM_BUILD_SLOW_TESTS=OFF \
   -DAGM_BUILD_TOOLS=ON -DAGM_BUILD_BENCH=OFF -DAGM_BUILD_PYTHON=OFF -DAGM_INSTALL=OFF -DAGM_TEST_EACH_CASE=OFF
 cmake --build "$asan" -j "$jobs"
+phase_done "the sanitizer build"
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1" \
 UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
   ctest --test-dir "$asan" --output-on-failure -j "$jobs" -LE "^(slow|package)$"
+phase_done "the sanitizer suite"
 
 if [ "$smoke" != "0" ]; then
   echo "agm: [3/3] fuzz targets of that build, ${smoke} s each"
   AGM_FUZZ_BUILD_DIR="$asan" AGM_JOBS="$jobs" bash scripts/fuzz.sh "$smoke"
+  phase_done "the fuzz smoke runs"
 fi
+echo "agm: all passed in $SECONDS s"

@@ -3,10 +3,10 @@
 #include "agm/core/error.hpp"
 #include "agm/io/atomic_file.hpp"
 #include "read_file.hpp"
+#include "yaml_reader.hpp"
 
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <array>
 #include <cassert>
@@ -29,88 +29,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// "line 3, column 12" from a yaml-cpp mark (which counts from 0), or "" when the mark is
-// unknown (yaml-cpp gives -1 for nodes it did not read from text).
-std::string where(const YAML::Mark& mark) {
-  if (mark.is_null() || mark.line < 0) return "";
-  return " (line " + std::to_string(mark.line + 1) + ", column " +
-         std::to_string(mark.column + 1) + ")";
-}
-
 // The whole text of 'path', or agm::Error saying it is missing or unreadable.
 // Refuses FIFOs, devices and oversized files before reading (read_file.hpp).
 std::string readText(const std::string& path, const std::string& what, std::uint64_t max_bytes) {
   return detail::readRegularFile(path, what, max_bytes);
 }
-
-// Reads the fields of one map_server YAML, producing messages that start with the file.
-class YamlFields {
- public:
-  YamlFields(std::string path, YAML::Node root) : path_(std::move(path)), root_(std::move(root)) {}
-
-  [[noreturn]] void fail(const std::string& field, const YAML::Node& node,
-                         const std::string& problem) const {
-    // An empty value ('image:' and nothing else) has no text of its own; yaml-cpp marks it at
-    // the next token, which would point at the wrong line, so no position is given for it.
-    const bool placed = node && !(node.IsNull() && node.Scalar().empty());
-    throw Error(path_ + ": field '" + field + "'" + (placed ? where(node.Mark()) : "") + ": " +
-                problem);
-  }
-
-  [[nodiscard]] YAML::Node required(const std::string& field, const std::string& expected) const {
-    YAML::Node node = root_[field];
-    if (!node) {
-      throw Error(path_ + ": missing field '" + field + "'; expected " + expected);
-    }
-    return node;
-  }
-
-  [[nodiscard]] YAML::Node optional(const std::string& field) const { return root_[field]; }
-
-  [[nodiscard]] double number(const std::string& field, const YAML::Node& node) const {
-    double value = 0.0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) {
-      fail(field, node, "expected a number, got " + describe(node));
-    }
-    if (!std::isfinite(value)) fail(field, node, "expected a finite number, got " + describe(node));
-    return value;
-  }
-
-  [[nodiscard]] std::string text(const std::string& field, const YAML::Node& node) const {
-    if (!node.IsScalar() || node.Scalar().empty()) {
-      fail(field, node, "expected a non-empty string, got " + describe(node));
-    }
-    return node.Scalar();
-  }
-
-  // map_server reads 'negate' as an integer; YAML booleans (true/false) are accepted too.
-  [[nodiscard]] bool flag(const std::string& field, const YAML::Node& node) const {
-    int as_int = 0;
-    bool as_bool = false;
-    if (node.IsScalar() && YAML::convert<int>::decode(node, as_int) &&
-        (as_int == 0 || as_int == 1)) {
-      return as_int == 1;
-    }
-    if (node.IsScalar() && YAML::convert<bool>::decode(node, as_bool)) return as_bool;
-    fail(field, node, "expected 0, 1, true or false, got " + describe(node));
-  }
-
-  // The YAML text of 'node', for messages (flow style, so a sequence stays on one line).
-  [[nodiscard]] static std::string describe(const YAML::Node& node) {
-    if (node.IsNull()) return "nothing";
-    if (node.IsScalar()) return "'" + node.Scalar() + "'";
-    YAML::Emitter out;
-    // The manipulator alone styles only the outermost collection; these style nested ones too.
-    out.SetSeqFormat(YAML::Flow);
-    out.SetMapFormat(YAML::Flow);
-    out << YAML::Flow << node;
-    return (node.IsSequence() ? "the sequence " : "the mapping ") + std::string(out.c_str());
-  }
-
- private:
-  std::string path_;
-  YAML::Node root_;
-};
 
 // The image named by 'image' in the YAML at 'yaml_path', as map_server resolves it, plus the
 // fallback for absolute paths from another machine.
@@ -339,11 +262,6 @@ std::string yamlQuoted(const std::string& text) {
 }
 
 // Shortest text that reads back as exactly 'value'.
-std::string exact(double value) {
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return std::string(buffer.data(), result.ptr);
-}
 
 }  // namespace
 
@@ -359,86 +277,56 @@ Occupancy RosMap::classify(int col, int row_from_bottom) const {
 
 RosMap readRosMap(const std::string& yaml_path) {
   const std::string text = readText(yaml_path, "map YAML", detail::kMaxTextInputBytes);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(yaml_path + ": YAML syntax error" + where(e.mark) + ": " + e.msg);
+  // The world reader's YAML helper: messages "FILE:LINE:COL: field 'NAME': ...", and a key
+  // given twice is refused (yaml-cpp would answer with the first). Keys map_server does not
+  // read are ignored, as map_server ignores them.
+  const agm::detail::YamlValue root = agm::detail::parseYaml(text, yaml_path);
+  if (!root.isMap()) {
+    root.expected("a YAML mapping with the fields image, resolution and origin");
   }
-  if (!root.IsMap()) {
-    throw Error(yaml_path + ": expected a YAML mapping with the fields image, resolution and "
-                            "origin, got " + YamlFields::describe(root));
-  }
-  // yaml-cpp keeps both of two equal keys and answers lookups with the first; a map whose
-  // 'resolution' is given twice is ambiguous, so it is refused, as the world reader does.
-  std::unordered_set<std::string> keys;
-  for (auto it = root.begin(); it != root.end(); ++it) {
-    if (it->first.IsScalar() && !keys.insert(it->first.Scalar()).second) {
-      throw Error(yaml_path + ": field '" + it->first.Scalar() + "'" + where(it->first.Mark()) +
-                  ": duplicate key; expected each field once");
-    }
-  }
-  const YamlFields fields(yaml_path, root);
+  agm::detail::YamlMap fields = root.map();
 
   RosMap map;
   map.yaml_path = yaml_path;
 
-  const YAML::Node resolution = fields.required("resolution", "metres per pixel, e.g. 0.05");
-  map.resolution = fields.number("resolution", resolution);
-  if (!(map.resolution > 0.0)) {
-    fields.fail("resolution", resolution,
-                "expected a positive number of metres per pixel, got " + exact(map.resolution));
-  }
+  const agm::detail::YamlValue resolution = fields.required("resolution");
+  if (!resolution.present()) resolution.expected("metres per pixel, e.g. 0.05");
+  map.resolution = resolution.number();
+  if (!(map.resolution > 0.0)) resolution.expected("a positive number of metres per pixel");
 
-  const YAML::Node origin = fields.required("origin", "[x, y, yaw] in metres and radians");
-  if (!origin.IsSequence() || origin.size() != 3) {
-    fields.fail("origin", origin,
-                "expected a sequence [x, y, yaw] of 3 numbers, got " +
-                    YamlFields::describe(origin));
-  }
-  static constexpr std::array<const char*, 3> kOriginParts = {"origin[0] (x)", "origin[1] (y)",
-                                                             "origin[2] (yaw)"};
-  std::array<double, 3> xyz{};
-  for (std::size_t i = 0; i < 3; ++i) xyz[i] = fields.number(kOriginParts[i], origin[i]);
+  const agm::detail::YamlValue origin = fields.required("origin");
+  if (!origin.present()) origin.expected("[x, y, yaw] in metres and radians");
+  const std::vector<double> xyz = origin.numbers(3);  // [x, y, yaw]
   map.origin_x = xyz[0];
   map.origin_y = xyz[1];
   map.origin_yaw = xyz[2];
   if (std::abs(map.origin_yaw) > 1e-9) {
-    fields.fail("origin", origin[2],
-                "expected a yaw of 0 (agm grids are axis-aligned), got " + exact(map.origin_yaw));
+    origin.list()[2].fail("expected a yaw of 0 (agm grids are axis-aligned), got " + shortestNumber(map.origin_yaw));
   }
 
-  if (const YAML::Node negate = fields.optional("negate")) {
-    map.negate = fields.flag("negate", negate);
-  }
-  YAML::Node occupied = fields.optional("occupied_thresh");
-  YAML::Node free = fields.optional("free_thresh");
-  if (occupied) map.occupied_thresh = fields.number("occupied_thresh", occupied);
-  if (free) map.free_thresh = fields.number("free_thresh", free);
-  if (map.occupied_thresh < 0.0 || map.occupied_thresh > 1.0) {
-    fields.fail("occupied_thresh", occupied,
-                "expected a probability in [0, 1], got " + exact(map.occupied_thresh));
-  }
-  if (map.free_thresh < 0.0 || map.free_thresh > 1.0) {
-    fields.fail("free_thresh", free,
-                "expected a probability in [0, 1], got " + exact(map.free_thresh));
-  }
+  if (const auto negate = fields.optional("negate")) map.negate = negate->flag();
+  const auto occupied = fields.optional("occupied_thresh");
+  const auto free = fields.optional("free_thresh");
+  if (occupied) map.occupied_thresh = occupied->number();
+  if (free) map.free_thresh = free->number();
+  // A threshold that was not given is blamed on the map itself.
+  const agm::detail::YamlValue& occupied_at = occupied ? *occupied : root;
+  const agm::detail::YamlValue& free_at = free ? *free : root;
+  if (map.occupied_thresh < 0.0 || map.occupied_thresh > 1.0) occupied_at.expected("a probability in [0, 1]");
+  if (map.free_thresh < 0.0 || map.free_thresh > 1.0) free_at.expected("a probability in [0, 1]");
   // Equal thresholds are allowed: they are what the Willow Garage map ships with (0.5 and 0.5),
   // and they simply leave no pixel unknown. Only free above occupied is contradictory.
   if (map.free_thresh > map.occupied_thresh) {
-    fields.fail("free_thresh", free,
-                "expected free_thresh <= occupied_thresh (" + exact(map.occupied_thresh) +
-                    "), got " + exact(map.free_thresh));
+    free_at.expected("free_thresh <= occupied_thresh (" + shortestNumber(map.occupied_thresh) + ")");
   }
-  if (const YAML::Node mode = fields.optional("mode")) {
-    map.mode = fields.text("mode", mode);
-    if (map.mode != "trinary" && map.mode != "scale" && map.mode != "raw") {
-      fields.fail("mode", mode, "expected trinary, scale or raw, got '" + map.mode + "'");
-    }
+  if (const auto mode = fields.optional("mode")) {
+    map.mode = mode->string();
+    if (map.mode != "trinary" && map.mode != "scale" && map.mode != "raw") mode->expected("trinary, scale or raw");
   }
 
-  const YAML::Node image = fields.required("image", "the file name of a PGM or PNG image");
-  const std::string image_field = fields.text("image", image);
+  const agm::detail::YamlValue image = fields.required("image");
+  if (!image.present()) image.expected("the file name of a PGM or PNG image");
+  const std::string image_field = image.string();
   map.image_path = resolveImagePath(yaml_path, image_field);
   map.image = readGreyImage(yaml_path, image_field, map.image_path, map.maxval);
   return map;
@@ -451,7 +339,7 @@ void writeRosMap(const RosMap& map, const std::string& out_base) {
   }
   if (!(map.resolution > 0.0) || !std::isfinite(map.resolution)) {
     throw Error("writeRosMap('" + out_base + "'): expected a positive resolution, got " +
-                exact(map.resolution));
+                shortestNumber(map.resolution));
   }
   const int width = map.width();
   const int height = map.height();
@@ -473,9 +361,9 @@ void writeRosMap(const RosMap& map, const std::string& out_base) {
   // under e.g. Willow Garage's 0.5/0.5, 205 would read back as free.
   // Quoted, so that a name with '#', ': ', '*', '&', '[' or a leading space reads back as is.
   std::string yaml = "image: " + yamlQuoted(fs::path(pgm_path).filename().string()) + "\n";
-  yaml += "resolution: " + exact(map.resolution) + "\n";
-  yaml += "origin: [" + exact(map.origin_x) + ", " + exact(map.origin_y) + ", " +
-          exact(map.origin_yaw) + "]\n";
+  yaml += "resolution: " + shortestNumber(map.resolution) + "\n";
+  yaml += "origin: [" + shortestNumber(map.origin_x) + ", " + shortestNumber(map.origin_y) + ", " +
+          shortestNumber(map.origin_yaw) + "]\n";
   yaml += "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n";
 
   // Both or neither: a failure leaves the old pair, never a new image beside an old origin.

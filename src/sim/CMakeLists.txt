@@ -15,8 +15,7 @@ add_library(agm_sim
   simulator.cpp
   waypoint_follower.cpp
   world.cpp
-  world_file.cpp
-  yaml_reader.cpp)
+  world_file.cpp)
 add_library(agm::sim ALIAS agm_sim)
 set_target_properties(agm_sim PROPERTIES EXPORT_NAME sim)
 target_include_directories(agm_sim PUBLIC

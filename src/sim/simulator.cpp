@@ -2,7 +2,6 @@
 
 #include "agm/core/error.hpp"
 #include "agm/sim/limits.hpp"
-#include "yaml_reader.hpp"
 
 #include <cmath>
 #include <string>
@@ -18,15 +17,15 @@ constexpr std::uint64_t kOdometryStream = 1;
 // file and line): each value handed to Box2D must be one it accepts.
 void checkLimits(const World& world) {
   const auto fail = [&world](const std::string& field, double value, const std::string& expected) {
-    // Beam counts print whole; other values compactly.
+    // Beam counts print whole ("10000000", not "1e+07"); other values in their shortest form.
     const std::string text = value == std::floor(value) && std::abs(value) < 1e15
                                  ? std::to_string(static_cast<long long>(value))
-                                 : detail::formatNumber(value);
+                                 : shortestNumber(value);
     throw Error("simulator: " + (world.source.empty() ? std::string() : world.source + ": ") +
                 field + " " + text + ": expected " + expected);
   };
   const auto range = [](double lo, double hi, const char* unit) {
-    return "a value in [" + detail::formatNumber(lo) + ", " + detail::formatNumber(hi) + "] " + unit;
+    return "a value in [" + shortestNumber(lo) + ", " + shortestNumber(hi) + "] " + unit;
   };
   const RobotConfig& robot = world.robot;
   const LidarConfig& lidar = world.lidar;

@@ -6,7 +6,7 @@
 #include "agm/sim/image_obstacles.hpp"
 #include "agm/sim/limits.hpp"
 #include "../io/read_file.hpp"
-#include "yaml_reader.hpp"
+#include "../interop/yaml_reader.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -17,9 +17,8 @@
 namespace agm::sim {
 namespace {
 
-using detail::formatNumber;
-using detail::YamlMap;
-using detail::YamlValue;
+using agm::detail::YamlMap;
+using agm::detail::YamlValue;
 
 // Consecutive points of walls closer than this make a segment with no direction.
 constexpr double kMinSegment = 0.01;
@@ -31,12 +30,12 @@ using limits::kMaxCoordinate;
 using limits::kMinFeature;
 
 std::string formatPoint(const Eigen::Vector2d& p) {
-  return "(" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + ")";
+  return "(" + shortestNumber(p.x()) + ", " + shortestNumber(p.y()) + ")";
 }
 
 std::string formatRect(const Eigen::Vector2d& min, const Eigen::Vector2d& max) {
-  return "[" + formatNumber(min.x()) + ", " + formatNumber(max.x()) + "] x [" +
-         formatNumber(min.y()) + ", " + formatNumber(max.y()) + "]";
+  return "[" + shortestNumber(min.x()) + ", " + shortestNumber(max.x()) + "] x [" +
+         shortestNumber(min.y()) + ", " + shortestNumber(max.y()) + "]";
 }
 
 std::string withArticle(const char* kind) {
@@ -48,8 +47,8 @@ std::string withArticle(const char* kind) {
 double within(const YamlValue& v, double x, double lo, double hi, const std::string& what,
               const std::string& unit, bool open_low = false) {
   if (!(open_low ? x > lo : x >= lo) || !(x <= hi)) {
-    v.expected(what + " in " + (open_low ? "(" : "[") + formatNumber(lo) + ", " +
-               formatNumber(hi) + "] " + unit);
+    v.expected(what + " in " + (open_low ? "(" : "[") + shortestNumber(lo) + ", " +
+               shortestNumber(hi) + "] " + unit);
   }
   return x;
 }
@@ -57,7 +56,7 @@ double within(const YamlValue& v, double x, double lo, double hi, const std::str
 double atLeastFeature(const YamlValue& v, const std::string& what) {
   const double x = v.positive();
   if (x < kMinFeature) {
-    v.expected(what + " of at least " + formatNumber(kMinFeature) +
+    v.expected(what + " of at least " + shortestNumber(kMinFeature) +
                " m (twice Box2D's linear slop)");
   }
   return x;
@@ -69,7 +68,7 @@ void checkExtent(const YamlValue& at, const MapExtent& map, const std::string& w
   if (std::abs(map.origin.x()) > kMaxCoordinate || std::abs(map.origin.y()) > kMaxCoordinate ||
       std::abs(max.x()) > kMaxCoordinate || std::abs(max.y()) > kMaxCoordinate) {
     at.fail(what + " spans " + formatRect(map.origin, max) + "; expected it within " +
-            formatNumber(kMaxCoordinate) + " m of (0, 0), where the simulator's single-precision "
+            shortestNumber(kMaxCoordinate) + " m of (0, 0), where the simulator's single-precision "
             "physics is exact");
   }
 }
@@ -88,7 +87,7 @@ void checkSegments(const YamlValue& at, const std::vector<Eigen::Vector2d>& poin
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
     if ((points[i + 1] - points[i]).norm() < kMinSegment) {
       at.fail("points " + std::to_string(i) + " and " + std::to_string(i + 1) +
-              " are closer than " + formatNumber(kMinSegment) +
+              " are closer than " + shortestNumber(kMinSegment) +
               " m, expected a polyline with distinct consecutive points");
     }
   }
@@ -114,8 +113,8 @@ Obstacle parseObstacle(const YamlValue& value) {
     const YamlValue size = fields.required("size");
     box.size = size.positiveSize();
     if (box.size.minCoeff() < kMinFeature) {
-      size.fail("a side of " + formatNumber(box.size.minCoeff()) + " m is too thin; expected "
-                "two sides of at least " + formatNumber(kMinFeature) + " m (twice Box2D's linear slop)");
+      size.fail("a side of " + shortestNumber(box.size.minCoeff()) + " m is too thin; expected "
+                "two sides of at least " + shortestNumber(kMinFeature) + " m (twice Box2D's linear slop)");
     }
     if (auto angle = fields.optional("angle")) box.angle = Pose2D::normalizeAngle(angle->number());
     obstacle = box;
@@ -191,12 +190,12 @@ LidarConfig parseLidar(const YamlValue& value, std::optional<YamlValue>& rate_at
   if (auto v = fields.optional("range_max")) {
     lidar.range_max = v->positive();
     if (lidar.range_max <= lidar.range_min) {
-      v->expected("a number above range_min (" + formatNumber(lidar.range_min) + ")");
+      v->expected("a number above range_min (" + shortestNumber(lidar.range_min) + ")");
     }
     (void)within(*v, lidar.range_max, kMinFeature, limits::kMaxRange, "a range", "m");
   } else if (lidar.range_max <= lidar.range_min) {
-    fields.self().fail("range_min " + formatNumber(lidar.range_min) +
-                       " is not below range_max " + formatNumber(lidar.range_max));
+    fields.self().fail("range_min " + shortestNumber(lidar.range_min) +
+                       " is not below range_max " + shortestNumber(lidar.range_max));
   }
   if (auto v = fields.optional("rate")) {
     lidar.rate = within(*v, v->positive(), limits::kMinLidarRate, limits::kMaxLidarRate,
@@ -213,9 +212,9 @@ LidarConfig parseLidar(const YamlValue& value, std::optional<YamlValue>& rate_at
   if (auto v = fields.optional("mounting")) {
     lidar.mounting = v->pose();
     if (!(lidar.mounting.position().norm() <= limits::kMaxMountingOffset)) {
-      v->fail("the sensor sits " + formatNumber(lidar.mounting.position().norm()) +
+      v->fail("the sensor sits " + shortestNumber(lidar.mounting.position().norm()) +
               " m from the robot's centre; expected a pose [x, y, theta] within " +
-              formatNumber(limits::kMaxMountingOffset) + " m of it");
+              shortestNumber(limits::kMaxMountingOffset) + " m of it");
     }
   }
   fields.finish();
@@ -293,9 +292,9 @@ ImageObstacles parseImage(const YamlValue& value, const std::string& base_dir) {
 void checkPlacement(const World& world, const YamlValue& at, const Eigen::Vector2d& p,
                     const std::string& what) {
   const double radius = 0.5 * world.robot.diameter;
-  const std::string robot = "the robot (diameter " + formatNumber(world.robot.diameter) +
+  const std::string robot = "the robot (diameter " + shortestNumber(world.robot.diameter) +
                             " m) at " + formatPoint(p) + " (" + what + ")";
-  const std::string expected = "; expected a position at least " + formatNumber(radius) +
+  const std::string expected = "; expected a position at least " + shortestNumber(radius) +
                                " m from every obstacle and the map's edge";
   if (!world.map.contains(p, radius)) {
     at.fail(robot + " does not fit inside the map " + formatRect(world.map.origin, world.map.max()) +
@@ -317,7 +316,7 @@ void checkPlacement(const World& world, const YamlValue& at, const Eigen::Vector
 }  // namespace
 
 World parseWorld(const std::string& text, const std::string& file_name, const std::string& base_dir) {
-  const YamlValue root_value = detail::parseYaml(text, file_name);
+  const YamlValue root_value = agm::detail::parseYaml(text, file_name);
   YamlMap root = root_value.map();
 
   World world;
@@ -381,8 +380,8 @@ World parseWorld(const std::string& text, const std::string& file_name, const st
   const double ratio = world.physics_rate / world.lidar.rate;
   if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
     const YamlValue& at = physics_at ? *physics_at : rate_at ? *rate_at : root.self();
-    at.fail("physics_rate " + formatNumber(world.physics_rate) + " Hz is not a multiple of lidar.rate " +
-            formatNumber(world.lidar.rate) + " Hz; expected physics steps to divide into scans");
+    at.fail("physics_rate " + shortestNumber(world.physics_rate) + " Hz is not a multiple of lidar.rate " +
+            shortestNumber(world.lidar.rate) + " Hz; expected physics steps to divide into scans");
   }
   root.finish();
 
@@ -391,17 +390,17 @@ World parseWorld(const std::string& text, const std::string& file_name, const st
   const double step = 1.0 / world.physics_rate;
   if (world.robot.max_speed * step > limits::kMaxStepTranslation) {
     const YamlValue& at = robot_at.max_speed ? *robot_at.max_speed : physics_at ? *physics_at : root.self();
-    at.fail("max_speed " + formatNumber(world.robot.max_speed) + " m/s at physics_rate " +
-            formatNumber(world.physics_rate) + " Hz moves the robot " +
-            formatNumber(world.robot.max_speed * step) + " m a step; expected at most " +
-            formatNumber(limits::kMaxStepTranslation) + " m, Box2D's limit");
+    at.fail("max_speed " + shortestNumber(world.robot.max_speed) + " m/s at physics_rate " +
+            shortestNumber(world.physics_rate) + " Hz moves the robot " +
+            shortestNumber(world.robot.max_speed * step) + " m a step; expected at most " +
+            shortestNumber(limits::kMaxStepTranslation) + " m, Box2D's limit");
   }
   if (world.robot.max_turn_rate * step > limits::kMaxStepRotation) {
     const YamlValue& at =
         robot_at.max_turn_rate ? *robot_at.max_turn_rate : physics_at ? *physics_at : root.self();
-    at.fail("max_turn_rate " + formatNumber(world.robot.max_turn_rate) + " rad/s at physics_rate " +
-            formatNumber(world.physics_rate) + " Hz turns the robot " +
-            formatNumber(world.robot.max_turn_rate * step) + " rad a step; expected at most pi / 2, "
+    at.fail("max_turn_rate " + shortestNumber(world.robot.max_turn_rate) + " rad/s at physics_rate " +
+            shortestNumber(world.physics_rate) + " Hz turns the robot " +
+            shortestNumber(world.robot.max_turn_rate * step) + " rad a step; expected at most pi / 2, "
             "Box2D's limit");
   }
   checkPlacement(world, *robot_at.start, world.robot.start.position(), "its start");

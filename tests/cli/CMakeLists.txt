@@ -16,9 +16,8 @@ set_tests_properties(test_cli_bad_inputs PROPERTIES LABELS cli)
 find_package(octomap REQUIRED)
 agm_add_test(test_cli SOURCES test_cli_map.cpp test_cli_files.cpp test_cli_refusals.cpp
   LIBS agm_cli_lib ${OCTOMAP_LIBRARIES} LABELS cli SHARDS 4)
-# Three translation units, not one unity batch: each is heavy (the sanitizer build spent 66 s on
-# the single file they were), and apart they compile on both cores.
-set_target_properties(test_cli PROPERTIES UNITY_BUILD OFF)
+# (A unity build compiles the three as one translation unit: apart, each parses and instantiates
+# cli_test_support.hpp's headers again, 76 s of compiler time instead of 30.)
 target_include_directories(test_cli PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(test_cli PRIVATE AGM_CLI_PATH="$<TARGET_FILE:agm_cli>")
 add_dependencies(test_cli agm_cli)

@@ -6,6 +6,11 @@ function(agm_add_fuzzer name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  # Without AGM_FUZZ_COVERAGE the libraries carry no coverage; the target's own code (and the
+  # header-only agm code it instantiates) still does.
+  if(NOT AGM_FUZZ_COVERAGE)
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endfunction()
 
 agm_add_fuzzer(fuzz_insert_scan agm_sensor)

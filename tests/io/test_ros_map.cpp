@@ -324,60 +324,59 @@ TEST_F(RosMapErrors, MissingYaml) {
 TEST_F(RosMapErrors, SyntaxErrorNamesLineAndColumn) {
   const std::string message =
       errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0\nnegate: 0\n");
-  expectContains(message, {dir / "bad.yaml", "YAML syntax error", "line "});
+  expectContains(message, {dir / "bad.yaml" + ":4:7: YAML syntax error"});
   const std::string not_a_map = errorFor("- just\n- a list\n");
   expectContains(not_a_map, {"expected a YAML mapping"});
 }
 
 TEST_F(RosMapErrors, MissingFields) {
   expectContains(errorFor("resolution: 0.05\norigin: [0, 0, 0]\n"),
-                 {dir / "bad.yaml", "missing field 'image'"});
+                 {dir / "bad.yaml", "field 'image': missing"});
   expectContains(errorFor("image: good.pgm\norigin: [0, 0, 0]\n"),
-                 {"missing field 'resolution'", "metres per pixel"});
+                 {"field 'resolution': missing", "metres per pixel"});
   expectContains(errorFor("image: good.pgm\nresolution: 0.05\n"),
-                 {"missing field 'origin'", "[x, y, yaw]"});
+                 {"field 'origin': missing", "[x, y, yaw]"});
 }
 
 TEST_F(RosMapErrors, WrongTypesNameFieldLineAndExpectation) {
   expectContains(errorFor("image: good.pgm\nresolution: fine\norigin: [0, 0, 0]\n"),
-                 {"field 'resolution' (line 2, column 13)", "expected a number", "'fine'"});
+                 {":2:13: field 'resolution'", "expected a finite number", "'fine'"});
   expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, 0]\n"),
-                 {"field 'origin' (line 3, column 9)", "3 numbers", "[0, 0]"});
+                 {":3:9: field 'origin'", "3 numbers", "got a list of 2"});
   expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: 7\n"),
-                 {"field 'origin'", "expected a sequence"});
+                 {"field 'origin'", "expected a list of 3 numbers", "'7'"});
   expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, y, 0]\n"),
-                 {"field 'origin[1] (y)' (line 3, column 13)", "expected a number", "'y'"});
+                 {":3:13: field 'origin[1]'", "expected a finite number", "'y'"});
   expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 2\n"),
-                 {"field 'negate' (line 4", "expected 0, 1, true or false", "'2'"});
+                 {":4:9: field 'negate'", "expected 0, 1, true or false", "'2'"});
   expectContains(errorFor("image: [a, b]\nresolution: 0.05\norigin: [0, 0, 0]\n"),
-                 {"field 'image' (line 1", "expected a non-empty string"});
+                 {":1:8: field 'image'", "expected a string", "a list of 2"});
   expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nmode: fancy\n"),
-                 {"field 'mode' (line 4", "trinary, scale or raw", "'fancy'"});
+                 {":4:7: field 'mode'", "trinary, scale or raw", "'fancy'"});
   expectContains(errorFor("image: good.pgm\nresolution: .nan\norigin: [0, 0, 0]\n"),
                  {"field 'resolution'", "finite"});
 }
 
 TEST_F(RosMapErrors, ResolutionMustBePositive) {
   expectContains(errorFor("image: good.pgm\nresolution: 0\norigin: [0, 0, 0]\n"),
-                 {"field 'resolution' (line 2", "positive", "got 0"});
+                 {":2:13: field 'resolution'", "positive", "got '0'"});
   expectContains(errorFor("image: good.pgm\nresolution: -0.05\norigin: [0, 0, 0]\n"),
-                 {"field 'resolution'", "positive", "got -0.05"});
+                 {"field 'resolution'", "positive", "got '-0.05'"});
 }
 
 TEST_F(RosMapErrors, NonZeroYawIsRejected) {
   expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0.5]\n"),
-                 {"field 'origin' (line 3, column 16)", "yaw of 0", "got 0.5"});
+                 {":3:16: field 'origin[2]'", "yaw of 0", "got 0.5"});
 }
 
 TEST_F(RosMapErrors, Thresholds) {
   const std::string base = "image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
   expectContains(errorFor(base + "occupied_thresh: 1.5\n"),
-                 {"field 'occupied_thresh' (line 4", "[0, 1]", "got 1.5"});
+                 {":4:18: field 'occupied_thresh'", "[0, 1]", "got '1.5'"});
   expectContains(errorFor(base + "free_thresh: -0.1\n"),
-                 {"field 'free_thresh' (line 4", "[0, 1]", "got -0.1"});
+                 {":4:14: field 'free_thresh'", "[0, 1]", "got '-0.1'"});
   expectContains(errorFor(base + "occupied_thresh: 0.3\nfree_thresh: 0.4\n"),
-                 {"field 'free_thresh' (line 5", "free_thresh <= occupied_thresh (0.3)",
-                  "got 0.4"});
+                 {":5:14: field 'free_thresh'", "free_thresh <= occupied_thresh (0.3)", "got '0.4'"});
   // Equal thresholds are legal (the Willow Garage map uses 0.5 and 0.5).
   EXPECT_NO_THROW((void)readRosMap(yaml(base + "occupied_thresh: 0.5\nfree_thresh: 0.5\n")));
 }

@@ -242,7 +242,7 @@ TEST(WorldFile, ObstaclesOutsideTheMap) {
   // A wall's thickness counts: its centre line on the edge puts half of it outside.
   lines = with(baseLines(), 5, "  - {type: wall, points: [[0, 5], [0, 8]], thickness: 0.2}");
   EXPECT_EQ(errorOf(lines), at(lines, 5, "{") +
-                                ": field 'obstacles[0]': the wall spans [-0.1, 0.1] x [4.9, 8.1], "
+                                ": field 'obstacles[0]': the wall spans [-0.1000000000000001, 0.1000000000000001] x [4.9, 8.1], "
                                 "outside the map [0, 10] x [0, 10]; expected it inside the map");
 }
 
