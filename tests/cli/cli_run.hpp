@@ -5,8 +5,11 @@
 
 #include "cli.hpp"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -52,5 +55,38 @@ inline CliRun runAgmBinary(const std::string& binary, const std::filesystem::pat
   run.err = readText(err);
   return run;
 }
+
+// A fresh folder for one test: 'out' for what the commands write, 'in' for inputs the test
+// makes, and 'capture' (beside them, never inspected for outputs) for stdout and stderr.
+class Scratch {
+ public:
+  Scratch() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
+    for (char& c : name) {
+      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    }
+    root_ = std::filesystem::temp_directory_path() / ("agm_test_cli_" + name + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(root_);
+    std::filesystem::create_directories(out());
+    std::filesystem::create_directories(in());
+    std::filesystem::create_directories(root_ / "capture");
+  }
+  ~Scratch() {
+    std::error_code ignored;
+    std::filesystem::remove_all(root_, ignored);
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+
+  [[nodiscard]] std::filesystem::path root() const { return root_; }
+  [[nodiscard]] std::filesystem::path out() const { return root_ / "out"; }
+  [[nodiscard]] std::filesystem::path in() const { return root_ / "in"; }
+  [[nodiscard]] std::filesystem::path capture() const { return root_ / "capture"; }
+
+ private:
+  std::filesystem::path root_;
+};
+
 
 }  // namespace agm::test

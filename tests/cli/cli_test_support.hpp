@@ -64,37 +64,7 @@ using test::quoted;
 using test::readText;
 using test::writeText;
 
-// A fresh folder for one test: 'out' for what the commands write, 'in' for inputs the test
-// makes, and 'capture' (beside them, never inspected for outputs) for stdout and stderr.
-class Scratch {
- public:
-  Scratch() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name) {
-      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    }
-    root_ = fs::temp_directory_path() / ("agm_test_cli_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(out());
-    fs::create_directories(in());
-    fs::create_directories(root_ / "capture");
-  }
-  ~Scratch() {
-    std::error_code ignored;
-    fs::remove_all(root_, ignored);
-  }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-
-  [[nodiscard]] fs::path root() const { return root_; }
-  [[nodiscard]] fs::path out() const { return root_ / "out"; }
-  [[nodiscard]] fs::path in() const { return root_ / "in"; }
-  [[nodiscard]] fs::path capture() const { return root_ / "capture"; }
-
- private:
-  fs::path root_;
-};
+using test::Scratch;
 
 using test::CliRun;
 

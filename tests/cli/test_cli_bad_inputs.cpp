@@ -29,32 +29,7 @@ using Outcome = test::CliRun;
 using test::readText;
 using test::writeText;
 
-// A fresh folder for one test, with 'out' (where commands write) inside; removed when the
-// test ends.
-class Scratch {
- public:
-  Scratch() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name) {
-      if (c == '/') c = '_';
-    }
-    root_ = fs::temp_directory_path() / ("agm_cli_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "out");
-  }
-  ~Scratch() {
-    std::error_code ignored;
-    fs::remove_all(root_, ignored);
-  }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-
-  [[nodiscard]] fs::path out() const { return root_ / "out"; }
-
- private:
-  fs::path root_;
-};
+using test::Scratch;
 
 // Runs agm with 'args' in the folder 'cwd', in this process (agm::cli::run).
 Outcome runAgm(const Scratch& /*scratch*/, const fs::path& cwd, const std::vector<std::string>& args) {
