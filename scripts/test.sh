@@ -14,8 +14,8 @@
 # cases share what the binary makes once and ~360 processes do not each load OpenCV; a failing
 # binary prints its failing cases.
 #
-# Environment: AGM_JOBS (default 2); AGM_BUILD_DIR, AGM_ASAN_BUILD_DIR (default build,
-# build-asan); AGM_FUZZ_SMOKE_SECONDS (default 3, 0 skips step 3).
+# Environment: AGM_JOBS (default 2); AGM_BUILD_DIR, AGM_ASAN_BUILD_DIR (default build-test,
+# build-asan: not 'build', whose CMake Release flags the benchmarks and the demo use); AGM_FUZZ_SMOKE_SECONDS (default 3, 0 skips step 3).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/deps.sh
@@ -24,7 +24,7 @@ agm_install_deps
 quick=0
 if [ "${1:-}" = "--quick" ]; then quick=1; fi
 jobs="${AGM_JOBS:-2}"
-build="${AGM_BUILD_DIR:-build}"
+build="${AGM_BUILD_DIR:-build-test}"
 asan="${AGM_ASAN_BUILD_DIR:-build-asan}"
 smoke="${AGM_FUZZ_SMOKE_SECONDS:-3}"
 

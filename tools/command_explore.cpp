@@ -66,6 +66,12 @@ void runExplore(const sim::World& world, const std::string& source, const std::s
   config.size = world.map.size;
   config.resolution = resolution;
   AdaptiveGrid<N> map(config);
+  // The folder and the first temporary before the run, so that a folder that cannot be written
+  // fails now, not after an hour of exploring; the set is written all or nothing at the end.
+  io::OutputFolder made(out_dir);
+  io::AtomicFileSet files;
+  const std::filesystem::path dir(out_dir);
+  std::ostream& json = files.add((dir / "explore.json").string());
   explore::ExploreOptions options;
   options.max_time = max_time;
   ProgressBar bar("exploring " + world.name, 1000);
@@ -74,10 +80,6 @@ void runExplore(const sim::World& world, const std::string& source, const std::s
   });
   bar.finish();
   map.compact();
-  // One set: a failure leaves the folder's old files (or no folder), never half of them.
-  io::OutputFolder made(out_dir);
-  io::AtomicFileSet files;
-  const std::filesystem::path dir(out_dir);
   const std::string map_png = (dir / "map.png").string(), cells_png = (dir / "map_cells.png").string();
   files.write((dir / "map.agm").string(), io::encodeMap(map, io::SaveMode::Lossless));
   files.write(map_png, io::encodePng(io::renderMap(map), map_png));
@@ -85,7 +87,7 @@ void runExplore(const sim::World& world, const std::string& source, const std::s
   cells.draw_cells = true;
   cells.pixels_per_metre = std::max(40.0, 1.0 / resolution);
   files.write(cells_png, io::encodePng(io::renderMap(map, cells), cells_png));
-  files.write((dir / "explore.json").string(), exploreJson(source, std::to_string(N), resolution, result));
+  json << exploreJson(source, std::to_string(N), resolution, result);
   files.commit();
   made.keep();
   out << world.name << ": " << (result.finished ? "explored" : "stopped at --max-time") << " in "
