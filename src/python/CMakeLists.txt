@@ -12,12 +12,13 @@ pybind11_add_module(agm_python MODULE NO_EXTRAS
   matching_bindings.cpp
   io_bindings.cpp
   sim_bindings.cpp
+  mapping_bindings.cpp
   bench_bindings.cpp)
 # 'import agm' loads agm<suffix>.so, so the file is named after the module, not the target.
 set_target_properties(agm_python PROPERTIES OUTPUT_NAME agm
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(agm_python PRIVATE AGM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(agm_python PRIVATE agm_core agm_sensor agm_planning agm_matching agm_io agm_interop agm_sim
+target_link_libraries(agm_python PRIVATE agm_core agm_sensor agm_planning agm_matching agm_io agm_interop agm_sim agm_mapping
                       agm_explore agm_warnings)
 # The static libraries the module links must be position independent (agm_explore already is).
 set_property(TARGET agm_io agm_interop agm_sim PROPERTY POSITION_INDEPENDENT_CODE ON)

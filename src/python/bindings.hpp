@@ -134,6 +134,7 @@ void bindQueries(py::module_& m);
 void bindMatching(py::module_& m);
 void bindIo(py::module_& m);
 void bindSim(py::module_& m);
+void bindMapping(py::module_& m);
 void bindBench(py::module_& m);
 
 }  // namespace agm::python

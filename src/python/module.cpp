@@ -36,5 +36,6 @@ PYBIND11_MODULE(agm, m) {
   ap::bindMatching(m);
   ap::bindIo(m);
   ap::bindSim(m);
+  ap::bindMapping(m);
   ap::bindBench(m);
 }

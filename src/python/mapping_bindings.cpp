@@ -1,0 +1,153 @@
+// agm.map_world and agm.map_log: the library's mapping pipeline (agm::mapping), the one
+// `agm map` and `agm log` run, returning the built maps as Python map objects and Table 1's
+// rows, and with out_dir writing the CLI's output set.
+
+#include "agm/io/carmen_log.hpp"
+#include "agm/mapping/build_maps.hpp"
+#include "agm/mapping/mapping_folder.hpp"
+#include "agm/mapping/runs.hpp"
+#include "agm/sim/world_file.hpp"
+#include "bindings.hpp"
+
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+
+namespace agm::python {
+namespace {
+
+mapping::MapRequest requestOf(const std::string& tree, bool compare, const std::string& model, double resolution,
+                              bool robot_size, const std::string& pose) {
+  mapping::MapRequest request;
+  const std::optional<mapping::MapKind> kind = mapping::parseMapKind(tree);
+  if (!kind) throw ValueError("tree: expected '9', '4' or 'uniform', got '" + tree + "'");
+  request.kind = *kind;
+  request.compare = compare;
+  if (model != "beam" && model != "paper") throw ValueError("model: expected 'beam' or 'paper', got '" + model + "'");
+  request.model = model == "paper" ? mapping::SensorModelKind::Paper : mapping::SensorModelKind::Beam;
+  if (!robot_size && !(resolution > 0.0 && std::isfinite(resolution))) {
+    throw ValueError("resolution: expected a positive number of metres, got " + shortestNumber(resolution));
+  }
+  request.resolution = resolution;
+  request.robot_size_rule = robot_size;
+  const std::optional<mapping::PoseSource> source = mapping::parsePoseSource(pose);
+  if (!source) throw ValueError("pose: expected 'truth', 'odometry' or 'matched', got '" + pose + "'");
+  request.pose = *source;
+  return request;
+}
+
+py::dict rowDict(const mapping::MapFigures& row) {
+  py::dict d;
+  d["label"] = row.label;
+  d["memory_bytes"] = row.memory_bytes;
+  d["file_bytes"] = row.file_bytes ? py::cast(*row.file_bytes) : py::none();
+  d["ml_file_bytes"] = row.ml_file_bytes ? py::cast(*row.ml_file_bytes) : py::none();
+  d["nodes"] = row.nodes ? py::cast(*row.nodes) : py::none();
+  d["leaves"] = row.leaves ? py::cast(*row.leaves) : py::none();
+  d["depth"] = row.depth ? py::cast(*row.depth) : py::none();
+  d["build_seconds"] = row.build_seconds;
+  d["agreement"] = row.agreement ? py::cast(*row.agreement) : py::none();
+  return d;
+}
+
+template <class Map>
+py::object gridObject(std::optional<Map>& map) {
+  if (!map) return py::none();
+  return py::cast(new Grid<Map>(std::move(*map)), py::return_value_policy::take_ownership);
+}
+
+// Builds (and with 'out_dir' writes) the maps of 'run' without the GIL, then hands them to Python.
+py::dict mapRun(const mapping::MappingRun& run, const mapping::MapRequest& request, const py::object& out_dir) {
+  mapping::BuiltMaps maps;
+  std::vector<std::string> written;
+  std::optional<std::string> folder;
+  if (!out_dir.is_none()) folder = pathArg(out_dir);
+  {
+    py::gil_scoped_release release;
+    if (folder) {
+      mapping::MappedFolder result = mapping::mapToFolder(run, request, *folder, false);
+      maps = std::move(result.maps);
+      written = std::move(result.written);
+    } else {
+      maps = mapping::buildMaps(run, request);
+    }
+  }
+  py::dict result;
+  result["scans"] = maps.scans;
+  result["beams"] = maps.beams;
+  result["seconds"] = maps.end.seconds;
+  result["resolution"] = maps.config.resolution;
+  result["origin"] = py::make_tuple(maps.config.origin.x(), maps.config.origin.y());
+  result["size"] = py::make_tuple(maps.config.size.x(), maps.config.size.y());
+  py::list rows;
+  for (const mapping::MapFigures& row : maps.rows) rows.append(rowDict(row));
+  result["rows"] = rows;
+  result["chosen_row"] = maps.chosen_row;
+  result["warnings"] = maps.end.warnings;
+  result["written"] = written;
+  if (maps.pose_error) {
+    py::dict error;
+    error["rms_position_m"] = maps.pose_error->position_m;
+    error["rms_heading_deg"] = maps.pose_error->heading_deg;
+    error["truth_map_agreement"] = maps.truth_agreement ? py::cast(*maps.truth_agreement) : py::none();
+    result["pose_error"] = error;
+  } else {
+    result["pose_error"] = py::none();
+  }
+  py::dict built;
+  built["uniform"] = gridObject(maps.uniform);
+  built["9"] = gridObject(maps.tree9);
+  built["4"] = gridObject(maps.tree4);
+  result["maps"] = built;
+  return result;
+}
+
+}  // namespace
+
+void bindMapping(py::module_& m) {
+  m.def(
+      "map_world",
+      [](const py::object& world, const std::string& tree, bool compare, const std::string& model, double resolution,
+         bool robot_size, const std::string& pose, const py::object& out_dir) {
+        const mapping::MapRequest request = requestOf(tree, compare, model, resolution, robot_size, pose);
+        const std::string path = pathArg(world);
+        mapping::MappingRun run;
+        {
+          py::gil_scoped_release release;
+          run = mapping::simulatedRun(sim::loadWorld(path), path);
+        }
+        return mapRun(run, request, out_dir);
+      },
+      py::arg("world"), py::arg("tree") = "9", py::arg("compare") = false, py::arg("model") = "beam",
+      py::arg("resolution") = 0.05, py::arg("robot_size") = false, py::arg("pose") = "truth",
+      py::arg("out_dir") = py::none(),
+      "Simulates the world file and maps every scan as it is produced, as `agm map` does (no-returns "
+      "cleared to the lidar's range_max). Returns a dict: scans, beams, seconds, resolution, origin, size, "
+      "rows (Table 1's figures per map), chosen_row, pose_error, warnings, written, and maps {'uniform', "
+      "'9', '4'}: the built maps (None for kinds not built; trees compacted). With out_dir, also writes "
+      "map.agm, the pictures, summary.json and poses.csv there, all or nothing.");
+  m.def(
+      "map_log",
+      [](const py::object& log, double margin, const std::string& tree, bool compare, const std::string& model,
+         double resolution, bool robot_size, const std::string& pose, const py::object& out_dir) {
+        const mapping::MapRequest request = requestOf(tree, compare, model, resolution, robot_size, pose);
+        if (!(margin >= 0.0 && std::isfinite(margin))) {
+          throw ValueError("margin: expected a number of metres >= 0, got " + shortestNumber(margin));
+        }
+        const std::string path = pathArg(log);
+        mapping::MappingRun run;
+        {
+          py::gil_scoped_release release;
+          run = mapping::logRun(io::readCarmenLog(path), path, mapping::BoxOf::Poses, margin);
+        }
+        return mapRun(run, request, out_dir);
+      },
+      py::arg("log"), py::arg("margin") = 10.0, py::arg("tree") = "9", py::arg("compare") = false,
+      py::arg("model") = "beam", py::arg("resolution") = 0.05, py::arg("robot_size") = false,
+      py::arg("pose") = "truth", py::arg("out_dir") = py::none(),
+      "Maps a CARMEN log as `agm log` does (the poses' box plus 'margin' metres, no-returns skipped). "
+      "Returns the dict map_world returns.");
+}
+
+}  // namespace agm::python

@@ -1,0 +1,60 @@
+"""agm.map_world and agm.map_log: the library's mapping pipeline from Python, against maps built
+scan by scan through the bindings, and against the files it writes."""
+
+import json
+
+import numpy as np
+import pytest
+
+import agm
+from conftest import SHARED_DIR, SOURCE_DIR
+
+SMALL_ROOM = SOURCE_DIR / "worlds" / "small_room.yaml"
+INTEL = SHARED_DIR / "datasets" / "intel_research_lab" / "intel.gfs.log"
+
+
+def test_map_world_is_the_scan_by_scan_map_and_writes_the_set(tmp_path):
+    result = agm.map_world(SMALL_ROOM, compare=True, out_dir=tmp_path / "out")
+    assert [row["label"] for row in result["rows"]] == ["uniform grid", "adaptive N=9", "quadtree N=4"]
+    assert result["chosen_row"] == 1
+    assert sorted(result["written"]) == sorted(
+        ["map.agm", "map.png", "map_cells.png", "side_by_side.png", "summary.json", "poses.csv", "table1.txt"])
+
+    # The same simulation inserted scan by scan from Python, no-returns cleared to range_max.
+    world = agm.load_world(SMALL_ROOM)
+    records = agm.Simulator(world).run()
+    assert result["scans"] == len(records)
+    assert result["beams"] == sum(len(r.scan.ranges) for r in records)
+    tree = agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05, robot_size=world.robot_diameter)
+    for record in records:
+        tree.insert_scan(record.true_pose, record.scan, no_return_free_length=world.lidar_range_max)
+    tree.compact()
+    built = result["maps"]["9"]
+    assert built.node_count == tree.node_count
+    np.testing.assert_array_equal(built.to_numpy(), tree.to_numpy())
+    assert result["rows"][1]["nodes"] == built.node_count
+    # The saved map is the returned one; summary.json has the run's counts.
+    np.testing.assert_array_equal(agm.load(tmp_path / "out" / "map.agm").to_numpy(), built.to_numpy())
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["scans"] == result["scans"]
+    assert result["maps"]["uniform"] is not None and result["maps"]["4"] is not None
+
+
+def test_map_log_covers_the_poses_plus_the_margin():
+    result = agm.map_log(INTEL, margin=2.0, tree="4")
+    assert result["scans"] == 910
+    assert result["maps"]["4"] is not None and result["maps"]["9"] is None and result["maps"]["uniform"] is None
+    log = agm.read_carmen_log(INTEL)
+    xs = [r.true_pose[0] for r in log["records"]]
+    assert result["origin"][0] == pytest.approx(min(xs) - 2.0)
+    assert result["size"][0] == pytest.approx(max(xs) - min(xs) + 4.0)
+    assert result["pose_error"] is None  # A log's poses are not ground truth.
+
+
+def test_bad_options_and_files_raise():
+    with pytest.raises(ValueError, match="tree: expected '9', '4' or 'uniform', got '7'"):
+        agm.map_world(SMALL_ROOM, tree="7")
+    with pytest.raises(ValueError, match="pose: expected"):
+        agm.map_world(SMALL_ROOM, pose="gps")
+    with pytest.raises(agm.Error, match="does not exist"):
+        agm.map_world(SOURCE_DIR / "worlds" / "no_such_world.yaml")
