@@ -1,4 +1,5 @@
 #include "agm/sensor/ray_traversal.hpp"
+#include "agm/sensor/scan_inserter.hpp"
 
 #include <gtest/gtest.h>
 
@@ -183,6 +184,36 @@ void expectTreeWalkMatchesFlatWalk(unsigned seed) {
 
 TEST(WalkRay, TreeWalkVisitsTheFlatWalksCellsNineWay) { expectTreeWalkMatchesFlatWalk<9>(2); }
 TEST(WalkRay, TreeWalkVisitsTheFlatWalksCellsQuadtree) { expectTreeWalkMatchesFlatWalk<4>(3); }
+
+// fuzz_insert_scan found a beam whose y displacement is 3.5e-323 m (a denormal) across the
+// lattice line y = 0: 1 / dy overflows, infinite crossing times gave NaN, and the tree walk
+// visited a leaf two rows away. Such an axis is parallel now: every walker stays in the row the
+// segment starts in, and the inserter never leaves its window.
+TEST(WalkRay, ADisplacementTooSmallToDivideByCrossesNoLine) {
+  const Eigen::Vector2d from(5.4669908696632206, -2.9643938750474793e-323);
+  const Eigen::Vector2d to(12.879404943607312, 4.9406564584124654e-324);
+  const Lattice lattice(Eigen::Vector2d(0.0, 0.0), 0.1);
+  const RayParam ray(lattice, from, to);
+  EXPECT_EQ(ray.step(0), 1);
+  EXPECT_EQ(ray.step(1), 0);
+  const Keys cells = cellsOnRay(lattice, from, to);
+  ASSERT_EQ(cells.size(), 75u);  // x from 54 to 128, all in row -1, where 'from' is.
+  EXPECT_EQ(cells.front(), (CellKey{54, -1}));
+  EXPECT_EQ(cells.back(), (CellKey{128, -1}));
+  for (const CellKey key : cells) EXPECT_EQ(key.y, -1);
+
+  // The fuzzer's map: the tree grows down to hold row -1, and the beam inserts without error.
+  GridConfig config;
+  config.size = {8.1, 8.1};
+  config.resolution = 0.1;
+  config.max_extent = 30.0;
+  AdaptiveGrid<9> tree(config);
+  const InsertStats stats = insertPointCloud(tree, from, {to});
+  EXPECT_EQ(stats.beams_used, 1u);
+  EXPECT_EQ(tree.occupancy(CellKey{128, 0}), Occupancy::Occupied);  // The hit, in to's cell.
+  EXPECT_LT(tree.logOdds(CellKey{100, -1}).value(), 0.0);  // A miss along row -1 ...
+  EXPECT_TRUE(tree.logOdds(CellKey{100, 0}).isUnknown());   // ... and none in row 0.
+}
 
 TEST(WalkRay, AFreeLeafOfNineCellsCostsOneStep) {
   GridConfig config;

@@ -38,9 +38,19 @@ class RayParam {
     for (int axis = 0; axis < 2; ++axis) {
       step_[axis] = delta_[axis] > 0.0 ? 1 : (delta_[axis] < 0.0 ? -1 : 0);
       inverse_[axis] = step_[axis] != 0 ? 1.0 / delta_[axis] : 0.0;
-      // timeAt() without a branch: a parallel axis never crosses a line.
       time_base_[axis] = step_[axis] != 0 ? (origin_[axis] - from_[axis]) * inverse_[axis] : kNever;
       time_scale_[axis] = step_[axis] != 0 ? resolution_ * inverse_[axis] : 0.0;
+      // A displacement so small that dividing by it overflows (a denormal 1e-323 m) would give
+      // infinite times, and inf - inf is NaN: such an axis is taken as parallel, crossing no
+      // line, the same for every walker.
+      if (step_[axis] != 0 && !(std::isfinite(inverse_[axis]) && std::isfinite(time_base_[axis]) &&
+                                std::isfinite(time_scale_[axis]))) {
+        step_[axis] = 0;
+        inverse_[axis] = 0.0;
+        time_base_[axis] = kNever;
+        time_scale_[axis] = 0.0;
+      }
+      // timeAt() without a branch: a parallel axis never crosses a line.
       exit_offset_[axis] = step_[axis] > 0 ? 1 : 0;
     }
   }
