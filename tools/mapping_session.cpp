@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "progress_bar.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -138,11 +139,12 @@ mapping::MapRequest MappingOptions::request() const {
 
 void runMapping(const mapping::MappingRun& run, const MappingOptions& options, const Streams& streams) {
   options.validate();
-  const bool simulated = static_cast<bool>(run.produce);
-  ProgressBar bar(simulated ? "simulating and mapping" : "mapping", simulated ? run.expected_records : run.records.size());
-  const mapping::MappedFolder folder =
-      mapping::mapToFolder(run, options.request(), options.out_dir, options.max_likelihood,
-                           [&](std::size_t done, std::size_t) { bar.update(done); });
+  // Per mille of the insertions the pipeline expects (every pass; a simulation's is a guess).
+  ProgressBar bar(run.produce ? "simulating and mapping" : "mapping", 1000);
+  const mapping::MappedFolder folder = mapping::mapToFolder(
+      run, options.request(), options.out_dir, options.max_likelihood, [&](std::size_t done, std::size_t expected) {
+        if (expected > 0) bar.update(std::min<std::size_t>(1000, done * 1000 / expected));
+      });
   bar.finish();
   for (const std::string& warning : folder.maps.end.warnings) streams.err << "agm: warning: " << warning << "\n";
   if (folder.scales.fitted) {

@@ -29,8 +29,11 @@ MapFigures treeFigures(MapKind kind, AdaptiveGrid<N>& tree, double seconds) {
   return row;
 }
 
-// One pass: every scan into each requested map (in Table 1's order), and into a flat grid at
-// the true poses when the requested map is built from others and the truth is known.
+// Every requested map (in Table 1's order), and a flat grid at the true poses when the requested
+// map is built from other poses and the truth is known. Several maps are built one pass each,
+// so that each one's time is its own: fed each scan in turn, they would evict each other's cells
+// from the caches and each time would carry the others' misses. A produced run (a simulation) is
+// then produced once and its scans held for the passes; a single map streams.
 template <class Model>
 void build(const MappingRun& run, const MapRequest& request, const Model& model, BuiltMaps& maps,
            const MappingProgress& progress, const PoseSink& on_pose) {
@@ -48,6 +51,19 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   if (maps.tree9) tree9.emplace(*maps.tree9, model, maps.insert, request.pose);
   if (maps.tree4) tree4.emplace(*maps.tree4, model, maps.insert, request.pose);
   if (truth_map) truth.emplace(*truth_map, model, maps.insert, PoseSource::Truth);
+  const std::size_t passes = std::size_t{uniform.has_value()} + std::size_t{tree9.has_value()} +
+                             std::size_t{tree4.has_value()} + std::size_t{truth.has_value()};
+
+  MappingRun held;
+  const MappingRun* source = &run;
+  std::optional<RunEnd> produced;
+  if (run.produce && passes > 1) {
+    produced = run.produce([&](const ScanRecord& record) { held.records.push_back(record); });
+    held.seconds = produced->seconds;
+    source = &held;
+  }
+  const std::size_t total = passes * (source->produce ? run.expected_records : source->records.size());
+  std::size_t done = 0;
 
   // Where each reference pose's record is, so only those records' poses are kept.
   std::unordered_map<std::size_t, std::size_t> reference_slot;
@@ -56,31 +72,37 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   std::vector<bool> seen(run.reference.size(), false);
   double position_sq = 0.0, heading_sq = 0.0;
 
-  maps.end = run.forEachRecord([&](const ScanRecord& record) {
-    std::optional<Pose2D> pose;
-    auto insert = [&](auto& inserter, MapKind kind) {
-      if (!inserter) return;
-      const Pose2D used = inserter->insert(record);
-      if (kind == request.kind) pose = used;
-    };
-    insert(uniform, MapKind::Uniform);
-    insert(tree9, MapKind::Tree9);
-    insert(tree4, MapKind::Tree4);
-    if (truth) (void)truth->insert(record);
-    maps.beams += record.scan.size();
-    const std::size_t index = maps.scans++;
-    if (run.truth_known) {
-      position_sq += (pose->position() - record.true_pose.position()).squaredNorm();
-      heading_sq += std::pow(Pose2D::normalizeAngle(pose->theta - record.true_pose.theta), 2);
+  // One pass of one map; the requested map's also scores and hands out its poses.
+  auto pass = [&](auto& inserter, bool chosen) {
+    if (!inserter) return;
+    std::size_t index = 0;
+    const RunEnd end = source->forEachRecord([&](const ScanRecord& record) {
+      const Pose2D pose = inserter->insert(record);
+      if (chosen) {
+        maps.beams += record.scan.size();
+        if (run.truth_known) {
+          position_sq += (pose.position() - record.true_pose.position()).squaredNorm();
+          heading_sq += std::pow(Pose2D::normalizeAngle(pose.theta - record.true_pose.theta), 2);
+        }
+        if (const auto slot = reference_slot.find(index); slot != reference_slot.end()) {
+          mapped[slot->second] = pose;
+          odometry[slot->second] = record.odometry_pose;
+          seen[slot->second] = true;
+        }
+        if (on_pose) on_pose(index, record, pose);
+      }
+      ++index;
+      if (progress) progress(++done, total);
+    });
+    if (chosen) {
+      maps.scans = index;
+      maps.end = produced ? *produced : end;
     }
-    if (const auto slot = reference_slot.find(index); slot != reference_slot.end()) {
-      mapped[slot->second] = *pose;
-      odometry[slot->second] = record.odometry_pose;
-      seen[slot->second] = true;
-    }
-    if (on_pose) on_pose(index, record, *pose);
-    if (progress) progress(maps.scans, run.produce ? run.expected_records : run.records.size());
-  });
+  };
+  pass(uniform, request.kind == MapKind::Uniform);
+  pass(tree9, request.kind == MapKind::Tree9);
+  pass(tree4, request.kind == MapKind::Tree4);
+  pass(truth, false);
   if (maps.scans == 0) throw Error(run.source + ": no scans to map");
 
   // Table 1's rows; the trees' agreement with the flat grid when it was built too.

@@ -1,7 +1,9 @@
 #pragma once
-// The mapping pipeline: the maps a request asks for, built from one pass over a run's scans
-// (each scan goes into every map, then is dropped, so a simulated run is never held), with the
-// figures Table 1 reports and the poses' errors where a truth or a reference is known.
+// The mapping pipeline: the maps a request asks for, each built in its own pass over a run's
+// scans (so each map's time is its own), with the figures Table 1 reports and the poses' errors
+// where a truth or a reference is known. A simulated run that builds one map streams: each scan
+// is mapped as the simulator produces it and dropped; with several maps (compare, or a
+// truth-pose map to score other poses against) its scans are held for the passes.
 
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/grid_config.hpp"
@@ -69,7 +71,8 @@ struct BuiltMaps {
   [[nodiscard]] const MapFigures& chosen() const { return rows.at(chosen_row); }
 };
 
-// Called as the scans go in: 'done' records so far, of about 'expected' (0: unknown).
+// Called as the scans go in: 'done' record insertions so far (over every pass), of about
+// 'expected' (0: unknown).
 using MappingProgress = std::function<void(std::size_t done, std::size_t expected)>;
 // The requested map's pose for each record, in order, as it was inserted.
 using PoseSink = std::function<void(std::size_t index, const ScanRecord& record, const Pose2D& pose)>;
@@ -78,7 +81,8 @@ using PoseSink = std::function<void(std::size_t index, const ScanRecord& record,
 // agm::Error (GridConfig::validate) when that map cannot be made.
 [[nodiscard]] GridConfig mapConfig(const MappingRun& run, const MapRequest& request);
 
-// Builds the requested maps from one pass over 'run's scans. Throws agm::Error when the config
+// Builds the requested maps from 'run's scans (see the file comment). 'progress' counts the
+// records of every pass. Throws agm::Error when the config
 // is invalid or the run has no scans (as a log without laser lines has), and what producing the
 // scans throws.
 [[nodiscard]] BuiltMaps buildMaps(const MappingRun& run, const MapRequest& request,
