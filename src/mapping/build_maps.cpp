@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 #include <unordered_map>
+#include <utility>
 
 namespace agm::mapping {
 namespace {
@@ -58,8 +59,9 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   const MappingRun* source = &run;
   std::optional<RunEnd> produced;
   if (run.produce && passes > 1) {
-    produced = run.produce([&](const ScanRecord& record) { held.records.push_back(record); });
-    held.seconds = produced->seconds;
+    RunEnd end;
+    held = heldRun(run, &end);
+    produced = std::move(end);
     source = &held;
   }
   const std::size_t total = passes * (source->produce ? run.expected_records : source->records.size());

@@ -75,12 +75,14 @@ struct MappingRun {
 };
 
 // 'run' with its scans held in memory (a produced run is produced once, here), for timing the
-// mapping apart from producing the scans. The RunEnd's warnings are dropped.
-[[nodiscard]] inline MappingRun heldRun(MappingRun run) {
+// mapping apart from producing the scans. How producing ended goes to 'end' when it is given
+// (a held run keeps only the seconds).
+[[nodiscard]] inline MappingRun heldRun(MappingRun run, RunEnd* end = nullptr) {
   if (!run.produce) return run;
-  const RunEnd end = run.produce([&](const ScanRecord& record) { run.records.push_back(record); });
-  run.seconds = end.seconds;
+  const RunEnd produced = run.produce([&](const ScanRecord& record) { run.records.push_back(record); });
+  run.seconds = produced.seconds;
   run.produce = nullptr;
+  if (end) *end = produced;
   return run;
 }
 
