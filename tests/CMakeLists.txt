@@ -1,7 +1,12 @@
 find_package(GTest REQUIRED)
-# The sanitizer build of scripts/test.sh runs without the tests labelled 'slow' (whole simulated
-# tours), so it does not build them either.
-option(AGM_BUILD_SLOW_TESTS "Build the tests labelled 'slow' (whole simulated tours)" ON)
+# Two sets of tests, chosen apart so that scripts/test.sh compiles each once: its sanitizer
+# build has the unit tests only (AGM_BUILD_SYSTEM_TESTS=OFF), its Release build everything else
+# (AGM_BUILD_UNIT_TESTS=OFF). Compiling the unit tests in both was a third of its time.
+#  - unit: each library folder's binary, the bad-input corpus, the CLI's commands; quick.
+#  - system: whole simulated tours (label 'slow') and the README's examples. The Python tests
+#    (AGM_BUILD_PYTHON) and the installed package's (AGM_INSTALL) have their own switches.
+option(AGM_BUILD_UNIT_TESTS "Build the unit tests (library folders, bad inputs, the CLI)" ON)
+option(AGM_BUILD_SYSTEM_TESTS "Build the system tests (whole simulated tours, the README's examples)" ON)
 include(GoogleTest)
 
 # ctest runs each gtest case as its own process by default (a failure names its case). With
@@ -47,28 +52,31 @@ function(agm_add_test name)
   endif()
 endfunction()
 
-add_subdirectory(core)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sensor/CMakeLists.txt)
+if(AGM_BUILD_UNIT_TESTS)
+  add_subdirectory(core)
   add_subdirectory(sensor)
-endif()
-add_subdirectory(planning)
-add_subdirectory(mapping)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/matching/CMakeLists.txt)
+  add_subdirectory(planning)
+  add_subdirectory(mapping)
   add_subdirectory(matching)
+  if(AGM_BUILD_IO)
+    add_subdirectory(io)
+  endif()
+  add_subdirectory(bad_inputs)
+  if(AGM_BUILD_TOOLS)
+    add_subdirectory(cli)
+  endif()
 endif()
-if(AGM_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
+# sim and explore hold unit tests and slow ones; their CMakeLists choose.
+if(AGM_BUILD_SIM)
   add_subdirectory(sim)
   add_subdirectory(explore)
 endif()
-if(AGM_BUILD_IO AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
-  add_subdirectory(io)
+if(AGM_BUILD_SYSTEM_TESTS)
+  add_subdirectory(readme)
 endif()
-add_subdirectory(bad_inputs)
-if(AGM_BUILD_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
-  add_subdirectory(cli)
-endif()
-add_subdirectory(readme)
 if(AGM_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
-add_subdirectory(package)
+if(AGM_INSTALL)
+  add_subdirectory(package)
+endif()

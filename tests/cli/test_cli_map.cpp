@@ -176,10 +176,13 @@ TEST(CliMap, UniformGridSavesATreeOfTheSameValues) {
 
 TEST(CliMap, PaperModelIsTheLibrarysPaperModel) {
   const Scratch scratch;
-  const fs::path dir = mapSmallRoom(scratch, {"--model", "paper"});
+  // At 0.1 m: at 0.05 m the paper's model (its equations 2-15 for every cell a beam's cone
+  // covers) mapped this room in over ten times the beam model's time (8 s against 0.6 s under
+  // the sanitizers), and what is checked does not depend on the cell size.
+  const fs::path dir = mapSmallRoom(scratch, {"--model", "paper", "--resolution", "0.1"});
   const AdaptiveGrid<9> cli = io::loadMapAs<9>((dir / "map.agm").string());
   const SimulatedRun& sim = smallRoom();
-  AdaptiveGrid<9> paper(worldConfig(sim.world, 0.05)), beam(worldConfig(sim.world, 0.05));
+  AdaptiveGrid<9> paper(worldConfig(sim.world, 0.1)), beam(worldConfig(sim.world, 0.1));
   (void)mapping::insertAll(paper, sim.records, PaperModel(), noReturnsTo(sim.world.lidar.range_max));
   (void)mapping::insertAll(beam, sim.records, BeamModel(), noReturnsTo(sim.world.lidar.range_max));
   expectSameTree(cli, paper);

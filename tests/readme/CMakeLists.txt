@@ -37,9 +37,7 @@ if(TARGET agm_cli AND TARGET agm_io)
   add_dependencies(test_readme_table1 agm_cli)
   add_test(NAME readme_table1 COMMAND test_readme_table1 --gtest_filter=ReadmeTable1.IsTheTableOfTheRecordedRun)
   set_tests_properties(readme_table1 PROPERTIES LABELS readme)
-  if(AGM_BUILD_SLOW_TESTS)
-    add_test(NAME readme_table1_figures COMMAND test_readme_table1
-             --gtest_filter=ReadmeTable1.RecordedFiguresAreWhatTheCommandMeasures)
-    set_tests_properties(readme_table1_figures PROPERTIES LABELS "readme;slow" TIMEOUT 1200)
-  endif()
+  add_test(NAME readme_table1_figures COMMAND test_readme_table1
+           --gtest_filter=ReadmeTable1.RecordedFiguresAreWhatTheCommandMeasures)
+  set_tests_properties(readme_table1_figures PROPERTIES LABELS "readme;slow" TIMEOUT 1200)
 endif()
