@@ -15,12 +15,14 @@ include(GoogleTest)
 # simulated run) and the suite does not start ~360 processes, each loading OpenCV.
 option(AGM_TEST_EACH_CASE "Register every gtest case as its own ctest test" ON)
 
-# agm_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [SHARDS n]) builds one test binary from a
-# folder's test files (one file per header under test) and registers its gtest cases with ctest.
+# agm_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [SHARDS n] [COST seconds]) builds one test
+# binary from a folder's test files (one file per header under test) and registers its gtest
+# cases with ctest. COST (the seconds a shard takes, roughly) lets `ctest -j` start the long
+# ones first on a fresh build folder, which has no timings of its own yet.
 # One binary a folder, with GoogleTest and Eigen precompiled once for it, instead of one a file:
 # the build links and parses those headers a few times, not forty.
 function(agm_add_test name)
-  cmake_parse_arguments(ARG "" "SHARDS" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "SHARDS;COST" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} agm_warnings GTest::gtest_main)
   list(LENGTH ARG_SOURCES source_count)
@@ -48,6 +50,9 @@ function(agm_add_test name)
       add_test(NAME ${test_name} COMMAND ${name})
       set_tests_properties(${test_name} PROPERTIES LABELS "${ARG_LABELS}"
         ENVIRONMENT "GTEST_TOTAL_SHARDS=${ARG_SHARDS};GTEST_SHARD_INDEX=${shard}")
+      if(ARG_COST)
+        set_tests_properties(${test_name} PROPERTIES COST ${ARG_COST})
+      endif()
     endforeach()
   endif()
 endfunction()

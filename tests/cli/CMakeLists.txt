@@ -15,7 +15,7 @@ set_tests_properties(test_cli_bad_inputs PROPERTIES LABELS cli)
 # fed the same input; the OctoMap export is read back with OctoMap itself.
 find_package(octomap REQUIRED)
 agm_add_test(test_cli SOURCES test_cli_map.cpp test_cli_files.cpp test_cli_refusals.cpp
-  LIBS agm_cli_lib ${OCTOMAP_LIBRARIES} LABELS cli SHARDS 4)
+  LIBS agm_cli_lib ${OCTOMAP_LIBRARIES} LABELS cli SHARDS 4 COST 12)
 # (A unity build compiles the three as one translation unit: apart, each parses and instantiates
 # cli_test_support.hpp's headers again, 76 s of compiler time instead of 30.)
 target_include_directories(test_cli PRIVATE ${OCTOMAP_INCLUDE_DIRS})

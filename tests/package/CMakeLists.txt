@@ -9,7 +9,8 @@ add_test(NAME package_consumer_configure
                  -DCMAKE_PREFIX_PATH=${AGM_STAGE} -DCMAKE_BUILD_TYPE=Release)
 add_test(NAME package_consumer_build COMMAND ${CMAKE_COMMAND} --build ${AGM_CONSUMER_BUILD})
 add_test(NAME package_consumer_run COMMAND ${AGM_CONSUMER_BUILD}/agm_consumer)
-set_tests_properties(package_install PROPERTIES FIXTURES_SETUP agm_stage LABELS package)
+# COST: the consumer's build is long; its chain starts first.
+set_tests_properties(package_install PROPERTIES FIXTURES_SETUP agm_stage LABELS package COST 20)
 set_tests_properties(package_consumer_configure PROPERTIES FIXTURES_REQUIRED agm_stage
                      FIXTURES_SETUP agm_consumer_cfg LABELS package)
 set_tests_properties(package_consumer_build PROPERTIES FIXTURES_REQUIRED agm_consumer_cfg

@@ -7,7 +7,8 @@ target_link_libraries(agm_py_reference PRIVATE agm_sensor agm_planning agm_match
 add_test(NAME python_tests
          COMMAND ${Python_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR} -q -p no:cacheprovider
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
+# COST: the longest test of the Release suite, started first.
+set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 900 COST 30 ENVIRONMENT
   "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=$<TARGET_FILE_DIR:agm_python>;AGM_PY_REFERENCE=$<TARGET_FILE:agm_py_reference>;AGM_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;AGM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 
 # The installed module: tests/package installs agm into a staging prefix (fixture agm_stage);

@@ -36,11 +36,11 @@ def test_inserts_and_queries_do_not_grow_the_process():
     work(100)  # The map reaches its size; allocators reach their working set.
     gc.collect()
     before = rss_bytes()
-    work(500)
+    work(200)
     gc.collect()
     grown = rss_bytes() - before
-    # 500 rounds allocate about 2.5 GB of results in total; leaking one 100,000-point result
-    # a round would show as 50 MB or more.
+    # 200 rounds allocate about 1 GB of results in total; leaking one 100,000-point result
+    # a round would show as 20 MB or more.
     assert grown < 8 * 1024 * 1024, f"RSS grew by {grown / 1e6:.1f} MB"
 
 

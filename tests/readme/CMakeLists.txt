@@ -39,5 +39,5 @@ if(TARGET agm_cli AND TARGET agm_io)
   set_tests_properties(readme_table1 PROPERTIES LABELS readme)
   add_test(NAME readme_table1_figures COMMAND test_readme_table1
            --gtest_filter=ReadmeTable1.RecordedFiguresAreWhatTheCommandMeasures)
-  set_tests_properties(readme_table1_figures PROPERTIES LABELS "readme;slow" TIMEOUT 1200)
+  set_tests_properties(readme_table1_figures PROPERTIES LABELS "readme;slow" TIMEOUT 1200 COST 15)
 endif()
