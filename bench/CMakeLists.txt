@@ -20,6 +20,10 @@ target_link_libraries(agm_bench PRIVATE agm_bench_support agm_planning agm_match
 add_executable(agm_table1 table1.cpp)
 target_link_libraries(agm_table1 PRIVATE agm_bench_support agm_warnings)
 
+# The tree-guided explorer against Yamauchi's nearest-frontier explorer on a flat grid.
+add_executable(agm_explore_compare explore_compare.cpp flat_explorer.cpp)
+target_link_libraries(agm_explore_compare PRIVATE agm_explore agm_warnings)
+
 if(AGM_BUILD_TESTS)
   # A quick filtered run keeps the benchmarks compiling and running; the full run is not CI's.
   add_test(NAME bench_smoke COMMAND agm_bench --benchmark_filter=small_room

@@ -17,9 +17,7 @@
 #include <optional>
 
 namespace agm::explore {
-namespace {
 
-// Distance from 'p' to the nearest obstacle of 'world', looking no farther than 'reach'.
 double obstacleDistance(const sim::World& world, const Eigen::Vector2d& p, double reach) {
   double best = reach;
   for (const sim::Obstacle& obstacle : world.obstacles) {
@@ -32,8 +30,6 @@ double obstacleDistance(const sim::World& world, const Eigen::Vector2d& p, doubl
   if (world.image) best = std::min(best, sim::distanceTo(*world.image, p, best));
   return best;
 }
-
-}  // namespace
 
 ReachableSpace::ReachableSpace(const sim::World& world, double resolution, double radius) {
   const Eigen::Vector2d origin = world.map.origin;
@@ -109,20 +105,26 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   // Plans from 'from' to 'to'. A robot that has drifted within the clearance of a wall (the
   // follower does not track its path exactly) plans with its bare radius, and failing that
   // from the nearest clear point within 0.3 m, which it first backs out to.
+  auto search = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, const planning::PlanOptions& plan) {
+    planning::PlanResult found = planning::planPath(map, from, to, plan);
+    ++result.plans;
+    result.expanded += found.expanded;
+    return found;
+  };
   auto planTo = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
     planning::PlanOptions plan;
     plan.radius = plan_radius;
-    planning::PlanResult result_plan = planning::planPath(map, from, to, plan);
+    planning::PlanResult result_plan = search(from, to, plan);
     if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
     plan.radius = radius;
-    result_plan = planning::planPath(map, from, to, plan);
+    result_plan = search(from, to, plan);
     if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
     for (const double step : {0.05, 0.1, 0.15, 0.2, 0.3}) {
       for (int k = 0; k < 16; ++k) {
         const double a = k * (2.0 * kPi / 16.0);
         const Eigen::Vector2d escape = from + step * Eigen::Vector2d(std::cos(a), std::sin(a));
         if (!map.contains(escape) || map.occupancy(escape) != Occupancy::Free) continue;
-        planning::PlanResult escaped = planning::planPath(map, escape, to, plan);
+        planning::PlanResult escaped = search(escape, to, plan);
         if (escaped.status == planning::PlanStatus::StartBlocked) continue;
         if (escaped.ok()) escaped.waypoints.insert(escaped.waypoints.begin(), from);
         return escaped;

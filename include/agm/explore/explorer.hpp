@@ -48,10 +48,17 @@ struct ExploreResult {
   double sim_time_s = 0.0;
   std::size_t goals = 0;        // Frontier goals chosen.
   std::size_t replans = 0;      // Plans made again on the way to a goal.
+  std::size_t plans = 0;        // Searches run (goal choices, replans, escapes).
+  std::size_t expanded = 0;     // Nodes those searches took from their open lists.
   double wall_time_s = 0.0;
   std::size_t scans = 0;
   std::vector<std::pair<double, double>> coverage_over_time;  // (sim seconds, coverage).
 };
+
+// Distance from 'p' to the nearest obstacle of 'world' (its shapes and its image's walls),
+// looking no farther than 'reach' (returned when nothing is nearer). The robot's disc is in
+// contact when this is below its radius.
+[[nodiscard]] double obstacleDistance(const sim::World& world, const Eigen::Vector2d& p, double reach);
 
 // The world's free space a disc of 'radius' can reach from the robot's start, at 'resolution':
 // the centres of the cells of the world's extent whose disc clears every obstacle, joined

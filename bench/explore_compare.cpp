@@ -1,0 +1,69 @@
+// agm_explore_compare: the tree-guided explorer (agm::explore on AdaptiveGrid<9>) against the
+// nearest-frontier baseline on a flat grid (flat_explorer.hpp), in the same simulator with the
+// same options, world by world; prints one Markdown row per explorer and world.
+//
+//   agm_explore_compare [--resolution 0.05] [--max-time 6000] WORLD.yaml...
+#include "flat_explorer.hpp"
+
+#include "agm/core/error.hpp"
+#include "agm/explore/explorer.hpp"
+#include "agm/sim/world_file.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+void printRow(const std::string& world, const std::string& explorer, const agm::explore::ExploreResult& r) {
+  std::printf("| %s | %s | %.2f%% | %zu | %s | %.0f s | %.0f m | %zu | %zu | %zu | %.0f | %.0f s |\n", world.c_str(),
+              explorer.c_str(), 100.0 * r.coverage, r.collisions, r.finished ? "yes" : "no", r.sim_time_s,
+              r.path_length_m, r.goals, r.replans, r.plans,
+              r.plans == 0 ? 0.0 : static_cast<double>(r.expanded) / static_cast<double>(r.plans), r.wall_time_s);
+  std::fflush(stdout);
+}
+
+int run(int argc, char** argv) {
+  double resolution = 0.05;
+  agm::explore::ExploreOptions options;
+  options.max_time = 6000.0;
+  std::vector<std::string> worlds;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> double {
+      if (i + 1 >= argc) throw agm::Error(arg + ": expected a number");
+      return std::stod(argv[++i]);
+    };
+    if (arg == "--resolution") resolution = value();
+    else if (arg == "--max-time") options.max_time = value();
+    else if (!arg.empty() && arg[0] == '-') throw agm::Error("unknown option '" + arg + "' (expected --resolution, --max-time)");
+    else worlds.push_back(arg);
+  }
+  if (worlds.empty()) throw agm::Error("expected one or more world files");
+  std::printf("| world | explorer | coverage | collisions | stopped by itself | simulated time | path | goals | replans | "
+              "searches | mean expanded a search | wall time |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  for (const std::string& file : worlds) {
+    const agm::sim::World world = agm::sim::loadWorld(file);
+    agm::GridConfig config;
+    config.origin = world.map.origin;
+    config.size = world.map.size;
+    config.resolution = resolution;
+    agm::AdaptiveGrid<9> tree(config);
+    printRow(world.name, "tree N=9 (agm::explore)", agm::explore::explore(world, tree, options));
+    printRow(world.name, "flat nearest frontier", agm::bench::exploreNearestFrontier(world, resolution, options));
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "agm_explore_compare: error: " << e.what() << "\n";
+    return 1;
+  }
+}
