@@ -41,4 +41,9 @@ if(AGM_BUILD_TESTS)
   endforeach()
   set_tests_properties(bench_smoke table1_smoke PROPERTIES LABELS bench)
   set_tests_properties(table1_smoke PROPERTIES PASS_REGULAR_EXPRESSION "adaptive N=9")
+  # Both explorers map the small room completely.
+  add_test(NAME explore_compare_smoke COMMAND agm_explore_compare --max-time 600
+           ${PROJECT_SOURCE_DIR}/worlds/small_room.yaml)
+  set_tests_properties(explore_compare_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION
+    "small_room \\| tree N=9 \\(agm::explore\\) \\| 100\\.00%.*small_room \\| flat nearest frontier \\| 100\\.00%")
 endif()

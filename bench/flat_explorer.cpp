@@ -136,6 +136,20 @@ class FrontierGrid {
     return kept;
   }
 
+  // 'mask' grown by the disc: the cells from whose centre the disc reaches a marked cell.
+  [[nodiscard]] std::vector<std::uint8_t> grown(const std::vector<std::uint8_t>& mask) const {
+    std::vector<std::uint8_t> out(mask.size(), 0);
+    for (std::int32_t y = 0; y < height_; ++y) {
+      for (std::int32_t x = 0; x < width_; ++x) {
+        if (!mask[index(x, y)]) continue;
+        for (const auto& [dx, dy] : disc_) {
+          if (inside(x + dx, y + dy)) out[index(x + dx, y + dy)] = 1;
+        }
+      }
+    }
+    return out;
+  }
+
   struct Search {
     std::optional<std::size_t> goal;
     std::vector<Eigen::Vector2d> path;  // Cell centres, start first.
@@ -238,7 +252,23 @@ explore::ExploreResult exploreNearestFrontier(const sim::World& world, double re
   // is reachable.
   auto chooseGoal = [&](const Eigen::Vector2d& from) {
     cells.markClear();
-    const std::vector<std::uint8_t> frontier = cells.frontier(min_cells);
+    // The goal is the nearest clear cell whose disc reaches a frontier cell: the frontier cells
+    // themselves lie on the edge of the known free space and are seldom clear positions.
+    // Frontier cells within 1 m of a goal already reached or given up are passed over: the goal
+    // near them did not resolve them (a border at the edge of what the lidar can see), and the
+    // grown mask would otherwise offer the cell next to each spent goal, one after another.
+    std::vector<std::uint8_t> raw = cells.frontier(min_cells);
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      if (!raw[i]) continue;
+      const Eigen::Vector2d c = cells.centre(i);
+      for (const Eigen::Vector2d& s : spent) {
+        if ((s - c).norm() < 1.0) {
+          raw[i] = 0;
+          break;
+        }
+      }
+    }
+    const std::vector<std::uint8_t> frontier = cells.grown(raw);
     // A robot that drifted within the clearance of a wall starts from the nearest clear cell
     // within 0.3 m, which it first drives to.
     const auto here = cells.cellOf(from);

@@ -2,8 +2,8 @@
 // The exploration baseline: Yamauchi's nearest-frontier explorer (1997) on a flat grid, in the
 // same simulator as agm::explore. Written apart from the tree's code: a UniformGrid for the
 // map, frontier cells (free cells with an unknown 4-neighbour) grouped 8-connected into
-// regions, one Dijkstra search over the clear free cells from the robot to the nearest cell of
-// a region long enough to count, that search's path smoothed by line of sight, driven with the
+// regions, one Dijkstra search over the clear free cells from the robot to the nearest clear
+// cell within the robot's clearance of a region long enough to count, that search's path smoothed by line of sight, driven with the
 // simulator's follower, and a new choice when the robot arrives, is blocked, or the map blocks
 // the rest of the path. The options (dwell, settle, margins, frontier length, retries) and the
 // scoring (coverage, collisions, path length) are agm::explore's, so the two runs differ only

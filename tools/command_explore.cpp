@@ -1,5 +1,6 @@
 // agm explore WORLD.yaml -o OUT_DIR: the robot maps the world by itself (agm::explore), with no
-// tour: frontier goals chosen on the tree, planned on it and driven with the follower.
+// tour: frontier goals chosen on the tree, planned on it and driven with the follower. Writes
+// the map, its pictures, explore.json and explore.avi (a video of the map growing), all or none.
 #include "commands.hpp"
 #include "progress_bar.hpp"
 
@@ -7,6 +8,7 @@
 #include "agm/io/agm_file.hpp"
 #include "agm/io/atomic_file.hpp"
 #include "agm/io/map_image.hpp"
+#include "agm/io/map_video.hpp"
 #include "agm/sim/world_file.hpp"
 
 #include <charconv>
@@ -72,13 +74,19 @@ void runExplore(const sim::World& world, const std::string& source, const std::s
   io::AtomicFileSet files;
   const std::filesystem::path dir(out_dir);
   std::ostream& json = files.add((dir / "explore.json").string());
+  // A frame at every coverage sample (10 s simulated), shown at 10 a second: 100x real time.
+  io::MapVideo video(files.addNamed((dir / "explore.avi").string()), config);
   explore::ExploreOptions options;
   options.max_time = max_time;
+  const double radius = world.robot.diameter / 2.0;
   ProgressBar bar("exploring " + world.name, 1000);
-  const explore::ExploreResult result = explore::explore(world, map, options, [&](const explore::ExploreProgress& p) {
+  explore::ExploreResult result = explore::explore(world, map, options, [&](const explore::ExploreProgress& p) {
     bar.update(static_cast<std::size_t>(p.coverage * 1000.0));
+    video.addFrame(map, *p.trail, p.pose, radius);
   });
   bar.finish();
+  video.addFrame(map, result.trail, Pose2D{result.trail.back().x(), result.trail.back().y(), 0.0}, radius);
+  video.close();
   map.compact();
   const std::string map_png = (dir / "map.png").string(), cells_png = (dir / "map_cells.png").string();
   files.write((dir / "map.agm").string(), io::encodeMap(map, io::SaveMode::Lossless));
@@ -90,8 +98,9 @@ void runExplore(const sim::World& world, const std::string& source, const std::s
   json << exploreJson(source, std::to_string(N), resolution, result);
   files.commit();
   made.keep();
+  auto tenths = [](double x) { return number(std::round(x * 10.0) / 10.0); };
   out << world.name << ": " << (result.finished ? "explored" : "stopped at --max-time") << " in "
-      << number(result.sim_time_s) << " s simulated (" << number(result.wall_time_s) << " s wall), coverage "
+      << tenths(result.sim_time_s) << " s simulated (" << tenths(result.wall_time_s) << " s wall), coverage "
       << number(std::round(result.coverage * 10000.0) / 100.0) << "%, " << result.collisions
       << " collisions, path " << number(std::round(result.path_length_m * 100.0) / 100.0) << " m, "
       << result.goals << " goals, " << result.replans << " replans; wrote " << out_dir << "\n";
@@ -110,7 +119,8 @@ CommandRunner addExploreCommand(CLI::App& app) {
   auto state = std::make_shared<State>();
   CLI::App* command = app.add_subcommand(
       "explore", "Let the robot map WORLD.yaml by itself: frontier goals chosen, planned and driven on the tree\n"
-                 "(the world's trajectory is not used). Writes OUT/map.agm, map.png, map_cells.png and explore.json.");
+                 "(the world's trajectory is not used). Writes OUT/map.agm, map.png, map_cells.png, explore.json and explore.avi\n"
+                 "(the map growing with the robot's path, Motion-JPEG).");
   command->add_option("world", state->world, "World file (worlds/*.yaml)")->required()->check(CLI::ExistingFile);
   command->add_option("-o,--out", state->out_dir, "Output folder")->required();
   command->add_option("--tree", state->tree, "Branching of the tree: 9 (the paper's) or 4 (a quadtree)")
@@ -123,7 +133,7 @@ CommandRunner addExploreCommand(CLI::App& app) {
     if (std::filesystem::exists(state->out_dir, error) && !std::filesystem::is_directory(state->out_dir, error)) {
       throw Error("output folder '" + state->out_dir + "' is a file, expected a folder");
     }
-    for (const char* name : {"map.agm", "map.png", "map_cells.png", "explore.json"}) {
+    for (const char* name : {"map.agm", "map.png", "map_cells.png", "explore.json", "explore.avi"}) {
       io::checkWritableOutput((std::filesystem::path(state->out_dir) / name).string(), {state->world});
     }
     const sim::World world = sim::loadWorld(state->world);

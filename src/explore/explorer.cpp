@@ -96,15 +96,9 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   double arrived_at = -1.0;  // When the robot stopped driving; negative while it drives.
   double idle_since = -1.0;  // When the robot began to find no goal; negative while it finds one.
 
-  // The coarse square (of the paper's 3 x 3 division of the world) holding 'p'.
-  auto coarse = [&](const Eigen::Vector2d& p) {
-    const Eigen::Vector2d t = (p - world.map.origin).cwiseQuotient(world.map.size);
-    const int col = std::clamp(static_cast<int>(t.x() * 3.0), 0, 2), row = std::clamp(static_cast<int>(t.y() * 3.0), 0, 2);
-    return row * 3 + col;
-  };
   // Plans from 'from' to 'to'. A robot that has drifted within the clearance of a wall (the
-  // follower does not track its path exactly) plans with its bare radius, and failing that
-  // from the nearest clear point within 0.3 m, which it first backs out to.
+  // follower does not track its path exactly) plans from the nearest clear point within 0.3 m,
+  // which it first backs out to, and failing that with its bare radius.
   auto search = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, const planning::PlanOptions& plan) {
     planning::PlanResult found = planning::planPath(map, from, to, plan);
     ++result.plans;
@@ -115,10 +109,19 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     planning::PlanOptions plan;
     plan.radius = plan_radius;
     planning::PlanResult result_plan = search(from, to, plan);
+    if (result_plan.status == planning::PlanStatus::Unreachable && options.clearance_margin > 0.02) {
+      // A doorway narrower than the margin allows: through it with a thinner one.
+      planning::PlanOptions thin = plan;
+      thin.radius = radius + 0.02;
+      planning::PlanResult squeezed = search(from, to, thin);
+      if (squeezed.ok()) return squeezed;
+    }
     if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
     plan.radius = radius;
     result_plan = search(from, to, plan);
     if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
+    // Backing out to a point clear by the full margin first: a path planned with the bare
+    // radius leaves the follower's tracking error no room, and the robot touched walls so.
     for (const double step : {0.05, 0.1, 0.15, 0.2, 0.3}) {
       for (int k = 0; k < 16; ++k) {
         const double a = k * (2.0 * kPi / 16.0);
@@ -130,7 +133,8 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
         return escaped;
       }
     }
-    return result_plan;
+    plan.radius = radius;
+    return search(from, to, plan);
   };
   // Drives the plan. Waypoints closer than 0.3 m to the last one kept are dropped where the
   // straight leg past them is clear for the bare radius (the follower slows down at every
@@ -151,60 +155,90 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     arrived_at = -1.0;
     next_check = simulator.time() + 1.0;  // Let the robot set off before the path is checked.
   };
-  // Chooses and plans to the next goal; false when no reachable frontier is left.
+  // Chooses and plans to the next goal; false when no reachable frontier is left. A frontier
+  // region's goal is findFrontiers' (near its centroid: going to the middle of a border shows
+  // more of what lies behind it than going to its nearest end, 2.2x less driving on the
+  // warehouse); once that is spent, the nearest of its border pieces' that is not, so a long
+  // region (the border of all that is unseen) is not given up with one goal. The regions are planned to nearest in a
+  // straight line first, until kPlannedGoals plans are found or the next goal is farther in a
+  // straight line than the shortest path found (no path to it can be shorter); the shortest
+  // path wins.
   auto chooseGoal = [&](const Eigen::Vector2d& from) {
+    constexpr int kPlannedGoals = 4;
     planning::FrontierOptions frontier;
     frontier.radius = plan_radius;
     frontier.min_length = options.min_frontier;
     const Eigen::Vector2d inset = Eigen::Vector2d::Constant(plan_radius);
     frontier.goal_bounds = Eigen::AlignedBox2d(world.map.origin + inset, world.map.max() - inset);
     const auto regions = planning::findFrontiers(map, frontier);
-    const int here = coarse(from);
-    struct Choice {
-      double score;
-      Eigen::Vector2d goal;
+    const planning::Clearance<N> clear(map, planning::ClearanceOptions{plan_radius, false});
+    // Beams leave the world's extent where no wall bounds it: what lies out there is not the
+    // world to map, and the robot is not sent past its edge.
+    auto usable = [&](const Eigen::Vector2d& p) {
+      if (!world.map.contains(p, plan_radius)) return false;
+      for (const Eigen::Vector2d& s : spent) {
+        if ((s - p).norm() < 0.5) return false;
+      }
+      return true;
     };
-    std::vector<Choice> choices;
+    std::vector<std::pair<double, Eigen::Vector2d>> choices;  // Straight-line distance, goal.
     for (const planning::FrontierRegion& region : regions) {
-      if (!region.has_goal) continue;
-      const Eigen::Vector2d g = region.goal.position();
-      // Beams leave the world's extent where no wall bounds it: what lies out there is not
-      // the world to map, and the robot is not sent past its edge.
-      if (!world.map.contains(g, plan_radius)) continue;
-      bool used = false;
-      for (const Eigen::Vector2d& s : spent) used = used || (s - g).norm() < 0.5;
-      if (used) continue;
-      const double penalty = coarse(g) == here ? 0.0 : 1e6;
-      choices.push_back({penalty + (g - from).norm(), g});
+      std::optional<Eigen::Vector2d> best;
+      double best_distance = std::numeric_limits<double>::infinity();
+      auto consider = [&](const Eigen::Vector2d& p) {
+        const double d = (p - from).norm();
+        if (d < best_distance && usable(p)) {
+          best = p;
+          best_distance = d;
+        }
+      };
+      if (region.has_goal) consider(region.goal.position());
+      if (!best) {
+        for (const planning::FrontierPiece& piece : region.pieces) {
+          const Eigen::Vector2d p = piece.midpoint() + (plan_radius + map.resolution()) * piece.into_free;
+          if (map.occupancy(p) == Occupancy::Free && clear.pointClear(p)) consider(p);
+        }
+      }
+      if (best) choices.emplace_back(best_distance, *best);
     }
-    std::sort(choices.begin(), choices.end(), [](const Choice& a, const Choice& b) { return a.score < b.score; });
-    for (const Choice& choice : choices) {
-      const planning::PlanResult plan = planTo(from, choice.goal);
+    std::sort(choices.begin(), choices.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::optional<planning::PlanResult> best_plan;
+    Eigen::Vector2d best_goal = Eigen::Vector2d::Zero();
+    int planned = 0;
+    for (const auto& [distance, candidate] : choices) {
+      if (planned >= kPlannedGoals || (best_plan && distance >= best_plan->length)) break;
+      planning::PlanResult plan = planTo(from, candidate);
       if (plan.status == planning::PlanStatus::StartBlocked) return false;  // Stand; look again.
       if (!plan.ok()) {
-        spent.push_back(choice.goal);
+        spent.push_back(candidate);
         continue;
       }
-      goal = choice.goal;
-      goal_replans = 0;
-      ++result.goals;
-      drive(plan);
-      return true;
+      ++planned;
+      if (!best_plan || plan.length < best_plan->length) {
+        best_plan = std::move(plan);
+        best_goal = candidate;
+      }
     }
-    return false;
+    if (!best_plan) return false;
+    goal = best_goal;
+    goal_replans = 0;
+    ++result.goals;
+    drive(*best_plan);
+    return true;
   };
 
   while (const std::optional<ScanRecord> record = simulator.next()) {
     ++result.scans;
     inserter.insertScan(map, record->true_pose, record->scan);
     const Eigen::Vector2d at = record->true_pose.position();
+    if (result.trail.empty() || (at - result.trail.back()).norm() >= 0.1) result.trail.push_back(at);
     const bool contact = obstacleDistance(world, at, radius) < radius - 0.01;
     if (contact && !in_contact) ++result.collisions;
     in_contact = contact;
     if (record->time >= next_sample) {
       result.coverage_over_time.emplace_back(record->time, reachable.coverage(map));
       next_sample += options.coverage_period;
-      if (progress) progress({record->time, result.coverage_over_time.back().second, result.goals});
+      if (progress) progress({record->time, result.coverage_over_time.back().second, result.goals, record->true_pose, &result.trail});
     }
     if (record->time >= options.max_time) break;
     const auto& events = simulator.tourEvents();
@@ -268,6 +302,8 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
       if (!chooseGoal(at)) simulator.setWaypoints({});  // Stand; the next scan looks again.
     }
   }
+  const Eigen::Vector2d last = simulator.truePose().position();
+  if (result.trail.empty() || result.trail.back() != last) result.trail.push_back(last);
   result.sim_time_s = simulator.time();
   result.path_length_m = simulator.distance();
   result.coverage = reachable.coverage(map);

@@ -201,10 +201,10 @@ void checkWritableOutput(const std::string& path, const std::vector<std::string>
   }
 }
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+AtomicFile::AtomicFile(std::string path, const std::string& suffix) : path_(std::move(path)) {
   refuseNonRegular(path_);
-  std::string name = path_ + ".XXXXXX";
-  fd_ = ::mkostemp(name.data(), O_CLOEXEC);
+  std::string name = path_ + ".XXXXXX" + suffix;
+  fd_ = ::mkostemps(name.data(), static_cast<int>(suffix.size()), O_CLOEXEC);
   if (fd_ < 0) {
     const std::filesystem::path folder = std::filesystem::path(path_).parent_path();
     throw Error("cannot create a temporary for '" + path_ + "' in '" +
@@ -274,11 +274,21 @@ void AtomicFile::commit() {
 }
 
 std::ostream& AtomicFileSet::add(const std::string& path) {
+  refuseTwice(path);
+  files_.push_back(std::make_unique<AtomicFile>(path));
+  return files_.back()->stream();
+}
+
+void AtomicFileSet::refuseTwice(const std::string& path) const {
   for (const auto& file : files_) {
     if (file->path() == path) throw Error("output '" + path + "' is named twice in one set of outputs");
   }
-  files_.push_back(std::make_unique<AtomicFile>(path));
-  return files_.back()->stream();
+}
+
+std::string AtomicFileSet::addNamed(const std::string& path) {
+  refuseTwice(path);
+  files_.push_back(std::make_unique<AtomicFile>(path, std::filesystem::path(path).extension().string()));
+  return files_.back()->temporaryPath();
 }
 
 void AtomicFileSet::write(const std::string& path, std::string_view bytes) {

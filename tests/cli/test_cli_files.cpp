@@ -2,8 +2,38 @@
 // folders, units, counts, log warnings), checked against the library or by hand.
 #include "cli_test_support.hpp"
 
+#include <opencv2/videoio.hpp>
+
 namespace agm {
 namespace {
+
+// ---- agm explore --------------------------------------------------------------------------
+
+TEST(CliExplore, WritesTheMapItsPicturesTheFiguresAndAVideoOfAFrameASample) {
+  const Scratch scratch;
+  const fs::path dir = scratch.out() / "explore";
+  const CliRun run = runAgm(scratch, {"explore", "worlds/small_room.yaml", "-o", dir.string(), "--max-time", "600"});
+  ASSERT_EQ(run.exit_code, 0) << describe(run);
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"explore.avi", "explore.json", "map.agm", "map.png", "map_cells.png"}));
+  const test::Json figures = readSummary(dir / "explore.json");
+  EXPECT_TRUE(figures["finished"].boolean);
+  EXPECT_EQ(figures["collisions"].number, 0.0);
+  // A frame at every coverage sample: the samples but the last, then the finished map.
+  const std::size_t samples = figures["coverage_over_time"].items.size();
+  ASSERT_GE(samples, 2u);
+  cv::VideoCapture video((dir / "explore.avi").string(), cv::CAP_OPENCV_MJPEG);
+  ASSERT_TRUE(video.isOpened());
+  EXPECT_EQ(video.get(cv::CAP_PROP_FRAME_COUNT), static_cast<double>(samples));
+  cv::Mat frame;
+  ASSERT_TRUE(video.read(frame));
+  const cv::Mat map = readImage(dir / "map.png");
+  EXPECT_EQ(frame.size(), map.size()) << "a pixel a cell, as map.png";
+  // "explored in 59.9 s simulated (0.3 s wall)": tenths, not every digit of a double.
+  EXPECT_TRUE(std::regex_search(run.out, std::regex(R"(explored in [0-9]+(\.[0-9])? s simulated \([0-9]+(\.[0-9])? s wall\))")))
+      << run.out;
+}
 
 // ---- agm info -----------------------------------------------------------------------------
 

@@ -29,13 +29,42 @@ TEST(Explore, MapsTheSmallRoomByItselfWithoutCollisions) {
     ExploreOptions options;
     options.max_time = 600.0;
     ExploreResult result;
+    std::size_t calls = 0;
+    double last_time = -1.0;
+    auto progress = [&](const ExploreProgress& p) {
+      ++calls;
+      EXPECT_GT(p.sim_time, last_time);
+      last_time = p.sim_time;
+      ASSERT_NE(p.trail, nullptr);
+      ASSERT_FALSE(p.trail->empty());
+      EXPECT_LE((p.trail->back() - p.pose.position()).norm(), 0.1 + 1e-9) << "the trail reaches the robot";
+    };
     if (n == 9) {
       AdaptiveGrid<9> map(config);
-      result = explore(world, map, options);
+      result = explore(world, map, options, progress);
     } else {
       AdaptiveGrid<4> map(config);
-      result = explore(world, map, options);
+      result = explore(world, map, options, progress);
     }
+    EXPECT_EQ(calls + 1, result.coverage_over_time.size()) << "a call at every coverage sample but the last";
+    // The trail: from the start, a point every 0.1 m or more, as long as the path driven (a
+    // polyline through points of the path is at most as long, and misses at most the pieces
+    // between samples).
+    ASSERT_GE(result.trail.size(), 2u);
+    EXPECT_NEAR(result.trail.front().x(), world.robot.start.x, 1e-6);
+    EXPECT_NEAR(result.trail.front().y(), world.robot.start.y, 1e-6);
+    double trail_length = 0.0;
+    for (std::size_t i = 1; i < result.trail.size(); ++i) {
+      const double step = (result.trail[i] - result.trail[i - 1]).norm();
+      if (i + 1 < result.trail.size()) {
+        EXPECT_GE(step, 0.1);
+      }
+      trail_length += step;
+    }
+    EXPECT_LE(trail_length, result.path_length_m + 1e-6);
+    EXPECT_GE(trail_length, 0.95 * result.path_length_m);
+    EXPECT_GT(result.plans, 0u);
+    EXPECT_GT(result.expanded, 0u);
     std::cout << "N=" << n << ": coverage " << result.coverage << ", collisions " << result.collisions
               << ", path " << result.path_length_m << " m, " << result.sim_time_s << " s simulated, "
               << result.goals << " goals, " << result.replans << " replans, " << result.wall_time_s

@@ -5,13 +5,18 @@
 // the map blocks its path or the follower reports it blocked, until no reachable frontier is
 // left. The simulator knows nothing of the tree: this layer joins them.
 //
-// The order of the goals (the paper explores the unknown squares of its first 3 x 3 division
-// in detail, one after another): the world's extent is divided into 3 x 3 coarse squares, and
-// the robot takes the reachable frontier nearest along its planned path inside the coarse
-// square it is in; only when that square has none left does it go to the nearest frontier of
-// another square. Goals already reached or given up are not chosen again.
+// The order of the goals: the reachable frontier region nearest along a planned path. The
+// regions are planned to in the order of their goals' straight-line distance, four at most and
+// none farther in a straight line than the shortest path already found, and the shortest path
+// wins (Yamauchi's nearest frontier, with the tree's A* instead of a search of every cell).
+// The paper's order (explore its first 3 x 3 division's unknown squares one after another:
+// the nearest frontier inside the robot's coarse square first) was this explorer's rule
+// before; it drove 1.4x farther on office50 and 2.4x on the warehouse (bench/README.md,
+// "Exploration", has the runs), so it was dropped. Goals already reached or given up are not
+// chosen again.
 
 #include "agm/core/adaptive_grid.hpp"
+#include "agm/sensor/pose2d.hpp"
 #include "agm/sim/world.hpp"
 
 #include <cstddef>
@@ -38,6 +43,8 @@ struct ExploreProgress {
   double sim_time = 0.0;
   double coverage = 0.0;
   std::size_t goals = 0;
+  Pose2D pose;                                       // The robot's true pose.
+  const std::vector<Eigen::Vector2d>* trail = nullptr;  // ExploreResult::trail so far.
 };
 
 struct ExploreResult {
@@ -53,6 +60,7 @@ struct ExploreResult {
   double wall_time_s = 0.0;
   std::size_t scans = 0;
   std::vector<std::pair<double, double>> coverage_over_time;  // (sim seconds, coverage).
+  std::vector<Eigen::Vector2d> trail;  // The true path driven: a point every 0.1 m, and the last.
 };
 
 // Distance from 'p' to the nearest obstacle of 'world' (its shapes and its image's walls),

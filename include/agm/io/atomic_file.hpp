@@ -33,7 +33,9 @@ class AtomicFile {
   // Creates the temporary beside 'path'. Throws agm::Error naming 'path' when it is a link, a
   // device, a FIFO or a folder, and naming the folder when the temporary cannot be created
   // (e.g. the folder does not exist or is not writable).
-  explicit AtomicFile(std::string path);
+  // 'suffix' ends the temporary's name ('PATH.XXXXXX.avi' for ".avi"), for writers that choose
+  // a format by the name's ending.
+  explicit AtomicFile(std::string path, const std::string& suffix = "");
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -74,10 +76,18 @@ class AtomicFileSet {
   // naming the folder when it is not writable) and when 'path' is already in the set.
   std::ostream& add(const std::string& path);
   void write(const std::string& path, std::string_view bytes);
+  // A member that another library writes by name (OpenCV's VideoWriter opens a file name, not a
+  // stream): returns the path of its temporary (beside 'path', made by mkstemp), which that
+  // writer must have closed before commit(). Nothing is written through the set's stream. The
+  // temporary's name ends as 'path' does ('explore.avi.XXXXXX.avi'): OpenCV picks its writer
+  // by that ending.
+  std::string addNamed(const std::string& path);
   // Puts every file in place. Throws agm::Error naming the file that failed.
   void commit();
 
  private:
+  void refuseTwice(const std::string& path) const;
+
   std::vector<std::unique_ptr<AtomicFile>> files_;
 };
 

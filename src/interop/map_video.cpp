@@ -1,0 +1,86 @@
+#include "agm/io/map_video.hpp"
+
+#include "agm/core/error.hpp"
+#include "agm/io/map_image.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace agm::io {
+namespace {
+
+// The largest side of a fitted frame: rooms and the robot's path stay clear. OpenCV's
+// Motion-JPEG writer makes about 90 kB of such a frame (its quality setting changes that by
+// little: 95 to 50 saves 12%), so office50's 294 frames take 27 MB.
+constexpr double kFittedSide = 640.0;
+
+}  // namespace
+
+MapVideo::MapVideo(std::string path, const GridConfig& config, double pixels_per_metre, double frames_per_second)
+    : path_(std::move(path)), config_(config), pixels_per_metre_(pixels_per_metre), fps_(frames_per_second) {
+  if (!(fps_ > 0.0) || !std::isfinite(fps_)) throw Error("video '" + path_ + "': frames per second must be positive");
+  if (pixels_per_metre_ == 0.0) {
+    pixels_per_metre_ = std::min(1.0 / config.resolution, kFittedSide / std::max(config.size.x(), config.size.y()));
+  }
+  if (!(pixels_per_metre_ > 0.0) || !std::isfinite(pixels_per_metre_)) {
+    throw Error("video '" + path_ + "': pixels per metre must be positive");
+  }
+}
+
+MapVideo::~MapVideo() {
+  if (writer_) writer_->release();
+}
+
+template <int N>
+void MapVideo::addFrame(const AdaptiveGrid<N>& map, const std::vector<Eigen::Vector2d>& trail, const Pose2D& robot,
+                        double radius) {
+  RenderOptions options;
+  options.pixels_per_metre = pixels_per_metre_;
+  cv::Mat frame = renderMap(map, options);
+  write(frame, trail, robot, radius);
+}
+
+void MapVideo::write(cv::Mat& frame, const std::vector<Eigen::Vector2d>& trail, const Pose2D& robot, double radius) {
+  if (!writer_) {
+    // OpenCV's own Motion-JPEG writer, chosen by name: the temporary's name has no .avi ending
+    // to choose it by.
+    writer_ = std::make_unique<cv::VideoWriter>(path_, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+                                                fps_, frame.size(), true);
+    if (!writer_->isOpened()) {
+      writer_.reset();
+      throw Error("video '" + path_ + "': OpenCV could not open it for Motion-JPEG frames of " +
+                  std::to_string(frame.cols) + " x " + std::to_string(frame.rows) + " pixels");
+    }
+  }
+  // North up, as renderMap draws: row 0 is the map's maximum y.
+  const double sx = frame.cols / config_.size.x(), sy = frame.rows / config_.size.y();
+  auto pixel = [&](const Eigen::Vector2d& p) {
+    return cv::Point(static_cast<int>(std::lround((p.x() - config_.origin.x()) * sx)),
+                     static_cast<int>(std::lround((config_.origin.y() + config_.size.y() - p.y()) * sy)));
+  };
+  std::vector<cv::Point> line;
+  line.reserve(trail.size());
+  for (const Eigen::Vector2d& p : trail) line.push_back(pixel(p));
+  if (line.size() >= 2) cv::polylines(frame, line, false, cv::Scalar(40, 40, 220), 2, cv::LINE_AA);
+  const cv::Point at = pixel(robot.position());
+  const int r = std::max(2, static_cast<int>(std::lround(radius * sx)));
+  cv::circle(frame, at, r, cv::Scalar(200, 90, 20), cv::FILLED, cv::LINE_AA);
+  const Eigen::Vector2d nose = robot.position() + 2.0 * radius * Eigen::Vector2d(std::cos(robot.theta), std::sin(robot.theta));
+  cv::line(frame, at, pixel(nose), cv::Scalar(200, 90, 20), 1, cv::LINE_AA);
+  writer_->write(frame);
+  ++frames_;
+}
+
+void MapVideo::close() {
+  if (!writer_) throw Error("video '" + path_ + "': no frame was written");
+  writer_->release();
+  writer_.reset();
+}
+
+template void MapVideo::addFrame<9>(const AdaptiveGrid<9>&, const std::vector<Eigen::Vector2d>&, const Pose2D&, double);
+template void MapVideo::addFrame<4>(const AdaptiveGrid<4>&, const std::vector<Eigen::Vector2d>&, const Pose2D&, double);
+
+}  // namespace agm::io
