@@ -4,10 +4,9 @@
 #include "agm/planning/smooth_path.hpp"
 #include "agm/sensor/beam_model.hpp"
 #include "agm/sensor/scan_inserter.hpp"
-#include "agm/sim/simulator.hpp"
+#include "agm/explore/explore_loop.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -212,8 +211,8 @@ class FrontierGrid {
 }  // namespace
 
 explore::ExploreResult exploreNearestFrontier(const sim::World& world, double resolution,
-                                              const explore::ExploreOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
+                                              const explore::ExploreOptions& options,
+                                              const std::function<void(const explore::ExploreProgress&)>& progress) {
   const double radius = world.robot.diameter / 2.0;
   const double plan_radius = radius + options.clearance_margin;
   GridConfig config;
@@ -224,50 +223,28 @@ explore::ExploreResult exploreNearestFrontier(const sim::World& world, double re
   FrontierGrid cells(map, plan_radius);
   const FrontierGrid bare(map, radius);
   const explore::ReachableSpace reachable(world, resolution, radius);
-  auto coverage = [&] {
-    if (reachable.centres().empty()) return 0.0;
-    std::size_t free = 0;
-    for (const Eigen::Vector2d& c : reachable.centres()) free += map.occupancy(c) == Occupancy::Free;
-    return static_cast<double>(free) / static_cast<double>(reachable.centres().size());
-  };
-  sim::Simulator simulator(world);
-  simulator.keepRunning(true);
-  simulator.setWaypoints({});
+  explore::ExploreLoop loop(world, options);
+  explore::ExploreResult& result = loop.result();
   InsertOptions insert;
   insert.no_return_free_length = world.lidar.range_max;
   ScanInserter<BeamModel> inserter(BeamModel(), insert);
   const auto min_cells = static_cast<std::size_t>(std::ceil(options.min_frontier / resolution));
 
-  explore::ExploreResult result;
-  std::vector<Eigen::Vector2d> path;
-  std::optional<Eigen::Vector2d> goal;
-  std::vector<Eigen::Vector2d> spent;
-  bool in_contact = false;
-  double next_sample = 0.0, next_check = 0.0;
-  double arrived_at = -1.0, idle_since = -1.0;
-  std::size_t blocked_seen = 0;
-  int retries = 0;
-
-  // Chooses the nearest frontier cell by path from 'from' and drives there; false when none
-  // is reachable.
+  // Chooses the nearest frontier by path from 'from' and drives there; false when none is
+  // reachable.
   auto chooseGoal = [&](const Eigen::Vector2d& from) {
     cells.markClear();
-    // The goal is the nearest clear cell whose disc reaches a frontier cell: the frontier cells
-    // themselves lie on the edge of the known free space and are seldom clear positions.
     // Frontier cells within 1 m of a goal already reached or given up are passed over: the goal
     // near them did not resolve them (a border at the edge of what the lidar can see), and the
-    // grown mask would otherwise offer the cell next to each spent goal, one after another.
+    // grown mask would otherwise offer the cell next to each spent goal, one after another. So
+    // are those nearer the world's edge than the robot may go: what lies beyond is not the
+    // world to map (the tree explorer's goals keep the same distance).
     std::vector<std::uint8_t> raw = cells.frontier(min_cells);
     for (std::size_t i = 0; i < raw.size(); ++i) {
-      if (!raw[i]) continue;
-      const Eigen::Vector2d c = cells.centre(i);
-      for (const Eigen::Vector2d& s : spent) {
-        if ((s - c).norm() < 1.0) {
-          raw[i] = 0;
-          break;
-        }
-      }
+      if (raw[i] && (!world.map.contains(cells.centre(i), plan_radius) || loop.isSpent(cells.centre(i), 1.0))) raw[i] = 0;
     }
+    // The goal is the nearest clear cell whose disc reaches a frontier cell: the frontier cells
+    // themselves lie on the edge of the known free space and are seldom clear positions.
     const std::vector<std::uint8_t> frontier = cells.grown(raw);
     // A robot that drifted within the clearance of a wall starts from the nearest clear cell
     // within 0.3 m, which it first drives to.
@@ -291,88 +268,44 @@ explore::ExploreResult exploreNearestFrontier(const sim::World& world, double re
     auto wanted = [&](std::size_t i) {
       if (!frontier[i]) return false;
       const Eigen::Vector2d g = cells.centre(i);
-      if (!world.map.contains(g, plan_radius)) return false;
-      for (const Eigen::Vector2d& s : spent) {
-        if ((s - g).norm() < 0.5) return false;
-      }
-      return true;
+      return world.map.contains(g, plan_radius) && !loop.isSpent(g);
     };
     FrontierGrid::Search search = cells.nearest(*start, wanted);
     ++result.plans;
     result.expanded += search.expanded;
     if (!search.goal) return false;
     search.path.front() = from;
-    path = planning::smoothPath(search.path, [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-      return cells.segmentClear(a, b, true);
-    });
-    goal = search.path.back();
+    loop.setGoal(search.path.back());
     ++result.goals;
-    simulator.setWaypoints(std::vector<Eigen::Vector2d>(path.begin() + 1, path.end()));
-    blocked_seen = 0;
-    arrived_at = -1.0;
-    next_check = simulator.time() + 1.0;
+    loop.drive(planning::smoothPath(search.path, [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return cells.segmentClear(a, b, true);
+    }));
     return true;
   };
-
-  while (const std::optional<ScanRecord> record = simulator.next()) {
-    ++result.scans;
-    inserter.insertScan(map, record->true_pose, record->scan);
-    const Eigen::Vector2d at = record->true_pose.position();
-    const bool contact = explore::obstacleDistance(world, at, radius) < radius - 0.01;
-    if (contact && !in_contact) ++result.collisions;
-    in_contact = contact;
-    if (record->time >= next_sample) {
-      result.coverage_over_time.emplace_back(record->time, coverage());
-      next_sample += options.coverage_period;
-    }
-    if (record->time >= options.max_time) break;
-    const auto& events = simulator.tourEvents();
-    bool blocked = false;
-    for (std::size_t i = blocked_seen; i < events.size(); ++i) blocked = blocked || events[i].kind == sim::WaypointEvent::Kind::Blocked;
-    blocked_seen = events.size();
-    if (!simulator.driving() || blocked) {
-      if (arrived_at < 0.0) arrived_at = record->time;
-      if (!blocked && goal && record->time - arrived_at < options.dwell) continue;
-      if (goal) spent.push_back(*goal);
-      goal.reset();
-      if (record->time < options.settle) continue;
-      if (chooseGoal(at)) {
-        idle_since = -1.0;
-        continue;
-      }
-      if (idle_since < 0.0) idle_since = record->time;
-      if (record->time - idle_since >= options.settle) {
-        if (retries < options.retries && !spent.empty()) {
-          ++retries;
-          spent.clear();
-          idle_since = -1.0;
-          continue;
-        }
-        result.finished = true;
-        break;
-      }
-      continue;
-    }
-    if (record->time < next_check) continue;
-    next_check = record->time + 0.5;
-    // The rest of the path, checked with the bare radius as the tree explorer checks it; a
-    // blocked path or goal sends the robot to the nearest frontier again (Yamauchi's rule).
-    const std::size_t next = simulator.currentWaypoint() + 1;
-    const auto goal_cell = cells.cellOf(*goal);
-    bool clear = goal_cell && map.occupancy(*goal) == Occupancy::Free;
+  // The rest of the path, checked with the bare radius as the tree explorer checks it; a blocked
+  // path or goal sends the robot to the nearest frontier again (Yamauchi's rule).
+  auto check = [&](const Eigen::Vector2d& at) {
+    const std::vector<Eigen::Vector2d>& path = loop.path();
+    const Eigen::Vector2d goal = *loop.goal();
+    const std::size_t next = loop.nextPoint();
+    bool clear = cells.cellOf(goal) && map.occupancy(goal) == Occupancy::Free;
     if (clear && next < path.size() && bare.segmentClear(at, at, false)) clear = bare.segmentClear(at, path[next], false);
     for (std::size_t i = next + 1; clear && i < path.size(); ++i) clear = bare.segmentClear(path[i - 1], path[i], false);
-    if (clear) continue;
+    if (clear) return;
     ++result.replans;
-    goal.reset();
-    if (!chooseGoal(at)) simulator.setWaypoints({});
-  }
-  result.sim_time_s = simulator.time();
-  result.path_length_m = simulator.distance();
-  result.coverage = coverage();
-  result.coverage_over_time.emplace_back(result.sim_time_s, result.coverage);
-  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  return result;
+    loop.nextGoal(at, false);
+  };
+  explore::ExploreLoop::Hooks hooks;
+  hooks.insert = [&](const ScanRecord& record) { inserter.insertScan(map, record.true_pose, record.scan); };
+  hooks.coverage = [&] {
+    if (reachable.centres().empty()) return 0.0;
+    std::size_t free = 0;
+    for (const Eigen::Vector2d& c : reachable.centres()) free += map.occupancy(c) == Occupancy::Free;
+    return static_cast<double>(free) / static_cast<double>(reachable.centres().size());
+  };
+  hooks.choose = chooseGoal;
+  hooks.check = check;
+  return loop.run(hooks, progress);
 }
 
 }  // namespace agm::bench

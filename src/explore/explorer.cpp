@@ -1,4 +1,5 @@
 #include "agm/explore/explorer.hpp"
+#include "agm/explore/explore_loop.hpp"
 #include "agm/core/angle.hpp"
 
 #include "agm/planning/clearance.hpp"
@@ -72,29 +73,15 @@ ReachableSpace::ReachableSpace(const sim::World& world, double resolution, doubl
 template <int N>
 ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const ExploreOptions& options,
                       const std::function<void(const ExploreProgress&)>& progress) {
-  const auto wall_start = std::chrono::steady_clock::now();
   const double radius = world.robot.diameter / 2.0;
   const double plan_radius = radius + options.clearance_margin;
   const ReachableSpace reachable(world, map.resolution(), radius);
-  sim::Simulator simulator(world);
-  simulator.keepRunning(true);
-  simulator.setWaypoints({});
+  ExploreLoop loop(world, options);
+  ExploreResult& result = loop.result();
   InsertOptions insert;
   insert.no_return_free_length = world.lidar.range_max;
   ScanInserter<BeamModel> inserter(BeamModel(), insert);
-
-  ExploreResult result;
-  std::vector<Eigen::Vector2d> path;  // The plan being driven, start first.
-  std::optional<Eigen::Vector2d> goal;
-  std::vector<Eigen::Vector2d> spent;  // Goals reached or given up.
-  bool in_contact = false;
-  double next_sample = 0.0;
-  double next_check = 0.0;
-  std::size_t blocked_seen = 0;
-  std::size_t goal_replans = 0;
-  int retries = 0;               // Times the given-up goals were tried again.  // Replans on the way to the current goal.
-  double arrived_at = -1.0;  // When the robot stopped driving; negative while it drives.
-  double idle_since = -1.0;  // When the robot began to find no goal; negative while it finds one.
+  std::size_t goal_replans = 0;  // Replans on the way to the current goal.
 
   // Plans from 'from' to 'to'. A robot that has drifted within the clearance of a wall (the
   // follower does not track its path exactly) plans from the nearest clear point within 0.3 m,
@@ -141,7 +128,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   // waypoint, and smoothing leaves a few close together round each corner).
   auto drive = [&](const planning::PlanResult& plan) {
     const planning::Clearance<N> bare(map, planning::ClearanceOptions{radius, false});
-    path.assign(1, plan.waypoints.front());
+    std::vector<Eigen::Vector2d> path(1, plan.waypoints.front());
     for (std::size_t i = 1; i < plan.waypoints.size(); ++i) {
       const bool last = i + 1 == plan.waypoints.size();
       if (!last && (plan.waypoints[i] - path.back()).norm() < 0.3 &&
@@ -150,19 +137,16 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
       }
       path.push_back(plan.waypoints[i]);
     }
-    simulator.setWaypoints(std::vector<Eigen::Vector2d>(path.begin() + 1, path.end()));
-    blocked_seen = 0;
-    arrived_at = -1.0;
-    next_check = simulator.time() + 1.0;  // Let the robot set off before the path is checked.
+    loop.drive(std::move(path));
   };
   // Chooses and plans to the next goal; false when no reachable frontier is left. A frontier
   // region's goal is findFrontiers' (near its centroid: going to the middle of a border shows
   // more of what lies behind it than going to its nearest end, 2.2x less driving on the
   // warehouse); once that is spent, the nearest of its border pieces' that is not, so a long
-  // region (the border of all that is unseen) is not given up with one goal. The regions are planned to nearest in a
-  // straight line first, until kPlannedGoals plans are found or the next goal is farther in a
-  // straight line than the shortest path found (no path to it can be shorter); the shortest
-  // path wins.
+  // region (the border of all that is unseen) is not given up with one goal. The regions are
+  // planned to nearest in a straight line first, until kPlannedGoals plans are found or the
+  // next goal is farther in a straight line than the shortest path found (no path to it can be
+  // shorter); the shortest path wins.
   auto chooseGoal = [&](const Eigen::Vector2d& from) {
     constexpr int kPlannedGoals = 4;
     planning::FrontierOptions frontier;
@@ -174,13 +158,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     const planning::Clearance<N> clear(map, planning::ClearanceOptions{plan_radius, false});
     // Beams leave the world's extent where no wall bounds it: what lies out there is not the
     // world to map, and the robot is not sent past its edge.
-    auto usable = [&](const Eigen::Vector2d& p) {
-      if (!world.map.contains(p, plan_radius)) return false;
-      for (const Eigen::Vector2d& s : spent) {
-        if ((s - p).norm() < 0.5) return false;
-      }
-      return true;
-    };
+    auto usable = [&](const Eigen::Vector2d& p) { return world.map.contains(p, plan_radius) && !loop.isSpent(p); };
     std::vector<std::pair<double, Eigen::Vector2d>> choices;  // Straight-line distance, goal.
     for (const planning::FrontierRegion& region : regions) {
       std::optional<Eigen::Vector2d> best;
@@ -210,7 +188,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
       planning::PlanResult plan = planTo(from, candidate);
       if (plan.status == planning::PlanStatus::StartBlocked) return false;  // Stand; look again.
       if (!plan.ok()) {
-        spent.push_back(candidate);
+        loop.spend(candidate);
         continue;
       }
       ++planned;
@@ -220,96 +198,43 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
       }
     }
     if (!best_plan) return false;
-    goal = best_goal;
+    loop.setGoal(best_goal);
     goal_replans = 0;
     ++result.goals;
     drive(*best_plan);
     return true;
   };
 
-  while (const std::optional<ScanRecord> record = simulator.next()) {
-    ++result.scans;
-    inserter.insertScan(map, record->true_pose, record->scan);
-    const Eigen::Vector2d at = record->true_pose.position();
-    if (result.trail.empty() || (at - result.trail.back()).norm() >= 0.1) result.trail.push_back(at);
-    const bool contact = obstacleDistance(world, at, radius) < radius - 0.01;
-    if (contact && !in_contact) ++result.collisions;
-    in_contact = contact;
-    if (record->time >= next_sample) {
-      result.coverage_over_time.emplace_back(record->time, reachable.coverage(map));
-      next_sample += options.coverage_period;
-      if (progress) progress({record->time, result.coverage_over_time.back().second, result.goals, record->true_pose, &result.trail});
-    }
-    if (record->time >= options.max_time) break;
-    const auto& events = simulator.tourEvents();
-    bool blocked = false;
-    for (std::size_t i = blocked_seen; i < events.size(); ++i) blocked = blocked || events[i].kind == sim::WaypointEvent::Kind::Blocked;
-    blocked_seen = events.size();
-    if (!simulator.driving() || blocked) {
-      // At a goal the robot dwells a moment, so that what it sees from there is scanned often
-      // enough to count as free.
-      if (arrived_at < 0.0) arrived_at = record->time;
-      if (!blocked && goal && record->time - arrived_at < options.dwell) continue;
-      if (goal) spent.push_back(*goal);
-      goal.reset();
-      // The first look round, and a pause wherever no goal is left: the robot stands and
-      // scans (its lidar sees all round), since one scan leaves the cells it crosses only
-      // probably free; it stops when 'settle' seconds of standing still show no frontier.
-      if (record->time < options.settle) continue;
-      if (chooseGoal(at)) {
-        idle_since = -1.0;
-        continue;
-      }
-      if (idle_since < 0.0) idle_since = record->time;
-      if (record->time - idle_since >= options.settle) {
-        // Goals given up (blocked, too many replans) may be reachable now that more of the map
-        // is known: try them again, a bounded number of times, before stopping.
-        if (retries < options.retries && !spent.empty()) {
-          ++retries;
-          spent.clear();
-          idle_since = -1.0;
-          continue;
-        }
-        result.finished = true;
-        break;
-      }
-      continue;
-    }
-    if (record->time < next_check) continue;
-    next_check = record->time + 0.5;
-    // Replan when the map now blocks the rest of the path, or the goal stopped being free.
+  // Replan when the map now blocks the rest of the path, or the goal stopped being free.
+  auto check = [&](const Eigen::Vector2d& at) {
     const planning::Clearance<N> clearance(map, planning::ClearanceOptions{radius, false});
-    const std::size_t next = simulator.currentWaypoint() + 1;  // Into 'path'.
+    const std::vector<Eigen::Vector2d>& path = loop.path();
+    const Eigen::Vector2d goal = *loop.goal();
+    const std::size_t next = loop.nextPoint();
     // The leg being driven is checked from the robot only when the robot itself is clear (it
     // may have drifted close to a wall, or be backing out of one); the legs after it always.
-    bool clear = map.occupancy(*goal) == Occupancy::Free;
+    bool clear = map.occupancy(goal) == Occupancy::Free;
     if (clear && next < path.size() && clearance.pointClear(at)) clear = clearance.segmentClear(at, path[next]);
     for (std::size_t i = next + 1; clear && i < path.size(); ++i) clear = clearance.segmentClear(path[i - 1], path[i]);
-    if (clear) continue;
+    if (clear) return;
     ++result.replans;
     if (++goal_replans > options.max_replans) {  // The map keeps moving the way: give it up.
-      spent.push_back(*goal);
-      goal.reset();
-      if (!chooseGoal(at)) simulator.setWaypoints({});
-      continue;
+      loop.nextGoal(at, true);
+      return;
     }
-    const planning::PlanResult plan = planTo(at, *goal);
+    const planning::PlanResult plan = planTo(at, goal);
     if (plan.ok()) {
       drive(plan);
     } else if (plan.status != planning::PlanStatus::StartBlocked) {
-      spent.push_back(*goal);
-      goal.reset();
-      if (!chooseGoal(at)) simulator.setWaypoints({});  // Stand; the next scan looks again.
+      loop.nextGoal(at, true);
     }
-  }
-  const Eigen::Vector2d last = simulator.truePose().position();
-  if (result.trail.empty() || result.trail.back() != last) result.trail.push_back(last);
-  result.sim_time_s = simulator.time();
-  result.path_length_m = simulator.distance();
-  result.coverage = reachable.coverage(map);
-  result.coverage_over_time.emplace_back(result.sim_time_s, result.coverage);
-  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  return result;
+  };
+  ExploreLoop::Hooks hooks;
+  hooks.insert = [&](const ScanRecord& record) { inserter.insertScan(map, record.true_pose, record.scan); };
+  hooks.coverage = [&] { return reachable.coverage(map); };
+  hooks.choose = chooseGoal;
+  hooks.check = check;
+  return loop.run(hooks, progress);
 }
 
 template ExploreResult explore<9>(const sim::World&, AdaptiveGrid<9>&, const ExploreOptions&,

@@ -178,11 +178,16 @@ void bindPlanning(py::module_& m) {
         d["replans"] = result.replans;
         d["scans"] = result.scans;
         d["coverage_over_time"] = result.coverage_over_time;
+        d["trail"] = pointsArray(result.trail);
+        d["searches"] = result.plans;
+        d["expanded"] = result.expanded;
         return d;
       },
       py::arg("world"), py::arg("grid"), py::kw_only(), py::arg("max_time") = explore::ExploreOptions{}.max_time,
       py::arg("min_frontier") = explore::ExploreOptions{}.min_frontier,
-      "Lets the robot map 'world' by itself into 'grid' (frontier goals planned and driven on the tree).");
+      "Lets the robot map 'world' by itself into 'grid' (frontier goals planned and driven on the tree).\n"
+      "Returns a dict: finished, coverage, collisions, path_length, sim_time, goals, replans, scans,\n"
+      "coverage_over_time, trail (N x 2, the true path: a point every 0.1 m), searches, expanded.");
 }
 
 }  // namespace

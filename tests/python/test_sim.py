@@ -80,3 +80,8 @@ def test_the_robot_explores_the_small_room():
     assert result["finished"] and result["coverage"] > 0.95 and result["collisions"] == 0
     assert result["sim_time"] < 300.0 and result["goals"] >= 1
     assert (g.to_numpy() == 12).sum() > 1000
+    trail = result["trail"]
+    assert trail.shape[1] == 2 and np.allclose(trail[0], world.start[:2])
+    steps = np.linalg.norm(np.diff(trail, axis=0), axis=1)
+    assert (steps[:-1] >= 0.1).all() and steps.sum() <= result["path_length"] + 1e-9
+    assert result["searches"] > 0 and result["expanded"] > 0
