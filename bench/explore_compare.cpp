@@ -3,6 +3,7 @@
 // same options, world by world; prints one Markdown row per explorer and world.
 //
 //   agm_explore_compare [--resolution 0.05] [--max-time 6000] [--explorer tree|flat|both] WORLD.yaml...
+#include "program_main.hpp"
 #include "flat_explorer.hpp"
 
 #include "agm/core/error.hpp"
@@ -90,11 +91,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "agm_explore_compare: error: " << e.what() << "\n";
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return agm::bench::runProgram("agm_explore_compare", argc, argv, run); }

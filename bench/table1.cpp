@@ -4,6 +4,7 @@
 //
 //   agm_table1 [--world worlds/office50.yaml] [--resolution 0.05] [--repeats 3] [--out DIR]
 
+#include "program_main.hpp"
 #include "agm/io/atomic_file.hpp"
 #include "agm/io/map_image.hpp"
 #include "agm/mapping/report.hpp"
@@ -127,11 +128,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "agm_table1: error: " << e.what() << "\n";
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return agm::bench::runProgram("agm_table1", argc, argv, run); }
