@@ -2,6 +2,7 @@
 
 #include "agm/core/error.hpp"
 #include "agm/io/atomic_file.hpp"
+#include "crc32.hpp"
 #include "read_file.hpp"
 #include "yaml_reader.hpp"
 
@@ -10,6 +11,8 @@
 
 #include <array>
 #include <cassert>
+#include <cctype>
+#include <cstdint>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -181,6 +184,48 @@ cv::Mat decodePgm(std::string_view bytes, const PgmHeader& h, Fail&& fail) {
   return image;
 }
 
+// A PNG's chunks (length, type, data, CRC-32) walked before OpenCV decodes the file: libpng
+// prints its own complaint about a truncated or damaged PNG on the C stderr, where the muting
+// below does not reach, before agm's one-line error. Calls 'fail' for a chunk that runs past
+// the end, fails its CRC, a first chunk that is not IHDR, or no IEND.
+template <class Fail>
+void checkPngChunks(const std::string& bytes, Fail&& fail) {
+  auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  auto typeOf = [&](std::size_t at) {
+    std::string type = bytes.substr(at, 4);
+    for (char& c : type) {
+      if (!std::isalpha(static_cast<unsigned char>(c))) c = '?';
+    }
+    return type;
+  };
+  constexpr std::size_t kSignature = 8;
+  std::size_t at = kSignature;
+  for (int index = 1;; ++index) {
+    const std::size_t left = bytes.size() - at;
+    if (left < 12) {
+      fail("is a truncated PNG: it ends " + std::to_string(left) + " bytes into chunk " + std::to_string(index) +
+           " (a chunk takes at least 12) before the IEND chunk; expected a whole PNG file");
+    }
+    const std::uint32_t length = be32(at);
+    const std::string type = typeOf(at + 4);
+    if (length > left - 12) {
+      fail("is a truncated PNG: chunk " + std::to_string(index) + " ('" + type + "') holds " + std::to_string(length) +
+           " bytes, " + std::to_string(left - 12) + " remain; expected a whole PNG file");
+    }
+    if (crc32(std::string_view(bytes).substr(at + 4, 4 + length)) != be32(at + 8 + length)) {
+      fail("is a damaged PNG: chunk " + std::to_string(index) + " ('" + type +
+           "') does not match its CRC-32; expected a whole PNG file");
+    }
+    if (index == 1 && type != "IHDR") fail("is not a valid PNG: its first chunk is '" + type + "', expected 'IHDR'");
+    if (type == "IEND") return;
+    at += 12 + length;
+  }
+}
+
 // The image's samples, and in 'maxval' the value of white (a PGM's maxval; 255 for a PNG).
 cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_field,
                       const std::string& image_path, int& maxval) {
@@ -206,6 +251,7 @@ cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_fie
     maxval = static_cast<int>(pgm->maxval);
     return decodePgm(bytes, *pgm, fail);
   }
+  if (bytes.compare(0, 8, std::string("\x89PNG\r\n\x1a\n", 8)) == 0) checkPngChunks(bytes, fail);
   cv::Mat image;
   {
     // OpenCV reports an image it cannot decode on std::cerr and in its log; the Error below
