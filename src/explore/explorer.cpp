@@ -1,17 +1,15 @@
 #include "agm/explore/explorer.hpp"
-#include "agm/explore/explore_loop.hpp"
-#include "agm/core/angle.hpp"
 
+#include "agm/core/angle.hpp"
+#include "agm/explore/explore_loop.hpp"
 #include "agm/planning/clearance.hpp"
 #include "agm/planning/frontiers.hpp"
 #include "agm/planning/plan_path.hpp"
 #include "agm/sensor/beam_model.hpp"
 #include "agm/sensor/scan_inserter.hpp"
 #include "agm/sim/geometry.hpp"
-#include "agm/sim/simulator.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
