@@ -80,7 +80,7 @@ void runExplore(const sim::World& world, const std::string& source, const std::s
   options.max_time = max_time;
   const double radius = world.robot.diameter / 2.0;
   ProgressBar bar("exploring " + world.name, 1000);
-  explore::ExploreResult result = explore::explore(world, map, options, [&](const explore::ExploreProgress& p) {
+  const explore::ExploreResult result = explore::explore(world, map, options, [&](const explore::ExploreProgress& p) {
     bar.update(static_cast<std::size_t>(p.coverage * 1000.0));
     video.addFrame(map, *p.trail, p.pose, radius);
   });

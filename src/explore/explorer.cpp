@@ -81,9 +81,10 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   ScanInserter<BeamModel> inserter(BeamModel(), insert);
   std::size_t goal_replans = 0;  // Replans on the way to the current goal.
 
-  // Plans from 'from' to 'to'. A robot that has drifted within the clearance of a wall (the
-  // follower does not track its path exactly) plans from the nearest clear point within 0.3 m,
-  // which it first backs out to, and failing that with its bare radius.
+  // Plans from 'from' to 'to' with the full margin; a goal beyond a doorway too narrow for it
+  // with a thinner one (radius + 2 cm). A robot that has drifted within the margin of a wall
+  // (the follower does not track its path exactly) plans with its bare radius, and failing that
+  // from the nearest point within 0.3 m clear for it, which it first backs out to.
   auto search = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, const planning::PlanOptions& plan) {
     planning::PlanResult found = planning::planPath(map, from, to, plan);
     ++result.plans;
@@ -105,8 +106,6 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     plan.radius = radius;
     result_plan = search(from, to, plan);
     if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
-    // Backing out to a point clear by the full margin first: a path planned with the bare
-    // radius leaves the follower's tracking error no room, and the robot touched walls so.
     for (const double step : {0.05, 0.1, 0.15, 0.2, 0.3}) {
       for (int k = 0; k < 16; ++k) {
         const double a = k * (2.0 * kPi / 16.0);
@@ -118,8 +117,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
         return escaped;
       }
     }
-    plan.radius = radius;
-    return search(from, to, plan);
+    return result_plan;
   };
   // Drives the plan. Waypoints closer than 0.3 m to the last one kept are dropped where the
   // straight leg past them is clear for the bare radius (the follower slows down at every

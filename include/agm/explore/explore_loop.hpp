@@ -44,9 +44,7 @@ class ExploreLoop {
   [[nodiscard]] std::size_t nextPoint() const { return simulator_.currentWaypoint() + 1; }
   // Goals reached or given up (a goal within 0.5 m of one is not chosen again).
   [[nodiscard]] bool isSpent(const Eigen::Vector2d& p, double within = 0.5) const;
-  [[nodiscard]] const std::vector<Eigen::Vector2d>& spent() const { return spent_; }
   void spend(const Eigen::Vector2d& p) { spent_.push_back(p); }
-  [[nodiscard]] double time() const { return simulator_.time(); }
   // The result so far: explorers count their goals, replans and searches in it.
   [[nodiscard]] ExploreResult& result() { return result_; }
 
