@@ -266,6 +266,46 @@ class AdaptiveGrid {
     return index;
   }
 
+  // ---- Structure edits, for walks that update the tree as they descend (updateAlongRay) --
+  // Such a walk holds inner nodes by value on its own stack, splits the leaves it must enter,
+  // writes finest cells in place, and settles each node it changed once it leaves it, so a
+  // merge never releases a block the walk still holds. Between the edits and the settling the
+  // tree is not fully merged and its summaries may be stale; settling every edited node, from
+  // the bottom up, restores both. A user updates through update(), set() or a cursor.
+  //
+  // Splits the leaf that is child 'i' of the inner node 'parent' at 'level' (so the leaf is at
+  // level + 1, above the finest cells) into N children holding its value; returns the new
+  // inner node. Throws agm::Error, changing nothing, when the node budget is spent.
+  Node splitChild(Node parent, int level, int i) {
+    const Node leaf = inners_.at(parent.block(), i);
+    const Node inner = Node::inner(splitBlock(leaf, level + 1), summaryOf(leaf));
+    inners_.at(parent.block(), i) = inner;
+    return inner;
+  }
+  // The same for a root that is a leaf (depth >= 1).
+  Node splitRoot() {
+    root_ = Node::inner(splitBlock(root_, 0), summaryOf(root_));
+    return root_;
+  }
+  // The N finest cells under 'parent', an inner node at depth() - 1, for writing in place.
+  // Valid until the next split or growth.
+  [[nodiscard]] LogOdds* finestCells(Node parent) { return leaves_.blockData(parent.block()); }
+  // Re-derives child 'i' of 'parent' (an inner node at 'level') from its children: their common
+  // leaf when they are N equal leaves, else a fresh summary. Returns whether it changed.
+  bool settleChild(Node parent, int level, int i) {
+    const Node before = inners_.at(parent.block(), i);
+    const Node after = collapse(before.block(), level + 1);
+    inners_.at(parent.block(), i) = after;
+    if (after.isLeaf()) ++merges_;
+    return after != before;
+  }
+  // The same for the root, when it is an inner node.
+  void settleRoot() {
+    if (root_.isLeaf()) return;
+    root_ = collapse(root_.block(), 0);
+    if (root_.isLeaf()) ++merges_;
+  }
+
 
   // ---- Serialisation support -------------------------------------------------------------
   // Calls visitor(bool inner, LogOdds value) for every node in depth-first pre-order, children

@@ -57,6 +57,7 @@ class BlockArena {
   [[nodiscard]] Cell& at(std::uint32_t block, int child) { return cells_[index(block, child)]; }
   [[nodiscard]] const Cell& at(std::uint32_t block, int child) const { return cells_[index(block, child)]; }
   [[nodiscard]] const Cell* blockData(std::uint32_t block) const { return cells_.data() + index(block, 0); }
+  [[nodiscard]] Cell* blockData(std::uint32_t block) { return cells_.data() + index(block, 0); }
 
   [[nodiscard]] std::size_t blocksInUse() const { return cells_.size() / N - free_count_; }
   [[nodiscard]] std::size_t freeBlocks() const { return free_count_; }

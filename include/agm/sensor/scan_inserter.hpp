@@ -8,8 +8,9 @@
 // miss in the same cell. With a model whose updates are the same for every cell (BeamModel),
 // that is Cartographer's order: the hits are applied first, then each ray's misses as the ray
 // is walked, a cell at a time, skipping cells the scan already marked (ScanMarks); on a tree
-// the walk and the updates share one cursor, so each step starts from the last leaf's
-// ancestors, not from the root. Other models (PaperModel) gather the scan's updates in a hash
+// the walk edits the tree as it goes (ray_update.hpp: leaves split where the ray enters them,
+// finest cells written in place, nodes settled as the walk leaves them), so no cell is looked
+// up twice. Other models (PaperModel) gather the scan's updates in a hash
 // set first (the larger update wins), then apply them. On a tree, rays walk leaves at their
 // own size; a leaf the model can only lower and that is already clamped at the minimum is
 // skipped whole, which is where the tree saves the most work in open space.
@@ -23,6 +24,7 @@
 #include "agm/sensor/laser_scan.hpp"
 #include "agm/sensor/pose2d.hpp"
 #include "agm/sensor/ray_traversal.hpp"
+#include "agm/sensor/ray_update.hpp"
 #include "agm/sensor/scan_marks.hpp"
 
 #include <cmath>
@@ -287,42 +289,50 @@ class ScanInserter {
   // Hits first, then each ray's misses as it is walked, each cell once (see the file comment).
   template <class Map>
   void insertMarked(Map& map, InsertStats& stats) {
-    auto writer = [&map] {
-      if constexpr (std::is_same_v<Map, UniformGrid>) return detail::UniformGridWriter{&map}; else return map.cursor();
-    }();
     const Lattice& lattice = map.lattice();
+    const OccupancyRules& rules = map.rules();
     const Eigen::Vector2d centre_unused = Eigen::Vector2d::Zero();
-    const LogOdds floor = map.rules().clampMin();
-    auto apply = [&](CellKey key, LogOddsDelta delta) {
-      if (!marks_.mark(key)) return;
-      ++stats.cell_updates;
-      if (writer.update(key, delta)) ++stats.cells_updated;
-    };
-    for (const PlacedBeam& placed : placed_) {
-      if (placed.beam.has_return && map.contains(placed.to)) {
-        apply(placed.to, model_.hitCell(placed.beam, centre_unused));
-      }
-    }
-    for (const PlacedBeam& placed : placed_) {
-      const LogOddsDelta miss = model_.freeCell(placed.beam, centre_unused);
-      const RayParam ray(lattice, placed.beam.origin, placed.beam.end);
-      auto visit = [&](const RaySpan& span) {
-        ++stats.ray_steps;
-        // A miss cannot lower a cell clamped at the minimum; a cell this scan hit is no longer
-        // at the minimum, so it is never inside such a span.
-        if (span.value == floor) return true;
-        if (span.cells == 1) {
-          apply(span.min_key, miss);
-          return true;
-        }
-        walkFinestInside(ray, span, 1.0, [&](CellKey key, double, double, bool) {
+    if constexpr (std::is_same_v<Map, UniformGrid>) {
+      applyHits(map, stats, detail::UniformGridWriter{&map});
+      const LogOdds floor = rules.clampMin();
+      for (const PlacedBeam& placed : placed_) {
+        const LogOddsDelta miss = model_.freeCell(placed.beam, centre_unused);
+        walkRay(map, RayParam(lattice, placed.beam.origin, placed.beam.end), [&](const RaySpan& span) {
           ++stats.ray_steps;
-          apply(key, miss);
+          // A miss cannot lower a cell clamped at the minimum, which no cell this scan hit is.
+          if (span.value != floor && marks_.mark(span.min_key)) {
+            ++stats.cell_updates;
+            if (map.updateContained(span.min_key, miss)) ++stats.cells_updated;
+          }
           return true;
         });
-        return true;
-      };
-      walkRay(map, ray, visit);
+      }
+    } else {
+      applyHits(map, stats, map.cursor());
+      // The tree is edited as each ray is walked (ray_update.hpp).
+      TreeRayUpdater<Map::kBranching> updater(map);
+      for (const PlacedBeam& placed : placed_) {
+        const LogOddsDelta miss = model_.freeCell(placed.beam, centre_unused);
+        auto affects = [&](LogOdds value) { return rules.apply(value, miss) != value; };
+        auto update = [&](CellKey key, LogOdds old) {
+          if (!marks_.mark(key)) return old;
+          ++stats.cell_updates;
+          const LogOdds next = rules.apply(old, miss);
+          if (next != old) ++stats.cells_updated;
+          return next;
+        };
+        stats.ray_steps += updater.update(RayParam(lattice, placed.beam.origin, placed.beam.end), affects, update);
+      }
+    }
+  }
+  // The scan's hits, each cell once, through 'writer' (a flat grid's or a tree's cursor).
+  template <class Map, class Writer>
+  void applyHits(const Map& map, InsertStats& stats, Writer writer) {
+    const Eigen::Vector2d centre_unused = Eigen::Vector2d::Zero();
+    for (const PlacedBeam& placed : placed_) {
+      if (!placed.beam.has_return || !map.contains(placed.to) || !marks_.mark(placed.to)) continue;
+      ++stats.cell_updates;
+      if (writer.update(placed.to, model_.hitCell(placed.beam, centre_unused))) ++stats.cells_updated;
     }
   }
 

@@ -42,7 +42,7 @@ class ScanMarks {
   bool mark(CellKey key) {
     const auto x = static_cast<std::uint64_t>(std::int64_t{key.x} - min_.x);
     const auto y = static_cast<std::uint64_t>(std::int64_t{key.y} - min_.y);
-    if (x >= width_ || y >= height_) throw std::logic_error("ScanMarks: a key outside the scan's window");
+    if (x >= width_ || y >= height_) outside();
     const std::uint64_t index = y * width_ + x;
     std::uint64_t& word = bits_[static_cast<std::size_t>(index >> 6)];
     const std::uint64_t bit = std::uint64_t{1} << (index & 63);
@@ -55,6 +55,9 @@ class ScanMarks {
   [[nodiscard]] std::size_t heapBytes() const { return bits_.capacity() * sizeof(std::uint64_t); }
 
  private:
+  // Out of line, so that mark() stays small enough to inline in a ray walk.
+  [[noreturn]] static void outside() { throw std::logic_error("ScanMarks: a key outside the scan's window"); }
+
   CellKey min_{0, 0};
   std::uint64_t width_ = 0;
   std::uint64_t height_ = 0;
