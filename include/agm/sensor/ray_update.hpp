@@ -7,7 +7,7 @@
 // same cells get the same updates, but it edits the tree as it goes (AdaptiveGrid's
 // "structure edits"): a leaf the update would change is split where the ray enters it and
 // walked into; the finest cells of a block are stepped through and written in place in one
-// tight loop, a step costing little more than a flat grid's; and each node the walk changed
+// tight loop with no tree code between cells; and each node the walk changed
 // is settled (merged, or its summary refreshed) once, when the walk leaves it. A leaf the
 // update cannot change (for misses: a free leaf clamped at the minimum) is passed in one step.
 //
