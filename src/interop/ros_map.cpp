@@ -9,6 +9,9 @@
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <array>
 #include <cassert>
 #include <cctype>
@@ -31,6 +34,86 @@ namespace agm::io {
 namespace fs = std::filesystem;
 
 namespace {
+
+// What the C library's stderr (file descriptor 2) receives while this object lives, kept in an
+// anonymous memory file (memfd: nothing is written to any folder) instead. libpng reports a
+// stream it cannot decode on stderr itself ("libpng error: IDAT: invalid distance code") before
+// OpenCV gives up; captured, that line becomes part of agm's one error line. stderr is
+// process-wide: another thread's writes during the capture are held too, and given back by
+// release() (so nothing is lost, only delayed). If the capture cannot be set up, stderr is left
+// as it is.
+class StderrCapture {
+ public:
+  StderrCapture() {
+    std::fflush(stderr);
+    file_ = memfd_create("agm-stderr", MFD_CLOEXEC);
+    if (file_ < 0) return;
+    saved_ = dup(STDERR_FILENO);
+    if (saved_ < 0 || dup2(file_, STDERR_FILENO) < 0) restore();
+  }
+  ~StderrCapture() {
+    restore();
+    if (file_ >= 0) close(file_);
+  }
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
+
+  // Ends the capture and returns what was written meanwhile (at most 64 kB of it).
+  std::string release() {
+    restore();
+    std::string text;
+    if (file_ < 0) return text;
+    char buffer[4096];
+    for (off_t at = 0; text.size() < 65536;) {
+      const ssize_t got = pread(file_, buffer, sizeof buffer, at);
+      if (got <= 0) break;
+      text.append(buffer, static_cast<std::size_t>(got));
+      at += got;
+    }
+    return text;
+  }
+  // Gives what was captured back to stderr, as if it had not been held.
+  static void replay(const std::string& text) {
+    if (!text.empty()) std::fwrite(text.data(), 1, text.size(), stderr);
+  }
+
+ private:
+  void restore() {
+    if (saved_ < 0) return;
+    std::fflush(stderr);
+    dup2(saved_, STDERR_FILENO);
+    close(saved_);
+    saved_ = -1;
+  }
+  int file_ = -1;
+  int saved_ = -1;
+};
+
+// libpng's reason in captured stderr text ("libpng error: IDAT: invalid distance code" gives
+// "IDAT: invalid distance code"), or "" when it gave none.
+std::string libpngReason(const std::string& captured) {
+  const std::string tag = "libpng error: ";
+  const std::size_t at = captured.find(tag);
+  if (at == std::string::npos) return "";
+  const std::size_t from = at + tag.size();
+  std::string reason = captured.substr(from, captured.find('\n', from) - from);
+  if (reason.size() > 200) reason.resize(200);
+  for (char& c : reason) {
+    if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+  }
+  return reason;
+}
+
+// 'text' without its "libpng error: " lines.
+std::string withoutLibpngErrors(const std::string& text) {
+  std::string kept;
+  for (std::size_t from = 0; from < text.size();) {
+    const std::size_t end = std::min(text.find('\n', from), text.size() - 1) + 1;
+    if (text.compare(from, 14, "libpng error: ") != 0) kept.append(text, from, end - from);
+    from = end;
+  }
+  return kept;
+}
 
 // The whole text of 'path', or agm::Error saying it is missing or unreadable.
 // Refuses FIFOs, devices and oversized files before reading (read_file.hpp).
@@ -253,10 +336,13 @@ cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_fie
   }
   if (bytes.compare(0, 8, std::string("\x89PNG\r\n\x1a\n", 8)) == 0) checkPngChunks(bytes, fail);
   cv::Mat image;
+  std::string decoder_reason;
   {
-    // OpenCV reports an image it cannot decode on std::cerr and in its log; the Error below
-    // says it once, in agm's words. Both are muted while decoding (OpenCV's log level and
-    // std::cerr are process-wide, so they are restored at once, even on an exception).
+    // OpenCV reports an image it cannot decode on std::cerr and in its log, and libpng on the C
+    // library's stderr; the Error below says it once, in agm's words, with libpng's reason.
+    // All three are held while decoding (OpenCV's log level and both streams are process-wide,
+    // so they are restored at once, even on an exception).
+    StderrCapture captured;
     namespace logging = cv::utils::logging;
     std::ostringstream muted;
     struct Restore {
@@ -274,10 +360,16 @@ cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_fie
     } catch (const cv::Exception&) {
       image = cv::Mat();
     }
+    const std::string text = captured.release();
+    // libpng's error goes into the Error when the image did not decode; anything else (its
+    // warnings, another thread's output) is given back.
+    if (image.empty()) decoder_reason = libpngReason(text);
+    StderrCapture::replay(image.empty() ? withoutLibpngErrors(text) : text);
   }
   if (image.empty()) {
-    throw Error(context + ": cannot decode '" + image_path +
-                "'; expected an 8-bit grey PGM or PNG image");
+    throw Error(context + ": cannot decode '" + image_path + "'" +
+                (decoder_reason.empty() ? "" : " (libpng: " + decoder_reason + ")") +
+                "; expected an 8-bit grey PGM or PNG image");
   }
   if (image.depth() != CV_8U || image.channels() != 1) {
     throw Error(context + ": '" + image_path + "' has " + std::to_string(image.channels()) +
