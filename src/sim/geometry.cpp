@@ -1,5 +1,7 @@
 #include "agm/sim/geometry.hpp"
 
+#include "agm/core/error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -167,7 +169,7 @@ std::optional<std::string> polygonDefect(const std::vector<Eigen::Vector2d>& poi
     const std::size_t j = (i + 1) % n;
     if ((points[j] - points[i]).norm() < min_edge) {
       return "points " + std::to_string(i) + " and " + std::to_string(j) + " are closer than " +
-             std::to_string(min_edge) + " m";
+             shortestNumber(min_edge) + " m";
     }
   }
   // One square millimetre: below that, rounding decides whether the corners are collinear.

@@ -59,8 +59,8 @@ class AdaptiveGrid {
     depth_ = 0;
     while (config_.resolution * static_cast<double>(power(kSide, depth_)) < side * (1.0 - 1e-12)) {
       if (++depth_ > max_depth_) {
-        throw Error("GridConfig: a " + std::to_string(side) + " m map at resolution " +
-                    std::to_string(config_.resolution) + " m needs depth " +
+        throw Error("GridConfig: a " + shortestNumber(side) + " m map at resolution " +
+                    shortestNumber(config_.resolution) + " m needs depth " +
                     std::to_string(depth_) + ", past the limit " + std::to_string(max_depth_));
       }
     }
@@ -508,7 +508,7 @@ class AdaptiveGrid {
                 (!config_.allow_growth ? " and growth is off (GridConfig::allow_growth)"
                  : growth_depth_ < max_depth_
                      ? " and growing to it would pass the extent limit " +
-                           std::to_string(config_.max_extent) + " m (GridConfig::max_extent)"
+                           shortestNumber(config_.max_extent) + " m (GridConfig::max_extent)"
                      : " and growing to it would pass the depth limit " + std::to_string(max_depth_)));
   }
   static std::string boxToString(const Eigen::AlignedBox2d& box) {

@@ -37,7 +37,7 @@ class UniformGrid {
     const double cols = std::ceil(config_.size.x() / config_.resolution * (1.0 - 1e-12));
     const double rows = std::ceil(config_.size.y() / config_.resolution * (1.0 - 1e-12));
     if (cols * rows > static_cast<double>(config_.max_nodes)) {
-      throw Error("UniformGrid: " + std::to_string(cols) + " x " + std::to_string(rows) +
+      throw Error("UniformGrid: " + shortestNumber(cols) + " x " + shortestNumber(rows) +
                   " cells exceed the budget GridConfig::max_nodes = " +
                   std::to_string(config_.max_nodes));
     }

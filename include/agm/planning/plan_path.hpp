@@ -15,6 +15,7 @@
 // Clearance::segmentClear. The start and goal take the place of their nodes' centres.
 
 #include "agm/core/adaptive_grid.hpp"
+#include "agm/core/error.hpp"
 #include "agm/planning/clearance.hpp"
 #include "agm/planning/smooth_path.hpp"
 
@@ -149,7 +150,7 @@ class TreePlanner {
     const Occupancy kind = map_.occupancy(p);
     if (kind != Occupancy::Free) return std::string("lies in ") + agm::toString(kind) + " space";
     if (!clearance_.pointClear(p)) {
-      return "is within the robot's radius " + std::to_string(options_.radius) + " m of a blocking cell";
+      return "is within the robot's radius " + shortestNumber(options_.radius) + " m of a blocking cell";
     }
     return {};
   }

@@ -106,8 +106,8 @@ class ScanInserter {
   template <class Map>
   InsertStats insertScan(Map& map, const Pose2D& pose, const LaserScan& scan) {
     if (!pose.isFinite()) {
-      throw Error("insertScan: pose (" + std::to_string(pose.x) + ", " + std::to_string(pose.y) +
-                  ", " + std::to_string(pose.theta) + ") is not finite");
+      throw Error("insertScan: pose (" + shortestNumber(pose.x) + ", " + shortestNumber(pose.y) +
+                  ", " + shortestNumber(pose.theta) + ") is not finite");
     }
     if (!scan.mounting.isFinite()) throw Error("insertScan: the scan's mounting pose is not finite");
     if (!scan.angles.empty() && scan.angles.size() != scan.ranges.size()) {
@@ -119,7 +119,7 @@ class ScanInserter {
     }
     if (!std::isfinite(scan.range_max) || !(scan.range_max > 0.0) || !(scan.range_min >= 0.0)) {
       throw Error("insertScan: expected 0 <= range_min and a finite range_max > 0, got " +
-                  std::to_string(scan.range_min) + " and " + std::to_string(scan.range_max));
+                  shortestNumber(scan.range_min) + " and " + shortestNumber(scan.range_max));
     }
     const Pose2D sensor = pose.compose(scan.mounting);
     InsertStats stats;
