@@ -192,6 +192,17 @@ void walkRay(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
 }
 
 namespace detail {
+// Moves the child (cx, cy) of a k x k node by (dx, dy) children. True when it stays inside the
+// node; else (dx, dy) becomes the step the parent takes (each -1, 0 or 1).
+template <int kSide>
+AGM_ALWAYS_INLINE bool stepChild(int& cx, int& cy, int& dx, int& dy) {
+  cx += dx;
+  cy += dy;
+  dx = cx < 0 ? -1 : (cx >= kSide ? 1 : 0);
+  dy = cy < 0 ? -1 : (cy >= kSide ? 1 : 0);
+  return dx == 0 && dy == 0;
+}
+
 // The child (0..k-1) of a square of k children of side 'child_cells' starting at line 'min'
 // that the ray is in at time 't' along 'axis', when it entered the square at 't' or before:
 // the count of the square's inner lines crossed by then (RayParam::indexAt's rule, at the
@@ -298,11 +309,7 @@ void walkRay(const AdaptiveGrid<N>& grid, const RayParam& ray, Visit&& visit) {
     int dy = ty <= t_exit ? sy : 0;
     for (;;) {
       Frame& f = stack[static_cast<std::size_t>(level)];
-      f.cx += dx;
-      f.cy += dy;
-      dx = f.cx < 0 ? -1 : (f.cx >= k ? 1 : 0);
-      dy = f.cy < 0 ? -1 : (f.cy >= k ? 1 : 0);
-      if (dx == 0 && dy == 0) break;
+      if (detail::stepChild<k>(f.cx, f.cy, dx, dy)) break;
       if (--level < 0) return;  // The ray left the root.
     }
   }

@@ -156,11 +156,7 @@ std::size_t TreeRayUpdater<N>::update(const RayParam& ray, Affects&& affects, Up
     first_descent = false;
     for (;;) {
       Frame& frame = stack[static_cast<std::size_t>(level)];
-      frame.cx += dx;
-      frame.cy += dy;
-      dx = frame.cx < 0 ? -1 : (frame.cx >= k ? 1 : 0);
-      dy = frame.cy < 0 ? -1 : (frame.cy >= k ? 1 : 0);
-      if (dx == 0 && dy == 0) return true;
+      if (detail::stepChild<k>(frame.cx, frame.cy, dx, dy)) return true;
       settle(level);
       if (--level < 0) return false;
     }
