@@ -9,8 +9,8 @@
 // it starts again from the root by itself, so an accessor stays valid across updates.
 //
 // - AdaptiveGridAccessor<N>: reads (grid.accessor()).
-// - AdaptiveGridCursor<N>: reads and updates (grid.cursor()), e.g. a scan inserter walking a
-//   ray and updating the cells it crosses.
+// - AdaptiveGridCursor<N>: reads and updates (grid.cursor()), e.g. the scan inserter applying
+//   a scan's hits, which lie close to one another.
 
 #include "agm/core/cell_key.hpp"
 #include "agm/core/log_odds.hpp"
@@ -40,34 +40,27 @@ class AdaptiveGridAccessor {
   [[nodiscard]] CellKey leafMinKey() const { return grid_->pathMinKey(path_); }
   [[nodiscard]] std::int64_t leafCells() const { return grid_->levelCells(path_.level); }
 
- private:
+ protected:
   const AdaptiveGrid<N>* grid_;
   typename AdaptiveGrid<N>::Path path_;
 };
 
+// An accessor that also updates, from the same remembered descent.
 template <int N>
-class AdaptiveGridCursor {
+class AdaptiveGridCursor : public AdaptiveGridAccessor<N> {
  public:
-  explicit AdaptiveGridCursor(AdaptiveGrid<N>& grid) : grid_(&grid) {}
-
-  [[nodiscard]] LogOdds logOdds(CellKey key) {
-    if (!grid_->contains(key)) return LogOdds::unknown();
-    return grid_->findAlong(path_, grid_->local(key));
-  }
-  [[nodiscard]] int leafDepth() const { return path_.level; }
-  [[nodiscard]] CellKey leafMinKey() const { return grid_->pathMinKey(path_); }
-  [[nodiscard]] std::int64_t leafCells() const { return grid_->levelCells(path_.level); }
+  explicit AdaptiveGridCursor(AdaptiveGrid<N>& grid) : AdaptiveGridAccessor<N>(grid), writable_(&grid) {}
 
   // As AdaptiveGrid::updateContained(key, delta), from the remembered descent.
   // Precondition: the grid contains 'key'.
   bool update(CellKey key, LogOddsDelta delta) {
-    const OccupancyRules& rules = grid_->rules_;
-    return grid_->modifyAlong(path_, grid_->local(key), [&](LogOdds old) { return rules.apply(old, delta); });
+    const OccupancyRules& rules = writable_->rules_;
+    return writable_->modifyAlong(this->path_, writable_->local(key),
+                                  [&](LogOdds old) { return rules.apply(old, delta); });
   }
 
  private:
-  AdaptiveGrid<N>* grid_;
-  typename AdaptiveGrid<N>::Path path_;
+  AdaptiveGrid<N>* writable_;
 };
 
 }  // namespace agm
