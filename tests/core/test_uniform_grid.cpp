@@ -66,5 +66,29 @@ TEST(UniformGrid, RefusesGridsPastTheBudget) {
   }
 }
 
+// The float form the scan inserter writes with is LogOdds arithmetic exactly, for every value a
+// cell can hold (unknown, each step between the clamps) and deltas of every size and sign.
+TEST(UniformGrid, FloatUpdatesEqualLogOddsUpdates) {
+  GridConfig config;
+  config.size = {1.0, 1.0};
+  config.resolution = 0.5;
+  const UniformGrid grid(config);
+  const OccupancyRules& rules = grid.rules();
+  std::vector<LogOdds> values{LogOdds::unknown()};
+  for (int steps = rules.clampMin().steps(); steps <= rules.clampMax().steps(); ++steps) {
+    values.push_back(LogOdds::fromSteps(steps));
+  }
+  std::size_t checked = 0;
+  for (const int delta : {-40000, -4096, -415, -1, 0, 1, 868, 4096, 40000}) {
+    for (const LogOdds value : values) {
+      const float expected = UniformGrid::cellValue(rules.apply(value, LogOddsDelta{delta}));
+      ASSERT_EQ(grid.applied(UniformGrid::cellValue(value), LogOddsDelta{delta}), expected)
+          << "value " << value.steps() << " steps, delta " << delta;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 9u * 3000u);
+}
+
 }  // namespace
 }  // namespace agm

@@ -114,6 +114,19 @@ class UniformGrid {
     }
   }
 
+  // updateContained() in float arithmetic, for loops over many cells (the scan inserter's
+  // misses): the cells, a cell's index, and a cell's value after 'delta'. A cell holds a whole
+  // number of LogOdds steps (2^-10 each, fewer than 2^15 of them), so float addition and
+  // clamping give exactly what LogOdds arithmetic gives; write only what applied() returns.
+  [[nodiscard]] float* cellData() { return cells_.data(); }
+  [[nodiscard]] std::size_t cellIndex(CellKey key) const { return index(key); }
+  [[nodiscard]] float applied(float cell, LogOddsDelta delta) const {
+    const float next = (std::isnan(cell) ? 0.0f : cell) + static_cast<float>(delta.steps) / kStepsPerUnit;
+    return std::min(std::max(next, encode(rules_.clampMin())), encode(rules_.clampMax()));
+  }
+  // A value as a cell holds it (NaN for unknown).
+  [[nodiscard]] static float cellValue(LogOdds value) { return encode(value); }
+
   [[nodiscard]] std::size_t cellCount() const { return cells_.size(); }
   [[nodiscard]] std::size_t memoryBytes() const {
     return sizeof(*this) + cells_.capacity() * sizeof(float);

@@ -167,9 +167,10 @@ bool walkFinestInside(const RayParam& ray, const RaySpan& span, double t_end, Vi
   return true;
 }
 
-// Calls visit(const RaySpan&) for each cell of 'grid' the segment touches, in order.
+// Calls visit(CellKey, t_enter, t_exit, bool last) for each cell of 'grid' the segment touches,
+// in order ('last': the walk reached the segment's end there), without reading the cells.
 template <class Visit>
-void walkRay(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
+void walkGridCells(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
   if (!ray.valid()) return;
   const auto clipped = ray.clip(grid.bounds());
   if (!clipped) return;
@@ -181,14 +182,21 @@ void walkRay(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
     const double t_exit = stepper.step();
     if (grid.contains(key)) {
       entered = true;
-      RaySpan span{key, 1, grid.logOddsContained(key), t, std::min(t_exit, t1), t_exit > t1 && t1 >= 1.0};
-      if (!visit(span)) return;
+      if (!visit(key, t, std::min(t_exit, t1), t_exit > t1 && t1 >= 1.0)) return;
     } else if (entered) {
       return;  // Rounding took the walk out of the grid at its border.
     }
     if (t_exit > t1) return;
     t = t_exit;
   }
+}
+
+// Calls visit(const RaySpan&) for each cell of 'grid' the segment touches, in order.
+template <class Visit>
+void walkRay(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
+  walkGridCells(grid, ray, [&](CellKey key, double t_enter, double t_exit, bool last) {
+    return visit(RaySpan{key, 1, grid.logOddsContained(key), t_enter, t_exit, last});
+  });
 }
 
 namespace detail {

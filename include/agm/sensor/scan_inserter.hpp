@@ -294,15 +294,21 @@ class ScanInserter {
     const Eigen::Vector2d centre_unused = Eigen::Vector2d::Zero();
     if constexpr (std::is_same_v<Map, UniformGrid>) {
       applyHits(map, stats, detail::UniformGridWriter{&map});
-      const LogOdds floor = rules.clampMin();
+      // Each cell read and written once, in float arithmetic (UniformGrid::applied).
+      float* cells = map.cellData();
+      const float floor = UniformGrid::cellValue(rules.clampMin());
       for (const PlacedBeam& placed : placed_) {
         const LogOddsDelta miss = model_.freeCell(placed.beam, centre_unused);
-        walkRay(map, RayParam(lattice, placed.beam.origin, placed.beam.end), [&](const RaySpan& span) {
+        walkGridCells(map, RayParam(lattice, placed.beam.origin, placed.beam.end), [&](CellKey key, double, double, bool) {
           ++stats.ray_steps;
+          float& cell = cells[map.cellIndex(key)];
           // A miss cannot lower a cell clamped at the minimum, which no cell this scan hit is.
-          if (span.value != floor && marks_.mark(span.min_key)) {
+          if (cell != floor && marks_.mark(key)) {
             ++stats.cell_updates;
-            if (map.updateContained(span.min_key, miss)) ++stats.cells_updated;
+            const float next = map.applied(cell, miss);
+            // NaN (unknown) differs from every value, so an unknown cell counts as changed.
+            if (!(next == cell)) ++stats.cells_updated;
+            cell = next;
           }
           return true;
         });
