@@ -1,6 +1,7 @@
 // agm_table1: the paper's Table 1 (storage and build time, uniform grid against adaptive map)
-// for a world, with agm's maps and OctoMap's slice fed the same scans, timed side by side in
-// one run (median of --repeats runs each), plus a plot of the figures.
+// for a world, with the textbook flat grid (the baseline of every ratio: bench/README.md),
+// agm's maps and OctoMap's slice fed the same scans, timed side by side in one run (median of
+// --repeats runs each), plus a plot of the figures.
 //
 //   agm_table1 [--world worlds/office50.yaml] [--resolution 0.05] [--repeats 3] [--out DIR]
 
@@ -11,7 +12,7 @@
 #include "map_runs.hpp"
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -22,13 +23,15 @@ namespace {
 
 using agm::bench::Dataset;
 
+// The median CPU time of 'repeats' builds (CPU, not wall, time: the machine is shared, and a
+// build is one thread).
 template <class Build>
 double medianSeconds(int repeats, Build&& build) {
   std::vector<double> times;
   for (int i = 0; i < repeats; ++i) {
-    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t start = std::clock();
     build();
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    times.push_back(static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
   }
   std::sort(times.begin(), times.end());
   return times[times.size() / 2];
@@ -80,8 +83,15 @@ int run(int argc, char** argv) {
   const agm::GridConfig config = data.config(resolution);
 
   std::vector<agm::mapping::MapFigures> rows;
+  agm::mapping::MapFigures textbook_row;
+  textbook_row.label = "textbook flat grid";
+  textbook_row.build_seconds = medianSeconds(repeats, [&] {
+    agm::bench::TextbookGrid map = agm::bench::makeTextbook(data, resolution);
+    agm::bench::insertAll(map, data);
+  });
+  textbook_row.memory_bytes = agm::bench::makeTextbook(data, resolution).cellBytes();
   agm::mapping::MapFigures uniform_row;
-  uniform_row.label = "uniform grid";
+  uniform_row.label = "UniformGrid";
   uniform_row.build_seconds = medianSeconds(repeats, [&] {
     agm::UniformGrid map(config);
     agm::bench::insertAll(map, data);
@@ -90,6 +100,8 @@ int run(int argc, char** argv) {
   agm::bench::insertAll(uniform, data);
   uniform_row.memory_bytes = uniform.memoryBytes();
   uniform_row.file_bytes = agm::bench::uniformRawBytes(uniform);
+  textbook_row.file_bytes = uniform_row.file_bytes;  // The same cells, raw.
+  rows.push_back(textbook_row);
   rows.push_back(uniform_row);
   rows.push_back(treeRow<9>("adaptive N=9", data, config, uniform, repeats));
   rows.push_back(treeRow<4>("quadtree N=4", data, config, uniform, repeats));
@@ -113,7 +125,7 @@ int run(int argc, char** argv) {
   char title[512];
   std::snprintf(title, sizeof title,
                 "Table 1: %s, %.0f x %.0f m, %.3f m cells, %zu scans, %zu beams, %.0f s simulated "
-                "(build time: median of %d; file: lossless .agm / raw float grid / OctoMap .bt)",
+                "(build time: CPU, median of %d; file: lossless .agm / raw float grid / OctoMap .bt)",
                 data.name.c_str(), data.size.x(), data.size.y(), config.resolution, data.records.size(), data.beams,
                 data.seconds, repeats);
   std::cout << agm::mapping::formatTable1(title, rows);

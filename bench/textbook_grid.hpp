@@ -57,8 +57,10 @@ class TextbookGrid {
 
   [[nodiscard]] float logOdds(int x, int y) const { return cells_[index(x, y)]; }
   [[nodiscard]] std::size_t memoryBytes() const {
-    return cells_.capacity() * sizeof(float) + marks_.capacity();
+    return cellBytes() + marks_.capacity();
   }
+  // The map itself, 4 B a cell (the mark array is scratch for one scan).
+  [[nodiscard]] std::size_t cellBytes() const { return cells_.capacity() * sizeof(float); }
 
  private:
   struct End {

@@ -31,7 +31,10 @@ std::string pad(const std::string& text, std::size_t width) {
 
 std::string formatTable1(const std::string& title, const std::vector<MapFigures>& rows) {
   std::ostringstream out;
-  const std::size_t w0 = 36, w = 15;
+  const std::size_t w = 15;
+  // The first column fits the longest ratio label ("ratio: A / B"), at least 36 wide.
+  std::size_t w0 = 36;
+  for (const MapFigures& row : rows) w0 = std::max(w0, ("ratio: " + rows.front().label + " / " + row.label).size() + 1);
   out << title << "\n";
   out << pad("", w0) << pad("memory", w) << pad("file", w) << pad("file (ML)", w) << pad("build time", w)
       << pad("nodes", w) << pad("agreement", w) << "\n";
