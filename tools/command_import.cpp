@@ -3,9 +3,9 @@
 
 #include "agm/io/agm_file.hpp"
 #include "agm/io/format.hpp"
-#include "agm/io/format.hpp"
 #include "agm/io/ros_export.hpp"
 #include "agm/io/ros_map.hpp"
+#include "progress_bar.hpp"
 
 #include <iostream>
 #include <memory>
@@ -28,7 +28,10 @@ CommandRunner addImportCommand(CLI::App& app) {
     io::checkWritableOutput(state->out, {state->yaml});
     const io::RosMap ros = io::readRosMap(state->yaml);
     io::checkWritableOutput(state->out, {ros.image_path});  // Known once the YAML is read.
+    ProgressBar bar("importing", static_cast<std::size_t>(ros.height()));
+    const auto progress = [&bar](std::size_t rows, std::size_t) { bar.update(rows); };
     auto run = [&](auto tree) {
+      bar.finish();
       tree.compact();
       const io::SaveMode mode = state->ml ? io::SaveMode::MaxLikelihood : io::SaveMode::Lossless;
       makeParentFolder(state->out);
@@ -42,9 +45,9 @@ CommandRunner addImportCommand(CLI::App& app) {
                 << "), file " << io::formatBytes(io::serializedSize(tree, mode)) << "\n";
     };
     if (state->tree == "4") {
-      run(io::fromRosMap<4>(ros));
+      run(io::fromRosMap<4>(ros, {}, progress));
     } else {
-      run(io::fromRosMap<9>(ros));
+      run(io::fromRosMap<9>(ros, {}, progress));
     }
   };
 }

@@ -1,5 +1,6 @@
 // agm render MAP.agm -o map.png: draw a map file.
 #include "commands.hpp"
+#include "progress_bar.hpp"
 
 #include "agm/core/uniform_grid.hpp"
 #include "agm/io/agm_file.hpp"
@@ -69,8 +70,14 @@ CommandRunner addRenderCommand(CLI::App& app) {
           io::RenderOptions options;
           options.draw_cells = state->cells || state->side_by_side;
           options.pixels_per_metre = state->scale;
+          // One bar a picture drawn (--side-by-side draws two); PNG encoding shows none.
+          ProgressBar bar("drawing", 1000);
+          options.progress = [&bar](std::size_t done, std::size_t work) {
+            if (work > 0) bar.update(1000 * done / work);
+          };
           const cv::Mat image = state->side_by_side ? io::renderSideBySide(flatten(grid), grid, options)
                                                     : io::renderMap(grid, options);
+          bar.finish();
           makeParentFolder(state->out);
           io::writePng(image, state->out);
         },

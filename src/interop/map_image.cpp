@@ -154,16 +154,25 @@ template <int N>
 cv::Mat renderMap(const AdaptiveGrid<N>& grid, const RenderOptions& options) {
   Canvas canvas(grid.lattice(), options.region.value_or(mapBox(grid.config())),
                 options.pixels_per_metre, "renderMap");
+  // Progress every 4096 leaves of a pass (of at most leafCount() leaves each).
+  const std::size_t passes = options.draw_cells ? 2 : 1, work = passes * grid.leafCount();
+  std::size_t done = 0;
+  auto step = [&] {
+    if (options.progress && (++done & 4095) == 0) options.progress(done, work);
+  };
   // The canvas starts unknown, so only observed leaves need painting.
   grid.forEachLeafIn(canvas.region(), [&](const LeafInfo<N>& leaf) {
     if (leaf.occupancy != Occupancy::Unknown) {
       canvas.fill(leaf.min_key, leaf.cells, colourOf(leaf.occupancy));
     }
+    step();
   });
   if (options.draw_cells) {
     // A second pass, because a fill would paint over the right edge its left neighbour drew.
+    done = grid.leafCount();
     grid.forEachLeafIn(canvas.region(), [&](const LeafInfo<N>& leaf) {
       canvas.outline(leaf.min_key, leaf.cells, kCellLineBgr);
+      step();
     });
   }
   return canvas.image();
@@ -175,14 +184,19 @@ cv::Mat renderUniform(const UniformGrid& grid, const RenderOptions& options) {
   const auto [lo, hi] = canvas.keyRange();
   const std::int32_t x0 = std::max(lo.x, 0), x1 = std::min(hi.x, grid.width());
   const std::int32_t y0 = std::max(lo.y, 0), y1 = std::min(hi.y, grid.height());
+  const std::size_t rows = y1 > y0 ? static_cast<std::size_t>(y1 - y0) : 0;
+  const std::size_t work = (options.draw_cells ? 2 : 1) * rows;
+  std::size_t done = 0;
   for (std::int32_t y = y0; y < y1; ++y) {
     for (std::int32_t x = x0; x < x1; ++x) {
       const Occupancy occupancy = grid.occupancy(CellKey{x, y});
       if (occupancy != Occupancy::Unknown) canvas.fill(CellKey{x, y}, 1, colourOf(occupancy));
     }
+    if (options.progress) options.progress(++done, work);
   }
   if (options.draw_cells) {
     for (std::int32_t y = y0; y < y1; ++y) {
+      if (options.progress) options.progress(++done, work);
       for (std::int32_t x = x0; x < x1; ++x) canvas.outline(CellKey{x, y}, 1, kCellLineBgr);
     }
   }

@@ -81,7 +81,8 @@ RosMap toRosMap(const AdaptiveGrid<N>& grid) {
 }
 
 template <int N>
-AdaptiveGrid<N> fromRosMap(const RosMap& map, const OccupancyParams& occupancy) {
+AdaptiveGrid<N> fromRosMap(const RosMap& map, const OccupancyParams& occupancy,
+                           const std::function<void(std::size_t, std::size_t)>& progress) {
   const std::string name = map.yaml_path.empty() ? std::string("the map") : "'" + map.yaml_path + "'";
   if (map.image.empty() || map.image.type() != CV_8UC1) {
     throw Error("fromRosMap(" + name + "): expected a non-empty 8-bit single-channel image");
@@ -115,6 +116,7 @@ AdaptiveGrid<N> fromRosMap(const RosMap& map, const OccupancyParams& occupancy) 
       if (kind == Occupancy::Unknown) continue;
       grid.set(CellKey{col, row}, kind == Occupancy::Occupied ? occupied : free);
     }
+    if (progress) progress(static_cast<std::size_t>(row) + 1, static_cast<std::size_t>(map.height()));
   }
   grid.compact();
   return grid;
@@ -133,7 +135,8 @@ StorageComparison compareStorage(const AdaptiveGrid<N>& grid) {
 
 #define AGM_INSTANTIATE(N)                                                             \
   template RosMap toRosMap<N>(const AdaptiveGrid<N>&);                                 \
-  template AdaptiveGrid<N> fromRosMap<N>(const RosMap&, const OccupancyParams&);       \
+  template AdaptiveGrid<N> fromRosMap<N>(const RosMap&, const OccupancyParams&,       \
+                                         const std::function<void(std::size_t, std::size_t)>&); \
   template StorageComparison compareStorage<N>(const AdaptiveGrid<N>&);
 AGM_INSTANTIATE(4)
 AGM_INSTANTIATE(9)

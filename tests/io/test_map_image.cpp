@@ -240,5 +240,43 @@ TEST(MapImage, BadArgumentsAreErrors) {
   EXPECT_FALSE(std::filesystem::exists(missing));
 }
 
+// Drawing reports its progress, never past its total, and draws the same picture with it.
+TEST(MapImage, DrawingReportsProgressUpToItsTotal) {
+  GridConfig config = wideConfig();
+  config.resolution = 0.1;  // 200 x 100 cells.
+  AdaptiveGrid<9> tree(config);
+  UniformGrid flat(config);
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> x(0, 199), y(0, 99);
+  for (int i = 0; i < 6000; ++i) {
+    const CellKey key{x(rng), y(rng)};
+    const LogOddsDelta delta{i % 3 == 0 ? 900 : -400};
+    tree.update(key, delta);
+    flat.update(key, delta);
+  }
+  ASSERT_GT(tree.leafCount(), 4096u);  // Reported every 4096 leaves.
+  RenderOptions options;
+  options.draw_cells = true;
+  for (const bool uniform : {false, true}) {
+    std::size_t calls = 0, last = 0, total = 0;
+    options.progress = [&](std::size_t done, std::size_t work) {
+      EXPECT_GT(done, last);
+      EXPECT_LE(done, work);
+      last = done;
+      total = work;
+      ++calls;
+    };
+    const cv::Mat with = uniform ? renderUniform(flat, options) : renderMap(tree, options);
+    options.progress = nullptr;
+    const cv::Mat without = uniform ? renderUniform(flat, options) : renderMap(tree, options);
+    EXPECT_GT(calls, 0u);
+    EXPECT_EQ(total, uniform ? 2u * 100u : 2u * tree.leafCount());
+    if (uniform) {
+      EXPECT_EQ(last, total);  // Once a row and pass.
+    }
+    EXPECT_EQ(cv::norm(with, without, cv::NORM_INF), 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace agm::io

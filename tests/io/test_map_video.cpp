@@ -54,7 +54,7 @@ TEST(MapVideo, FramesReadBackWithTheMapTheTrailAndTheRobot) {
   EXPECT_EQ(capture.get(cv::CAP_PROP_FRAME_COUNT), 3.0);
   cv::Mat frame;
   ASSERT_TRUE(capture.read(frame));
-  const cv::Mat picture = renderMap(map, RenderOptions{20.0, false, std::nullopt});
+  const cv::Mat picture = renderMap(map, RenderOptions{20.0, false, std::nullopt, nullptr});
   ASSERT_EQ(frame.size(), picture.size());
   // Row 0 is the map's maximum y: (x, y) m is pixel (20 x, 20 (6 - y)).
   const cv::Vec3d free = patchMean(frame, {50, 40});        // (2.5, 4.0): free, off the drawing.

@@ -213,5 +213,19 @@ TEST(RosExport, BadMapsAreErrors) {
                  {"clamp range"});
 }
 
+// The import's progress: once a row, in order, ending at (rows, rows); the map is the same
+// with or without it.
+TEST(RosExport, ImportReportsEveryRowInOrder) {
+  const RosMap ros = readRosMap(datasetYamls().front());
+  std::vector<std::size_t> calls;
+  const AdaptiveGrid<9> with = fromRosMap<9>(ros, {}, [&](std::size_t done, std::size_t rows) {
+    EXPECT_EQ(rows, static_cast<std::size_t>(ros.height()));
+    calls.push_back(done);
+  });
+  ASSERT_EQ(calls.size(), static_cast<std::size_t>(ros.height()));
+  for (std::size_t i = 0; i < calls.size(); ++i) ASSERT_EQ(calls[i], i + 1);
+  EXPECT_EQ(with.nodeCount(), fromRosMap<9>(ros).nodeCount());
+}
+
 }  // namespace
 }  // namespace agm::io

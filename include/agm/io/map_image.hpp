@@ -10,7 +10,9 @@
 #include <opencv2/core.hpp>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -34,6 +36,9 @@ struct RenderOptions {
   // The part of the map to draw, metres. Empty: the map's a x b, from config().origin to
   // origin + size (not the whole root square). Area outside the map is drawn unknown.
   std::optional<Eigen::AlignedBox2d> region;
+  // Called with (work done, work) as the picture is drawn (leaves, or rows of a uniform grid,
+  // once per pass), for a progress bar; may be empty.
+  std::function<void(std::size_t, std::size_t)> progress;
 };
 
 // A CV_8UC3 (BGR) picture of 'grid'. Throws agm::Error for a non-positive or non-finite

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 
 namespace agm::io {
 
@@ -39,8 +40,10 @@ template <int N>
 // minimum, unknown stays unknown. The tree is compacted, so memoryBytes() is its true size.
 // Throws agm::Error for an empty or non-8-bit image, a non-positive resolution, a non-zero
 // yaw, or 'occupancy' whose clamp range does not classify as free and occupied.
+// 'progress', when given, is called with (rows read, rows) as the image goes into the tree.
 template <int N>
-[[nodiscard]] AdaptiveGrid<N> fromRosMap(const RosMap& map, const OccupancyParams& occupancy = {});
+[[nodiscard]] AdaptiveGrid<N> fromRosMap(const RosMap& map, const OccupancyParams& occupancy = {},
+                                         const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 // A tree's storage beside the uniform float grid of the same a x b and resolution.
 struct StorageComparison {
