@@ -42,8 +42,10 @@ namespace detail {
 
 #if defined(__GNUC__)
 #define AGM_ALWAYS_INLINE inline __attribute__((always_inline))
+#define AGM_LAMBDA_INLINE __attribute__((always_inline))  // For a lambda's body (ray_update.hpp).
 #else
 #define AGM_ALWAYS_INLINE inline
+#define AGM_LAMBDA_INLINE
 #endif
 
 // The one-cell step of every walk: leaves the cell 'key' at the first line the ray crosses.

@@ -26,11 +26,6 @@
 
 namespace agm {
 
-#if defined(__GNUC__)
-#define AGM_LAMBDA_INLINE __attribute__((always_inline))
-#else
-#define AGM_LAMBDA_INLINE
-#endif
 
 template <int N>
 class TreeRayUpdater {
