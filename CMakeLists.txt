@@ -16,15 +16,26 @@ option(AGM_BUILD_IO "Build agm::io (.agm, CARMEN logs) and agm::interop (ROS map
 option(AGM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(AGM_INSTALL "Generate the install target" ${AGM_MASTER_PROJECT})
 option(AGM_BUILD_FUZZ "Build the libFuzzer targets (clang only; instruments every target)" OFF)
-# Unity builds: each target's sources compiled a few at a time as one translation unit, so the
-# heavy headers (Eigen, OpenCV, CLI11, pybind11, GoogleTest) are parsed and their templates
-# instantiated once a batch, not once a file. A clean build takes about 40% less time here.
+# Unity builds: each target's sources compiled as one translation unit (AGM_UNITY_BATCH 0; n
+# compiles them n at a time), so the heavy headers (Eigen, OpenCV, CLI11, pybind11, GoogleTest)
+# are parsed, and the inline code every file uses (the tree, Eigen, GoogleTest's) instantiated
+# and optimised, once a target, not once a file. A clean build takes about 40% less time than
+# file by file; one unit a target took the sanitizer build from 554 s to 457 s of compiler time
+# against batches of 4 (test_sensor's 8 files: 45 s in three units, 35 s in one).
 option(AGM_UNITY_BUILD "Compile each target's sources in batches of AGM_UNITY_BATCH" ON)
-set(AGM_UNITY_BATCH 4 CACHE STRING "Sources per unity translation unit")
+set(AGM_UNITY_BATCH 0 CACHE STRING "Sources per unity translation unit (0: all of a target's)")
 if(AGM_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE ${AGM_UNITY_BATCH})
 endif()
+# agm_precompile_headers(target headers...): the heavy headers precompiled once for a target
+# that compiles as several translation units. A target compiled as one (a unity build's
+# default) would only pay for the precompiled header's own compile, 3-4 s a target.
+function(agm_precompile_headers target)
+  if(NOT AGM_UNITY_BUILD OR NOT AGM_UNITY_BATCH EQUAL 0)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
 
 # The Python module (src/python) is built when pybind11 is found, with Debian's interpreter:
 # the 'python3' on PATH may be another one (a pyenv shim) that cannot see Debian's NumPy.

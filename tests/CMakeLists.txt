@@ -19,15 +19,15 @@ option(AGM_TEST_EACH_CASE "Register every gtest case as its own ctest test" ON)
 # binary from a folder's test files (one file per header under test) and registers its gtest
 # cases with ctest. COST (the seconds a shard takes, roughly) lets `ctest -j` start the long
 # ones first on a fresh build folder, which has no timings of its own yet.
-# One binary a folder, with GoogleTest and Eigen precompiled once for it, instead of one a file:
-# the build links and parses those headers a few times, not forty.
+# One binary a folder, instead of one a file: the build links and parses GoogleTest and Eigen
+# a few times, not forty (precompiled for it when it compiles as several units).
 function(agm_add_test name)
   cmake_parse_arguments(ARG "" "SHARDS;COST" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} agm_warnings GTest::gtest_main)
   list(LENGTH ARG_SOURCES source_count)
   if(source_count GREATER 1)
-    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
+    agm_precompile_headers(${name} <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
                               <string> <vector> <functional>)
   endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)

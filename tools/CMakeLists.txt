@@ -25,7 +25,7 @@ set_target_properties(agm_cli PROPERTIES OUTPUT_NAME agm)
 target_link_libraries(agm_cli PRIVATE agm_cli_lib agm_warnings)
 install(TARGETS agm_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # CLI11 is header-only and slow to parse: once for every command file.
-target_precompile_headers(agm_cli_lib PRIVATE <CLI/CLI.hpp> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
+agm_precompile_headers(agm_cli_lib <CLI/CLI.hpp> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
 # The progress bar needs neither CLI11 nor Eigen: loading the 140 MB header image would take
 # it from 0.3 s to 6 s.
 set_source_files_properties(progress_bar.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

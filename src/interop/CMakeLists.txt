@@ -27,4 +27,4 @@ target_link_libraries(agm_interop
 target_include_directories(agm_interop PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/src/io)
 target_compile_features(agm_interop PUBLIC cxx_std_17)
 
-target_precompile_headers(agm_interop PRIVATE <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp> <string> <vector>)
+agm_precompile_headers(agm_interop <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp> <string> <vector>)

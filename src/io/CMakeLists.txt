@@ -25,4 +25,4 @@ target_link_libraries(agm_io PUBLIC agm_sensor PRIVATE $<BUILD_INTERFACE:agm_war
 target_compile_features(agm_io PUBLIC cxx_std_17)
 
 # The heavy headers once for the whole library, not once a file.
-target_precompile_headers(agm_io PRIVATE <Eigen/Core> <Eigen/Geometry> <string> <vector>)
+agm_precompile_headers(agm_io <Eigen/Core> <Eigen/Geometry> <string> <vector>)

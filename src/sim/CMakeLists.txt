@@ -37,4 +37,4 @@ if(AGM_BUILD_IO AND EXISTS ${PROJECT_SOURCE_DIR}/src/interop/CMakeLists.txt)
 endif()
 
 # The heavy headers once for the whole library, not once a file.
-target_precompile_headers(agm_sim PRIVATE <Eigen/Core> <Eigen/Geometry> <box2d/box2d.h> <string> <vector>)
+agm_precompile_headers(agm_sim <Eigen/Core> <Eigen/Geometry> <box2d/box2d.h> <string> <vector>)
