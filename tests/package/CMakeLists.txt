@@ -4,9 +4,18 @@ set(AGM_STAGE ${CMAKE_CURRENT_BINARY_DIR}/stage)
 set(AGM_CONSUMER_BUILD ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
 add_test(NAME package_install
          COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${AGM_STAGE})
+# The consumer is built as agm was (its generator, compiler and Release flags: -O1 in
+# scripts/test.sh, where CMake's -O3 made this the Release suite's second-longest test),
+# afresh each time (a build folder made by an earlier generator is not reused).
+set(AGM_CONSUMER_FRESH)
+if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.24)
+  set(AGM_CONSUMER_FRESH --fresh)
+endif()
 add_test(NAME package_consumer_configure
-         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${AGM_CONSUMER_BUILD}
-                 -DCMAKE_PREFIX_PATH=${AGM_STAGE} -DCMAKE_BUILD_TYPE=Release)
+         COMMAND ${CMAKE_COMMAND} ${AGM_CONSUMER_FRESH} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -B ${AGM_CONSUMER_BUILD} -G ${CMAKE_GENERATOR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DCMAKE_PREFIX_PATH=${AGM_STAGE} -DCMAKE_BUILD_TYPE=Release
+                 "-DCMAKE_CXX_FLAGS_RELEASE=${CMAKE_CXX_FLAGS_RELEASE}")
 add_test(NAME package_consumer_build COMMAND ${CMAKE_COMMAND} --build ${AGM_CONSUMER_BUILD})
 add_test(NAME package_consumer_run COMMAND ${AGM_CONSUMER_BUILD}/agm_consumer)
 # COST: the consumer's build is long; its chain starts first.
