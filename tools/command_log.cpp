@@ -70,17 +70,12 @@ CommandRunner addLogCommand(CLI::App& app) {
     if (state->fov_degrees) options.fov = radians(*state->fov_degrees);
     if (state->angle_min_degrees) options.angle_min = radians(*state->angle_min_degrees);
     options.max_range = state->max_range;
-    io::CarmenLog log = io::readCarmenLog(state->log, options);
+    // Streamed from the file (read again for each map), so memory does not grow with the log.
+    const auto file = std::make_shared<const io::CarmenLogFile>(state->log, options);
+    const io::CarmenLog& log = file->summary();
     for (const std::string& warning : log.warnings) streams.err << "agm: warning: " << warning << "\n";
-    std::size_t readings = 0;
-    float shortest = std::numeric_limits<float>::infinity(), longest = 0.0f;
-    for (const ScanRecord& record : log.records) {
-      readings += record.scan.ranges.size();
-      for (const float r : record.scan.ranges) {
-        shortest = std::min(shortest, r);
-        longest = std::max(longest, r);
-      }
-    }
+    const std::size_t readings = log.readings;
+    const float shortest = log.shortest_reading, longest = std::max(0.0f, log.longest_reading);
     // A log that would map nothing is an error, not an empty map and exit 0.
     if (readings > 0 && log.no_return_readings == readings) {
       throw Error(state->log + ": all " + std::to_string(readings) +
@@ -96,14 +91,14 @@ CommandRunner addLogCommand(CLI::App& app) {
                 << " would make them no-returns)\n";
     }
     const std::string ceiling =
-        "agm: " + state->log + ": " + std::to_string(log.records.size()) + " scans, no-return ceiling " +
+        "agm: " + state->log + ": " + std::to_string(log.record_count) + " scans, no-return ceiling " +
         (state->max_range || log.detected_max_range ? shortestNumber(static_cast<float>(log.range_max)) + " m"
                                                     : std::string("none")) +
         (state->max_range            ? " (set)"
          : log.detected_max_range ? " (detected)"
                                   : " (none detected: every reading is a return)");
     // The map covers the poses plus what the laser sees around them.
-    mapping::MappingRun run = mapping::logRun(std::move(log), state->log, mapping::BoxOf::Poses, state->margin);
+    mapping::MappingRun run = mapping::logRun(file, state->log, state->margin);
     if (!state->reference.empty()) {
       const io::CarmenLog reference = io::readCarmenLog(state->reference, options);
       const std::size_t paired = mapping::pairReference(run, reference, state->reference);

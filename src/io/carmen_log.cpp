@@ -18,6 +18,10 @@
 #include <optional>
 #include <string>
 #include <system_error>
+#include <utility>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace agm::io {
 namespace {
@@ -306,71 +310,318 @@ bool endsWithClf(const std::string& name) {
 
 std::string times(std::size_t count) { return std::to_string(count) + (count == 1 ? " time" : " times"); }
 
-// Fills log.duration and log.warnings (see CarmenLog). 'lines' holds each record's line
-// number; 'after_odom' counts the FLASER lines with an ODOM line before them, 'equal_to_odom'
-// those of them whose pose is that ODOM line's.
-void checkSanity(CarmenLog& log, const std::vector<std::size_t>& lines, std::size_t after_odom,
-                 std::size_t equal_to_odom) {
-  const std::vector<ScanRecord>& records = log.records;
+// The lines of a log, from memory or from its file descriptor (read in chunks, so that memory
+// holds one chunk and the longest line, not the file). A line is valid until the next call.
+class LineReader {
+ public:
+  explicit LineReader(std::string_view text) : text_(text) {}
+  LineReader(int fd, const std::string& name) : fd_(fd), name_(&name) {}
+  LineReader(const LineReader&) = delete;
+  LineReader& operator=(const LineReader&) = delete;
+  ~LineReader() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+
+  // The next line without its '\n' (the last may have none), or false at the end.
+  bool next(std::string_view& line) {
+    if (fd_ < 0) {
+      if (pos_ >= text_.size()) return false;
+      std::size_t end = text_.find('\n', pos_);
+      if (end == std::string_view::npos) end = text_.size();
+      line = text_.substr(pos_, end - pos_);
+      pos_ = end + 1;
+      return true;
+    }
+    while (true) {
+      const std::size_t end = buffer_.find('\n', scanned_);
+      if (end != std::string::npos) {
+        line = std::string_view(buffer_).substr(pos_, end - pos_);
+        pos_ = scanned_ = end + 1;
+        return true;
+      }
+      scanned_ = buffer_.size();
+      if (at_end_) {
+        if (pos_ >= buffer_.size()) return false;
+        line = std::string_view(buffer_).substr(pos_);
+        pos_ = scanned_ = buffer_.size();
+        return true;
+      }
+      fill();
+    }
+  }
+
+ private:
+  static constexpr std::size_t kChunk = std::size_t{1} << 20;
+
+  // Drops the lines already handed out and appends the next chunk of the file.
+  void fill() {
+    buffer_.erase(0, pos_);
+    scanned_ -= pos_;
+    pos_ = 0;
+    const std::size_t had = buffer_.size();
+    buffer_.resize(had + kChunk);
+    ssize_t n = 0;
+    do {
+      n = ::read(fd_, buffer_.data() + had, kChunk);
+    } while (n < 0 && errno == EINTR);
+    if (n < 0) throw Error("reading CARMEN log '" + *name_ + "' failed: " + std::strerror(errno));
+    buffer_.resize(had + static_cast<std::size_t>(n));
+    at_end_ = n == 0;
+    read_ += static_cast<std::uint64_t>(n);
+    if (read_ > detail::kMaxInputBytes) {
+      throw Error("CARMEN log '" + *name_ + "' grew past " + std::to_string(detail::kMaxInputBytes) +
+                  " bytes while it was read");
+    }
+  }
+
+  std::string_view text_;
+  int fd_ = -1;
+  const std::string* name_ = nullptr;
+  std::string buffer_;
+  std::size_t pos_ = 0;      // Where the next line starts (in text_ or buffer_).
+  std::size_t scanned_ = 0;  // buffer_ holds no '\n' between pos_ and here.
+  bool at_end_ = false;
+  std::uint64_t read_ = 0;
+};
+
+// Reads every line of 'lines': the laser lines become records, handed to
+// on_record(ScanRecord&&, double line_max_range, std::size_t line, bool flaser) with range_max
+// unset (line_max_range: a ROBOTLASER1 line's own maximum, -1 for FLASER); ODOM poses go to
+// on_odom(const Pose2D&); the lines are counted by type in 'counts' and 'other_types'.
+// Returns the number of lines.
+template <class OnRecord, class OnOdom>
+std::size_t readLines(LineReader& lines, LineParser& parser, CarmenLineCounts& counts,
+                      std::map<std::string, std::size_t>& other_types, OnRecord&& on_record,
+                      OnOdom&& on_odom) {
+  std::vector<std::string_view> fields;
+  fields.reserve(512);
+  std::size_t line_number = 0;
+  std::string_view line;
+  while (lines.next(line)) {
+    ++line_number;
+    split(line, fields);
+    if (fields.empty()) {
+      ++counts.blank;
+      continue;
+    }
+    const std::string_view type = fields[0];
+    parser.setLine(line_number, &fields);
+    if (type == "FLASER") {
+      ++counts.flaser;
+      on_record(parser.flaser(), -1.0, line_number, true);
+    } else if (type == "ROBOTLASER1") {
+      ++counts.robotlaser1;
+      double max_range = 0.0;
+      ScanRecord record = parser.robotlaser1(max_range);
+      on_record(std::move(record), max_range, line_number, false);
+    } else if (type.front() == '#') {
+      ++counts.comment;
+    } else if (type == "ODOM") {
+      ++counts.odom;
+      if (const std::optional<Pose2D> pose = odomPose(fields)) on_odom(*pose);
+    } else if (type == "NEFF") {
+      ++counts.neff;
+    } else if (type == "PARAM") {
+      ++counts.param;
+    } else {
+      ++counts.other;
+      ++other_types[std::string(type)];
+    }
+  }
+  return line_number;
+}
+
+// What a log's records show as they are read, one at a time: their readings, poses and
+// timestamps, for CarmenLog's counts, box, duration and warnings.
+class Survey {
+ public:
+  void odom(const Pose2D& pose) { last_odom_ = pose; }
+
+  void record(const ScanRecord& record, std::size_t line, bool flaser) {
+    for (const float r : record.scan.ranges) {
+      shortest_ = std::min(shortest_, r);
+      longest_ = std::max(longest_, r);
+    }
+    readings_ += record.scan.ranges.size();
+    box_.extend(record.true_pose.position());
+    if (flaser && last_odom_) {
+      ++after_odom_;
+      if (samePose(record.true_pose, *last_odom_)) ++equal_to_odom_;
+    }
+    const double now = record.time;
+    if (count_++ == 0) {
+      first_time_ = run_min_ = run_max_ = now;
+    } else {
+      const double before = last_time_;
+      if (now == before) ++repeated_;
+      Jump* jump = now < before - kCarmenBackwardTolerance ? &back_
+                   : now - before > kCarmenLargestStep     ? &forward_
+                                                           : nullptr;
+      if (jump == nullptr) {
+        run_min_ = std::min(run_min_, now);
+        run_max_ = std::max(run_max_, now);
+      } else {
+        if (jump->count++ == 0) *jump = {1, line, before, now};
+        duration_ += run_max_ - run_min_;
+        run_min_ = run_max_ = now;
+      }
+    }
+    last_time_ = now;
+  }
+
+  // Fills 'log''s counts, box, times, duration and warnings (see CarmenLog); 'log.lines' must
+  // hold the line counts. Throws when there was no record in 'line_count' lines.
+  void finish(CarmenLog& log, std::size_t line_count) const {
+    if (count_ == 0) {
+      throw Error(log.path + ": no FLASER or ROBOTLASER1 line in " + std::to_string(line_count) +
+                  " lines; expected a CARMEN log with laser scans");
+    }
+    log.record_count = count_;
+    log.readings = readings_;
+    log.shortest_reading = readings_ > 0 ? shortest_ : 0.0f;
+    log.longest_reading = readings_ > 0 ? longest_ : 0.0f;
+    log.poses_box = box_;
+    log.first_time = first_time_;
+    log.last_time = last_time_;
+    warn(log);
+  }
+
+ private:
   struct Jump {
     std::size_t count = 0;
     std::size_t line = 0;
     double from = 0.0, to = 0.0;
   };
-  Jump back, forward;
-  std::size_t repeated = 0;  // Scans with the timestamp of the scan before them.
-  double duration = 0.0, run_min = records.front().time, run_max = run_min;
-  for (std::size_t i = 1; i < records.size(); ++i) {
-    const double before = records[i - 1].time, now = records[i].time;
-    if (now == before) ++repeated;
-    Jump* jump = now < before - kCarmenBackwardTolerance ? &back
-                 : now - before > kCarmenLargestStep     ? &forward
-                                                         : nullptr;
-    if (jump == nullptr) {
-      run_min = std::min(run_min, now);
-      run_max = std::max(run_max, now);
-      continue;
+
+  void warn(CarmenLog& log) const {
+    const double duration = duration_ + (run_max_ - run_min_);
+    const std::string& name = log.path;
+    auto describe = [&](const Jump& jump, const std::string& what) {
+      log.warnings.push_back(name + ": timestamps " + what + " " + times(jump.count) + " (first at line " +
+                             std::to_string(jump.line) + ": " + shortestNumber(jump.from) + " s -> " +
+                             shortestNumber(jump.to) + " s); the duration leaves these steps out");
+    };
+    if (back_.count > 0) describe(back_, "step back by more than " + shortestNumber(kCarmenBackwardTolerance) + " s");
+    if (forward_.count > 0) describe(forward_, "jump forward by more than an hour");
+    // Timestamps that stand still for most scans carry no duration (the logger did not set
+    // them, or printed them with too few digits).
+    const std::size_t steps = count_ - 1;
+    if (steps > 0 && (duration == 0.0 || 2 * repeated_ > steps)) {
+      const bool all_equal = repeated_ == steps;
+      log.warnings.push_back(name + ": timestamps stand still: " +
+                             (all_equal ? "all " + std::to_string(count_) + " scans have the timestamp " +
+                                              shortestNumber(first_time_) + " s"
+                                        : std::to_string(repeated_) + " of " + std::to_string(count_) +
+                                              " scans have the timestamp of the scan before them") +
+                             "; the log gives no duration");
+    } else {
+      log.duration = duration;
     }
-    if (jump->count++ == 0) *jump = {1, lines[i], before, now};
-    duration += run_max - run_min;
-    run_min = run_max = now;
-  }
-  duration += run_max - run_min;
-  const std::string& name = log.path;
-  auto describe = [&](const Jump& jump, const std::string& what) {
-    log.warnings.push_back(name + ": timestamps " + what + " " + times(jump.count) + " (first at line " +
-                           std::to_string(jump.line) + ": " + shortestNumber(jump.from) + " s -> " +
-                           shortestNumber(jump.to) + " s); the duration leaves these steps out");
-  };
-  if (back.count > 0) describe(back, "step back by more than " + shortestNumber(kCarmenBackwardTolerance) + " s");
-  if (forward.count > 0) describe(forward, "jump forward by more than an hour");
-  // Timestamps that stand still for most scans carry no duration (the logger did not set
-  // them, or printed them with too few digits).
-  const std::size_t steps = records.size() - 1;
-  if (steps > 0 && (duration == 0.0 || 2 * repeated > steps)) {
-    const bool all_equal = repeated == steps;
-    log.warnings.push_back(name + ": timestamps stand still: " +
-                           (all_equal ? "all " + std::to_string(records.size()) + " scans have the timestamp " +
-                                            shortestNumber(records.front().time) + " s"
-                                      : std::to_string(repeated) + " of " + std::to_string(records.size()) +
-                                            " scans have the timestamp of the scan before them") +
-                           "; the log gives no duration");
-  } else {
-    log.duration = duration;
+
+    const bool clf_without_odom = endsWithClf(name) && log.lines.odom == 0 && log.lines.flaser > 0;
+    const bool poses_are_odom = after_odom_ > 0 && static_cast<double>(equal_to_odom_) >=
+                                                       kCarmenRawPoseShare * static_cast<double>(after_odom_);
+    if (clf_without_odom || poses_are_odom) {
+      const std::string why =
+          clf_without_odom ? "a .clf log with no ODOM line"
+                           : std::to_string(equal_to_odom_) + " of " + std::to_string(after_odom_) +
+                                 " FLASER poses equal the ODOM pose before them";
+      log.warnings.push_back(name + ": the poses look like raw odometry, not corrected poses (" + why +
+                             "); the map smears where odometry drifts: map a corrected log (*-corrected.log, "
+                             "*.gfs.log) instead");
+    }
   }
 
-  const bool clf_without_odom = endsWithClf(name) && log.lines.odom == 0 && log.lines.flaser > 0;
-  const bool poses_are_odom =
-      after_odom > 0 && static_cast<double>(equal_to_odom) >= kCarmenRawPoseShare * static_cast<double>(after_odom);
-  if (clf_without_odom || poses_are_odom) {
-    const std::string why =
-        clf_without_odom ? "a .clf log with no ODOM line"
-                         : std::to_string(equal_to_odom) + " of " + std::to_string(after_odom) +
-                               " FLASER poses equal the ODOM pose before them";
-    log.warnings.push_back(name + ": the poses look like raw odometry, not corrected poses (" + why +
-                           "); the map smears where odometry drifts: map a corrected log (*-corrected.log, "
-                           "*.gfs.log) instead");
+  std::size_t count_ = 0, readings_ = 0;
+  float shortest_ = std::numeric_limits<float>::infinity();
+  float longest_ = -std::numeric_limits<float>::infinity();
+  Eigen::AlignedBox2d box_;
+  std::optional<Pose2D> last_odom_;
+  std::size_t after_odom_ = 0, equal_to_odom_ = 0;
+  Jump back_, forward_;
+  std::size_t repeated_ = 0;  // Scans with the timestamp of the scan before them.
+  double first_time_ = 0.0, last_time_ = 0.0;
+  double duration_ = 0.0, run_min_ = 0.0, run_max_ = 0.0;
+};
+
+// detectMaxRange's evidence, gathered once the longest reading M and the number of readings
+// are known: one pass over the readings counts the band's 1 cm slices from the top, with the
+// shortest reading in each, the readings within 1 mm of M, and the longest reading outside
+// the band.
+class CeilingEvidence {
+ public:
+  CeilingEvidence(float longest, std::size_t total) : longest_(longest), m_(longest), total_(total) {
+    slice_min_.fill(longest);
   }
+
+  void add(float r) {
+    const double depth = m_ - static_cast<double>(r);
+    if (depth > kBand) {
+      below_ = std::max(below_, static_cast<double>(r));
+      return;
+    }
+    ++band_;
+    if (depth <= kPileTolerance) ++pile_;
+    const auto slice = std::min(kSlices - 1, static_cast<std::size_t>(depth / 0.01));
+    ++slice_count_[slice];
+    slice_min_[slice] = std::min(slice_min_[slice], r);
+  }
+
+  [[nodiscard]] std::optional<double> ceiling() const {
+    if (total_ == 0 || !(longest_ > 0.0f)) return std::nullopt;
+    const double n = static_cast<double>(total_);
+    const bool piled = static_cast<double>(pile_) >= std::max(static_cast<double>(kBandMinimum), kPileShare * n);
+    const bool sizeable = band_ >= kBandMinimum && static_cast<double>(band_) >= kBandShare * n;
+    const bool known = std::any_of(kKnownCeilings.begin(), kKnownCeilings.end(), [&](double c) {
+      return std::abs(m_ - c) <= kKnownTolerance;
+    });
+    const bool apart = below_ < kGapRatio * m_;
+    if (!piled && !(sizeable && (known || apart))) return std::nullopt;
+    // Every reading in the band (all readings the same, say) shows no ceiling apart from the
+    // returns: taking it as one would make the whole log no-returns and map nothing. Only a
+    // known ceiling value is taken so; the CLI then says that nothing would be mapped.
+    if (below_ == -std::numeric_limits<double>::infinity() && !known) return std::nullopt;
+    for (std::size_t k = kSlices; k-- > 0;) {
+      if (slice_count_[k] >= kSliceMinimum &&
+          static_cast<double>(slice_count_[k]) >= kSliceShare * static_cast<double>(band_)) {
+        return static_cast<double>(slice_min_[k]);
+      }
+    }
+    // No slice is dense (a sparse band next to a known ceiling): M itself is the ceiling.
+    return m_;
+  }
+
+ private:
+  static constexpr std::size_t kSlices = 16;
+  float longest_;
+  double m_;
+  std::size_t total_;
+  std::array<std::size_t, kSlices> slice_count_{};
+  std::array<float, kSlices> slice_min_{};
+  std::size_t band_ = 0, pile_ = 0;
+  double below_ = -std::numeric_limits<double>::infinity();
+};
+
+// Sets log.range_max from the option, the detected ceiling or (neither) just above the
+// longest reading, so that without a ceiling every reading is a return.
+void setRangeMax(CarmenLog& log, const CarmenOptions& options) {
+  const double above_all = std::nextafter(static_cast<double>(std::max(0.0f, log.longest_reading)),
+                                          std::numeric_limits<double>::infinity());
+  log.range_max = options.max_range.value_or(log.detected_max_range.value_or(above_all));
+}
+
+// The range_max of a record whose line gave 'line_max_range' (readLines): the log's for FLASER
+// records and for every record when the option is set; else a ROBOTLASER1 line's own
+// maximum, lowered to the detected ceiling if that is shorter.
+double recordRangeMax(double line_max_range, const CarmenLog& log, const CarmenOptions& options) {
+  if (line_max_range < 0.0 || options.max_range) return log.range_max;
+  return log.detected_max_range ? std::min(line_max_range, *log.detected_max_range) : line_max_range;
+}
+
+std::size_t noReturns(const LaserScan& scan) {
+  std::size_t count = 0;
+  for (const float r : scan.ranges) count += static_cast<double>(r) >= scan.range_max;
+  return count;
 }
 
 }  // namespace
@@ -383,53 +634,11 @@ std::optional<double> detectMaxRange(const std::vector<ScanRecord>& records) {
     total += record.scan.ranges.size();
   }
   if (total == 0 || !(longest > 0.0f)) return std::nullopt;
-  const double m = longest;
-
-  // One pass over the band: 1 cm slices counted from the top, with the shortest reading in
-  // each, the readings within 1 mm of M, and the longest reading outside the band.
-  constexpr std::size_t kSlices = 16;
-  std::array<std::size_t, kSlices> slice_count{};
-  std::array<float, kSlices> slice_min{};
-  slice_min.fill(longest);
-  std::size_t band = 0, pile = 0;
-  double below = -std::numeric_limits<double>::infinity();
+  CeilingEvidence evidence(longest, total);
   for (const ScanRecord& record : records) {
-    for (const float r : record.scan.ranges) {
-      const double depth = m - static_cast<double>(r);
-      if (depth > kBand) {
-        below = std::max(below, static_cast<double>(r));
-        continue;
-      }
-      ++band;
-      if (depth <= kPileTolerance) ++pile;
-      const auto slice = std::min(kSlices - 1, static_cast<std::size_t>(depth / 0.01));
-      ++slice_count[slice];
-      slice_min[slice] = std::min(slice_min[slice], r);
-    }
+    for (const float r : record.scan.ranges) evidence.add(r);
   }
-
-  const double n = static_cast<double>(total);
-  const bool piled = static_cast<double>(pile) >= std::max(static_cast<double>(kBandMinimum),
-                                                           kPileShare * n);
-  const bool sizeable = band >= kBandMinimum && static_cast<double>(band) >= kBandShare * n;
-  const bool known = std::any_of(kKnownCeilings.begin(), kKnownCeilings.end(), [&](double c) {
-    return std::abs(m - c) <= kKnownTolerance;
-  });
-  const bool apart = below < kGapRatio * m;
-  if (!piled && !(sizeable && (known || apart))) return std::nullopt;
-  // Every reading in the band (all readings the same, say) shows no ceiling apart from the
-  // returns: taking it as one would make the whole log no-returns and map nothing. Only a
-  // known ceiling value is taken so; the CLI then says that nothing would be mapped.
-  if (below == -std::numeric_limits<double>::infinity() && !known) return std::nullopt;
-
-  for (std::size_t k = kSlices; k-- > 0;) {
-    if (slice_count[k] >= kSliceMinimum &&
-        static_cast<double>(slice_count[k]) >= kSliceShare * static_cast<double>(band)) {
-      return static_cast<double>(slice_min[k]);
-    }
-  }
-  // No slice is dense (a sparse band next to a known ceiling): M itself is the ceiling.
-  return m;
+  return evidence.ceiling();
 }
 
 CarmenLog parseCarmenLog(std::string_view text, const std::string& name,
@@ -438,97 +647,107 @@ CarmenLog parseCarmenLog(std::string_view text, const std::string& name,
   CarmenLog log;
   log.path = name;
   LineParser parser(log.path, options);
-  std::vector<std::string_view> fields;
-  fields.reserve(512);
-  // ROBOTLASER1 lines state their own maximum range; -1 marks FLASER records.
+  Survey survey;
   std::vector<double> line_max_range;
-  // For the sanity checks: each record's line, the last ODOM pose, and how many FLASER lines
-  // follow an ODOM line and carry its pose.
-  std::vector<std::size_t> record_lines;
-  std::optional<Pose2D> last_odom;
-  std::size_t after_odom = 0, equal_to_odom = 0;
-
-  std::size_t line_number = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_number;
-
-    split(line, fields);
-    if (fields.empty()) {
-      ++log.lines.blank;
-      continue;
-    }
-    const std::string_view type = fields[0];
-    parser.setLine(line_number, &fields);
-    if (type == "FLASER") {
-      ++log.lines.flaser;
-      log.records.push_back(parser.flaser());
-      line_max_range.push_back(-1.0);
-      record_lines.push_back(line_number);
-      if (last_odom) {
-        ++after_odom;
-        if (samePose(log.records.back().true_pose, *last_odom)) ++equal_to_odom;
-      }
-    } else if (type == "ROBOTLASER1") {
-      ++log.lines.robotlaser1;
-      double max_range = 0.0;
-      log.records.push_back(parser.robotlaser1(max_range));
-      line_max_range.push_back(max_range);
-      record_lines.push_back(line_number);
-    } else if (type.front() == '#') {
-      ++log.lines.comment;
-    } else if (type == "ODOM") {
-      ++log.lines.odom;
-      if (const std::optional<Pose2D> pose = odomPose(fields)) last_odom = pose;
-    } else if (type == "NEFF") {
-      ++log.lines.neff;
-    } else if (type == "PARAM") {
-      ++log.lines.param;
-    } else {
-      ++log.lines.other;
-      ++log.other_types[std::string(type)];
-    }
-  }
-  if (log.records.empty()) {
-    throw Error(name + ": no FLASER or ROBOTLASER1 line in " + std::to_string(line_number) +
-                " lines; expected a CARMEN log with laser scans");
-  }
-
+  LineReader lines(text);
+  const std::size_t line_count = readLines(
+      lines, parser, log.lines, log.other_types,
+      [&](ScanRecord&& record, double max_range, std::size_t line, bool flaser) {
+        survey.record(record, line, flaser);
+        log.records.push_back(std::move(record));
+        line_max_range.push_back(max_range);
+      },
+      [&](const Pose2D& pose) { survey.odom(pose); });
+  survey.finish(log, line_count);
   log.detected_max_range = detectMaxRange(log.records);
-  float longest = 0.0f;
-  for (const ScanRecord& record : log.records) {
-    for (const float r : record.scan.ranges) longest = std::max(longest, r);
-  }
-  // Just above the longest reading, so that without a ceiling every reading is a return.
-  const double above_all =
-      std::nextafter(static_cast<double>(longest), std::numeric_limits<double>::infinity());
-  log.range_max = options.max_range.value_or(log.detected_max_range.value_or(above_all));
+  setRangeMax(log, options);
   for (std::size_t i = 0; i < log.records.size(); ++i) {
     LaserScan& scan = log.records[i].scan;
-    if (line_max_range[i] < 0.0 || options.max_range) {
-      scan.range_max = log.range_max;
-    } else {
-      // A ROBOTLASER1 line's own maximum, lowered to the detected ceiling if that is shorter.
-      scan.range_max = log.detected_max_range
-                           ? std::min(line_max_range[i], *log.detected_max_range)
-                           : line_max_range[i];
-    }
-    for (const float r : scan.ranges) {
-      if (static_cast<double>(r) >= scan.range_max) ++log.no_return_readings;
-    }
+    scan.range_max = recordRangeMax(line_max_range[i], log, options);
+    log.no_return_readings += noReturns(scan);
   }
-  log.first_time = log.records.front().time;
-  log.last_time = log.records.back().time;
-  checkSanity(log, record_lines, after_odom, equal_to_odom);
   return log;
 }
 
 CarmenLog readCarmenLog(const std::string& path, const CarmenOptions& options) {
   return parseCarmenLog(readWholeFile(path), path, options);
+}
+
+CarmenLogFile::CarmenLogFile(std::string path, CarmenOptions options) : options_(std::move(options)) {
+  summary_.path = std::move(path);
+  checkOptions(options_, summary_.path);
+  struct stat info {};
+  LineReader first(detail::openRegularFile(summary_.path, "CARMEN log", detail::kMaxInputBytes, true, info),
+                   summary_.path);
+  size_ = static_cast<std::uint64_t>(info.st_size);
+  inode_ = static_cast<std::uint64_t>(info.st_ino);
+  modified_ns_ = static_cast<std::int64_t>(info.st_mtim.tv_sec) * 1'000'000'000 + info.st_mtim.tv_nsec;
+
+  // Pass 1: the lines, the records' readings, poses and timestamps.
+  LineParser parser(summary_.path, options_);
+  Survey survey;
+  const std::size_t line_count = readLines(
+      first, parser, summary_.lines, summary_.other_types,
+      [&](ScanRecord&& record, double, std::size_t line, bool flaser) { survey.record(record, line, flaser); },
+      [&](const Pose2D& pose) { survey.odom(pose); });
+  survey.finish(summary_, line_count);
+
+  // Pass 2: the readings near the longest, for the ceiling; pass 3: the no-returns under it.
+  CarmenLineCounts counts;
+  std::map<std::string, std::size_t> other_types;
+  const auto ignore_odom = [](const Pose2D&) {};
+  if (summary_.readings > 0 && summary_.longest_reading > 0.0f) {
+    CeilingEvidence evidence(summary_.longest_reading, summary_.readings);
+    LineReader lines(reopen(), summary_.path);
+    (void)readLines(lines, parser, counts, other_types,
+                    [&](ScanRecord&& record, double, std::size_t, bool) {
+                      for (const float r : record.scan.ranges) evidence.add(r);
+                    },
+                    ignore_odom);
+    summary_.detected_max_range = evidence.ceiling();
+  }
+  setRangeMax(summary_, options_);
+  LineReader lines(reopen(), summary_.path);
+  (void)readLines(lines, parser, counts, other_types,
+                  [&](ScanRecord&& record, double max_range, std::size_t, bool) {
+                    record.scan.range_max = recordRangeMax(max_range, summary_, options_);
+                    summary_.no_return_readings += noReturns(record.scan);
+                  },
+                  ignore_odom);
+}
+
+int CarmenLogFile::reopen() const {
+  struct stat info {};
+  const int fd = detail::openRegularFile(summary_.path, "CARMEN log", detail::kMaxInputBytes, true, info);
+  const std::int64_t modified = static_cast<std::int64_t>(info.st_mtim.tv_sec) * 1'000'000'000 + info.st_mtim.tv_nsec;
+  if (static_cast<std::uint64_t>(info.st_size) != size_ || static_cast<std::uint64_t>(info.st_ino) != inode_ ||
+      modified != modified_ns_) {
+    ::close(fd);
+    throw Error("CARMEN log '" + summary_.path + "' changed while it was being mapped (" +
+                std::to_string(size_) + " bytes when first read, " + std::to_string(info.st_size) +
+                " now); expected the same file throughout");
+  }
+  return fd;
+}
+
+void CarmenLogFile::forEachRecord(const std::function<void(const ScanRecord&)>& sink) const {
+  LineReader lines(reopen(), summary_.path);
+  LineParser parser(summary_.path, options_);
+  CarmenLineCounts counts;
+  std::map<std::string, std::size_t> other_types;
+  std::size_t handed = 0;
+  (void)readLines(lines, parser, counts, other_types,
+                  [&](ScanRecord&& record, double max_range, std::size_t, bool) {
+                    record.scan.range_max = recordRangeMax(max_range, summary_, options_);
+                    ++handed;
+                    sink(record);
+                  },
+                  [](const Pose2D&) {});
+  if (handed != summary_.record_count) {
+    throw Error("CARMEN log '" + summary_.path + "' changed while it was being mapped: " +
+                std::to_string(handed) + " laser lines now, " + std::to_string(summary_.record_count) +
+                " when first read; expected the same file throughout");
+  }
 }
 
 }  // namespace agm::io

@@ -50,28 +50,33 @@ class ScopedFd {
     if (fd_ >= 0) ::close(fd_);
   }
   [[nodiscard]] int get() const { return fd_; }
+  // Hands the descriptor to the caller, who closes it.
+  [[nodiscard]] int release() {
+    const int fd = fd_;
+    fd_ = -1;
+    return fd;
+  }
 
  private:
   int fd_;
 };
 
-// Reads at most 'max_bytes' of the regular file 'path' (all of it when 'whole'), naming it as
-// "<what> '<path>'" in every error: "map file 'm.agm' does not exist", "... is a folder;
-// expected a file", "... is a FIFO (named pipe); expected a regular file", "... is 2000000000
-// bytes, more than the 1073741824 agm reads". When 'whole' is false the file may be longer
-// (readMapHeader reads only the header).
-[[nodiscard]] inline std::string readRegularFile(const std::string& path, const std::string& what,
-                                                 std::uint64_t max_bytes = kMaxInputBytes,
-                                                 bool whole = true) {
+// Opens the regular file 'path' for reading, naming it as "<what> '<path>'" in every error:
+// "map file 'm.agm' does not exist", "... is a folder; expected a file", "... is a FIFO (named
+// pipe); expected a regular file", "... is 2000000000 bytes, more than the 1073741824 agm
+// reads" (the size is checked only when 'whole'). Returns the descriptor; 'info' gets its
+// fstat.
+[[nodiscard]] inline int openRegularFile(const std::string& path, const std::string& what,
+                                         std::uint64_t max_bytes, bool whole, struct stat& info) {
   const std::string name = what + " '" + path + "'";
-  const ScopedFd fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
-  if (fd.get() < 0) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) {
     const int error = errno;
     if (error == ENOENT || error == ENOTDIR) throw Error(name + " does not exist");
     throw Error("cannot open " + name + ": " + std::strerror(error) + "; expected a readable file");
   }
-  struct stat info {};
-  if (::fstat(fd.get(), &info) != 0) {
+  ScopedFd guard(fd);  // Closed if a check below throws.
+  if (::fstat(fd, &info) != 0) {
     throw Error("cannot examine " + name + ": " + std::strerror(errno));
   }
   if (S_ISDIR(info.st_mode)) throw Error(name + " is a folder; expected a file");
@@ -83,6 +88,19 @@ class ScopedFd {
     throw Error(name + " is " + std::to_string(size) + " bytes, more than the " +
                 std::to_string(max_bytes) + " agm reads");
   }
+  return guard.release();
+}
+
+// Reads at most 'max_bytes' of the regular file 'path' (all of it when 'whole'), with
+// openRegularFile's errors. When 'whole' is false the file may be longer (readMapHeader reads
+// only the header).
+[[nodiscard]] inline std::string readRegularFile(const std::string& path, const std::string& what,
+                                                 std::uint64_t max_bytes = kMaxInputBytes,
+                                                 bool whole = true) {
+  const std::string name = what + " '" + path + "'";
+  struct stat info {};
+  const ScopedFd fd(openRegularFile(path, what, max_bytes, whole, info));
+  const auto size = static_cast<std::uint64_t>(info.st_size);
   std::string bytes;
   bytes.resize(static_cast<std::size_t>(size < max_bytes ? size : max_bytes));
   std::size_t got = 0;

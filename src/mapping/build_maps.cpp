@@ -58,7 +58,7 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   MappingRun held;
   const MappingRun* source = &run;
   std::optional<RunEnd> produced;
-  if (run.produce && passes > 1) {
+  if (run.produce && passes > 1 && !run.replayable) {
     RunEnd end;
     held = heldRun(run, &end);
     produced = std::move(end);

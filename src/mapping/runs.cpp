@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <limits>
 #include <map>
 #include <utility>
 #include <vector>
@@ -53,20 +55,45 @@ MappingRun logRun(io::CarmenLog log, const std::string& source, BoxOf box, doubl
   return run;
 }
 
+MappingRun logRun(std::shared_ptr<const io::CarmenLogFile> log, const std::string& source, double margin) {
+  MappingRun run;
+  run.source = source;
+  run.insert.no_return_free_length = -1.0;
+  const io::CarmenLog& summary = log->summary();
+  run.seconds = summary.duration.value_or(std::numeric_limits<double>::quiet_NaN());
+  setExtent(run, summary.poses_box, margin);
+  run.expected_records = summary.record_count;
+  run.replayable = true;
+  run.produce = [log](const RecordSink& sink) {
+    log->forEachRecord(sink);
+    RunEnd end;
+    end.seconds = log->summary().duration.value_or(std::numeric_limits<double>::quiet_NaN());
+    return end;
+  };
+  return run;
+}
+
 std::size_t pairReference(MappingRun& run, const io::CarmenLog& reference, const std::string& source) {
-  // Record indices by their readings, last first, so that pop_back() yields the first unpaired.
-  std::map<std::vector<float>, std::vector<std::size_t>> by_ranges;
-  for (std::size_t i = run.records.size(); i-- > 0;) by_ranges[run.records[i].scan.ranges].push_back(i);
-  std::size_t paired = 0;
-  for (const ScanRecord& record : reference.records) {
-    auto found = by_ranges.find(record.scan.ranges);
-    if (found == by_ranges.end() || found->second.empty()) continue;
-    run.reference.emplace_back(found->second.back(), record.true_pose);
-    found->second.pop_back();
-    ++paired;
+  // Reference indices by their readings, in order: the k-th record of 'run' with some readings
+  // pairs with the k-th reference record with them, as "first unpaired" in either order does.
+  std::map<std::vector<float>, std::deque<std::size_t>> by_ranges;
+  for (std::size_t i = 0; i < reference.records.size(); ++i) by_ranges[reference.records[i].scan.ranges].push_back(i);
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;  // Reference index, record index.
+  std::size_t index = 0;
+  (void)run.forEachRecord([&](const ScanRecord& record) {
+    const auto found = by_ranges.find(record.scan.ranges);
+    if (found != by_ranges.end() && !found->second.empty()) {
+      pairs.emplace_back(found->second.front(), index);
+      found->second.pop_front();
+    }
+    ++index;
+  });
+  std::sort(pairs.begin(), pairs.end());
+  for (const auto& [reference_index, record_index] : pairs) {
+    run.reference.emplace_back(record_index, reference.records[reference_index].true_pose);
   }
   run.reference_source = source;
-  return paired;
+  return pairs.size();
 }
 
 }  // namespace agm::mapping

@@ -11,6 +11,7 @@
 
 #include <pybind11/stl.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -139,7 +140,7 @@ void bindMapping(py::module_& m) {
         mapping::MappingRun run;
         {
           py::gil_scoped_release release;
-          run = mapping::logRun(io::readCarmenLog(path), path, mapping::BoxOf::Poses, margin);
+          run = mapping::logRun(std::make_shared<const io::CarmenLogFile>(path), path, margin);
         }
         return mapRun(run, request, out_dir);
       },

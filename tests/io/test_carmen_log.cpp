@@ -12,11 +12,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace agm::io {
@@ -513,9 +515,12 @@ TEST(CarmenDetect, EmptyRecordsHaveNoCeiling) {
 // Error cases: each names the file, the 1-based line, the field and what was expected.
 class CarmenErrors : public ::testing::Test {
  protected:
+  // readCarmenLog's message, which CarmenLogFile (the streaming reader) must give too.
   std::string errorFor(const std::string& text) {
     const std::string path = dir.write("bad.log", text);
-    return errorOf([&] { (void)readCarmenLog(path); });
+    const std::string held = errorOf([&] { (void)readCarmenLog(path); });
+    EXPECT_EQ(errorOf([&] { const CarmenLogFile streamed(path); }), held);
+    return held;
   }
   std::string file() const { return dir / "bad.log"; }
   TempDir dir;
@@ -595,6 +600,147 @@ TEST_F(CarmenErrors, Robotlaser1Fields) {
   std::string bad_robot = robotlaser1();
   bad_robot.replace(bad_robot.find(" 2 1 1.57"), 9, " 2 up 1.57");
   expectContains(errorFor(bad_robot), {":1: ROBOTLASER1 robot_y: expected a number, got 'up'"});
+}
+
+
+// ---- CarmenLogFile: the same logs, streamed from the file ----------------------------------
+
+void expectSameRecord(const ScanRecord& held, const ScanRecord& streamed, std::size_t index) {
+  SCOPED_TRACE("record " + std::to_string(index));
+  EXPECT_EQ(streamed.time, held.time);
+  EXPECT_EQ(streamed.true_pose.position(), held.true_pose.position());
+  EXPECT_EQ(streamed.true_pose.theta, held.true_pose.theta);
+  EXPECT_EQ(streamed.odometry_pose.position(), held.odometry_pose.position());
+  EXPECT_EQ(streamed.odometry_pose.theta, held.odometry_pose.theta);
+  EXPECT_EQ(streamed.scan.ranges, held.scan.ranges);
+  EXPECT_EQ(streamed.scan.angle_min, held.scan.angle_min);
+  EXPECT_EQ(streamed.scan.angle_increment, held.scan.angle_increment);
+  EXPECT_EQ(streamed.scan.range_min, held.scan.range_min);
+  EXPECT_EQ(streamed.scan.range_max, held.scan.range_max);
+  EXPECT_EQ(streamed.scan.mounting.position(), held.scan.mounting.position());
+  EXPECT_EQ(streamed.scan.mounting.theta, held.scan.mounting.theta);
+}
+
+// Streams 'path' and expects readCarmenLog's log: every field of the summary, and the records.
+void expectStreamedAsHeld(const std::string& path, const CarmenOptions& options = {}) {
+  SCOPED_TRACE(path);
+  const CarmenLog held = readCarmenLog(path, options);
+  const CarmenLogFile file(path, options);
+  const CarmenLog& streamed = file.summary();
+  EXPECT_TRUE(streamed.records.empty());
+  EXPECT_EQ(streamed.path, held.path);
+  EXPECT_EQ(streamed.record_count, held.records.size());
+  EXPECT_EQ(held.record_count, held.records.size());
+  EXPECT_EQ(streamed.readings, held.readings);
+  EXPECT_EQ(streamed.shortest_reading, held.shortest_reading);
+  EXPECT_EQ(streamed.longest_reading, held.longest_reading);
+  EXPECT_EQ(streamed.poses_box.min(), held.poses_box.min());
+  EXPECT_EQ(streamed.poses_box.max(), held.poses_box.max());
+  EXPECT_EQ(streamed.detected_max_range, held.detected_max_range);
+  EXPECT_EQ(streamed.range_max, held.range_max);
+  EXPECT_EQ(streamed.no_return_readings, held.no_return_readings);
+  EXPECT_EQ(streamed.lines.flaser, held.lines.flaser);
+  EXPECT_EQ(streamed.lines.robotlaser1, held.lines.robotlaser1);
+  EXPECT_EQ(streamed.lines.odom, held.lines.odom);
+  EXPECT_EQ(streamed.lines.total(), held.lines.total());
+  EXPECT_EQ(streamed.other_types, held.other_types);
+  EXPECT_EQ(streamed.first_time, held.first_time);
+  EXPECT_EQ(streamed.last_time, held.last_time);
+  EXPECT_EQ(streamed.duration, held.duration);
+  EXPECT_EQ(streamed.warnings, held.warnings);
+  for (int pass = 0; pass < 2; ++pass) {  // Every pass hands over the same records.
+    std::size_t i = 0;
+    file.forEachRecord([&](const ScanRecord& record) {
+      if (i < held.records.size()) expectSameRecord(held.records[i], record, i);
+      ++i;
+    });
+    EXPECT_EQ(i, held.records.size());
+  }
+}
+
+TEST(CarmenLogFile, StreamsTheSharedLogsAsReadCarmenLogHoldsThem) {
+  expectStreamedAsHeld(sharedPath("intel_research_lab/intel.gfs.log"));
+  expectStreamedAsHeld(sharedPath("mit_csail/mit-csail.clf"));  // Raw odometry: a warning.
+  expectStreamedAsHeld(sharedPath("mit_csail/csail.corrected.log"));  // Timestamps stand still.
+  expectStreamedAsHeld(sharedPath("aces3_austin/aces-corrected.log"));  // The 50 m ceiling.
+  CarmenOptions options;
+  options.max_range = 30.0;
+  options.time = CarmenTime::Ipc;
+  expectStreamedAsHeld(sharedPath("intel_research_lab/intel.gfs.log"), options);
+}
+
+TEST(CarmenLogFile, StreamsSmallLogsAsReadCarmenLogHoldsThem) {
+  const TempDir dir;
+  const auto spread = [](std::size_t i) { return 0.5 + 0.37 * static_cast<double>(i % 23); };
+  const auto piled = [](std::size_t i) { return i % 4 == 0 ? 33.3 : 1.0 + 0.1 * static_cast<double>(i % 50); };
+  std::string pile;
+  for (int i = 0; i < 20; ++i) pile += flaser(200, piled, i, 0.5 * i, i);
+  std::string crlf = flaser(3);
+  crlf.insert(crlf.size() - 1, "\r");
+  const std::vector<std::pair<std::string, std::string>> logs = {
+      {"spread.log", flaser(180, spread) + flaser(181, spread, 3.0, -1.0, 11.0)},
+      {"pile.log", pile},
+      {"robotlaser.log", "# a comment\nPARAM x 1\n" + robotlaser1() + "ODOM 1 2 3 0 0 0 1 host 1\n" + flaser(4)},
+      {"jumps.clf", flaserAt(1, 10) + flaserAt(2, 20) + flaserAt(3, 15) + flaserAt(4, 5000) + flaserAt(5, 5000)},
+      {"odometry.log", "ODOM 1 2 0.5 0 0 0 1 host 1\n" + flaser(2, spread, 1.0, 2.0, 1.0) +
+                           "ODOM 1 2 0.5 0 0 0 1 host 1\n" + flaser(2, spread, 1.0, 2.0, 2.0) + "RLASER 1 2\n"},
+      {"crlf_no_final_newline.log", crlf + flaser(5).substr(0, flaser(5).size() - 1)},
+  };
+  for (const auto& [name, text] : logs) expectStreamedAsHeld(dir.write(name, text));
+}
+
+TEST(CarmenLogFile, LinesLongerThanAReadAndAcrossReadsAreWhole) {
+  // The file is read a MiB at a time: a 300,000-beam line (2.7 MB) spans three reads, and the
+  // short lines around it end at every offset within a read.
+  const TempDir dir;
+  std::string text;
+  for (int i = 0; i < 3000; ++i) text += flaser(1 + static_cast<std::size_t>(i % 97));
+  text += flaser(300'000, [](std::size_t i) { return 1.0 + 1e-6 * static_cast<double>(i); });
+  for (int i = 0; i < 3000; ++i) text += flaser(1 + static_cast<std::size_t>(i % 89));
+  ASSERT_GT(text.size(), std::size_t{4} << 20);
+  text.pop_back();  // No newline at the end.
+  const std::string path = dir.write("long.log", text);
+  expectStreamedAsHeld(path);
+  const CarmenLogFile file(path);
+  std::size_t longest = 0;
+  file.forEachRecord([&](const ScanRecord& record) { longest = std::max(longest, record.scan.size()); });
+  EXPECT_EQ(longest, 300'000u);
+  EXPECT_EQ(file.summary().record_count, 6001u);
+}
+
+TEST(CarmenLogFile, SummaryHoldsTheReadingsAndThePosesBox) {
+  // Hand values: readings 1, 2, 3 at (1, 2) and 0.5, 7 at (-3, 4).
+  const TempDir dir;
+  const std::string path = dir.write(
+      "two.log", "FLASER 3 1 2 3 1 2 0 1 2 0 5 host 5\nFLASER 2 0.5 7 -3 4 0 -3 4 0 6 host 6\n");
+  const CarmenLogFile file(path);
+  const CarmenLog& log = file.summary();
+  EXPECT_EQ(log.record_count, 2u);
+  EXPECT_EQ(log.readings, 5u);
+  EXPECT_EQ(log.shortest_reading, 0.5f);
+  EXPECT_EQ(log.longest_reading, 7.0f);
+  EXPECT_EQ(log.poses_box.min(), Eigen::Vector2d(-3.0, 2.0));
+  EXPECT_EQ(log.poses_box.max(), Eigen::Vector2d(1.0, 4.0));
+  EXPECT_DOUBLE_EQ(log.duration.value_or(-1.0), 1.0);
+}
+
+TEST(CarmenLogFile, AFileChangedAfterItWasReadIsRefused) {
+  const TempDir dir;
+  const std::string path = dir.write("run.log", flaser(3) + flaser(4));
+  const CarmenLogFile file(path);
+  (void)dir.write("run.log", flaser(3) + flaser(4) + flaser(5));
+  expectContains(errorOf([&] { file.forEachRecord([](const ScanRecord&) {}); }),
+                 {"CARMEN log '" + path + "' changed while it was being mapped", "expected the same file"});
+  std::filesystem::remove(path);
+  expectContains(errorOf([&] { file.forEachRecord([](const ScanRecord&) {}); }),
+                 {"CARMEN log '" + path + "' does not exist"});
+}
+
+TEST(CarmenLogFile, RefusesWhatIsNotARegularFile) {
+  const TempDir dir;
+  expectContains(errorOf([&] { const CarmenLogFile file(dir.path().string()); }), {"is a folder; expected a file"});
+  expectContains(errorOf([&] { const CarmenLogFile file("/dev/zero"); }),
+                 {"'/dev/zero' is a character device; expected a regular file"});
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -201,6 +202,53 @@ TEST(BuildMaps, AStreamedSimulationMapsAsTheHeldOne) {
   // The paper's rule: cells of at most half the robot, a power of 3 below the map's side.
   EXPECT_LE(from_stream.config.resolution, 0.21);
   EXPECT_GT(from_stream.config.resolution, 0.21 / 3.0);
+}
+
+TEST(BuildMaps, AStreamedLogMapsAsTheHeldOneAndIsReadAgainForEachMap) {
+  const std::string path = AGM_SHARED_DIR "/datasets/intel_research_lab/intel.gfs.log";
+  const MappingRun held = logRun(io::readCarmenLog(path), path, BoxOf::Poses, 10.0);
+  const MappingRun streamed = logRun(std::make_shared<const io::CarmenLogFile>(path), path, 10.0);
+  ASSERT_TRUE(streamed.produce && streamed.replayable);
+  EXPECT_TRUE(streamed.records.empty());
+  EXPECT_EQ(streamed.expected_records, held.records.size());
+  EXPECT_EQ(streamed.origin, held.origin);
+  EXPECT_EQ(streamed.size, held.size);
+  EXPECT_EQ(streamed.insert.no_return_free_length, held.insert.no_return_free_length);
+  // Three maps: the file is read three times, its scans never all held at once.
+  MappingRun counted = streamed;
+  int reads = 0;
+  counted.produce = [&reads, produce = streamed.produce](const RecordSink& sink) {
+    ++reads;
+    return produce(sink);
+  };
+  MapRequest request;
+  request.compare = true;
+  request.resolution = 0.2;
+  const BuiltMaps from_file = buildMaps(counted, request);
+  const BuiltMaps from_memory = buildMaps(held, request);
+  EXPECT_EQ(reads, 3);
+  EXPECT_EQ(from_file.scans, held.records.size());
+  EXPECT_EQ(from_file.beams, from_memory.beams);
+  EXPECT_DOUBLE_EQ(from_file.end.seconds, held.seconds);
+  EXPECT_TRUE(sameCells(*from_file.uniform, *from_memory.uniform));
+  EXPECT_TRUE(io::encodeMap(*from_file.tree9) == io::encodeMap(*from_memory.tree9));
+  EXPECT_TRUE(io::encodeMap(*from_file.tree4) == io::encodeMap(*from_memory.tree4));
+}
+
+TEST(MappingRun, AReferencePairsTheSameRecordsWhetherTheRunIsHeldOrStreamed) {
+  const std::string path = AGM_SHARED_DIR "/datasets/mit_csail/mit-csail.clf";
+  const io::CarmenLog reference = io::readCarmenLog(AGM_SHARED_DIR "/datasets/mit_csail/csail.corrected.log");
+  MappingRun held = logRun(io::readCarmenLog(path), path, BoxOf::Poses, 10.0);
+  MappingRun streamed = logRun(std::make_shared<const io::CarmenLogFile>(path), path, 10.0);
+  EXPECT_EQ(pairReference(held, reference, "ref"), 406u);  // datasets/SOURCES.md: all 406.
+  EXPECT_EQ(pairReference(streamed, reference, "ref"), 406u);
+  ASSERT_EQ(streamed.reference.size(), held.reference.size());
+  for (std::size_t i = 0; i < held.reference.size(); ++i) {
+    EXPECT_EQ(streamed.reference[i].first, held.reference[i].first) << i;
+    EXPECT_EQ(streamed.reference[i].second.position(), held.reference[i].second.position()) << i;
+    // Paired by identical readings: the record's ranges are the reference record's.
+    EXPECT_EQ(held.records[held.reference[i].first].scan.ranges, reference.records[i].scan.ranges) << i;
+  }
 }
 
 TEST(BuildMaps, ARunWithoutScansOrAnImpossibleMapIsAnError) {

@@ -1,6 +1,7 @@
 #pragma once
 // CARMEN robot logs (.log, .clf): the laser lines become ScanRecords; everything else is
-// counted and skipped.
+// counted and skipped. readCarmenLog holds a log's records; CarmenLogFile streams them from
+// the file, for mapping in memory that does not grow with the log.
 //
 // Two laser messages are read:
 //   FLASER n r_1 ... r_n x y theta odom_x odom_y odom_theta ipc_timestamp ipc_hostname
@@ -14,7 +15,11 @@
 
 #include "agm/sensor/laser_scan.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -65,7 +70,12 @@ struct CarmenLineCounts {
 
 struct CarmenLog {
   std::string path;                 // The file read (or the name given to parseCarmenLog).
-  std::vector<ScanRecord> records;  // One per laser line, in file order.
+  std::vector<ScanRecord> records;  // One per laser line, in file order (CarmenLogFile: none).
+  std::size_t record_count = 0;     // The laser lines: records.size() when they are held.
+  std::size_t readings = 0;         // The records' readings, all told.
+  float shortest_reading = 0.0f;    // Over every record's readings.
+  float longest_reading = 0.0f;
+  Eigen::AlignedBox2d poses_box;    // The records' true_pose positions.
   // What detectMaxRange found, whether or not CarmenOptions::max_range overrode it.
   std::optional<double> detected_max_range;
   // The LaserScan::range_max given to FLASER records: the option, else the detected ceiling,
@@ -119,6 +129,32 @@ inline constexpr double kCarmenRawPoseShare = 0.9;
 // As readCarmenLog, for a log already in memory; 'name' stands for the file in messages.
 [[nodiscard]] CarmenLog parseCarmenLog(std::string_view text, const std::string& name,
                                        const CarmenOptions& options = {});
+
+// A CARMEN log read from its file without holding its records, so that memory does not grow
+// with the log's length (the file is read in 1 MiB chunks). The constructor reads the file
+// three times: its lines (what CarmenLog holds but the records), the readings near the
+// longest for the no-return ceiling (detectMaxRange's rule), and the no-return count; it
+// throws what readCarmenLog throws. forEachRecord() reads it again and hands over, in file
+// order, the records readCarmenLog would hold; it throws when the file has changed since the
+// constructor read it (another size, modification time or number of laser lines).
+class CarmenLogFile {
+ public:
+  explicit CarmenLogFile(std::string path, CarmenOptions options = {});
+
+  // What readCarmenLog returns, but with 'records' empty.
+  [[nodiscard]] const CarmenLog& summary() const { return summary_; }
+  void forEachRecord(const std::function<void(const ScanRecord&)>& sink) const;
+
+ private:
+  // Opens the file again and checks that it is the one the constructor read.
+  [[nodiscard]] int reopen() const;
+
+  CarmenLog summary_;
+  CarmenOptions options_;
+  std::uint64_t size_ = 0;  // The file as first opened: its size, inode and change time.
+  std::uint64_t inode_ = 0;
+  std::int64_t modified_ns_ = 0;
+};
 
 // Finds a laser's "no return" ceiling from the readings of 'records', or nothing if the
 // readings show none. SICK scanners report a missing echo as one fixed value (81.83 or

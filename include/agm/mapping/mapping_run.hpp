@@ -1,7 +1,8 @@
 #pragma once
 // A recorded or simulated run, as the mapping pipeline takes it: what its map must cover, how
-// its no-return readings are treated, and its scans, held in memory (a log, a benchmark's
-// dataset) or produced one at a time (a simulation, so memory does not grow with its length).
+// its no-return readings are treated, and its scans, held in memory (a benchmark's dataset) or
+// produced one at a time (a simulation, a log read from its file), so that memory does not grow
+// with its length.
 
 #include "agm/core/grid_config.hpp"
 #include "agm/sensor/laser_scan.hpp"
@@ -41,6 +42,10 @@ struct MappingRun {
   double seconds = std::numeric_limits<double>::quiet_NaN();  // Of held records; NaN unknown.
   std::function<RunEnd(const RecordSink&)> produce;
   std::size_t expected_records = 0;
+  // Whether 'produce' is cheap to call again (a log re-read from its file): a pipeline that
+  // needs the scans more than once then produces them again rather than holding them all. A
+  // simulation is not: it would be simulated again.
+  bool replayable = false;
 
   // Reference poses for some records (a corrected log's, paired by identical ranges): record
   // index and pose in the reference's own frame. Mapping poses are scored against them after

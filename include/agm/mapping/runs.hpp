@@ -1,12 +1,13 @@
 #pragma once
 // Where runs come from: a simulated world (scans produced while the simulator runs, so memory
-// does not grow with the tour) and a CARMEN log (scans held: the file is in memory anyway).
+// does not grow with the tour) and a CARMEN log (held, or streamed from its file).
 
 #include "agm/io/carmen_log.hpp"
 #include "agm/mapping/mapping_run.hpp"
 #include "agm/sim/world.hpp"
 
 #include <cstddef>
+#include <memory>
 #include <string>
 
 namespace agm::mapping {
@@ -23,9 +24,14 @@ namespace agm::mapping {
 // plus 'margin' metres, and the seconds of its sane timestamps (NaN when they stand still).
 [[nodiscard]] MappingRun logRun(io::CarmenLog log, const std::string& source, BoxOf box, double margin);
 
+// The log read by 'log' as a run named 'source', as logRun makes it with BoxOf::Poses, but
+// with its records streamed from the file on every pass (MappingRun::replayable), never held.
+[[nodiscard]] MappingRun logRun(std::shared_ptr<const io::CarmenLogFile> log, const std::string& source,
+                                double margin);
+
 // Pairs each record of 'reference' (a corrected log of the same run) with the first unpaired
 // record of 'run' whose readings are identical, and keeps its pose as the reference for that
-// record (MappingRun::reference). Returns how many were paired.
+// record (MappingRun::reference, in the reference's order). Returns how many were paired.
 std::size_t pairReference(MappingRun& run, const io::CarmenLog& reference, const std::string& source);
 
 }  // namespace agm::mapping
