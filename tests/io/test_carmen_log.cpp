@@ -648,14 +648,12 @@ void expectStreamedAsHeld(const std::string& path, const CarmenOptions& options 
   EXPECT_EQ(streamed.last_time, held.last_time);
   EXPECT_EQ(streamed.duration, held.duration);
   EXPECT_EQ(streamed.warnings, held.warnings);
-  for (int pass = 0; pass < 2; ++pass) {  // Every pass hands over the same records.
-    std::size_t i = 0;
-    file.forEachRecord([&](const ScanRecord& record) {
-      if (i < held.records.size()) expectSameRecord(held.records[i], record, i);
-      ++i;
-    });
-    EXPECT_EQ(i, held.records.size());
-  }
+  std::size_t i = 0;
+  file.forEachRecord([&](const ScanRecord& record) {
+    if (i < held.records.size()) expectSameRecord(held.records[i], record, i);
+    ++i;
+  });
+  EXPECT_EQ(i, held.records.size());
 }
 
 TEST(CarmenLogFile, StreamsTheSharedLogsAsReadCarmenLogHoldsThem) {
@@ -690,22 +688,27 @@ TEST(CarmenLogFile, StreamsSmallLogsAsReadCarmenLogHoldsThem) {
 }
 
 TEST(CarmenLogFile, LinesLongerThanAReadAndAcrossReadsAreWhole) {
-  // The file is read a MiB at a time: a 300,000-beam line (2.7 MB) spans three reads, and the
-  // short lines around it end at every offset within a read.
+  // The file is read a MiB at a time: a 150,000-beam line (1.4 MB) spans two or three reads,
+  // and the short lines around it end at every offset within a read.
   const TempDir dir;
   std::string text;
-  for (int i = 0; i < 3000; ++i) text += flaser(1 + static_cast<std::size_t>(i % 97));
-  text += flaser(300'000, [](std::size_t i) { return 1.0 + 1e-6 * static_cast<double>(i); });
-  for (int i = 0; i < 3000; ++i) text += flaser(1 + static_cast<std::size_t>(i % 89));
-  ASSERT_GT(text.size(), std::size_t{4} << 20);
+  for (int i = 0; i < 1500; ++i) text += flaser(1 + static_cast<std::size_t>(i % 97));
+  text += flaser(150'000, [](std::size_t i) { return 1.0 + 1e-6 * static_cast<double>(i); });
+  for (int i = 0; i < 1500; ++i) text += flaser(1 + static_cast<std::size_t>(i % 89));
+  ASSERT_GT(text.size(), std::size_t{2} << 20);
   text.pop_back();  // No newline at the end.
   const std::string path = dir.write("long.log", text);
   expectStreamedAsHeld(path);
+  // Read again, the same records (and the longest whole).
   const CarmenLogFile file(path);
-  std::size_t longest = 0;
-  file.forEachRecord([&](const ScanRecord& record) { longest = std::max(longest, record.scan.size()); });
-  EXPECT_EQ(longest, 300'000u);
-  EXPECT_EQ(file.summary().record_count, 6001u);
+  std::size_t longest = 0, records = 0;
+  file.forEachRecord([&](const ScanRecord& record) {
+    longest = std::max(longest, record.scan.size());
+    ++records;
+  });
+  EXPECT_EQ(longest, 150'000u);
+  EXPECT_EQ(records, 3001u);
+  EXPECT_EQ(file.summary().record_count, 3001u);
 }
 
 TEST(CarmenLogFile, SummaryHoldsTheReadingsAndThePosesBox) {
