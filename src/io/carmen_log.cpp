@@ -659,7 +659,12 @@ CarmenLog parseCarmenLog(std::string_view text, const std::string& name,
       },
       [&](const Pose2D& pose) { survey.odom(pose); });
   survey.finish(log, line_count);
-  log.detected_max_range = detectMaxRange(log.records);
+  // detectMaxRange's rule, from the survey's longest reading and count (no pass to find them).
+  CeilingEvidence evidence(log.longest_reading, log.readings);
+  for (const ScanRecord& record : log.records) {
+    for (const float r : record.scan.ranges) evidence.add(r);
+  }
+  log.detected_max_range = evidence.ceiling();
   setRangeMax(log, options);
   for (std::size_t i = 0; i < log.records.size(); ++i) {
     LaserScan& scan = log.records[i].scan;
@@ -673,15 +678,18 @@ CarmenLog readCarmenLog(const std::string& path, const CarmenOptions& options) {
   return parseCarmenLog(readWholeFile(path), path, options);
 }
 
+CarmenLogFile::Stamp CarmenLogFile::stampOf(const struct stat& info) {
+  return {static_cast<std::uint64_t>(info.st_size), static_cast<std::uint64_t>(info.st_ino),
+          static_cast<std::int64_t>(info.st_mtim.tv_sec) * 1'000'000'000 + info.st_mtim.tv_nsec};
+}
+
 CarmenLogFile::CarmenLogFile(std::string path, CarmenOptions options) : options_(std::move(options)) {
   summary_.path = std::move(path);
   checkOptions(options_, summary_.path);
   struct stat info {};
   LineReader first(detail::openRegularFile(summary_.path, "CARMEN log", detail::kMaxInputBytes, true, info),
                    summary_.path);
-  size_ = static_cast<std::uint64_t>(info.st_size);
-  inode_ = static_cast<std::uint64_t>(info.st_ino);
-  modified_ns_ = static_cast<std::int64_t>(info.st_mtim.tv_sec) * 1'000'000'000 + info.st_mtim.tv_nsec;
+  stamp_ = stampOf(info);
 
   // Pass 1: the lines, the records' readings, poses and timestamps.
   LineParser parser(summary_.path, options_);
@@ -719,12 +727,11 @@ CarmenLogFile::CarmenLogFile(std::string path, CarmenOptions options) : options_
 int CarmenLogFile::reopen() const {
   struct stat info {};
   const int fd = detail::openRegularFile(summary_.path, "CARMEN log", detail::kMaxInputBytes, true, info);
-  const std::int64_t modified = static_cast<std::int64_t>(info.st_mtim.tv_sec) * 1'000'000'000 + info.st_mtim.tv_nsec;
-  if (static_cast<std::uint64_t>(info.st_size) != size_ || static_cast<std::uint64_t>(info.st_ino) != inode_ ||
-      modified != modified_ns_) {
+  const Stamp now = stampOf(info);
+  if (now.size != stamp_.size || now.inode != stamp_.inode || now.modified_ns != stamp_.modified_ns) {
     ::close(fd);
     throw Error("CARMEN log '" + summary_.path + "' changed while it was being mapped (" +
-                std::to_string(size_) + " bytes when first read, " + std::to_string(info.st_size) +
+                std::to_string(stamp_.size) + " bytes when first read, " + std::to_string(now.size) +
                 " now); expected the same file throughout");
   }
   return fd;

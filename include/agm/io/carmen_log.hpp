@@ -26,6 +26,8 @@
 #include <string_view>
 #include <vector>
 
+struct stat;
+
 namespace agm::io {
 
 // Which of a line's two timestamps becomes ScanRecord::time.
@@ -136,7 +138,7 @@ inline constexpr double kCarmenRawPoseShare = 0.9;
 // longest for the no-return ceiling (detectMaxRange's rule), and the no-return count; it
 // throws what readCarmenLog throws. forEachRecord() reads it again and hands over, in file
 // order, the records readCarmenLog would hold; it throws when the file has changed since the
-// constructor read it (another size, modification time or number of laser lines).
+// constructor read it (another size, inode, modification time or number of laser lines).
 class CarmenLogFile {
  public:
   explicit CarmenLogFile(std::string path, CarmenOptions options = {});
@@ -149,11 +151,17 @@ class CarmenLogFile {
   // Opens the file again and checks that it is the one the constructor read.
   [[nodiscard]] int reopen() const;
 
+  // What identifies the file as first opened: its size, inode and modification time.
+  struct Stamp {
+    std::uint64_t size = 0;
+    std::uint64_t inode = 0;
+    std::int64_t modified_ns = 0;
+  };
+  static Stamp stampOf(const struct stat& info);
+
   CarmenLog summary_;
   CarmenOptions options_;
-  std::uint64_t size_ = 0;  // The file as first opened: its size, inode and change time.
-  std::uint64_t inode_ = 0;
-  std::int64_t modified_ns_ = 0;
+  Stamp stamp_;
 };
 
 // Finds a laser's "no return" ceiling from the readings of 'records', or nothing if the
