@@ -100,9 +100,9 @@ CommandRunner addLogCommand(CLI::App& app) {
     // The map covers the poses plus what the laser sees around them.
     mapping::MappingRun run = mapping::logRun(file, state->log, state->margin);
     if (!state->reference.empty()) {
-      const io::CarmenLog reference = io::readCarmenLog(state->reference, options);
+      const io::CarmenLogFile reference(state->reference, options);
       const std::size_t paired = mapping::pairReference(run, reference, state->reference);
-      streams.out << "agm: " << state->reference << ": " << paired << " of " << reference.records.size()
+      streams.out << "agm: " << state->reference << ": " << paired << " of " << reference.summary().record_count
                   << " scans paired with the log's by identical ranges\n";
     }
     streams.out << ceiling << "\n";

@@ -8,9 +8,14 @@
 #include "agm/sensor/paper_model.hpp"
 
 #include <cmath>
+#include <cstddef>
+#include <functional>
+#include <iterator>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
 namespace agm::mapping {
 namespace {
@@ -30,11 +35,95 @@ MapFigures treeFigures(MapKind kind, AdaptiveGrid<N>& tree, double seconds) {
   return row;
 }
 
+// What a record costs held in memory.
+std::size_t heldBytes(const ScanRecord& record) {
+  return sizeof(ScanRecord) + (record.scan.ranges.capacity() + record.scan.angles.capacity()) * sizeof(float);
+}
+
+// A fingerprint of a run's records, to check that a run produced again gave the same scans.
+class RunFingerprint {
+ public:
+  void add(const ScanRecord& record) {
+    const LaserScan& scan = record.scan;
+    const double fields[] = {record.time,          record.true_pose.x,     record.true_pose.y,
+                             record.true_pose.theta, record.odometry_pose.x, record.odometry_pose.y,
+                             record.odometry_pose.theta, scan.angle_min,   scan.angle_increment,
+                             scan.range_min,       scan.range_max,         scan.mounting.x,
+                             scan.mounting.y,      scan.mounting.theta};
+    mix(fields, std::size(fields));
+    mix(scan.ranges.data(), scan.ranges.size());
+    mix(scan.angles.data(), scan.angles.size());
+  }
+  [[nodiscard]] std::size_t value() const { return value_; }
+
+ private:
+  template <class T>
+  void mix(const T* data, std::size_t count) {
+    const std::size_t hash =
+        std::hash<std::string_view>{}(std::string_view(reinterpret_cast<const char*>(data), count * sizeof(T)));
+    value_ ^= hash + 0x9e3779b97f4a7c15ULL + (value_ << 6) + (value_ >> 2);
+  }
+  std::size_t value_ = 0;
+};
+
+// Hands a run's scans to each pass of a build in turn. The first pass gets them as the run
+// produces them; later ones get them from the file again (a replayable run), from memory (held
+// during the first pass while they fit in 'budget' bytes), or produced again and checked to be
+// the same scans (a simulation is deterministic; a run that is not would make maps of different
+// data, which is worth an error rather than a table).
+class RunPasses {
+ public:
+  RunPasses(const MappingRun& run, std::size_t passes, std::size_t budget)
+      : run_(run), budget_(budget), again_(passes > 1 && run.produce && !run.replayable), holding_(again_) {}
+
+  RunEnd forEachRecord(const RecordSink& sink) {
+    const bool first = passes_++ == 0;
+    if (!again_) return run_.forEachRecord(sink);
+    if (!first && holding_) {
+      for (const ScanRecord& record : held_) sink(record);
+      return first_end_;
+    }
+    RunFingerprint fingerprint;
+    RunEnd end = run_.produce([&](const ScanRecord& record) {
+      fingerprint.add(record);
+      if (first && holding_) hold(record);
+      sink(record);
+    });
+    if (first) {
+      first_end_ = end;
+      fingerprint_ = fingerprint.value();
+    } else if (fingerprint.value() != fingerprint_) {
+      throw Error(run_.source + ": the run's scans were not the same when produced again for another map");
+    }
+    return end;
+  }
+
+ private:
+  void hold(const ScanRecord& record) {
+    held_bytes_ += heldBytes(record);
+    if (held_bytes_ <= budget_) {
+      held_.push_back(record);
+      return;
+    }
+    holding_ = false;  // Too long a run to hold: produced again for each pass.
+    held_ = std::vector<ScanRecord>();
+  }
+
+  const MappingRun& run_;
+  std::size_t budget_;
+  bool again_;    // Whether later passes need the run produced or held (not re-read, not held already).
+  bool holding_;  // Whether the first pass's scans are being, or were all, held.
+  std::size_t passes_ = 0;
+  std::vector<ScanRecord> held_;
+  std::size_t held_bytes_ = 0;
+  RunEnd first_end_;
+  std::size_t fingerprint_ = 0;
+};
+
 // Every requested map (in Table 1's order), and a flat grid at the true poses when the requested
 // map is built from other poses and the truth is known. Several maps are built one pass each,
 // so that each one's time is its own: fed each scan in turn, they would evict each other's cells
-// from the caches and each time would carry the others' misses. A produced run (a simulation) is
-// then produced once and its scans held for the passes; a single map streams.
+// from the caches and each time would carry the others' misses (RunPasses hands out the scans).
 template <class Model>
 void build(const MappingRun& run, const MapRequest& request, const Model& model, BuiltMaps& maps,
            const MappingProgress& progress, const PoseSink& on_pose) {
@@ -55,16 +144,8 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   const std::size_t passes = std::size_t{uniform.has_value()} + std::size_t{tree9.has_value()} +
                              std::size_t{tree4.has_value()} + std::size_t{truth.has_value()};
 
-  MappingRun held;
-  const MappingRun* source = &run;
-  std::optional<RunEnd> produced;
-  if (run.produce && passes > 1 && !run.replayable) {
-    RunEnd end;
-    held = heldRun(run, &end);
-    produced = std::move(end);
-    source = &held;
-  }
-  const std::size_t total = passes * (source->produce ? run.expected_records : source->records.size());
+  RunPasses scans(run, passes, request.held_scan_bytes);
+  const std::size_t total = passes * (run.produce ? run.expected_records : run.records.size());
   std::size_t done = 0;
 
   // Where each reference pose's record is, so only those records' poses are kept.
@@ -78,7 +159,7 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   auto pass = [&](auto& inserter, bool chosen) {
     if (!inserter) return;
     std::size_t index = 0;
-    const RunEnd end = source->forEachRecord([&](const ScanRecord& record) {
+    const RunEnd end = scans.forEachRecord([&](const ScanRecord& record) {
       const Pose2D pose = inserter->insert(record);
       if (chosen) {
         maps.beams += record.scan.size();
@@ -98,7 +179,7 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
     });
     if (chosen) {
       maps.scans = index;
-      maps.end = produced ? *produced : end;
+      maps.end = end;
     }
   };
   pass(uniform, request.kind == MapKind::Uniform);

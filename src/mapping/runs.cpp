@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <map>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -73,15 +76,40 @@ MappingRun logRun(std::shared_ptr<const io::CarmenLogFile> log, const std::strin
   return run;
 }
 
-std::size_t pairReference(MappingRun& run, const io::CarmenLog& reference, const std::string& source) {
+namespace {
+
+// Two independent 64-bit hashes of a scan's readings: the standard library's, and FNV-1a.
+struct ReadingsFingerprint {
+  std::size_t standard = 0;
+  std::uint64_t fnv = 0;
+  bool operator<(const ReadingsFingerprint& other) const {
+    return standard != other.standard ? standard < other.standard : fnv < other.fnv;
+  }
+};
+ReadingsFingerprint fingerprintOf(const std::vector<float>& ranges) {
+  const std::string_view bytes(reinterpret_cast<const char*>(ranges.data()), ranges.size() * sizeof(float));
+  ReadingsFingerprint fingerprint{std::hash<std::string_view>{}(bytes), 14695981039346656037ULL};
+  for (const char byte : bytes) {
+    fingerprint.fnv = (fingerprint.fnv ^ static_cast<unsigned char>(byte)) * 1099511628211ULL;
+  }
+  return fingerprint;
+}
+
+// pairReference with the reference's records handed out by 'for_each_reference'.
+std::size_t pairWith(MappingRun& run, const std::function<void(const RecordSink&)>& for_each_reference,
+                     const std::string& source) {
   // Reference indices by their readings, in order: the k-th record of 'run' with some readings
   // pairs with the k-th reference record with them, as "first unpaired" in either order does.
-  std::map<std::vector<float>, std::deque<std::size_t>> by_ranges;
-  for (std::size_t i = 0; i < reference.records.size(); ++i) by_ranges[reference.records[i].scan.ranges].push_back(i);
+  std::map<ReadingsFingerprint, std::deque<std::size_t>> by_ranges;
+  std::vector<Pose2D> poses;
+  for_each_reference([&](const ScanRecord& record) {
+    by_ranges[fingerprintOf(record.scan.ranges)].push_back(poses.size());
+    poses.push_back(record.true_pose);
+  });
   std::vector<std::pair<std::size_t, std::size_t>> pairs;  // Reference index, record index.
   std::size_t index = 0;
   (void)run.forEachRecord([&](const ScanRecord& record) {
-    const auto found = by_ranges.find(record.scan.ranges);
+    const auto found = by_ranges.find(fingerprintOf(record.scan.ranges));
     if (found != by_ranges.end() && !found->second.empty()) {
       pairs.emplace_back(found->second.front(), index);
       found->second.pop_front();
@@ -89,11 +117,20 @@ std::size_t pairReference(MappingRun& run, const io::CarmenLog& reference, const
     ++index;
   });
   std::sort(pairs.begin(), pairs.end());
-  for (const auto& [reference_index, record_index] : pairs) {
-    run.reference.emplace_back(record_index, reference.records[reference_index].true_pose);
-  }
+  for (const auto& [reference_index, record_index] : pairs) run.reference.emplace_back(record_index, poses[reference_index]);
   run.reference_source = source;
   return pairs.size();
+}
+
+}  // namespace
+
+std::size_t pairReference(MappingRun& run, const io::CarmenLog& reference, const std::string& source) {
+  return pairWith(
+      run, [&](const RecordSink& sink) { for (const ScanRecord& record : reference.records) sink(record); }, source);
+}
+
+std::size_t pairReference(MappingRun& run, const io::CarmenLogFile& reference, const std::string& source) {
+  return pairWith(run, [&](const RecordSink& sink) { reference.forEachRecord(sink); }, source);
 }
 
 }  // namespace agm::mapping

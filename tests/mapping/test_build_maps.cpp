@@ -204,6 +204,92 @@ TEST(BuildMaps, AStreamedSimulationMapsAsTheHeldOne) {
   EXPECT_GT(from_stream.config.resolution, 0.21 / 3.0);
 }
 
+// 'run' with its produce() counting its calls in 'calls' and, from the 'perturb_from'-th call on,
+// handing out beam 0 of record 5 a centimetre longer.
+MappingRun countedRun(const MappingRun& run, int& calls, int perturb_from = 0) {
+  MappingRun counted = run;
+  counted.produce = [&calls, perturb_from, produce = run.produce](const RecordSink& sink) {
+    const int call = ++calls;
+    std::size_t index = 0;
+    return produce([&](const ScanRecord& record) {
+      if (perturb_from > 0 && call >= perturb_from && index == 5) {
+        ScanRecord changed = record;
+        changed.scan.ranges[0] += 0.01F;
+        sink(changed);
+      } else {
+        sink(record);
+      }
+      ++index;
+    });
+  };
+  return counted;
+}
+
+TEST(BuildMaps, ASimulationIsHeldForTheLaterMapsWhileItFitsAndSimulatedAgainPastThat) {
+  const std::string path = AGM_SOURCE_DIR "/worlds/small_room.yaml";
+  const MappingRun simulated = simulatedRun(sim::loadWorld(path), path);
+  const MappingRun held = heldRun(simulated);
+  MapRequest request;
+  request.compare = true;
+  request.resolution = 0.1;
+  const BuiltMaps from_memory = buildMaps(held, request);
+  // Held within the default budget: simulated once for the three maps.
+  int calls = 0;
+  const BuiltMaps within = buildMaps(countedRun(simulated, calls), request);
+  EXPECT_EQ(calls, 1);
+  // No budget: simulated again for each map, never held.
+  request.held_scan_bytes = 0;
+  calls = 0;
+  std::size_t last_done = 0, last_expected = 0;
+  const BuiltMaps past = buildMaps(countedRun(simulated, calls), request, [&](std::size_t done, std::size_t expected) {
+    last_done = done;
+    last_expected = expected;
+  });
+  EXPECT_EQ(calls, 3);
+  EXPECT_EQ(last_done, 3 * held.records.size());
+  EXPECT_EQ(last_expected, 3 * simulated.expected_records);
+  for (const BuiltMaps* maps : {&within, &past}) {
+    EXPECT_EQ(maps->scans, held.records.size());
+    EXPECT_DOUBLE_EQ(maps->end.seconds, held.seconds);
+    EXPECT_TRUE(sameCells(*maps->uniform, *from_memory.uniform));
+    EXPECT_TRUE(io::encodeMap(*maps->tree9) == io::encodeMap(*from_memory.tree9));
+    EXPECT_TRUE(io::encodeMap(*maps->tree4) == io::encodeMap(*from_memory.tree4));
+  }
+  // A budget a few records long: holding starts, stops past it, and the run is simulated again.
+  request.held_scan_bytes = 10 * (sizeof(ScanRecord) + held.records.front().scan.ranges.size() * sizeof(float));
+  calls = 0;
+  const BuiltMaps partly = buildMaps(countedRun(simulated, calls), request);
+  EXPECT_EQ(calls, 3);
+  EXPECT_TRUE(io::encodeMap(*partly.tree9) == io::encodeMap(*from_memory.tree9));
+}
+
+TEST(BuildMaps, ARunThatIsNotTheSameWhenProducedAgainIsAnError) {
+  const std::string path = AGM_SOURCE_DIR "/worlds/small_room.yaml";
+  const MappingRun simulated = simulatedRun(sim::loadWorld(path), path);
+  MapRequest request;
+  request.compare = true;
+  request.held_scan_bytes = 0;
+  int calls = 0;
+  const MappingRun drifting = countedRun(simulated, calls, /*perturb_from=*/2);
+  EXPECT_THROW(
+      {
+        try {
+          (void)buildMaps(drifting, request);
+        } catch (const Error& e) {
+          EXPECT_EQ(std::string(e.what()),
+                    path + ": the run's scans were not the same when produced again for another map");
+          throw;
+        }
+      },
+      Error);
+  EXPECT_EQ(calls, 2);  // Found at the end of the second pass.
+  // Held, the later maps never see a second production.
+  request.held_scan_bytes = MapRequest().held_scan_bytes;
+  calls = 0;
+  EXPECT_NO_THROW((void)buildMaps(countedRun(simulated, calls, 2), request));
+  EXPECT_EQ(calls, 1);
+}
+
 TEST(BuildMaps, AStreamedLogMapsAsTheHeldOneAndIsReadAgainForEachMap) {
   const std::string path = AGM_SHARED_DIR "/datasets/intel_research_lab/intel.gfs.log";
   const MappingRun held = logRun(io::readCarmenLog(path), path, BoxOf::Poses, 10.0);
@@ -242,13 +328,55 @@ TEST(MappingRun, AReferencePairsTheSameRecordsWhetherTheRunIsHeldOrStreamed) {
   MappingRun streamed = logRun(std::make_shared<const io::CarmenLogFile>(path), path, 10.0);
   EXPECT_EQ(pairReference(held, reference, "ref"), 406u);  // datasets/SOURCES.md: all 406.
   EXPECT_EQ(pairReference(streamed, reference, "ref"), 406u);
-  ASSERT_EQ(streamed.reference.size(), held.reference.size());
-  for (std::size_t i = 0; i < held.reference.size(); ++i) {
-    EXPECT_EQ(streamed.reference[i].first, held.reference[i].first) << i;
-    EXPECT_EQ(streamed.reference[i].second.position(), held.reference[i].second.position()) << i;
-    // Paired by identical readings: the record's ranges are the reference record's.
-    EXPECT_EQ(held.records[held.reference[i].first].scan.ranges, reference.records[i].scan.ranges) << i;
+  // The reference streamed from its file too.
+  MappingRun both_streamed = logRun(std::make_shared<const io::CarmenLogFile>(path), path, 10.0);
+  EXPECT_EQ(pairReference(both_streamed, io::CarmenLogFile(AGM_SHARED_DIR "/datasets/mit_csail/csail.corrected.log"),
+                          "ref"),
+            406u);
+  for (const MappingRun* run : {&streamed, &both_streamed}) {
+    ASSERT_EQ(run->reference.size(), held.reference.size());
+    for (std::size_t i = 0; i < held.reference.size(); ++i) {
+      EXPECT_EQ(run->reference[i].first, held.reference[i].first) << i;
+      EXPECT_EQ(run->reference[i].second.position(), held.reference[i].second.position()) << i;
+    }
   }
+  for (std::size_t i = 0; i < held.reference.size(); ++i) {
+    // Paired by identical readings: the record's ranges are the reference record's, and its
+    // pose is that record's.
+    EXPECT_EQ(held.records[held.reference[i].first].scan.ranges, reference.records[i].scan.ranges) << i;
+    EXPECT_EQ(held.reference[i].second.position(), reference.records[i].true_pose.position()) << i;
+  }
+}
+
+TEST(MappingRun, AReferencePairsRepeatedReadingsInOrderAndOnlyIdenticalOnes) {
+  // Records 0..5 of the office run; the reference holds the readings of 4, 1, 1 (twice the
+  // same: record 1's readings are copied to record 3) and a scan that differs from 2's by one
+  // float's last bit.
+  MappingRun run = officeRun();
+  run.records.resize(6);
+  run.records[3].scan.ranges = run.records[1].scan.ranges;
+  io::CarmenLog reference;
+  auto add = [&](std::vector<float> ranges, double x) {
+    ScanRecord record;
+    record.scan.ranges = std::move(ranges);
+    record.true_pose = Pose2D{x, 0.0, 0.0};
+    reference.records.push_back(record);
+  };
+  add(run.records[4].scan.ranges, 40.0);
+  add(run.records[1].scan.ranges, 10.0);
+  add(run.records[1].scan.ranges, 30.0);
+  std::vector<float> nearly = run.records[2].scan.ranges;
+  nearly[7] = std::nextafter(nearly[7], 100.0F);
+  add(nearly, 20.0);
+  EXPECT_EQ(pairReference(run, reference, "ref"), 3u);
+  ASSERT_EQ(run.reference.size(), 3u);
+  EXPECT_EQ(run.reference[0].first, 4u);  // The reference's order: its record 0 is record 4.
+  EXPECT_EQ(run.reference[0].second.x, 40.0);
+  EXPECT_EQ(run.reference[1].first, 1u);  // The first of the repeated readings, then the second.
+  EXPECT_EQ(run.reference[1].second.x, 10.0);
+  EXPECT_EQ(run.reference[2].first, 3u);
+  EXPECT_EQ(run.reference[2].second.x, 30.0);
+  EXPECT_EQ(run.reference_source, "ref");
 }
 
 TEST(BuildMaps, ARunWithoutScansOrAnImpossibleMapIsAnError) {

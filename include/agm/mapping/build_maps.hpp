@@ -1,9 +1,11 @@
 #pragma once
 // The mapping pipeline: the maps a request asks for, each built in its own pass over a run's
 // scans (so each map's time is its own), with the figures Table 1 reports and the poses' errors
-// where a truth or a reference is known. A simulated run that builds one map streams: each scan
-// is mapped as the simulator produces it and dropped; with several maps (compare, or a
-// truth-pose map to score other poses against) its scans are held for the passes.
+// where a truth or a reference is known. The first pass maps each scan as the run produces it
+// (the simulator, the log's file). With several maps (compare, or a truth-pose map to score other
+// poses against) a log is read again for each pass; a simulation's scans are held for the later
+// passes while they fit in MapRequest::held_scan_bytes, and past that the tour is simulated
+// again for each pass, so memory does not grow with the run's length.
 
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/grid_config.hpp"
@@ -40,6 +42,9 @@ struct MapRequest {
   bool robot_size_rule = false;   // The paper's rule: cells stop at half the robot's size.
   PoseSource pose = PoseSource::Truth;
   std::optional<double> no_return_free_length;  // Overrides the run's InsertOptions when set.
+  // How many bytes of a produced, not replayable run's scans (a simulation's) are held for the
+  // passes after the first; a longer run is produced again for each pass instead.
+  std::size_t held_scan_bytes = std::size_t{64} << 20;
 };
 
 // Root-mean-square errors of the mapping poses against the true ones.

@@ -32,6 +32,10 @@ namespace agm::mapping {
 // Pairs each record of 'reference' (a corrected log of the same run) with the first unpaired
 // record of 'run' whose readings are identical, and keeps its pose as the reference for that
 // record (MappingRun::reference, in the reference's order). Returns how many were paired.
+// Readings are told apart by a 128-bit fingerprint of their bytes, so that only the
+// fingerprints and poses of the reference are held, not its scans.
 std::size_t pairReference(MappingRun& run, const io::CarmenLog& reference, const std::string& source);
+// The same with the reference streamed from its file.
+std::size_t pairReference(MappingRun& run, const io::CarmenLogFile& reference, const std::string& source);
 
 }  // namespace agm::mapping
