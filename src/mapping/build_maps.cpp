@@ -6,13 +6,14 @@
 #include "agm/io/agm_file.hpp"
 #include "agm/sensor/beam_model.hpp"
 #include "agm/sensor/paper_model.hpp"
+#include "fingerprint.hpp"
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
-#include <iterator>
+#include <optional>
 #include <string>
-#include <string_view>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -35,89 +36,109 @@ MapFigures treeFigures(MapKind kind, AdaptiveGrid<N>& tree, double seconds) {
   return row;
 }
 
-// What a record costs held in memory.
-std::size_t heldBytes(const ScanRecord& record) {
-  return sizeof(ScanRecord) + (record.scan.ranges.capacity() + record.scan.angles.capacity()) * sizeof(float);
+// What a record's scan costs held in memory, beyond the record itself.
+std::size_t scanBytes(const ScanRecord& record) {
+  return (record.scan.ranges.capacity() + record.scan.angles.capacity()) * sizeof(float);
 }
 
-// A fingerprint of a run's records, to check that a run produced again gave the same scans.
+// A fingerprint of a run as produced (every field of every record, in order, and how it
+// ended), to check that a run produced again is the same run.
 class RunFingerprint {
  public:
   void add(const ScanRecord& record) {
     const LaserScan& scan = record.scan;
-    const double fields[] = {record.time,          record.true_pose.x,     record.true_pose.y,
-                             record.true_pose.theta, record.odometry_pose.x, record.odometry_pose.y,
-                             record.odometry_pose.theta, scan.angle_min,   scan.angle_increment,
-                             scan.range_min,       scan.range_max,         scan.mounting.x,
-                             scan.mounting.y,      scan.mounting.theta};
-    mix(fields, std::size(fields));
-    mix(scan.ranges.data(), scan.ranges.size());
-    mix(scan.angles.data(), scan.angles.size());
+    const double fields[] = {record.time,
+                             record.true_pose.x,
+                             record.true_pose.y,
+                             record.true_pose.theta,
+                             record.odometry_pose.x,
+                             record.odometry_pose.y,
+                             record.odometry_pose.theta,
+                             scan.angle_min,
+                             scan.angle_increment,
+                             scan.range_min,
+                             scan.range_max,
+                             scan.mounting.x,
+                             scan.mounting.y,
+                             scan.mounting.theta,
+                             static_cast<double>(scan.ranges.size()),
+                             static_cast<double>(scan.angles.size())};
+    add(fields, sizeof(fields));
+    add(scan.ranges.data(), scan.ranges.size() * sizeof(float));
+    add(scan.angles.data(), scan.angles.size() * sizeof(float));
   }
-  [[nodiscard]] std::size_t value() const { return value_; }
+  void add(const RunEnd& end) {
+    add(&end.seconds, sizeof(end.seconds));
+    for (const std::string& warning : end.warnings) add(warning.data(), warning.size() + 1);
+  }
+  [[nodiscard]] std::uint64_t value() const { return hash_; }
 
  private:
-  template <class T>
-  void mix(const T* data, std::size_t count) {
-    const std::size_t hash =
-        std::hash<std::string_view>{}(std::string_view(reinterpret_cast<const char*>(data), count * sizeof(T)));
-    value_ ^= hash + 0x9e3779b97f4a7c15ULL + (value_ << 6) + (value_ >> 2);
-  }
-  std::size_t value_ = 0;
+  void add(const void* data, std::size_t bytes) { hash_ = detail::fnv1a(data, bytes, hash_); }
+  std::uint64_t hash_ = detail::kFnvOffsetBasis;
 };
 
-// Hands a run's scans to each pass of a build in turn. The first pass gets them as the run
-// produces them; later ones get them from the file again (a replayable run), from memory (held
-// during the first pass while they fit in 'budget' bytes), or produced again and checked to be
-// the same scans (a simulation is deterministic; a run that is not would make maps of different
-// data, which is worth an error rather than a table).
+// Hands a run's scans to each pass of a build in turn, one whole pass after another, so that
+// each map is timed on its own scans and not between the simulator's steps. A held run, or one
+// re-read from its file (replayable), is handed out as it is. A produced run that is not
+// replayable (a simulation) is, for several passes, first produced into memory if its scans fit
+// in a budget of bytes; a longer one is produced again for each pass instead, each production
+// checked against the first by a fingerprint (a simulation is deterministic; a run that is not
+// would build its maps from different data, which is an error rather than a table).
 class RunPasses {
  public:
-  RunPasses(const MappingRun& run, std::size_t passes, std::size_t budget)
-      : run_(run), budget_(budget), again_(passes > 1 && run.produce && !run.replayable), holding_(again_) {}
+  RunPasses(const MappingRun& run, std::size_t passes)
+      : run_(run), produce_per_pass_(passes > 1 && run.produce && !run.replayable) {}
+
+  // Holds the run in memory for the passes, when it has to be produced for each and fits in
+  // 'budget' bytes; 'on_record' is called for each record produced. Returns whether it did.
+  bool holdIfItFits(std::size_t budget, const std::function<void()>& on_record) {
+    if (!produce_per_pass_ || budget == 0) return false;
+    struct OverBudget {};
+    std::size_t scan_bytes = 0;
+    try {
+      held_end_ = run_.produce([&](const ScanRecord& record) {
+        held_.push_back(record);
+        scan_bytes += scanBytes(record);
+        if (held_.capacity() * sizeof(ScanRecord) + scan_bytes > budget) throw OverBudget{};
+        if (on_record) on_record();
+      });
+    } catch (const OverBudget&) {
+      held_ = std::vector<ScanRecord>();  // Too long a run to hold: produced again for each pass.
+      return false;
+    }
+    held_whole_ = true;
+    return true;
+  }
+  [[nodiscard]] std::size_t heldRecords() const { return held_.size(); }
 
   RunEnd forEachRecord(const RecordSink& sink) {
-    const bool first = passes_++ == 0;
-    if (!again_) return run_.forEachRecord(sink);
-    if (!first && holding_) {
+    if (held_whole_) {
       for (const ScanRecord& record : held_) sink(record);
-      return first_end_;
+      return held_end_;
     }
+    if (!produce_per_pass_) return run_.forEachRecord(sink);
     RunFingerprint fingerprint;
     RunEnd end = run_.produce([&](const ScanRecord& record) {
       fingerprint.add(record);
-      if (first && holding_) hold(record);
       sink(record);
     });
-    if (first) {
-      first_end_ = end;
-      fingerprint_ = fingerprint.value();
-    } else if (fingerprint.value() != fingerprint_) {
-      throw Error(run_.source + ": the run's scans were not the same when produced again for another map");
+    fingerprint.add(end);
+    if (!first_fingerprint_) {
+      first_fingerprint_ = fingerprint.value();
+    } else if (fingerprint.value() != *first_fingerprint_) {
+      throw Error(run_.source + ": the run was not the same when produced again for another map");
     }
     return end;
   }
 
  private:
-  void hold(const ScanRecord& record) {
-    held_bytes_ += heldBytes(record);
-    if (held_bytes_ <= budget_) {
-      held_.push_back(record);
-      return;
-    }
-    holding_ = false;  // Too long a run to hold: produced again for each pass.
-    held_ = std::vector<ScanRecord>();
-  }
-
   const MappingRun& run_;
-  std::size_t budget_;
-  bool again_;    // Whether later passes need the run produced or held (not re-read, not held already).
-  bool holding_;  // Whether the first pass's scans are being, or were all, held.
-  std::size_t passes_ = 0;
+  bool produce_per_pass_;  // Whether the run would have to be produced for each of several passes.
+  bool held_whole_ = false;
   std::vector<ScanRecord> held_;
-  std::size_t held_bytes_ = 0;
-  RunEnd first_end_;
-  std::size_t fingerprint_ = 0;
+  RunEnd held_end_;
+  std::optional<std::uint64_t> first_fingerprint_;
 };
 
 // Every requested map (in Table 1's order), and a flat grid at the true poses when the requested
@@ -144,9 +165,19 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   const std::size_t passes = std::size_t{uniform.has_value()} + std::size_t{tree9.has_value()} +
                              std::size_t{tree4.has_value()} + std::size_t{truth.has_value()};
 
-  RunPasses scans(run, passes, request.held_scan_bytes);
-  const std::size_t total = passes * (run.produce ? run.expected_records : run.records.size());
+  // Progress counts the records produced into memory (if the run is held for the passes) and
+  // those inserted in each pass.
+  RunPasses scans(run, passes);
+  std::size_t total = passes * (run.produce ? run.expected_records : run.records.size());
   std::size_t done = 0;
+  const std::size_t holding_total = total + run.expected_records;
+  if (scans.holdIfItFits(request.held_scan_bytes, [&] {
+        if (progress) progress(++done, holding_total);
+      })) {
+    total = done + passes * scans.heldRecords();
+  } else if (done > 0) {
+    total = holding_total;
+  }
 
   // Where each reference pose's record is, so only those records' poses are kept.
   std::unordered_map<std::size_t, std::size_t> reference_slot;

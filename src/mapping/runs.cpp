@@ -1,15 +1,13 @@
 #include "agm/mapping/runs.hpp"
 
 #include "agm/sim/simulator.hpp"
+#include "fingerprint.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <limits>
-#include <map>
-#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -78,41 +76,49 @@ MappingRun logRun(std::shared_ptr<const io::CarmenLogFile> log, const std::strin
 
 namespace {
 
-// Two independent 64-bit hashes of a scan's readings: the standard library's, and FNV-1a.
+// Two 64-bit hashes of a scan's readings, of different construction: a 128-bit key that tells
+// scans apart bit for bit (so -0.0 is not 0.0) without keeping their readings.
 struct ReadingsFingerprint {
-  std::size_t standard = 0;
   std::uint64_t fnv = 0;
+  std::uint64_t split_mix = 0;
   bool operator<(const ReadingsFingerprint& other) const {
-    return standard != other.standard ? standard < other.standard : fnv < other.fnv;
+    return fnv != other.fnv ? fnv < other.fnv : split_mix < other.split_mix;
   }
+  bool operator==(const ReadingsFingerprint& other) const { return fnv == other.fnv && split_mix == other.split_mix; }
 };
 ReadingsFingerprint fingerprintOf(const std::vector<float>& ranges) {
-  const std::string_view bytes(reinterpret_cast<const char*>(ranges.data()), ranges.size() * sizeof(float));
-  ReadingsFingerprint fingerprint{std::hash<std::string_view>{}(bytes), 14695981039346656037ULL};
-  for (const char byte : bytes) {
-    fingerprint.fnv = (fingerprint.fnv ^ static_cast<unsigned char>(byte)) * 1099511628211ULL;
-  }
-  return fingerprint;
+  const std::size_t bytes = ranges.size() * sizeof(float);
+  return {detail::fnv1a(ranges.data(), bytes), detail::splitMixHash(ranges.data(), bytes)};
 }
 
 // pairReference with the reference's records handed out by 'for_each_reference'.
 std::size_t pairWith(MappingRun& run, const std::function<void(const RecordSink&)>& for_each_reference,
                      const std::string& source) {
-  // Reference indices by their readings, in order: the k-th record of 'run' with some readings
-  // pairs with the k-th reference record with them, as "first unpaired" in either order does.
-  std::map<ReadingsFingerprint, std::deque<std::size_t>> by_ranges;
+  // The reference's fingerprints with their indices, sorted: a group of equal readings lists
+  // its records in the reference's order, and 'next' counts how many of a group (kept at its
+  // first entry) are paired already, so the k-th record of 'run' with some readings pairs with
+  // the k-th reference record with them, as "first unpaired" in either order does.
+  std::vector<std::pair<ReadingsFingerprint, std::size_t>> by_readings;
   std::vector<Pose2D> poses;
   for_each_reference([&](const ScanRecord& record) {
-    by_ranges[fingerprintOf(record.scan.ranges)].push_back(poses.size());
+    by_readings.emplace_back(fingerprintOf(record.scan.ranges), poses.size());
     poses.push_back(record.true_pose);
   });
+  std::sort(by_readings.begin(), by_readings.end());
+  std::vector<std::uint32_t> next(by_readings.size(), 0);
   std::vector<std::pair<std::size_t, std::size_t>> pairs;  // Reference index, record index.
   std::size_t index = 0;
   (void)run.forEachRecord([&](const ScanRecord& record) {
-    const auto found = by_ranges.find(fingerprintOf(record.scan.ranges));
-    if (found != by_ranges.end() && !found->second.empty()) {
-      pairs.emplace_back(found->second.front(), index);
-      found->second.pop_front();
+    const ReadingsFingerprint key = fingerprintOf(record.scan.ranges);
+    const auto group = std::lower_bound(by_readings.begin(), by_readings.end(), key,
+                                        [](const auto& entry, const ReadingsFingerprint& k) { return entry.first < k; });
+    if (group != by_readings.end() && group->first == key) {
+      const auto first = static_cast<std::size_t>(group - by_readings.begin());
+      const std::size_t unpaired = first + next[first];
+      if (unpaired < by_readings.size() && by_readings[unpaired].first == key) {
+        pairs.emplace_back(by_readings[unpaired].second, index);
+        ++next[first];
+      }
     }
     ++index;
   });

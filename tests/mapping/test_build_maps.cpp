@@ -225,42 +225,79 @@ MappingRun countedRun(const MappingRun& run, int& calls, int perturb_from = 0) {
   return counted;
 }
 
-TEST(BuildMaps, ASimulationIsHeldForTheLaterMapsWhileItFitsAndSimulatedAgainPastThat) {
+TEST(BuildMaps, ASimulationIsHeldForTheMapsWhileItFitsAndSimulatedAgainPastThat) {
   const std::string path = AGM_SOURCE_DIR "/worlds/small_room.yaml";
   const MappingRun simulated = simulatedRun(sim::loadWorld(path), path);
   const MappingRun held = heldRun(simulated);
+  const std::size_t records = held.records.size();
   MapRequest request;
   request.compare = true;
   request.resolution = 0.1;
   const BuiltMaps from_memory = buildMaps(held, request);
-  // Held within the default budget: simulated once for the three maps.
+  struct Progress {
+    std::size_t calls = 0, last_done = 0, last_expected = 0;
+  };
+  auto counting = [](Progress& p) {
+    return [&p](std::size_t done, std::size_t expected) {
+      EXPECT_EQ(done, p.last_done + 1);
+      ++p.calls;
+      p.last_done = done;
+      p.last_expected = expected;
+    };
+  };
+  // Within the default budget: simulated once, into memory, then three passes; the progress
+  // total is exact once the run is held.
   int calls = 0;
-  const BuiltMaps within = buildMaps(countedRun(simulated, calls), request);
+  Progress within_progress;
+  const BuiltMaps within = buildMaps(countedRun(simulated, calls), request, counting(within_progress));
   EXPECT_EQ(calls, 1);
-  // No budget: simulated again for each map, never held.
+  EXPECT_EQ(within_progress.last_done, 4 * records);
+  EXPECT_EQ(within_progress.last_expected, 4 * records);
+  // No budget: simulated for each map, never held.
   request.held_scan_bytes = 0;
   calls = 0;
-  std::size_t last_done = 0, last_expected = 0;
-  const BuiltMaps past = buildMaps(countedRun(simulated, calls), request, [&](std::size_t done, std::size_t expected) {
-    last_done = done;
-    last_expected = expected;
-  });
+  Progress past_progress;
+  const BuiltMaps past = buildMaps(countedRun(simulated, calls), request, counting(past_progress));
   EXPECT_EQ(calls, 3);
-  EXPECT_EQ(last_done, 3 * held.records.size());
-  EXPECT_EQ(last_expected, 3 * simulated.expected_records);
-  for (const BuiltMaps* maps : {&within, &past}) {
-    EXPECT_EQ(maps->scans, held.records.size());
+  EXPECT_EQ(past_progress.last_done, 3 * records);
+  EXPECT_EQ(past_progress.last_expected, 3 * simulated.expected_records);
+  // A budget of a few records: holding starts, is given up past it, and each map is simulated
+  // again (four simulations in all).
+  request.held_scan_bytes = 10 * (sizeof(ScanRecord) + held.records.front().scan.ranges.size() * sizeof(float));
+  calls = 0;
+  Progress partly_progress;
+  const BuiltMaps partly = buildMaps(countedRun(simulated, calls), request, counting(partly_progress));
+  EXPECT_EQ(calls, 4);
+  EXPECT_GT(partly_progress.last_done, 3 * records);
+  EXPECT_LT(partly_progress.last_done, 3 * records + 10);
+  for (const BuiltMaps* maps : {&within, &past, &partly}) {
+    EXPECT_EQ(maps->scans, records);
     EXPECT_DOUBLE_EQ(maps->end.seconds, held.seconds);
     EXPECT_TRUE(sameCells(*maps->uniform, *from_memory.uniform));
     EXPECT_TRUE(io::encodeMap(*maps->tree9) == io::encodeMap(*from_memory.tree9));
     EXPECT_TRUE(io::encodeMap(*maps->tree4) == io::encodeMap(*from_memory.tree4));
+    EXPECT_EQ(maps->rows.size(), from_memory.rows.size());
   }
-  // A budget a few records long: holding starts, stops past it, and the run is simulated again.
-  request.held_scan_bytes = 10 * (sizeof(ScanRecord) + held.records.front().scan.ranges.size() * sizeof(float));
-  calls = 0;
-  const BuiltMaps partly = buildMaps(countedRun(simulated, calls), request);
-  EXPECT_EQ(calls, 3);
-  EXPECT_TRUE(io::encodeMap(*partly.tree9) == io::encodeMap(*from_memory.tree9));
+}
+
+TEST(BuildMaps, AHeldSimulationKeepsItsWarnings) {
+  // A waypoint at the table's centre: the tour's warning comes with the maps whether the run is
+  // held for the passes or simulated for each.
+  const std::string path = AGM_SOURCE_DIR "/worlds/small_room.yaml";
+  sim::World world = sim::loadWorld(path);
+  world.trajectory.waypoints.insert(world.trajectory.waypoints.begin() + 1, Eigen::Vector2d(4.0, 3.0));
+  world.trajectory.blocked_timeout = 2.0;
+  const MappingRun simulated = simulatedRun(world, path);
+  MapRequest request;
+  request.compare = true;
+  request.resolution = 0.1;
+  const BuiltMaps single = buildMaps(simulated, MapRequest());
+  ASSERT_EQ(single.end.warnings, std::vector<std::string>{path + ": waypoint 1 was not reached (blocked)"});
+  const BuiltMaps held = buildMaps(simulated, request);
+  request.held_scan_bytes = 0;
+  const BuiltMaps simulated_again = buildMaps(simulated, request);
+  EXPECT_EQ(held.end.warnings, single.end.warnings);
+  EXPECT_EQ(simulated_again.end.warnings, single.end.warnings);
 }
 
 TEST(BuildMaps, ARunThatIsNotTheSameWhenProducedAgainIsAnError) {
@@ -277,7 +314,7 @@ TEST(BuildMaps, ARunThatIsNotTheSameWhenProducedAgainIsAnError) {
           (void)buildMaps(drifting, request);
         } catch (const Error& e) {
           EXPECT_EQ(std::string(e.what()),
-                    path + ": the run's scans were not the same when produced again for another map");
+                    path + ": the run was not the same when produced again for another map");
           throw;
         }
       },

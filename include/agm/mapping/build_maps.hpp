@@ -1,11 +1,11 @@
 #pragma once
 // The mapping pipeline: the maps a request asks for, each built in its own pass over a run's
 // scans (so each map's time is its own), with the figures Table 1 reports and the poses' errors
-// where a truth or a reference is known. The first pass maps each scan as the run produces it
-// (the simulator, the log's file). With several maps (compare, or a truth-pose map to score other
-// poses against) a log is read again for each pass; a simulation's scans are held for the later
-// passes while they fit in MapRequest::held_scan_bytes, and past that the tour is simulated
-// again for each pass, so memory does not grow with the run's length.
+// where a truth or a reference is known. One map is built from each scan as the run produces
+// it (the simulator, the log's file) and drops it. With several maps (compare, or a truth-pose map to score other
+// poses against) a log is read again for each pass, and a simulation is first simulated into
+// memory if its scans fit in MapRequest::held_scan_bytes, or else simulated again for each pass
+// (checked to be the same run), so memory does not grow with the run's length.
 
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/grid_config.hpp"
@@ -42,8 +42,9 @@ struct MapRequest {
   bool robot_size_rule = false;   // The paper's rule: cells stop at half the robot's size.
   PoseSource pose = PoseSource::Truth;
   std::optional<double> no_return_free_length;  // Overrides the run's InsertOptions when set.
-  // How many bytes of a produced, not replayable run's scans (a simulation's) are held for the
-  // passes after the first; a longer run is produced again for each pass instead.
+  // How many bytes of a produced, not replayable run's scans (a simulation's) may be held for
+  // several passes (the records and their vector's capacity); a longer run is produced again
+  // for each pass instead. 0: never held.
   std::size_t held_scan_bytes = std::size_t{64} << 20;
 };
 
@@ -76,8 +77,8 @@ struct BuiltMaps {
   [[nodiscard]] const MapFigures& chosen() const { return rows.at(chosen_row); }
 };
 
-// Called as the scans go in: 'done' record insertions so far (over every pass), of about
-// 'expected' (0: unknown).
+// Called as the scans go in: 'done' records so far (simulated into memory for the passes, then
+// inserted, over every pass), of about 'expected' (0: unknown).
 using MappingProgress = std::function<void(std::size_t done, std::size_t expected)>;
 // The requested map's pose for each record, in order, as it was inserted.
 using PoseSink = std::function<void(std::size_t index, const ScanRecord& record, const Pose2D& pose)>;

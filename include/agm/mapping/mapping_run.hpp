@@ -44,7 +44,7 @@ struct MappingRun {
   std::size_t expected_records = 0;
   // Whether 'produce' is cheap to call again (a log re-read from its file): a pipeline that
   // needs the scans more than once then produces them again rather than holding them all. A
-  // simulation is not: it would be simulated again.
+  // simulation is not (its whole tour is simulated again), so buildMaps holds it while it fits.
   bool replayable = false;
 
   // Reference poses for some records (a corrected log's, paired by identical ranges): record
@@ -80,14 +80,12 @@ struct MappingRun {
 };
 
 // 'run' with its scans held in memory (a produced run is produced once, here), for timing the
-// mapping apart from producing the scans. How producing ended goes to 'end' when it is given
-// (a held run keeps only the seconds).
-[[nodiscard]] inline MappingRun heldRun(MappingRun run, RunEnd* end = nullptr) {
+// mapping apart from producing the scans. A held run keeps only the seconds of how producing
+// ended, not its warnings.
+[[nodiscard]] inline MappingRun heldRun(MappingRun run) {
   if (!run.produce) return run;
-  const RunEnd produced = run.produce([&](const ScanRecord& record) { run.records.push_back(record); });
-  run.seconds = produced.seconds;
+  run.seconds = run.produce([&](const ScanRecord& record) { run.records.push_back(record); }).seconds;
   run.produce = nullptr;
-  if (end) *end = produced;
   return run;
 }
 

@@ -32,10 +32,12 @@ namespace agm::mapping {
 // Pairs each record of 'reference' (a corrected log of the same run) with the first unpaired
 // record of 'run' whose readings are identical, and keeps its pose as the reference for that
 // record (MappingRun::reference, in the reference's order). Returns how many were paired.
-// Readings are told apart by a 128-bit fingerprint of their bytes, so that only the
-// fingerprints and poses of the reference are held, not its scans.
+// Readings are compared bit for bit (-0.0 is not 0.0), by a 128-bit fingerprint of their bytes,
+// so that only the fingerprints and poses of the reference are held (about 50 bytes a scan), not
+// its scans.
 std::size_t pairReference(MappingRun& run, const io::CarmenLog& reference, const std::string& source);
-// The same with the reference streamed from its file.
+// The same with the reference streamed from its file (one read, after the three its
+// CarmenLogFile makes to survey it).
 std::size_t pairReference(MappingRun& run, const io::CarmenLogFile& reference, const std::string& source);
 
 }  // namespace agm::mapping
