@@ -48,6 +48,10 @@ void printSummary(const mapping::MappingRun& run, const MappingOptions& options,
                 : std::string())
         << "\n";
   }
+  if (maps.graph) {
+    out << "  pose graph: " << maps.graph->keyframes << " keyframes, " << maps.graph->loops << " loop edges, "
+        << formatFixed(maps.graph->seconds, 3) << " s (in the mapping time)\n";
+  }
   if (maps.against_reference) {
     out << "  against " << run.reference_source << " (" << maps.against_reference->pairs
         << " scans paired, one rigid alignment): RMS position " << formatFixed(maps.against_reference->rms_position, 4)
@@ -85,8 +89,9 @@ void MappingOptions::addTo(CLI::App& command) {
                    "Cells stop splitting at half the robot's size (the paper's rule) instead of --resolution")
       ->excludes(res);
   command.add_option("--pose", pose,
-                     "Poses to map with: truth, odometry, or matched (odometry increment, then scan-to-map matching)")
-      ->check(CLI::IsMember({"truth", "odometry", "matched"}))
+                     "Poses to map with: truth, odometry, matched (odometry increment, then scan-to-map matching) "
+                     "or graph (matched, then loops closed by a pose graph over keyframes; a pass of its own)")
+      ->check(CLI::IsMember({"truth", "odometry", "matched", "graph"}))
       ->capture_default_str();
   command.add_flag("--compare", compare, "Also map with the uniform grid and the other tree; print Table 1");
   command.add_flag("--ml", max_likelihood, "Save map.agm max-likelihood (classes only, smallest file)");

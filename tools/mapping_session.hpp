@@ -20,7 +20,7 @@ struct MappingOptions {
   std::string model = "beam";    // "beam" or "paper".
   double resolution = 0.05;      // Metres; ignored with --robot-size.
   bool robot_size_rule = false;  // The paper's rule: cells stop at half the robot's size.
-  std::string pose = "truth";    // "truth", "odometry" or "matched" (odometry, then scan matching).
+  std::string pose = "truth";    // "truth", "odometry", "matched" (odometry, then scan matching) or "graph".
   bool compare = false;
   bool max_likelihood = false;   // Save map.agm without log-odds.
   std::string no_return;         // "skip" or "free:METRES"; empty: the command's default.

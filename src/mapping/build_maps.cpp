@@ -8,6 +8,7 @@
 #include "agm/sensor/paper_model.hpp"
 #include "fingerprint.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -162,8 +163,9 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   if (maps.tree9) tree9.emplace(*maps.tree9, model, maps.insert, request.pose);
   if (maps.tree4) tree4.emplace(*maps.tree4, model, maps.insert, request.pose);
   if (truth_map) truth.emplace(*truth_map, model, maps.insert, PoseSource::Truth);
+  const bool graph = request.pose == PoseSource::Graph;
   const std::size_t passes = std::size_t{uniform.has_value()} + std::size_t{tree9.has_value()} +
-                             std::size_t{tree4.has_value()} + std::size_t{truth.has_value()};
+                             std::size_t{tree4.has_value()} + std::size_t{truth.has_value()} + std::size_t{graph};
 
   // Progress counts the records produced into memory (if the run is held for the passes) and
   // those inserted in each pass.
@@ -186,12 +188,33 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   std::vector<bool> seen(run.reference.size(), false);
   double position_sq = 0.0, heading_sq = 0.0;
 
+  // Graph poses first, in a pass of their own: each scan matched against a scratch 9-ary tree
+  // built from the matched poses, loops closed over keyframes; every map then inserts at them.
+  std::vector<Pose2D> graph_poses;
+  if (graph) {
+    AdaptiveGrid<9> scratch(maps.config);
+    RunInserter<AdaptiveGrid<9>, Model> tracker(scratch, model, maps.insert, PoseSource::Matched);
+    LoopClosingTrajectory trajectory(request.loop_closure);
+    const auto start = std::chrono::steady_clock::now();
+    (void)scans.forEachRecord([&](const ScanRecord& record) {
+      trajectory.add(record.scan, tracker.insert(record));
+      if (progress) progress(++done, total);
+    });
+    graph_poses = trajectory.correctedPoses();
+    maps.graph = BuiltMaps::GraphFigures{trajectory.keyframes(), trajectory.loops(),
+                                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+  }
+
   // One pass of one map; the requested map's also scores and hands out its poses.
-  auto pass = [&](auto& inserter, bool chosen) {
+  // The truth map's pass inserts at the true poses, the others at the graph's when there is one.
+  auto pass = [&](auto& inserter, bool chosen, bool at_graph_poses) {
     if (!inserter) return;
     std::size_t index = 0;
     const RunEnd end = scans.forEachRecord([&](const ScanRecord& record) {
-      const Pose2D pose = inserter->insert(record);
+      if (at_graph_poses && index >= graph_poses.size()) {
+        throw Error(run.source + ": more scans than the pose pass had");
+      }
+      const Pose2D pose = at_graph_poses ? inserter->insertAt(record, graph_poses[index]) : inserter->insert(record);
       if (chosen) {
         maps.beams += record.scan.size();
         if (run.truth_known) {
@@ -213,10 +236,10 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
       maps.end = end;
     }
   };
-  pass(uniform, request.kind == MapKind::Uniform);
-  pass(tree9, request.kind == MapKind::Tree9);
-  pass(tree4, request.kind == MapKind::Tree4);
-  pass(truth, false);
+  pass(uniform, request.kind == MapKind::Uniform, graph);
+  pass(tree9, request.kind == MapKind::Tree9, graph);
+  pass(tree4, request.kind == MapKind::Tree4, graph);
+  pass(truth, false, false);
   if (maps.scans == 0) throw Error(run.source + ": no scans to map");
 
   // Table 1's rows; the trees' agreement with the flat grid when it was built too.
@@ -243,6 +266,9 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   };
   tree_row(MapKind::Tree9, maps.tree9, tree9);
   tree_row(MapKind::Tree4, maps.tree4, tree4);
+  if (maps.graph) {
+    for (MapFigures& row : maps.rows) row.build_seconds += maps.graph->seconds;
+  }
 
   if (run.truth_known) {
     const double n = static_cast<double>(maps.scans);

@@ -58,6 +58,10 @@ std::string summaryJson(const MappingRun& run, const MapRequest& request, const 
     if (maps.truth_agreement) json.field("truth_map_agreement", *maps.truth_agreement);
     json.end();
   }
+  if (maps.graph) {
+    json.begin("pose_graph").field("keyframes", maps.graph->keyframes).field("loops", maps.graph->loops)
+        .field("seconds", maps.graph->seconds).end();
+  }
   if (maps.against_reference) {
     json.begin("reference").field("source", run.reference_source).field("pairs", maps.against_reference->pairs)
         .field("rms_position_m", maps.against_reference->rms_position)

@@ -33,7 +33,7 @@ mapping::MapRequest requestOf(const std::string& tree, bool compare, const std::
   request.resolution = resolution;
   request.robot_size_rule = robot_size;
   const std::optional<mapping::PoseSource> source = mapping::parsePoseSource(pose);
-  if (!source) throw ValueError("pose: expected 'truth', 'odometry' or 'matched', got '" + pose + "'");
+  if (!source) throw ValueError("pose: expected 'truth', 'odometry', 'matched' or 'graph', got '" + pose + "'");
   request.pose = *source;
   return request;
 }
@@ -96,6 +96,15 @@ py::dict mapRun(const mapping::MappingRun& run, const mapping::MapRequest& reque
   } else {
     result["pose_error"] = py::none();
   }
+  if (maps.graph) {
+    py::dict graph;
+    graph["keyframes"] = maps.graph->keyframes;
+    graph["loops"] = maps.graph->loops;
+    graph["seconds"] = maps.graph->seconds;
+    result["pose_graph"] = graph;
+  } else {
+    result["pose_graph"] = py::none();
+  }
   py::dict built;
   built["uniform"] = gridObject(maps.uniform);
   built["9"] = gridObject(maps.tree9);
@@ -125,7 +134,7 @@ void bindMapping(py::module_& m) {
       py::arg("out_dir") = py::none(),
       "Simulates the world file and maps every scan as it is produced, as `agm map` does (no-returns "
       "cleared to the lidar's range_max). Returns a dict: scans, beams, seconds, resolution, origin, size, "
-      "rows (Table 1's figures per map), chosen_row, pose_error, warnings, written, and maps {'uniform', "
+      "rows (Table 1's figures per map), chosen_row, pose_error, pose_graph, warnings, written, and maps {'uniform', "
       "'9', '4'}: the built maps (None for kinds not built; trees compacted). With out_dir, also writes "
       "map.agm, the pictures, summary.json and poses.csv there, all or nothing.");
   m.def(

@@ -123,6 +123,17 @@ TEST(CliMap, MatchedPosesAreWrittenAndScoredAgainstTheTruth) {
   const double rms = summary["pose_error"]["rms_position_m"].number;
   EXPECT_NEAR(rms, std::sqrt(sum_sq / static_cast<double>(rows)), 1e-9);
   EXPECT_LT(rms, 0.05);
+  // --pose graph: loops closed over keyframes, said in the summary; no worse here.
+  const fs::path graph_dir = scratch.out() / "graph";
+  const CliRun graph = runAgm(scratch, {"map", "worlds/small_room.yaml", "-o", graph_dir.string(), "--pose", "graph",
+                                        "--odometry", "paper"});
+  ASSERT_EQ(graph.exit_code, 0) << describe(graph);
+  EXPECT_NE(graph.out.find("pose graph: "), std::string::npos) << graph.out;
+  const Json graph_summary = readSummary(graph_dir / "summary.json");
+  EXPECT_EQ(graph_summary["pose"].text, "graph");
+  EXPECT_GT(graph_summary["pose_graph"]["keyframes"].number, 10.0);
+  EXPECT_GT(graph_summary["pose_graph"]["loops"].number, 0.0);
+  EXPECT_LT(graph_summary["pose_error"]["rms_position_m"].number, 0.05);
   EXPECT_GT(summary["pose_error"]["truth_map_agreement"].number, 0.95);
 
   const fs::path truth = scratch.out() / "truth";

@@ -7,6 +7,8 @@
 #include "agm/core/map_agreement.hpp"
 #include "agm/io/agm_file.hpp"
 #include "agm/mapping/runs.hpp"
+#include "agm/matching/loop_closure.hpp"
+#include "agm/matching/pose_tracker.hpp"
 #include "agm/sensor/beam_model.hpp"
 #include "agm/sensor/paper_model.hpp"
 #include "agm/sim/world_file.hpp"
@@ -159,6 +161,56 @@ TEST(BuildMaps, OdometryPosesAreScoredAgainstTheTruthByHand) {
   ASSERT_TRUE(maps.truth_agreement);
   EXPECT_DOUBLE_EQ(*maps.truth_agreement, agreementWithMap(truth, odometry));
   EXPECT_LT(*maps.truth_agreement, 1.0);
+}
+
+// --pose graph: a pass of matching and loop closure first, as a plain loop of PoseTracker and
+// LoopClosingTrajectory makes the poses; then every map is the map of those poses, the truth
+// map the map of the true ones, and the poses handed out are the graph's.
+TEST(BuildMaps, GraphPosesAreTheLoopClosedTrackedPosesAndEveryMapIsBuiltAtThem) {
+  const MappingRun run = officeRun();
+  MapRequest request;
+  request.pose = PoseSource::Graph;
+  request.compare = true;
+  request.loop_closure.min_path_gap = 5.0;  // The loop is 16 m round: close it once.
+  std::vector<Pose2D> handed_out;
+  const BuiltMaps maps = buildMaps(run, request, {}, [&](std::size_t index, const ScanRecord&, const Pose2D& pose) {
+    EXPECT_EQ(index, handed_out.size());
+    handed_out.push_back(pose);
+  });
+  // The poses by hand.
+  AdaptiveGrid<9> scratch(maps.config);
+  ScanInserter<BeamModel> inserter(BeamModel(), run.insert);
+  PoseTracker tracker;
+  LoopClosingTrajectory trajectory(request.loop_closure);
+  for (const ScanRecord& record : run.records) {
+    const Pose2D pose = tracker.track(scratch, record.scan, record.odometry_pose);
+    (void)inserter.insertScan(scratch, pose, record.scan);
+    trajectory.add(record.scan, pose);
+  }
+  const std::vector<Pose2D> poses = trajectory.correctedPoses();
+  ASSERT_EQ(handed_out.size(), poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    EXPECT_EQ(handed_out[i].x, poses[i].x) << i;
+    EXPECT_EQ(handed_out[i].theta, poses[i].theta) << i;
+  }
+  ASSERT_TRUE(maps.graph);
+  EXPECT_EQ(maps.graph->keyframes, trajectory.keyframes());
+  EXPECT_EQ(maps.graph->loops, trajectory.loops());
+  EXPECT_GT(maps.graph->loops, 0u);
+  // Each map at those poses; each row's time includes the pose pass.
+  AdaptiveGrid<9> tree9(maps.config);
+  UniformGrid uniform(maps.config), truth(maps.config);
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    (void)inserter.insertScan(tree9, poses[i], run.records[i].scan);
+    (void)inserter.insertScan(uniform, poses[i], run.records[i].scan);
+  }
+  tree9.compact();
+  EXPECT_TRUE(io::encodeMap(*maps.tree9) == io::encodeMap(tree9));
+  EXPECT_TRUE(sameCells(*maps.uniform, uniform));
+  (void)directLoop(truth, run, BeamModel());
+  ASSERT_TRUE(maps.truth_agreement);
+  EXPECT_DOUBLE_EQ(*maps.truth_agreement, agreementWithMap(truth, tree9));
+  for (const MapFigures& row : maps.rows) EXPECT_GE(row.build_seconds, maps.graph->seconds);
 }
 
 TEST(BuildMaps, ReferencePosesAreAlignedOnce) {

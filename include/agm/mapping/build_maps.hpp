@@ -14,6 +14,7 @@
 #include "agm/mapping/map_kind.hpp"
 #include "agm/mapping/mapping_run.hpp"
 #include "agm/mapping/report.hpp"
+#include "agm/matching/loop_closure.hpp"
 #include "agm/matching/trajectory_alignment.hpp"
 
 #include <cstddef>
@@ -42,6 +43,7 @@ struct MapRequest {
   bool robot_size_rule = false;   // The paper's rule: cells stop at half the robot's size.
   PoseSource pose = PoseSource::Truth;
   std::optional<double> no_return_free_length;  // Overrides the run's InsertOptions when set.
+  LoopClosureOptions loop_closure;  // With PoseSource::Graph.
   // How many bytes of a produced, not replayable run's scans (a simulation's) may be held for
   // several passes (the records and their vector's capacity); a longer run is produced again
   // for each pass instead. 0: never held.
@@ -73,6 +75,14 @@ struct BuiltMaps {
   std::optional<double> truth_agreement;
   // The mapping poses and the odometry against the run's reference, after one rigid alignment.
   std::optional<AlignedError> against_reference, odometry_against_reference;
+  // With PoseSource::Graph: the keyframes and loop edges of the pose graph, and the seconds of
+  // the pass that made the poses (matching, loop closure), which each map's build time includes.
+  struct GraphFigures {
+    std::size_t keyframes = 0;
+    std::size_t loops = 0;
+    double seconds = 0.0;
+  };
+  std::optional<GraphFigures> graph;
 
   [[nodiscard]] const MapFigures& chosen() const { return rows.at(chosen_row); }
 };

@@ -20,25 +20,28 @@ enum class PoseSource {
   Truth,     // ScanRecord::true_pose: ground truth (simulation) or the log's corrected pose.
   Odometry,  // ScanRecord::odometry_pose: dead reckoning.
   Matched,   // The odometry increment from the last tracked pose, then matched to the map.
+  Graph,     // Matched, then loops closed over keyframes (loop_closure.hpp): a pass of its own.
 };
 
 [[nodiscard]] constexpr std::string_view poseSourceName(PoseSource source) {
   switch (source) {
     case PoseSource::Odometry: return "odometry";
     case PoseSource::Matched: return "matched";
+    case PoseSource::Graph: return "graph";
     case PoseSource::Truth: break;
   }
   return "truth";
 }
 [[nodiscard]] constexpr std::optional<PoseSource> parsePoseSource(std::string_view name) {
-  for (const PoseSource source : {PoseSource::Truth, PoseSource::Odometry, PoseSource::Matched}) {
+  for (const PoseSource source : {PoseSource::Truth, PoseSource::Odometry, PoseSource::Matched, PoseSource::Graph}) {
     if (poseSourceName(source) == name) return source;
   }
   return std::nullopt;
 }
 
 // Inserts records into one map, one at a time, timing the insertion (and with Matched, the
-// matching) alone.
+// matching) alone. Graph poses need the whole run first (buildMaps makes them and hands them to
+// insertAt()); insert() with PoseSource::Graph tracks as Matched does.
 template <class Map, class Model = BeamModel>
 class RunInserter {
  public:
@@ -49,9 +52,18 @@ class RunInserter {
   // Inserts 'record' and returns the pose it was inserted at.
   Pose2D insert(const ScanRecord& record) {
     const auto start = std::chrono::steady_clock::now();
-    const Pose2D pose = pose_ == PoseSource::Matched    ? tracker_.track(map_, record.scan, record.odometry_pose)
+    const bool matched = pose_ == PoseSource::Matched || pose_ == PoseSource::Graph;
+    const Pose2D pose = matched                         ? tracker_.track(map_, record.scan, record.odometry_pose)
                         : pose_ == PoseSource::Odometry ? record.odometry_pose
                                                         : record.true_pose;
+    stats_ += inserter_.insertScan(map_, pose, record.scan);
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return pose;
+  }
+
+  // Inserts 'record' at 'pose' (whatever the PoseSource) and returns it.
+  Pose2D insertAt(const ScanRecord& record, const Pose2D& pose) {
+    const auto start = std::chrono::steady_clock::now();
     stats_ += inserter_.insertScan(map_, pose, record.scan);
     seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return pose;

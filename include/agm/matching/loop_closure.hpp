@@ -1,0 +1,220 @@
+#pragma once
+// Loop closure over a tracked trajectory: scan matching against the map built so far
+// (pose_tracker.hpp) drifts slowly, as any incremental estimate does, and a robot coming back
+// to a place it has mapped sees the two versions of it side by side. LoopClosingTrajectory
+// takes each scan with its tracked pose, keeps keyframes (a scan every keyframe_distance or
+// keyframe_angle of tracked motion), joins consecutive keyframes by their tracked motion, and
+// matches each new keyframe's scan against a local map of an earlier keyframe's neighbours
+// (near in space, far back along the path): a match scoring at least min_score is a loop
+// edge. The keyframes form a pose graph (pose_graph.hpp), solved again after each loop; every
+// scan's corrected pose is its keyframe's solved pose composed with its tracked motion since.
+// This is the back end Cartographer and Karto put behind their matchers, kept small.
+
+#include "agm/core/angle.hpp"
+#include "agm/core/grid_config.hpp"
+#include "agm/core/uniform_grid.hpp"
+#include "agm/matching/pose_graph.hpp"
+#include "agm/matching/pose_tracker.hpp"
+#include "agm/matching/scan_matcher.hpp"
+#include "agm/sensor/laser_scan.hpp"
+#include "agm/sensor/pose2d.hpp"
+#include "agm/sensor/scan_inserter.hpp"
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace agm {
+
+struct LoopClosureOptions {
+  // A keyframe every this much tracked motion (metres, radians).
+  double keyframe_distance = 0.5;
+  double keyframe_angle = radians(20.0);
+  // Earlier keyframes tried for a loop: within search_radius metres of the new keyframe's
+  // estimate, at least min_path_gap metres back along the path, nearest first, at most
+  // max_candidates of them.
+  double search_radius = 3.0;
+  double min_path_gap = 10.0;
+  std::size_t max_candidates = 2;
+  // The local map a candidate is matched in: its keyframe and submap_keyframes on each side,
+  // in a square of submap_half_size metres about it, at submap_resolution.
+  int submap_keyframes = 5;
+  double submap_half_size = 10.0;
+  double submap_resolution = 0.05;
+  // The loop search: its window and prior (wide: the drift is what is being found), and the
+  // score a match needs to become an edge.
+  MatchOptions match = loopMatchOptions();
+  double min_score = 0.6;
+  // Standard deviations of the edges: the tracked motion between keyframes, and a loop.
+  double motion_sigma_xy = 0.02;  // metres
+  double motion_sigma_theta = radians(0.5);
+  double loop_sigma_xy = 0.05;
+  double loop_sigma_theta = radians(1.0);
+  // Huber kernel on the loop edges' whitened error, so that a wrong closure pulls with a
+  // bounded force.
+  double loop_huber = 3.0;
+  // A loop edge whose whitened error exceeds this after a solve is dropped as a wrong match.
+  double loop_gate = 5.0;
+
+  static MatchOptions loopMatchOptions() {
+    MatchOptions options;
+    options.linear_window = 1.0;
+    options.angular_window = radians(15.0);
+    options.max_points = 180;
+    return options;
+  }
+};
+
+class LoopClosingTrajectory {
+ public:
+  explicit LoopClosingTrajectory(LoopClosureOptions options = LoopClosureOptions()) : options_(options) {}
+
+  // The next scan, at its tracked pose.
+  void add(const LaserScan& scan, const Pose2D& tracked) {
+    const std::size_t index = tracked_.size();
+    tracked_.push_back(tracked);
+    if (!keyframes_.empty()) {
+      const Keyframe& last = keyframes_.back();
+      const Pose2D motion = relativePose(last.tracked, tracked);
+      if (std::hypot(motion.x, motion.y) < options_.keyframe_distance &&
+          std::abs(motion.theta) < options_.keyframe_angle) {
+        keyframe_of_.push_back(static_cast<std::uint32_t>(keyframes_.size() - 1));
+        return;
+      }
+    }
+    addKeyframe(index, scan, tracked);
+    keyframe_of_.push_back(static_cast<std::uint32_t>(keyframes_.size() - 1));
+  }
+
+  // Every scan's corrected pose, in the order added.
+  [[nodiscard]] std::vector<Pose2D> correctedPoses() const {
+    std::vector<Pose2D> poses(tracked_.size());
+    for (std::size_t i = 0; i < tracked_.size(); ++i) {
+      const std::size_t k = keyframe_of_[i];
+      poses[i] = graph_.nodes()[k].compose(relativePose(keyframes_[k].tracked, tracked_[i]));
+    }
+    return poses;
+  }
+
+  [[nodiscard]] std::size_t keyframes() const { return keyframes_.size(); }
+  [[nodiscard]] std::size_t loops() const { return loops_; }
+  [[nodiscard]] const PoseGraph& graph() const { return graph_; }
+
+ private:
+  struct Keyframe {
+    std::size_t record = 0;
+    Pose2D tracked;
+    LaserScan scan;
+    double path = 0.0;  // Tracked path length from the first keyframe, metres.
+  };
+
+  void addKeyframe(std::size_t record, const LaserScan& scan, const Pose2D& tracked) {
+    Keyframe keyframe{record, tracked, scan, 0.0};
+    if (keyframes_.empty()) {
+      graph_.addNode(tracked);
+      keyframes_.push_back(std::move(keyframe));
+      return;
+    }
+    const std::size_t previous = keyframes_.size() - 1;
+    const Pose2D motion = relativePose(keyframes_[previous].tracked, tracked);
+    keyframe.path = keyframes_[previous].path + std::hypot(motion.x, motion.y);
+    const std::size_t node = graph_.addNode(graph_.nodes()[previous].compose(motion));
+    PoseGraph::Edge edge;
+    edge.from = previous;
+    edge.to = node;
+    edge.measured = motion;
+    edge.information = information(options_.motion_sigma_xy, options_.motion_sigma_theta);
+    graph_.addEdge(edge);
+    keyframes_.push_back(std::move(keyframe));
+    if (!closeLoops(node)) return;
+    (void)graph_.optimize(10, 1e-5);
+    // A loop edge the solved graph still disagrees with by more than the gate is taken for a
+    // wrong match (an aliased corridor, a repeated shelf) and dropped.
+    const std::size_t dropped = graph_.removeEdgesIf([&](const PoseGraph::Edge& edge) {
+      return edge.huber > 0.0 && graph_.whitenedError(edge) > options_.loop_gate;
+    });
+    if (dropped > 0) {
+      loops_ -= dropped;
+      (void)graph_.optimize(10, 1e-5);
+    }
+  }
+
+  // Matches keyframe 'node' against the local maps of its candidates; returns whether an edge
+  // was added.
+  bool closeLoops(std::size_t node) {
+    const Keyframe& current = keyframes_[node];
+    const Pose2D estimate = graph_.nodes()[node];
+    std::vector<std::pair<double, std::size_t>> candidates;  // Distance, keyframe.
+    for (std::size_t i = 0; i < node; ++i) {
+      if (current.path - keyframes_[i].path < options_.min_path_gap) break;
+      const double distance = (graph_.nodes()[i].position() - estimate.position()).norm();
+      if (distance <= options_.search_radius) candidates.emplace_back(distance, i);
+    }
+    std::sort(candidates.begin(), candidates.end());
+    bool added = false;
+    std::size_t tried = 0;
+    std::size_t last_tried = node;
+    for (const auto& [distance, i] : candidates) {
+      if (tried == options_.max_candidates) break;
+      // Candidates a submap apart: a neighbour of one tried already would see the same map.
+      if (last_tried != node && (i > last_tried ? i - last_tried : last_tried - i) <=
+                                    static_cast<std::size_t>(options_.submap_keyframes)) {
+        continue;
+      }
+      ++tried;
+      last_tried = i;
+      const UniformGrid submap = localMap(i);
+      const MatchResult match = matchScan(submap, current.scan, estimate, options_.match);
+      if (!match.found || match.score < options_.min_score) continue;
+      PoseGraph::Edge edge;
+      edge.from = i;
+      edge.to = node;
+      edge.measured = relativePose(graph_.nodes()[i], match.pose);
+      edge.information = information(options_.loop_sigma_xy, options_.loop_sigma_theta);
+      edge.huber = options_.loop_huber;
+      graph_.addEdge(edge);
+      ++loops_;
+      added = true;
+    }
+    return added;
+  }
+
+  // Keyframe 'center' and its neighbours inserted at their solved poses.
+  [[nodiscard]] UniformGrid localMap(std::size_t center) const {
+    GridConfig config;
+    const Pose2D& pose = graph_.nodes()[center];
+    config.origin = pose.position() - Eigen::Vector2d::Constant(options_.submap_half_size);
+    config.size = Eigen::Vector2d::Constant(2.0 * options_.submap_half_size);
+    config.resolution = options_.submap_resolution;
+    UniformGrid map(config);
+    InsertOptions insert;
+    insert.no_return_free_length = -1.0;
+    ScanInserter<> inserter(BeamModel(), insert);
+    const std::size_t reach = static_cast<std::size_t>(std::max(0, options_.submap_keyframes));
+    const std::size_t first = center > reach ? center - reach : 0;
+    const std::size_t last = std::min(keyframes_.size() - 1, center + reach);
+    for (std::size_t k = first; k <= last; ++k) (void)inserter.insertScan(map, graph_.nodes()[k], keyframes_[k].scan);
+    return map;
+  }
+
+  static PoseGraph::Information information(double sigma_xy, double sigma_theta) {
+    PoseGraph::Information omega = PoseGraph::Information::Zero();
+    omega(0, 0) = omega(1, 1) = 1.0 / (sigma_xy * sigma_xy);
+    omega(2, 2) = 1.0 / (sigma_theta * sigma_theta);
+    return omega;
+  }
+
+  LoopClosureOptions options_;
+  std::vector<Pose2D> tracked_;
+  std::vector<std::uint32_t> keyframe_of_;  // Each scan's keyframe: the last at or before it.
+  std::vector<Keyframe> keyframes_;
+  PoseGraph graph_;
+  std::size_t loops_ = 0;
+};
+
+}  // namespace agm
