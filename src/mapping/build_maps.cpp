@@ -195,14 +195,17 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
     AdaptiveGrid<9> scratch(maps.config);
     RunInserter<AdaptiveGrid<9>, Model> tracker(scratch, model, maps.insert, PoseSource::Matched);
     LoopClosingTrajectory trajectory(request.loop_closure);
-    const auto start = std::chrono::steady_clock::now();
+    double seconds = 0.0;  // Of matching and loop closure, not of producing the scans.
     (void)scans.forEachRecord([&](const ScanRecord& record) {
+      const auto start = std::chrono::steady_clock::now();
       trajectory.add(record.scan, tracker.insert(record));
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (progress) progress(++done, total);
     });
+    const auto start = std::chrono::steady_clock::now();
     graph_poses = trajectory.correctedPoses();
-    maps.graph = BuiltMaps::GraphFigures{trajectory.keyframes(), trajectory.loops(),
-                                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    maps.graph = BuiltMaps::GraphFigures{trajectory.keyframes(), trajectory.loops(), seconds};
   }
 
   // One pass of one map; the requested map's also scores and hands out its poses.

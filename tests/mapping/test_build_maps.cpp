@@ -163,6 +163,27 @@ TEST(BuildMaps, OdometryPosesAreScoredAgainstTheTruthByHand) {
   EXPECT_LT(*maps.truth_agreement, 1.0);
 }
 
+// 'run' with its produce() counting its calls in 'calls' and, from the 'perturb_from'-th call on,
+// handing out beam 0 of record 5 a centimetre longer.
+MappingRun countedRun(const MappingRun& run, int& calls, int perturb_from = 0) {
+  MappingRun counted = run;
+  counted.produce = [&calls, perturb_from, produce = run.produce](const RecordSink& sink) {
+    const int call = ++calls;
+    std::size_t index = 0;
+    return produce([&](const ScanRecord& record) {
+      if (perturb_from > 0 && call >= perturb_from && index == 5) {
+        ScanRecord changed = record;
+        changed.scan.ranges[0] += 0.01F;
+        sink(changed);
+      } else {
+        sink(record);
+      }
+      ++index;
+    });
+  };
+  return counted;
+}
+
 // --pose graph: a pass of matching and loop closure first, as a plain loop of PoseTracker and
 // LoopClosingTrajectory makes the poses; then every map is the map of those poses, the truth
 // map the map of the true ones, and the poses handed out are the graph's.
@@ -171,7 +192,7 @@ TEST(BuildMaps, GraphPosesAreTheLoopClosedTrackedPosesAndEveryMapIsBuiltAtThem) 
   MapRequest request;
   request.pose = PoseSource::Graph;
   request.compare = true;
-  request.loop_closure.min_path_gap = 5.0;  // The loop is 16 m round: close it once.
+  request.loop_closure.min_path_gap = 5.0;  // The loop is about 11 m round: close it once.
   std::vector<Pose2D> handed_out;
   const BuiltMaps maps = buildMaps(run, request, {}, [&](std::size_t index, const ScanRecord&, const Pose2D& pose) {
     EXPECT_EQ(index, handed_out.size());
@@ -191,13 +212,14 @@ TEST(BuildMaps, GraphPosesAreTheLoopClosedTrackedPosesAndEveryMapIsBuiltAtThem) 
   ASSERT_EQ(handed_out.size(), poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i) {
     EXPECT_EQ(handed_out[i].x, poses[i].x) << i;
+    EXPECT_EQ(handed_out[i].y, poses[i].y) << i;
     EXPECT_EQ(handed_out[i].theta, poses[i].theta) << i;
   }
   ASSERT_TRUE(maps.graph);
   EXPECT_EQ(maps.graph->keyframes, trajectory.keyframes());
   EXPECT_EQ(maps.graph->loops, trajectory.loops());
   EXPECT_GT(maps.graph->loops, 0u);
-  // Each map at those poses; each row's time includes the pose pass.
+  // Each map at those poses.
   AdaptiveGrid<9> tree9(maps.config);
   UniformGrid uniform(maps.config), truth(maps.config);
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -210,7 +232,21 @@ TEST(BuildMaps, GraphPosesAreTheLoopClosedTrackedPosesAndEveryMapIsBuiltAtThem) 
   (void)directLoop(truth, run, BeamModel());
   ASSERT_TRUE(maps.truth_agreement);
   EXPECT_DOUBLE_EQ(*maps.truth_agreement, agreementWithMap(truth, tree9));
-  for (const MapFigures& row : maps.rows) EXPECT_GE(row.build_seconds, maps.graph->seconds);
+  EXPECT_GT(maps.graph->seconds, 0.0);
+  // Simulated again for each pass instead of held, the graph's pass comes first and the maps
+  // are the same.
+  const std::string path = AGM_SOURCE_DIR "/worlds/small_room.yaml";
+  const MappingRun simulated = simulatedRun(sim::loadWorld(path), path);
+  MapRequest small;
+  small.pose = PoseSource::Graph;
+  small.resolution = 0.1;
+  const BuiltMaps held_maps = buildMaps(simulated, small);
+  small.held_scan_bytes = 0;
+  int calls = 0;
+  const BuiltMaps produced_maps = buildMaps(countedRun(simulated, calls), small);
+  EXPECT_EQ(calls, 3);  // The pose pass, the tree, the truth map.
+  EXPECT_TRUE(io::encodeMap(*produced_maps.tree9) == io::encodeMap(*held_maps.tree9));
+  EXPECT_EQ(produced_maps.graph->loops, held_maps.graph->loops);
 }
 
 TEST(BuildMaps, ReferencePosesAreAlignedOnce) {
@@ -254,27 +290,6 @@ TEST(BuildMaps, AStreamedSimulationMapsAsTheHeldOne) {
   // The paper's rule: cells of at most half the robot, a power of 3 below the map's side.
   EXPECT_LE(from_stream.config.resolution, 0.21);
   EXPECT_GT(from_stream.config.resolution, 0.21 / 3.0);
-}
-
-// 'run' with its produce() counting its calls in 'calls' and, from the 'perturb_from'-th call on,
-// handing out beam 0 of record 5 a centimetre longer.
-MappingRun countedRun(const MappingRun& run, int& calls, int perturb_from = 0) {
-  MappingRun counted = run;
-  counted.produce = [&calls, perturb_from, produce = run.produce](const RecordSink& sink) {
-    const int call = ++calls;
-    std::size_t index = 0;
-    return produce([&](const ScanRecord& record) {
-      if (perturb_from > 0 && call >= perturb_from && index == 5) {
-        ScanRecord changed = record;
-        changed.scan.ranges[0] += 0.01F;
-        sink(changed);
-      } else {
-        sink(record);
-      }
-      ++index;
-    });
-  };
-  return counted;
 }
 
 TEST(BuildMaps, ASimulationIsHeldForTheMapsWhileItFitsAndSimulatedAgainPastThat) {

@@ -1,6 +1,7 @@
 // Tests for agm/matching/pose_graph.hpp and loop_closure.hpp: the solver against poses worked
 // out by hand and against the truth a drifted chain was made from; loop closure against the
 // true poses of a tour that drifts.
+#include "agm/core/error.hpp"
 #include "agm/matching/loop_closure.hpp"
 #include "agm/matching/pose_graph.hpp"
 #include "agm/matching/pose_tracker.hpp"
@@ -100,6 +101,21 @@ TEST(PoseGraph, AHuberKernelBoundsTheDamageOfAWrongEdgeAndTheGateFindsIt) {
   EXPECT_GT(gated.whitenedError(gated.edges().back()), 5.0);
   EXPECT_EQ(gated.removeEdgesIf([&](const PoseGraph::Edge& edge) { return gated.whitenedError(edge) > 5.0; }), 1u);
   EXPECT_EQ(gated.edges().size(), 4u);
+}
+
+TEST(PoseGraph, EdgesBetweenNodesThatDoNotExistAndPosesThatAreNotFiniteAreErrors) {
+  PoseGraph graph;
+  graph.addNode(Pose2D{});
+  graph.addNode(Pose2D{1.0, 0.0, 0.0});
+  EXPECT_THROW(graph.addEdge({0, 2, Pose2D{}, PoseGraph::Information::Identity(), 0.0}), Error);
+  EXPECT_THROW(graph.addEdge({1, 1, Pose2D{}, PoseGraph::Information::Identity(), 0.0}), Error);
+  EXPECT_THROW(graph.addEdge({0, 1, Pose2D{std::nan(""), 0.0, 0.0}, PoseGraph::Information::Identity(), 0.0}),
+               Error);
+  EXPECT_THROW(graph.addNode(Pose2D{0.0, HUGE_VAL, 0.0}), Error);
+  EXPECT_TRUE(graph.edges().empty());
+  LoopClosingTrajectory trajectory;
+  EXPECT_THROW(trajectory.add(LaserScan(), Pose2D{0.0, 0.0, std::nan("")}), Error);
+  EXPECT_EQ(trajectory.keyframes(), 0u);
 }
 
 // Two laps round the office room, scans from the true poses, the tracked poses turning 0.3

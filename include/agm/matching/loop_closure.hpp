@@ -11,6 +11,7 @@
 // This is the back end Cartographer and Karto put behind their matchers, kept small.
 
 #include "agm/core/angle.hpp"
+#include "agm/core/error.hpp"
 #include "agm/core/grid_config.hpp"
 #include "agm/core/uniform_grid.hpp"
 #include "agm/matching/pose_graph.hpp"
@@ -46,8 +47,11 @@ struct LoopClosureOptions {
   int submap_keyframes = 5;
   double submap_half_size = 10.0;
   double submap_resolution = 0.05;
-  // The loop search: its window and prior (wide: the drift is what is being found), and the
-  // score a match needs to become an edge.
+  // The loop search: its window (wider than the tracker's: the drift is what is being found)
+  // and the tracker's prior on the estimate, and the score a match needs to become an edge
+  // (the search's score, after the prior's penalty: with 0.5 per m^2 a correction of d metres
+  // needs a raw score of min_score + 0.5 d^2). Without the prior, aliased corridors gave loop
+  // edges that slid along them (CSAIL: 0.38 m instead of 0.09 m).
   MatchOptions match = loopMatchOptions();
   double min_score = 0.6;
   // Standard deviations of the edges: the tracked motion between keyframes, and a loop.
@@ -74,8 +78,9 @@ class LoopClosingTrajectory {
  public:
   explicit LoopClosingTrajectory(LoopClosureOptions options = LoopClosureOptions()) : options_(options) {}
 
-  // The next scan, at its tracked pose.
+  // The next scan, at its tracked pose. Throws agm::Error for a pose that is not finite.
   void add(const LaserScan& scan, const Pose2D& tracked) {
+    if (!tracked.isFinite()) throw Error("LoopClosingTrajectory::add: a tracked pose that is not finite");
     const std::size_t index = tracked_.size();
     tracked_.push_back(tracked);
     if (!keyframes_.empty()) {
@@ -134,9 +139,10 @@ class LoopClosingTrajectory {
     if (!closeLoops(node)) return;
     (void)graph_.optimize(10, 1e-5);
     // A loop edge the solved graph still disagrees with by more than the gate is taken for a
-    // wrong match (an aliased corridor, a repeated shelf) and dropped.
+    // wrong match (an aliased corridor, a repeated shelf) and dropped. Loop edges are those
+    // between keyframes that do not follow each other (motion edges join k - 1 and k).
     const std::size_t dropped = graph_.removeEdgesIf([&](const PoseGraph::Edge& edge) {
-      return edge.huber > 0.0 && graph_.whitenedError(edge) > options_.loop_gate;
+      return edge.to > edge.from + 1 && graph_.whitenedError(edge) > options_.loop_gate;
     });
     if (dropped > 0) {
       loops_ -= dropped;
@@ -157,18 +163,16 @@ class LoopClosingTrajectory {
     }
     std::sort(candidates.begin(), candidates.end());
     bool added = false;
-    std::size_t tried = 0;
-    std::size_t last_tried = node;
+    std::vector<std::size_t> tried;
     for (const auto& [distance, i] : candidates) {
-      if (tried == options_.max_candidates) break;
+      if (tried.size() == options_.max_candidates) break;
       // Candidates a submap apart: a neighbour of one tried already would see the same map.
-      if (last_tried != node && (i > last_tried ? i - last_tried : last_tried - i) <=
-                                    static_cast<std::size_t>(options_.submap_keyframes)) {
-        continue;
-      }
-      ++tried;
-      last_tried = i;
-      const UniformGrid submap = localMap(i);
+      const bool near_tried = std::any_of(tried.begin(), tried.end(), [&, i = i](std::size_t t) {
+        return (i > t ? i - t : t - i) <= submapReach();
+      });
+      if (near_tried) continue;
+      tried.push_back(i);
+      const UniformGrid submap = localMap(i, current.path - options_.min_path_gap);
       const MatchResult match = matchScan(submap, current.scan, estimate, options_.match);
       if (!match.found || match.score < options_.min_score) continue;
       PoseGraph::Edge edge;
@@ -184,8 +188,13 @@ class LoopClosingTrajectory {
     return added;
   }
 
-  // Keyframe 'center' and its neighbours inserted at their solved poses.
-  [[nodiscard]] UniformGrid localMap(std::size_t center) const {
+  [[nodiscard]] std::size_t submapReach() const {
+    return static_cast<std::size_t>(std::max(0, options_.submap_keyframes));
+  }
+
+  // Keyframe 'center' and its neighbours inserted at their solved poses, those at most
+  // 'path_limit' metres along the path only (none from the stretch the new keyframe is on).
+  [[nodiscard]] UniformGrid localMap(std::size_t center, double path_limit) const {
     GridConfig config;
     const Pose2D& pose = graph_.nodes()[center];
     config.origin = pose.position() - Eigen::Vector2d::Constant(options_.submap_half_size);
@@ -195,10 +204,13 @@ class LoopClosingTrajectory {
     InsertOptions insert;
     insert.no_return_free_length = -1.0;
     ScanInserter<> inserter(BeamModel(), insert);
-    const std::size_t reach = static_cast<std::size_t>(std::max(0, options_.submap_keyframes));
+    const std::size_t reach = submapReach();
     const std::size_t first = center > reach ? center - reach : 0;
     const std::size_t last = std::min(keyframes_.size() - 1, center + reach);
-    for (std::size_t k = first; k <= last; ++k) (void)inserter.insertScan(map, graph_.nodes()[k], keyframes_[k].scan);
+    for (std::size_t k = first; k <= last; ++k) {
+      if (k != center && keyframes_[k].path > path_limit) continue;
+      (void)inserter.insertScan(map, graph_.nodes()[k], keyframes_[k].scan);
+    }
     return map;
   }
 

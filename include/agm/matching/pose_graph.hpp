@@ -6,6 +6,7 @@
 // Tutorial on Graph-Based SLAM", 2010, section IV), the first node held fixed (the gauge).
 // Edges can carry a Huber kernel, so that a wrong loop closure pulls with a bounded force.
 
+#include "agm/core/error.hpp"
 #include "agm/sensor/pose2d.hpp"
 
 #include <Eigen/Core>
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace agm {
@@ -31,11 +33,25 @@ class PoseGraph {
     double huber = 0.0;  // Huber kernel width on the whitened error; 0: plain least squares.
   };
 
+  // Throws agm::Error for a pose that is not finite.
   std::size_t addNode(const Pose2D& pose) {
+    if (!pose.isFinite()) throw Error("PoseGraph::addNode: a pose that is not finite");
     nodes_.push_back(pose);
     return nodes_.size() - 1;
   }
-  void addEdge(const Edge& edge) { edges_.push_back(edge); }
+  // Throws agm::Error for an edge between nodes that do not exist, from a node to itself, or
+  // with a measurement or information that is not finite.
+  void addEdge(const Edge& edge) {
+    if (edge.from >= nodes_.size() || edge.to >= nodes_.size() || edge.from == edge.to) {
+      throw Error("PoseGraph::addEdge: an edge from node " + std::to_string(edge.from) + " to node " +
+                  std::to_string(edge.to) + " of " + std::to_string(nodes_.size()) +
+                  "; expected two different nodes that exist");
+    }
+    if (!edge.measured.isFinite() || !edge.information.allFinite() || !std::isfinite(edge.huber)) {
+      throw Error("PoseGraph::addEdge: a measurement, information or kernel that is not finite");
+    }
+    edges_.push_back(edge);
+  }
   // Removes the edges 'drop' says so of; returns how many.
   template <class Predicate>
   std::size_t removeEdgesIf(Predicate drop) {
@@ -51,9 +67,8 @@ class PoseGraph {
 
   [[nodiscard]] const std::vector<Pose2D>& nodes() const { return nodes_; }
   [[nodiscard]] const std::vector<Edge>& edges() const { return edges_; }
-  [[nodiscard]] Pose2D& node(std::size_t i) { return nodes_[i]; }
 
-  // The edge's error: (measured^-1 * (from^-1 * to)) as (x, y, theta), theta in (-pi, pi].
+  // The edge's error: (measured^-1 * (from^-1 * to)) as (x, y, theta), theta in [-pi, pi).
   [[nodiscard]] Eigen::Vector3d error(const Edge& edge) const {
     const Pose2D& a = nodes_[edge.from];
     const Pose2D& b = nodes_[edge.to];
@@ -74,7 +89,9 @@ class PoseGraph {
   }
 
   // Gauss-Newton until a step moves no node by more than 'stop' (metres or radians) or
-  // 'max_iterations' steps; returns the iterations run. Nodes 1.. move; node 0 stays.
+  // 'max_iterations' steps; returns the iterations run. Nodes 1.. move; node 0 stays. Every
+  // node must be joined to node 0 by edges: where the system is singular (a node without
+  // edges) nothing moves and 0 is returned.
   int optimize(int max_iterations = 20, double stop = 1e-6) {
     const std::size_t n = nodes_.size();
     if (n < 2 || edges_.empty()) return 0;
