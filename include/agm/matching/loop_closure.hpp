@@ -172,7 +172,7 @@ class LoopClosingTrajectory {
       });
       if (near_tried) continue;
       tried.push_back(i);
-      const UniformGrid submap = localMap(i, current.path - options_.min_path_gap);
+      const UniformGrid submap = localMap(i, node > submapReach() ? node - submapReach() : 0);
       const MatchResult match = matchScan(submap, current.scan, estimate, options_.match);
       if (!match.found || match.score < options_.min_score) continue;
       PoseGraph::Edge edge;
@@ -192,9 +192,10 @@ class LoopClosingTrajectory {
     return static_cast<std::size_t>(std::max(0, options_.submap_keyframes));
   }
 
-  // Keyframe 'center' and its neighbours inserted at their solved poses, those at most
-  // 'path_limit' metres along the path only (none from the stretch the new keyframe is on).
-  [[nodiscard]] UniformGrid localMap(std::size_t center, double path_limit) const {
+  // Keyframe 'center' and its neighbours inserted at their solved poses, those before keyframe
+  // 'limit' only: never the new keyframe or the ones its own submap would hold (keyframes far
+  // apart, from sparse scans, could otherwise put them there).
+  [[nodiscard]] UniformGrid localMap(std::size_t center, std::size_t limit) const {
     GridConfig config;
     const Pose2D& pose = graph_.nodes()[center];
     config.origin = pose.position() - Eigen::Vector2d::Constant(options_.submap_half_size);
@@ -208,7 +209,7 @@ class LoopClosingTrajectory {
     const std::size_t first = center > reach ? center - reach : 0;
     const std::size_t last = std::min(keyframes_.size() - 1, center + reach);
     for (std::size_t k = first; k <= last; ++k) {
-      if (k != center && keyframes_[k].path > path_limit) continue;
+      if (k != center && k >= limit) continue;
       (void)inserter.insertScan(map, graph_.nodes()[k], keyframes_[k].scan);
     }
     return map;
