@@ -97,6 +97,10 @@ class PoseGraph {
     if (n < 2 || edges_.empty()) return 0;
     const Eigen::Index size = static_cast<Eigen::Index>(3 * n);
     int iterations = 0;
+    // The edges, so the matrix's pattern, stay the same through the iterations: its ordering and
+    // symbolic factorisation are worked out once.
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+    bool analyzed = false;
     for (; iterations < max_iterations; ++iterations) {
       std::vector<Eigen::Triplet<double>> triplets;
       triplets.reserve(edges_.size() * 36 + 3);
@@ -123,7 +127,11 @@ class PoseGraph {
       for (int r = 0; r < 3; ++r) triplets.emplace_back(r, r, 1e12);  // Node 0 held fixed.
       Eigen::SparseMatrix<double> H(size, size);
       H.setFromTriplets(triplets.begin(), triplets.end());
-      const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(H);
+      if (!analyzed) {
+        solver.analyzePattern(H);
+        analyzed = true;
+      }
+      solver.factorize(H);
       if (solver.info() != Eigen::Success) break;
       const Eigen::VectorXd step = solver.solve(-b);
       if (!step.allFinite()) break;
