@@ -51,6 +51,15 @@ def test_map_log_covers_the_poses_plus_the_margin():
     assert result["pose_error"] is None  # A log's poses are not ground truth.
 
 
+def test_graph_poses_report_their_pose_graph():
+    result = agm.map_world(SMALL_ROOM, pose="graph", resolution=0.1)
+    graph = result["pose_graph"]
+    assert graph["keyframes"] > 10 and graph["loops"] > 0 and graph["seconds"] > 0
+    matched = agm.map_world(SMALL_ROOM, pose="matched", resolution=0.1)
+    assert matched["pose_graph"] is None
+    assert result["pose_error"]["rms_position_m"] < matched["pose_error"]["rms_position_m"] + 0.01
+
+
 def test_bad_options_and_files_raise():
     with pytest.raises(ValueError, match="tree: expected '9', '4' or 'uniform', got '7'"):
         agm.map_world(SMALL_ROOM, tree="7")
