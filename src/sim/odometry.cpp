@@ -4,12 +4,6 @@
 
 namespace agm::sim {
 
-Pose2D relativePose(const Pose2D& from, const Pose2D& to) {
-  const double c = std::cos(from.theta), s = std::sin(from.theta);
-  const double dx = to.x - from.x, dy = to.y - from.y;
-  return {c * dx + s * dy, -s * dx + c * dy, Pose2D::normalizeAngle(to.theta - from.theta)};
-}
-
 Odometry::Odometry(const OdometryNoise& noise, double wheel_base, const Pose2D& start,
                    std::uint64_t seed)
     : noise_(noise), wheel_base_(wheel_base), last_true_(start), pose_(start), rng_(seed) {}

@@ -60,10 +60,7 @@ class PoseGraph {
     return before - edges_.size();
   }
   // The edge's error whitened by its information: sqrt(e^T Omega e).
-  [[nodiscard]] double whitenedError(const Edge& edge) const {
-    const Eigen::Vector3d e = error(edge);
-    return std::sqrt(std::max(0.0, e.dot(edge.information * e)));
-  }
+  [[nodiscard]] double whitenedError(const Edge& edge) const { return whitened(edge, error(edge)); }
 
   [[nodiscard]] const std::vector<Pose2D>& nodes() const { return nodes_; }
   [[nodiscard]] const std::vector<Edge>& edges() const { return edges_; }
@@ -72,13 +69,10 @@ class PoseGraph {
   [[nodiscard]] Eigen::Vector3d error(const Edge& edge) const {
     const Pose2D& a = nodes_[edge.from];
     const Pose2D& b = nodes_[edge.to];
-    const double c = std::cos(a.theta), s = std::sin(a.theta);
-    const double dx = b.x - a.x, dy = b.y - a.y;
-    const Eigen::Vector2d in_a(c * dx + s * dy, -s * dx + c * dy);  // b's position in a's frame.
-    const double cm = std::cos(edge.measured.theta), sm = std::sin(edge.measured.theta);
-    const Eigen::Vector2d d = in_a - Eigen::Vector2d(edge.measured.x, edge.measured.y);
-    return {cm * d.x() + sm * d.y(), -sm * d.x() + cm * d.y(),
-            Pose2D::normalizeAngle(b.theta - a.theta - edge.measured.theta)};
+    Pose2D between = relativePose(a, b);
+    between.theta = b.theta - a.theta;  // Wrapped once, with the measurement taken off, below.
+    const Pose2D e = relativePose(edge.measured, between);
+    return {e.x, e.y, e.theta};
   }
 
   // Sum over the edges of e^T Omega e (each through its kernel).
@@ -171,10 +165,14 @@ class PoseGraph {
     B(2, 2) = 1.0;
   }
 
+  // |e|_Omega = sqrt(e^T Omega e) of an error 'e' of 'edge'.
+  static double whitened(const Edge& edge, const Eigen::Vector3d& e) {
+    return std::sqrt(std::max(0.0, e.dot(edge.information * e)));
+  }
   // The Huber weight of an edge's error: 1 inside the kernel, k / |e|_Omega outside.
   static double kernelWeight(const Edge& edge, const Eigen::Vector3d& e) {
     if (edge.huber <= 0.0) return 1.0;
-    const double norm = std::sqrt(std::max(0.0, e.dot(edge.information * e)));
+    const double norm = whitened(edge, e);
     return norm <= edge.huber ? 1.0 : edge.huber / norm;
   }
   static double robustCost(const Edge& edge, const Eigen::Vector3d& e) {

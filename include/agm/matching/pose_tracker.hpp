@@ -12,13 +12,6 @@
 
 namespace agm {
 
-// The pose 'to' in the frame of 'from': from^-1 * to.
-[[nodiscard]] inline Pose2D relativePose(const Pose2D& from, const Pose2D& to) {
-  const double c = std::cos(from.theta), s = std::sin(from.theta);
-  const double dx = to.x - from.x, dy = to.y - from.y;
-  return {c * dx + s * dy, -s * dx + c * dy, Pose2D::normalizeAngle(to.theta - from.theta)};
-}
-
 class PoseTracker {
  public:
   explicit PoseTracker(MatchOptions options = MatchOptions()) : options_(options) {}

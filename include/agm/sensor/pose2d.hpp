@@ -40,4 +40,11 @@ struct Pose2D {
   }
 };
 
+// The pose 'to' in the frame of 'from': from^-1 * to (so from.compose(result) == to).
+[[nodiscard]] inline Pose2D relativePose(const Pose2D& from, const Pose2D& to) {
+  const double c = std::cos(from.theta), s = std::sin(from.theta);
+  const double dx = to.x - from.x, dy = to.y - from.y;
+  return {c * dx + s * dy, -s * dx + c * dy, Pose2D::normalizeAngle(to.theta - from.theta)};
+}
+
 }  // namespace agm

@@ -35,7 +35,4 @@ class Odometry {
   Rng rng_;
 };
 
-// The motion from 'from' to 'to', in the frame of 'from' (so from.compose(result) == to).
-[[nodiscard]] Pose2D relativePose(const Pose2D& from, const Pose2D& to);
-
 }  // namespace agm::sim
