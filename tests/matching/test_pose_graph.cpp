@@ -69,7 +69,7 @@ TEST(PoseGraph, LoopEdgesPullADriftedChainBackOntoTheTruth) {
   const double drifted = rms();
   EXPECT_GT(drifted, 1.0);
   EXPECT_NEAR(graph.cost(), 0.0, 1e-12);  // The chain alone agrees with every edge.
-  EXPECT_EQ(graph.optimize(), 0 + 1);     // ... so one step, of zero, ends it.
+  EXPECT_EQ(graph.optimize(), 1);         // ... so one step, of zero, ends it.
   EXPECT_NEAR(rms(), drifted, 1e-9);
   graph.addEdge({39, 0, relativePose(truth[39], truth[0]), information, 0.0});
   graph.addEdge({35, 5, relativePose(truth[35], truth[5]), information, 0.0});

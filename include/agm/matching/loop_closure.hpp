@@ -81,18 +81,17 @@ class LoopClosingTrajectory {
   // The next scan, at its tracked pose. Throws agm::Error for a pose that is not finite.
   void add(const LaserScan& scan, const Pose2D& tracked) {
     if (!tracked.isFinite()) throw Error("LoopClosingTrajectory::add: a tracked pose that is not finite");
-    const std::size_t index = tracked_.size();
     tracked_.push_back(tracked);
-    if (!keyframes_.empty()) {
-      const Keyframe& last = keyframes_.back();
-      const Pose2D motion = relativePose(last.tracked, tracked);
-      if (std::hypot(motion.x, motion.y) < options_.keyframe_distance &&
-          std::abs(motion.theta) < options_.keyframe_angle) {
-        keyframe_of_.push_back(static_cast<std::uint32_t>(keyframes_.size() - 1));
-        return;
+    if (keyframes_.empty()) {
+      graph_.addNode(tracked);
+      keyframes_.push_back({tracked, scan, 0.0});
+    } else {
+      const Pose2D motion = relativePose(keyframes_.back().tracked, tracked);
+      if (std::hypot(motion.x, motion.y) >= options_.keyframe_distance ||
+          std::abs(motion.theta) >= options_.keyframe_angle) {
+        addKeyframe(scan, tracked, motion);
       }
     }
-    addKeyframe(index, scan, tracked);
     keyframe_of_.push_back(static_cast<std::uint32_t>(keyframes_.size() - 1));
   }
 
@@ -107,27 +106,27 @@ class LoopClosingTrajectory {
   }
 
   [[nodiscard]] std::size_t keyframes() const { return keyframes_.size(); }
-  [[nodiscard]] std::size_t loops() const { return loops_; }
+  // The loop edges kept: those between keyframes that do not follow each other (motion edges
+  // join k - 1 and k).
+  [[nodiscard]] std::size_t loops() const {
+    return static_cast<std::size_t>(
+        std::count_if(graph_.edges().begin(), graph_.edges().end(), [](const PoseGraph::Edge& edge) { return isLoop(edge); }));
+  }
   [[nodiscard]] const PoseGraph& graph() const { return graph_; }
 
  private:
   struct Keyframe {
-    std::size_t record = 0;
     Pose2D tracked;
     LaserScan scan;
     double path = 0.0;  // Tracked path length from the first keyframe, metres.
   };
 
-  void addKeyframe(std::size_t record, const LaserScan& scan, const Pose2D& tracked) {
-    Keyframe keyframe{record, tracked, scan, 0.0};
-    if (keyframes_.empty()) {
-      graph_.addNode(tracked);
-      keyframes_.push_back(std::move(keyframe));
-      return;
-    }
+  static bool isLoop(const PoseGraph::Edge& edge) { return edge.to > edge.from + 1; }
+
+  // A keyframe after the first, 'motion' on from the last one.
+  void addKeyframe(const LaserScan& scan, const Pose2D& tracked, const Pose2D& motion) {
     const std::size_t previous = keyframes_.size() - 1;
-    const Pose2D motion = relativePose(keyframes_[previous].tracked, tracked);
-    keyframe.path = keyframes_[previous].path + std::hypot(motion.x, motion.y);
+    Keyframe keyframe{tracked, scan, keyframes_[previous].path + std::hypot(motion.x, motion.y)};
     const std::size_t node = graph_.addNode(graph_.nodes()[previous].compose(motion));
     PoseGraph::Edge edge;
     edge.from = previous;
@@ -139,15 +138,11 @@ class LoopClosingTrajectory {
     if (!closeLoops(node)) return;
     (void)graph_.optimize(10, 1e-5);
     // A loop edge the solved graph still disagrees with by more than the gate is taken for a
-    // wrong match (an aliased corridor, a repeated shelf) and dropped. Loop edges are those
-    // between keyframes that do not follow each other (motion edges join k - 1 and k).
+    // wrong match (an aliased corridor, a repeated shelf) and dropped.
     const std::size_t dropped = graph_.removeEdgesIf([&](const PoseGraph::Edge& edge) {
-      return edge.to > edge.from + 1 && graph_.whitenedError(edge) > options_.loop_gate;
+      return isLoop(edge) && graph_.whitenedError(edge) > options_.loop_gate;
     });
-    if (dropped > 0) {
-      loops_ -= dropped;
-      (void)graph_.optimize(10, 1e-5);
-    }
+    if (dropped > 0) (void)graph_.optimize(10, 1e-5);
   }
 
   // Matches keyframe 'node' against the local maps of its candidates; returns whether an edge
@@ -182,7 +177,6 @@ class LoopClosingTrajectory {
       edge.information = information(options_.loop_sigma_xy, options_.loop_sigma_theta);
       edge.huber = options_.loop_huber;
       graph_.addEdge(edge);
-      ++loops_;
       added = true;
     }
     return added;
@@ -227,7 +221,6 @@ class LoopClosingTrajectory {
   std::vector<std::uint32_t> keyframe_of_;  // Each scan's keyframe: the last at or before it.
   std::vector<Keyframe> keyframes_;
   PoseGraph graph_;
-  std::size_t loops_ = 0;
 };
 
 }  // namespace agm
