@@ -64,6 +64,12 @@ void printSummary(const mapping::MappingRun& run, const MappingOptions& options,
   if (options.compare) out << "\n" << folder.table1;
 }
 
+std::vector<std::string> poseNames() {
+  std::vector<std::string> names;
+  for (const mapping::PoseSource each : mapping::kPoseSources) names.emplace_back(mapping::poseSourceName(each));
+  return names;
+}
+
 }  // namespace
 
 void MappingOptions::addTo(CLI::App& command) {
@@ -91,7 +97,7 @@ void MappingOptions::addTo(CLI::App& command) {
   command.add_option("--pose", pose,
                      "Poses to map with: truth, odometry, matched (odometry increment, then scan-to-map matching) "
                      "or graph (matched, then loops closed by a pose graph over keyframes; a pass of its own)")
-      ->check(CLI::IsMember({"truth", "odometry", "matched", "graph"}))
+      ->check(CLI::IsMember(poseNames()))
       ->capture_default_str();
   command.add_flag("--compare", compare, "Also map with the uniform grid and the other tree; print Table 1");
   command.add_flag("--ml", max_likelihood, "Save map.agm max-likelihood (classes only, smallest file)");

@@ -550,7 +550,7 @@ class Survey {
 // the band.
 class CeilingEvidence {
  public:
-  CeilingEvidence(float longest, std::size_t total) : longest_(longest), m_(longest), total_(total) {
+  CeilingEvidence(float longest, std::size_t total) : m_(longest), total_(total) {
     slice_min_.fill(longest);
   }
 
@@ -568,7 +568,7 @@ class CeilingEvidence {
   }
 
   [[nodiscard]] std::optional<double> ceiling() const {
-    if (total_ == 0 || !(longest_ > 0.0f)) return std::nullopt;
+    if (total_ == 0 || !(m_ > 0.0)) return std::nullopt;
     const double n = static_cast<double>(total_);
     const bool piled = static_cast<double>(pile_) >= std::max(static_cast<double>(kBandMinimum), kPileShare * n);
     const bool sizeable = band_ >= kBandMinimum && static_cast<double>(band_) >= kBandShare * n;
@@ -593,8 +593,7 @@ class CeilingEvidence {
 
  private:
   static constexpr std::size_t kSlices = 16;
-  float longest_;
-  double m_;
+  double m_;  // The longest reading, M.
   std::size_t total_;
   std::array<std::size_t, kSlices> slice_count_{};
   std::array<float, kSlices> slice_min_{};

@@ -76,16 +76,10 @@ MappingRun logRun(std::shared_ptr<const io::CarmenLogFile> log, const std::strin
 
 namespace {
 
-// Two 64-bit hashes of a scan's readings, of different construction: a 128-bit key that tells
-// scans apart bit for bit (so -0.0 is not 0.0) without keeping their readings.
-struct ReadingsFingerprint {
-  std::uint64_t fnv = 0;
-  std::uint64_t split_mix = 0;
-  bool operator<(const ReadingsFingerprint& other) const {
-    return fnv != other.fnv ? fnv < other.fnv : split_mix < other.split_mix;
-  }
-  bool operator==(const ReadingsFingerprint& other) const { return fnv == other.fnv && split_mix == other.split_mix; }
-};
+// Two 64-bit hashes of a scan's readings, of different construction (FNV-1a, SplitMix): a
+// 128-bit key that tells scans apart bit for bit (so -0.0 is not 0.0) without keeping their
+// readings.
+using ReadingsFingerprint = std::pair<std::uint64_t, std::uint64_t>;
 ReadingsFingerprint fingerprintOf(const std::vector<float>& ranges) {
   const std::size_t bytes = ranges.size() * sizeof(float);
   return {detail::fnv1a(ranges.data(), bytes), detail::splitMixHash(ranges.data(), bytes)};
@@ -110,8 +104,8 @@ std::size_t pairWith(MappingRun& run, const std::function<void(const RecordSink&
   std::size_t index = 0;
   (void)run.forEachRecord([&](const ScanRecord& record) {
     const ReadingsFingerprint key = fingerprintOf(record.scan.ranges);
-    const auto group = std::lower_bound(by_readings.begin(), by_readings.end(), key,
-                                        [](const auto& entry, const ReadingsFingerprint& k) { return entry.first < k; });
+    // The group's first entry: no index is below 0.
+    const auto group = std::lower_bound(by_readings.begin(), by_readings.end(), std::make_pair(key, std::size_t{0}));
     if (group != by_readings.end() && group->first == key) {
       const auto first = static_cast<std::size_t>(group - by_readings.begin());
       const std::size_t unpaired = first + next[first];

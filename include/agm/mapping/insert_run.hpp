@@ -32,8 +32,10 @@ enum class PoseSource {
   }
   return "truth";
 }
+inline constexpr PoseSource kPoseSources[] = {PoseSource::Truth, PoseSource::Odometry, PoseSource::Matched,
+                                              PoseSource::Graph};
 [[nodiscard]] constexpr std::optional<PoseSource> parsePoseSource(std::string_view name) {
-  for (const PoseSource source : {PoseSource::Truth, PoseSource::Odometry, PoseSource::Matched, PoseSource::Graph}) {
+  for (const PoseSource source : kPoseSources) {
     if (poseSourceName(source) == name) return source;
   }
   return std::nullopt;
@@ -56,23 +58,25 @@ class RunInserter {
     const Pose2D pose = matched                         ? tracker_.track(map_, record.scan, record.odometry_pose)
                         : pose_ == PoseSource::Odometry ? record.odometry_pose
                                                         : record.true_pose;
-    stats_ += inserter_.insertScan(map_, pose, record.scan);
-    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return pose;
+    return insertTimed(record, pose, start);
   }
 
   // Inserts 'record' at 'pose' (whatever the PoseSource) and returns it.
   Pose2D insertAt(const ScanRecord& record, const Pose2D& pose) {
-    const auto start = std::chrono::steady_clock::now();
-    stats_ += inserter_.insertScan(map_, pose, record.scan);
-    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return pose;
+    return insertTimed(record, pose, std::chrono::steady_clock::now());
   }
 
   [[nodiscard]] const InsertStats& stats() const { return stats_; }
   [[nodiscard]] double seconds() const { return seconds_; }
 
  private:
+  // Inserts at 'pose', adding the time since 'start' (the pose's making included).
+  Pose2D insertTimed(const ScanRecord& record, const Pose2D& pose, std::chrono::steady_clock::time_point start) {
+    stats_ += inserter_.insertScan(map_, pose, record.scan);
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return pose;
+  }
+
   Map& map_;
   ScanInserter<Model> inserter_;
   PoseSource pose_;
