@@ -70,6 +70,22 @@ std::vector<std::string> poseNames() {
   return names;
 }
 
+// A CLI11 check that 'parse' accepts the text; its agm::Error's message, less 'prefix', if not.
+template <class Parse>
+CLI::Validator parsedBy(Parse parse, std::string prefix, const std::string& form) {
+  return CLI::Validator(
+      [parse, prefix](std::string& text) -> std::string {
+        try {
+          (void)parse(text);
+          return {};
+        } catch (const Error& e) {
+          const std::string message = e.what();
+          return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
+        }
+      },
+      form);
+}
+
 }  // namespace
 
 void MappingOptions::addTo(CLI::App& command) {
@@ -102,17 +118,11 @@ void MappingOptions::addTo(CLI::App& command) {
   command.add_flag("--compare", compare, "Also map with the uniform grid and the other tree; print Table 1");
   command.add_flag("--ml", max_likelihood, "Save map.agm max-likelihood (classes only, smallest file)");
   command.add_option("--no-return", no_return, "No-return readings: skip, or free:METRES to clear that far")
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            try {
-              (void)parseNoReturn(text);
-              return {};
-            } catch (const Error& e) {
-              const std::string message = e.what(), prefix = "--no-return: ";
-              return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
-            }
-          },
-          "skip|free:METRES"));
+      ->check(parsedBy(parseNoReturn, "--no-return: ", "skip|free:METRES"));
+  command.add_option("--map-update", map_update,
+                     "With --pose matched|graph: match against a tracking map that takes a scan only after "
+                     "METRES or DEGREES of motion since the last one it took (default: every scan)")
+      ->check(parsedBy(parseMapUpdate, "--map-update: ", "METRES,DEGREES"));
 }
 
 double parseNoReturn(const std::string& text) {
@@ -128,8 +138,24 @@ double parseNoReturn(const std::string& text) {
   throw Error("--no-return: expected 'skip' or 'free:METRES' (METRES >= 0), got '" + text + "'");
 }
 
+MapUpdateRule parseMapUpdate(const std::string& text) {
+  const std::size_t comma = text.find(',');
+  const auto number = [](const std::string& part, double& value) {
+    char* end = nullptr;
+    value = std::strtod(part.c_str(), &end);
+    return !part.empty() && end == part.c_str() + part.size() && value >= 0.0 && std::isfinite(value);
+  };
+  double metres = 0.0, degrees = 0.0;
+  if (comma == std::string::npos || !number(text.substr(0, comma), metres) ||
+      !number(text.substr(comma + 1), degrees)) {
+    throw Error("--map-update: expected 'METRES,DEGREES' (both >= 0), got '" + text + "'");
+  }
+  return MapUpdateRule{metres, radians(degrees)};
+}
+
 void MappingOptions::validate() const {
   if (!no_return.empty()) (void)parseNoReturn(no_return);
+  if (!map_update.empty()) (void)parseMapUpdate(map_update);
   std::error_code error;
   if (fs::exists(out_dir, error) && !fs::is_directory(out_dir, error)) {
     throw Error("output folder '" + out_dir + "' is a file, expected a folder");
@@ -145,6 +171,7 @@ mapping::MapRequest MappingOptions::request() const {
   request.robot_size_rule = robot_size_rule;
   request.pose = mapping::parsePoseSource(pose).value_or(mapping::PoseSource::Truth);
   if (!no_return.empty()) request.no_return_free_length = parseNoReturn(no_return);
+  if (!map_update.empty()) request.tracking_map_update = parseMapUpdate(map_update);
   return request;
 }
 

@@ -24,6 +24,7 @@ struct MappingOptions {
   bool compare = false;
   bool max_likelihood = false;   // Save map.agm without log-odds.
   std::string no_return;         // "skip" or "free:METRES"; empty: the command's default.
+  std::string map_update;        // "METRES,DEGREES": the tracking map's update rule; empty: every scan.
 
   // Adds these flags to 'command'.
   void addTo(CLI::App& command);
@@ -38,6 +39,10 @@ struct MappingOptions {
 
 // Parses --no-return: "skip" -> -1, "free:METRES" -> METRES. Throws agm::Error otherwise.
 [[nodiscard]] double parseNoReturn(const std::string& text);
+
+// Parses --map-update: "METRES,DEGREES" (both >= 0, finite) -> the rule (angle in radians).
+// Throws agm::Error otherwise.
+[[nodiscard]] MapUpdateRule parseMapUpdate(const std::string& text);
 
 // Maps 'run' into OUT_DIR with the library's pipeline (mapping::mapToFolder: the set of files is
 // written all or nothing) and prints the summary to 'streams.out', the run's warnings to

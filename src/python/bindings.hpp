@@ -6,6 +6,7 @@
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/error.hpp"
 #include "agm/core/uniform_grid.hpp"
+#include "agm/matching/pose_tracker.hpp"
 #include "agm/sensor/beam_model.hpp"
 #include "agm/sensor/laser_scan.hpp"
 #include "agm/sensor/pose2d.hpp"
@@ -113,6 +114,9 @@ py::array_t<float, py::array::c_style | py::array::forcecast> rangesArg(const py
 // A pose (x, y, theta) from any sequence of three numbers; throws ValueError naming 'name'
 // when it is not three finite numbers.
 Pose2D poseArg(const py::object& object, const char* name);
+// A tracking map's update rule from None (every scan) or (metres, degrees), both >= 0; throws
+// ValueError naming 'map_update' otherwise.
+MapUpdateRule mapUpdateArg(const py::object& object);
 // A point (x, y); same rules.
 Eigen::Vector2d pointArg(const py::object& object, const char* name);
 // A file path from a str or an os.PathLike.

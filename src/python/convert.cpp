@@ -4,6 +4,8 @@
 
 #include "bindings.hpp"
 
+#include "agm/core/angle.hpp"
+
 #include <array>
 #include <cmath>
 #include <string>
@@ -107,6 +109,13 @@ std::array<double, Count> numbersArg(const py::object& object, const char* name,
 Pose2D poseArg(const py::object& object, const char* name) {
   const auto v = numbersArg<3>(object, name, "finite (x, y, theta)");
   return {v[0], v[1], v[2]};
+}
+
+MapUpdateRule mapUpdateArg(const py::object& object) {
+  if (object.is_none()) return MapUpdateRule();
+  const auto v = numbersArg<2>(object, "map_update", "finite (metres, degrees)");
+  if (v[0] < 0.0 || v[1] < 0.0) throw ValueError("map_update: expected (metres, degrees), both >= 0");
+  return MapUpdateRule{v[0], radians(v[1])};
 }
 
 Eigen::Vector2d pointArg(const py::object& object, const char* name) {

@@ -95,17 +95,22 @@ void bindMatching(py::module_& m) {
   bindMatchScan<UniformGrid>(m);
   py::class_<PoseTracker> tracker(m, "PoseTracker", "Positioning while mapping (agm::PoseTracker).");
   tracker.def(py::init([](double linear_window, double angular_window, double translation_penalty,
-                          double rotation_penalty, std::size_t max_points, bool refine) {
+                          double rotation_penalty, std::size_t max_points, bool refine,
+                          const py::object& map_update) {
                 return PoseTracker(matchOptions(linear_window, angular_window, translation_penalty,
-                                                rotation_penalty, max_points, refine));
+                                                rotation_penalty, max_points, refine),
+                                   mapUpdateArg(map_update));
               }),
-              py::kw_only(), AGM_MATCH_ARGS);
+              py::kw_only(), AGM_MATCH_ARGS, py::arg("map_update") = py::none(),
+              "map_update: None (every scan goes into the map tracked against) or (metres, degrees):\n"
+              "map_update_due then says which scans to insert into the map passed to track().");
   addTrack<AdaptiveGrid<9>>(tracker);
   addTrack<AdaptiveGrid<4>>(tracker);
   addTrack<UniformGrid>(tracker);
   tracker.def_property_readonly("pose", [](const PoseTracker& t) { return poseTuple(t.pose()); });
   tracker.def_property_readonly("scans", &PoseTracker::scans);
   tracker.def_property_readonly("matched", &PoseTracker::matched);
+  tracker.def_property_readonly("map_update_due", &PoseTracker::mapUpdateDue);
   tracker.def_property_readonly("last_match", [](const PoseTracker& t) { return resultDict(t.lastMatch()); });
 }
 

@@ -249,6 +249,45 @@ TEST(BuildMaps, GraphPosesAreTheLoopClosedTrackedPosesAndEveryMapIsBuiltAtThem) 
   EXPECT_EQ(produced_maps.graph->loops, held_maps.graph->loops);
 }
 
+// With a MapUpdateRule the scans are matched against a tracking map that takes only the rule's
+// scans, while the map built takes them all: the pipeline's poses and map are a plain loop's.
+TEST(BuildMaps, MatchedPosesWithAMapUpdateRuleComeFromATrackingMapOfTheRulesScans) {
+  const MappingRun run = officeRun();
+  MapRequest request;
+  request.pose = PoseSource::Matched;
+  request.tracking_map_update = MapUpdateRule{0.5, 0.5};
+  std::vector<Pose2D> handed_out;
+  const BuiltMaps maps = buildMaps(run, request, {}, [&](std::size_t, const ScanRecord&, const Pose2D& pose) {
+    handed_out.push_back(pose);
+  });
+  AdaptiveGrid<9> tracking(maps.config), tree9(maps.config), every_scan(maps.config);
+  ScanInserter<BeamModel> inserter(BeamModel(), run.insert);
+  PoseTracker tracker(MatchOptions(), request.tracking_map_update), plain;
+  std::size_t taken = 0, differ = 0;
+  ASSERT_EQ(handed_out.size(), run.records.size());
+  for (std::size_t i = 0; i < run.records.size(); ++i) {
+    const ScanRecord& record = run.records[i];
+    const Pose2D pose = tracker.track(tracking, record.scan, record.odometry_pose);
+    if (tracker.mapUpdateDue()) {
+      (void)inserter.insertScan(tracking, pose, record.scan);
+      ++taken;
+    }
+    (void)inserter.insertScan(tree9, pose, record.scan);
+    EXPECT_EQ(handed_out[i].x, pose.x) << i;
+    EXPECT_EQ(handed_out[i].y, pose.y) << i;
+    EXPECT_EQ(handed_out[i].theta, pose.theta) << i;
+    const Pose2D every = plain.track(every_scan, record.scan, record.odometry_pose);
+    (void)inserter.insertScan(every_scan, every, record.scan);
+    differ += every.x != pose.x;
+  }
+  tree9.compact();
+  EXPECT_TRUE(io::encodeMap(*maps.tree9) == io::encodeMap(tree9));
+  // The loop turns 0.13 rad a scan, so about every fourth scan is taken; and the rule matters.
+  EXPECT_GT(taken, 8u);
+  EXPECT_LT(taken, 20u);
+  EXPECT_GT(differ, 0u);
+}
+
 TEST(BuildMaps, ReferencePosesAreAlignedOnce) {
   MappingRun run = officeRun();
   run.truth_known = false;

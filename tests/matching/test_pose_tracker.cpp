@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace agm {
 namespace {
@@ -19,6 +20,34 @@ TEST(RelativePose, ComposingTheRelativePoseGivesTheTarget) {
   EXPECT_NEAR(Pose2D::normalizeAngle(back.theta - b.theta), 0.0, 1e-12);
   const Pose2D zero = relativePose(b, b);
   EXPECT_NEAR(std::hypot(zero.x, zero.y), 0.0, 1e-12);
+}
+
+// The rule's scans, by hand: 0.1 m steps with a 0.25 m threshold take every third scan (0.3 m
+// apart), then turning in place by 0.1 rad a scan with a 0.25 rad threshold does too. Without
+// a rule every scan is taken.
+TEST(PoseTracker, MapUpdateRuleTakesTheFirstScanAndThenOnePerThreshold) {
+  const test::Room room = test::officeRoom();
+  GridConfig config;
+  config.size = {12.0, 8.7};
+  config.resolution = 0.05;
+  AdaptiveGrid<9> map(config);
+  ScanInserter<BeamModel> inserter(BeamModel(), InsertOptions{8.0});
+  PoseTracker tracker(MatchOptions(), MapUpdateRule{0.25, 0.25}), every;
+  std::vector<int> taken;
+  for (int i = 0; i < 20; ++i) {
+    const Pose2D truth = i < 10 ? Pose2D{3.0 + 0.1 * i, 4.0, 0.0} : Pose2D{3.9, 4.0, 0.1 * (i - 9)};
+    const LaserScan scan = room.scan(truth, 360, 8.0);
+    const Pose2D pose = tracker.track(map, scan, truth);
+    if (tracker.mapUpdateDue()) {
+      taken.push_back(i);
+      (void)inserter.insertScan(map, pose, scan);
+    }
+    (void)every.track(map, scan, truth);
+    EXPECT_TRUE(every.mapUpdateDue()) << i;
+  }
+  // At 9 the robot is 0.9 m along, 0.3 m past scan 6; turning starts at 10 (0.1 rad from 9's
+  // heading, 0 from 9's pose, which was taken), so 12 (0.3 rad), 15, 18.
+  EXPECT_EQ(taken, (std::vector<int>{0, 3, 6, 9, 12, 15, 18}));
 }
 
 // A tour of the room with drifting odometry: mapping at the tracked poses keeps them on the

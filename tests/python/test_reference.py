@@ -148,3 +148,23 @@ def test_pose_tracker_tracks_as_in_cpp(intel_log, intel_extent, reference):
         poses.append(pose)
     np.testing.assert_array_equal(np.array(poses), cpp)
     assert tracker.scans == 60 and tracker.matched >= 50 and tracker.last_match["found"]
+
+
+def test_pose_tracker_map_update_rule(intel_log, intel_extent):
+    # Without a rule every scan is due; with one too large to reach only the first is, and the
+    # rest are matched against that one scan's map; a negative threshold is refused by name.
+    (ox, oy), (a, b) = intel_extent
+    due = {}
+    for name, rule in (("every", None), ("first", (1e6, 1e6))):
+        g = agm.AdaptiveGrid9(origin=(ox, oy), size=(a, b), resolution=0.05)
+        tracker = agm.PoseTracker(map_update=rule)
+        due[name] = []
+        for record in intel_log["records"][:20]:
+            pose = tracker.track(g, record.scan, record.odometry_pose)
+            due[name].append(tracker.map_update_due)
+            if tracker.map_update_due:
+                g.insert_scan(pose, record.scan)
+    assert due["every"] == [True] * 20
+    assert due["first"] == [True] + [False] * 19
+    with pytest.raises(ValueError, match="map_update"):
+        agm.PoseTracker(map_update=(-0.1, 5.0))

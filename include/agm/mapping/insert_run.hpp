@@ -47,14 +47,23 @@ inline constexpr PoseSource kPoseSources[] = {PoseSource::Truth, PoseSource::Odo
 template <class Map, class Model = BeamModel>
 class RunInserter {
  public:
+  // With Matched and a MapUpdateRule other than every scan, the scans are matched against a
+  // tracking map of their own (of Map's type and config) that takes only the rule's scans;
+  // 'map' still takes every scan.
   RunInserter(Map& map, const Model& model = Model(), InsertOptions insert = InsertOptions(),
-              PoseSource pose = PoseSource::Truth)
-      : map_(map), inserter_(model, insert), pose_(pose) {}
+              PoseSource pose = PoseSource::Truth, MapUpdateRule map_update = MapUpdateRule())
+      : map_(map), inserter_(model, insert), pose_(pose), tracker_(MatchOptions(), map_update) {}
 
   // Inserts 'record' and returns the pose it was inserted at.
   Pose2D insert(const ScanRecord& record) {
     const auto start = std::chrono::steady_clock::now();
     const bool matched = pose_ == PoseSource::Matched || pose_ == PoseSource::Graph;
+    if (matched && !tracker_.mapUpdateRule().everyScan()) {
+      if (!tracking_) tracking_.emplace(map_.config());
+      const Pose2D pose = tracker_.track(*tracking_, record.scan, record.odometry_pose);
+      if (tracker_.mapUpdateDue()) (void)inserter_.insertScan(*tracking_, pose, record.scan);
+      return insertTimed(record, pose, start);
+    }
     const Pose2D pose = matched                         ? tracker_.track(map_, record.scan, record.odometry_pose)
                         : pose_ == PoseSource::Odometry ? record.odometry_pose
                                                         : record.true_pose;
@@ -67,6 +76,8 @@ class RunInserter {
   }
 
   [[nodiscard]] const InsertStats& stats() const { return stats_; }
+  // The map matched against with a MapUpdateRule (null before the first scan, or without one).
+  [[nodiscard]] const Map* trackingMap() const { return tracking_ ? &*tracking_ : nullptr; }
   [[nodiscard]] double seconds() const { return seconds_; }
 
  private:
@@ -81,6 +92,7 @@ class RunInserter {
   ScanInserter<Model> inserter_;
   PoseSource pose_;
   PoseTracker tracker_;
+  std::optional<Map> tracking_;
   InsertStats stats_;
   double seconds_ = 0.0;
 };
@@ -88,8 +100,9 @@ class RunInserter {
 // Inserts every record into 'map' at the 'pose' poses; returns the statistics.
 template <class Map, class Model = BeamModel>
 InsertStats insertAll(Map& map, const std::vector<ScanRecord>& records, const Model& model = Model(),
-                      InsertOptions insert = InsertOptions(), PoseSource pose = PoseSource::Truth) {
-  RunInserter<Map, Model> inserter(map, model, insert, pose);
+                      InsertOptions insert = InsertOptions(), PoseSource pose = PoseSource::Truth,
+                      MapUpdateRule map_update = MapUpdateRule()) {
+  RunInserter<Map, Model> inserter(map, model, insert, pose, map_update);
   for (const ScanRecord& record : records) (void)inserter.insert(record);
   return inserter.stats();
 }

@@ -2,6 +2,13 @@
 // Positioning while mapping: each scan's pose is predicted from the previous one by the
 // odometry increment, then matched against the map built so far (scan_matcher.hpp). The
 // caller inserts the scan at the returned pose, so the map and the poses grow together.
+//
+// Which scans go into the map matched against is a choice (MapUpdateRule). Every scan is the
+// default. Hector SLAM instead updates the map it matches against only once the robot has moved
+// or turned far enough, and on 360-degree simulated scans that drifts far less: a scan inserted
+// at a slightly wrong pose moves the walls the next scan is matched to, so fewer insertions
+// mean fewer such steps (worlds/maze.yaml with the paper's Q: 0.32 m RMS with every scan,
+// 0.07 m with 0.4 m / 10 degrees). On the MIT CSAIL log it does not help (README.md).
 
 #include "agm/matching/scan_matcher.hpp"
 #include "agm/sensor/laser_scan.hpp"
@@ -12,9 +19,20 @@
 
 namespace agm {
 
+// When the map the tracker matches against takes a scan: every scan (both thresholds 0), or the
+// first and then each one whose pose is at least 'distance' metres or 'angle' radians from the
+// pose of the last one taken.
+struct MapUpdateRule {
+  double distance = 0.0;
+  double angle = 0.0;
+
+  [[nodiscard]] bool everyScan() const { return !(distance > 0.0) && !(angle > 0.0); }
+};
+
 class PoseTracker {
  public:
-  explicit PoseTracker(MatchOptions options = MatchOptions()) : options_(options) {}
+  explicit PoseTracker(MatchOptions options = MatchOptions(), MapUpdateRule map_update = MapUpdateRule())
+      : options_(options), map_update_(map_update) {}
 
   // The pose to insert 'scan' at, given the robot's odometry pose when it was taken. The first
   // scan is placed at its odometry pose (the map frame is the odometry's); each later one at
@@ -49,8 +67,19 @@ class PoseTracker {
     previous_odometry_ = odometry;
     ++scans_;
     matched_ += last_.found;
+    const Pose2D moved = relativePose(last_update_, pose_);
+    map_update_due_ = scans_ == 1 || map_update_.everyScan() ||
+                      (map_update_.distance > 0.0 && std::hypot(moved.x, moved.y) >= map_update_.distance) ||
+                      (map_update_.angle > 0.0 && std::abs(moved.theta) >= map_update_.angle);
+    if (map_update_due_) last_update_ = pose_;
     return pose_;
   }
+
+  // Whether the scan just tracked should go into the map 'track' matches against (by the
+  // MapUpdateRule; the tracker counts it as inserted). A map of every scan at the tracked poses
+  // can be kept beside it.
+  [[nodiscard]] bool mapUpdateDue() const { return map_update_due_; }
+  [[nodiscard]] const MapUpdateRule& mapUpdateRule() const { return map_update_; }
 
   [[nodiscard]] const MatchResult& lastMatch() const { return last_; }
   [[nodiscard]] const Pose2D& pose() const { return pose_; }
@@ -59,10 +88,13 @@ class PoseTracker {
 
  private:
   MatchOptions options_;
+  MapUpdateRule map_update_;
   std::optional<Pose2D> previous_odometry_;
   Pose2D pose_;
   Pose2D increment_;  // The last tracked motion, for the constant-velocity prediction.
   MatchResult last_;
+  Pose2D last_update_;  // The pose of the last scan the matched-against map took.
+  bool map_update_due_ = false;
   std::size_t scans_ = 0;
   std::size_t matched_ = 0;
 };
