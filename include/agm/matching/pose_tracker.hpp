@@ -8,7 +8,9 @@
 // or turned far enough, and on 360-degree simulated scans that drifts far less: a scan inserted
 // at a slightly wrong pose moves the walls the next scan is matched to, so fewer insertions
 // mean fewer such steps (worlds/maze.yaml with the paper's Q: 0.32 m RMS with every scan,
-// 0.07 m with 0.4 m / 10 degrees). On the MIT CSAIL log it does not help (README.md).
+// 0.07 m with 0.4 m / 15 degrees). It is not the default because it does not always help: on
+// the MIT CSAIL log it scores worse, and office50's start, where the lidar sees only a hall's
+// pillars, is lost while the map holds one scan (README.md has the table).
 
 #include "agm/matching/scan_matcher.hpp"
 #include "agm/sensor/laser_scan.hpp"
