@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <memory>
 #include <ostream>
+#include <tuple>
+#include <utility>
 
 namespace agm::cli {
 namespace {
@@ -123,6 +125,12 @@ void MappingOptions::addTo(CLI::App& command) {
                      "With --pose matched|graph: match against a tracking map that takes a scan only after "
                      "METRES or DEGREES of motion since the last one it took (default: every scan)")
       ->check(parsedBy(parseMapUpdate, "--map-update: ", "METRES,DEGREES"));
+  command.add_option("--match-prior", match_prior,
+                     "With --pose matched|graph: the tracker's prior on its prediction, score lost per m^2 of "
+                     "offset and per rad^2 of turn (default " +
+                         shortestNumber(MatchOptions().translation_penalty) + "," +
+                         shortestNumber(MatchOptions().rotation_penalty) + ")")
+      ->check(parsedBy(parseMatchPrior, "--match-prior: ", "PER_M2,PER_RAD2"));
 }
 
 double parseNoReturn(const std::string& text) {
@@ -138,24 +146,38 @@ double parseNoReturn(const std::string& text) {
   throw Error("--no-return: expected 'skip' or 'free:METRES' (METRES >= 0), got '" + text + "'");
 }
 
-MapUpdateRule parseMapUpdate(const std::string& text) {
+namespace {
+
+// "A,B" with both finite and >= 0; throws agm::Error naming 'flag' and 'form' otherwise.
+std::pair<double, double> parseNumberPair(const std::string& text, const std::string& flag, const std::string& form) {
   const std::size_t comma = text.find(',');
   const auto number = [](const std::string& part, double& value) {
     char* end = nullptr;
     value = std::strtod(part.c_str(), &end);
     return !part.empty() && end == part.c_str() + part.size() && value >= 0.0 && std::isfinite(value);
   };
-  double metres = 0.0, degrees = 0.0;
-  if (comma == std::string::npos || !number(text.substr(0, comma), metres) ||
-      !number(text.substr(comma + 1), degrees)) {
-    throw Error("--map-update: expected 'METRES,DEGREES' (both >= 0), got '" + text + "'");
+  double a = 0.0, b = 0.0;
+  if (comma == std::string::npos || !number(text.substr(0, comma), a) || !number(text.substr(comma + 1), b)) {
+    throw Error(flag + ": expected '" + form + "' (both >= 0), got '" + text + "'");
   }
+  return {a, b};
+}
+
+}  // namespace
+
+MapUpdateRule parseMapUpdate(const std::string& text) {
+  const auto [metres, degrees] = parseNumberPair(text, "--map-update", "METRES,DEGREES");
   return MapUpdateRule{metres, radians(degrees)};
+}
+
+std::pair<double, double> parseMatchPrior(const std::string& text) {
+  return parseNumberPair(text, "--match-prior", "PER_M2,PER_RAD2");
 }
 
 void MappingOptions::validate() const {
   if (!no_return.empty()) (void)parseNoReturn(no_return);
   if (!map_update.empty()) (void)parseMapUpdate(map_update);
+  if (!match_prior.empty()) (void)parseMatchPrior(match_prior);
   std::error_code error;
   if (fs::exists(out_dir, error) && !fs::is_directory(out_dir, error)) {
     throw Error("output folder '" + out_dir + "' is a file, expected a folder");
@@ -172,6 +194,10 @@ mapping::MapRequest MappingOptions::request() const {
   request.pose = mapping::parsePoseSource(pose).value_or(mapping::PoseSource::Truth);
   if (!no_return.empty()) request.no_return_free_length = parseNoReturn(no_return);
   if (!map_update.empty()) request.tracking_map_update = parseMapUpdate(map_update);
+  if (!match_prior.empty()) {
+    std::tie(request.tracking_match.translation_penalty, request.tracking_match.rotation_penalty) =
+        parseMatchPrior(match_prior);
+  }
   return request;
 }
 

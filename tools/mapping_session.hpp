@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <utility>
 
 namespace agm::cli {
 
@@ -25,6 +26,7 @@ struct MappingOptions {
   bool max_likelihood = false;   // Save map.agm without log-odds.
   std::string no_return;         // "skip" or "free:METRES"; empty: the command's default.
   std::string map_update;        // "METRES,DEGREES": the tracking map's update rule; empty: every scan.
+  std::string match_prior;       // "PER_M2,PER_RAD2": the tracker's prior; empty: MatchOptions' default.
 
   // Adds these flags to 'command'.
   void addTo(CLI::App& command);
@@ -43,6 +45,9 @@ struct MappingOptions {
 // Parses --map-update: "METRES,DEGREES" (both >= 0, finite) -> the rule (angle in radians).
 // Throws agm::Error otherwise.
 [[nodiscard]] MapUpdateRule parseMapUpdate(const std::string& text);
+// Parses --match-prior: "PER_M2,PER_RAD2" (both >= 0, finite) -> MatchOptions'
+// (translation_penalty, rotation_penalty). Throws agm::Error otherwise.
+[[nodiscard]] std::pair<double, double> parseMatchPrior(const std::string& text);
 
 // Maps 'run' into OUT_DIR with the library's pipeline (mapping::mapToFolder: the set of files is
 // written all or nothing) and prints the summary to 'streams.out', the run's warnings to

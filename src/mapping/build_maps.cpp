@@ -159,9 +159,9 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   std::optional<RunInserter<UniformGrid, Model>> uniform, truth;
   std::optional<RunInserter<AdaptiveGrid<9>, Model>> tree9;
   std::optional<RunInserter<AdaptiveGrid<4>, Model>> tree4;
-  if (maps.uniform) uniform.emplace(*maps.uniform, model, maps.insert, request.pose, request.tracking_map_update);
-  if (maps.tree9) tree9.emplace(*maps.tree9, model, maps.insert, request.pose, request.tracking_map_update);
-  if (maps.tree4) tree4.emplace(*maps.tree4, model, maps.insert, request.pose, request.tracking_map_update);
+  if (maps.uniform) uniform.emplace(*maps.uniform, model, maps.insert, request.pose, request.tracking_map_update, request.tracking_match);
+  if (maps.tree9) tree9.emplace(*maps.tree9, model, maps.insert, request.pose, request.tracking_map_update, request.tracking_match);
+  if (maps.tree4) tree4.emplace(*maps.tree4, model, maps.insert, request.pose, request.tracking_map_update, request.tracking_match);
   if (truth_map) truth.emplace(*truth_map, model, maps.insert, PoseSource::Truth);
   const bool graph = request.pose == PoseSource::Graph;
   const std::size_t passes = std::size_t{uniform.has_value()} + std::size_t{tree9.has_value()} +
@@ -194,7 +194,7 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   if (graph) {
     AdaptiveGrid<9> scratch(maps.config);
     RunInserter<AdaptiveGrid<9>, Model> tracker(scratch, model, maps.insert, PoseSource::Matched,
-                                                request.tracking_map_update);
+                                                request.tracking_map_update, request.tracking_match);
     LoopClosingTrajectory trajectory(request.loop_closure);
     double seconds = 0.0;  // Of matching and loop closure, not of producing the scans.
     (void)scans.forEachRecord([&](const ScanRecord& record) {

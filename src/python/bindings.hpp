@@ -17,6 +17,8 @@
 
 #include <Eigen/Core>
 
+#include <array>
+
 #include <cstddef>
 #include <limits>
 #include <mutex>
@@ -117,6 +119,9 @@ Pose2D poseArg(const py::object& object, const char* name);
 // A tracking map's update rule from None (every scan) or (metres, degrees), both >= 0; throws
 // ValueError naming 'map_update' otherwise.
 MapUpdateRule mapUpdateArg(const py::object& object);
+// Two numbers, both finite and >= 0 ('form' names them, e.g. "(metres, degrees)"); throws
+// ValueError naming 'name' otherwise.
+std::array<double, 2> nonNegativePairArg(const py::object& object, const char* name, const char* form);
 // A point (x, y); same rules.
 Eigen::Vector2d pointArg(const py::object& object, const char* name);
 // A file path from a str or an os.PathLike.

@@ -111,10 +111,15 @@ Pose2D poseArg(const py::object& object, const char* name) {
   return {v[0], v[1], v[2]};
 }
 
+std::array<double, 2> nonNegativePairArg(const py::object& object, const char* name, const char* form) {
+  const auto v = numbersArg<2>(object, name, (std::string("finite ") + form).c_str());
+  if (v[0] < 0.0 || v[1] < 0.0) throw ValueError(std::string(name) + ": expected " + form + ", both >= 0");
+  return v;
+}
+
 MapUpdateRule mapUpdateArg(const py::object& object) {
   if (object.is_none()) return MapUpdateRule();
-  const auto v = numbersArg<2>(object, "map_update", "finite (metres, degrees)");
-  if (v[0] < 0.0 || v[1] < 0.0) throw ValueError("map_update: expected (metres, degrees), both >= 0");
+  const auto v = nonNegativePairArg(object, "map_update", "(metres, degrees)");
   return MapUpdateRule{v[0], radians(v[1])};
 }
 

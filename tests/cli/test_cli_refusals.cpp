@@ -33,6 +33,8 @@ std::vector<BadCase> badCases() {
        "--map-update: expected 'METRES,DEGREES' (both >= 0), got '0.4'"},
       {"map_map_update_negative", {"map", "{world}", "-o", "{out}/run", "--map-update", "0.4,-1"}, 2,
        "got '0.4,-1'"},
+      {"map_match_prior_not_numbers", {"map", "{world}", "-o", "{out}/run", "--match-prior", "strong"}, 2,
+       "--match-prior: expected 'PER_M2,PER_RAD2' (both >= 0), got 'strong'"},
       {"map_negative_resolution", {"map", "{world}", "-o", "{out}/run", "--resolution", "-1"}, 2, "--resolution"},
       {"map_robot_size_and_resolution",
        {"map", "{world}", "-o", "{out}/run", "--robot-size", "--resolution", "0.1"}, 2, "--robot-size"},

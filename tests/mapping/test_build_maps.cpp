@@ -250,19 +250,21 @@ TEST(BuildMaps, GraphPosesAreTheLoopClosedTrackedPosesAndEveryMapIsBuiltAtThem) 
 }
 
 // With a MapUpdateRule the scans are matched against a tracking map that takes only the rule's
-// scans, while the map built takes them all: the pipeline's poses and map are a plain loop's.
+// scans, while the map built takes them all: the pipeline's poses and map are a plain loop's
+// (with the request's MatchOptions).
 TEST(BuildMaps, MatchedPosesWithAMapUpdateRuleComeFromATrackingMapOfTheRulesScans) {
   const MappingRun run = officeRun();
   MapRequest request;
   request.pose = PoseSource::Matched;
   request.tracking_map_update = MapUpdateRule{0.5, 0.5};
+  request.tracking_match.translation_penalty = 5.0;  // The tracker's options reach it too.
   std::vector<Pose2D> handed_out;
   const BuiltMaps maps = buildMaps(run, request, {}, [&](std::size_t, const ScanRecord&, const Pose2D& pose) {
     handed_out.push_back(pose);
   });
   AdaptiveGrid<9> tracking(maps.config), tree9(maps.config), every_scan(maps.config);
   ScanInserter<BeamModel> inserter(BeamModel(), run.insert);
-  PoseTracker tracker(MatchOptions(), request.tracking_map_update), plain;
+  PoseTracker tracker(request.tracking_match, request.tracking_map_update), plain(request.tracking_match);
   std::size_t taken = 0, differ = 0;
   ASSERT_EQ(handed_out.size(), run.records.size());
   for (std::size_t i = 0; i < run.records.size(); ++i) {

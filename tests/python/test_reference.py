@@ -168,3 +168,11 @@ def test_pose_tracker_map_update_rule(intel_log, intel_extent):
     assert due["first"] == [True] + [False] * 19
     with pytest.raises(ValueError, match="map_update"):
         agm.PoseTracker(map_update=(-0.1, 5.0))
+
+
+def test_map_world_refuses_a_bad_tracking_option_by_name():
+    # Checked before the world is read, so the path need not exist.
+    with pytest.raises(ValueError, match="map_update: expected"):
+        agm.map_world("no_such_world.yaml", pose="matched", map_update=(0.4,))
+    with pytest.raises(ValueError, match=r"match_prior: expected \(per m\^2, per rad\^2\), both >= 0"):
+        agm.map_world("no_such_world.yaml", pose="matched", match_prior=(-1.0, 2.0))

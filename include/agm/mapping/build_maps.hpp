@@ -47,6 +47,7 @@ struct MapRequest {
   // With Matched or Graph: which scans the map matched against takes (pose_tracker.hpp). Every
   // scan by default; otherwise a tracking map of its own is kept beside each map.
   MapUpdateRule tracking_map_update;
+  MatchOptions tracking_match;  // With Matched or Graph: the tracker's matching options.
   // How many bytes of a produced, not replayable run's scans (a simulation's) may be held for
   // several passes (the records and their vector's capacity); a longer run is produced again
   // for each pass instead. 0: never held.

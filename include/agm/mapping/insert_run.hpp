@@ -51,8 +51,9 @@ class RunInserter {
   // tracking map of their own (of Map's type and config) that takes only the rule's scans;
   // 'map' still takes every scan.
   RunInserter(Map& map, const Model& model = Model(), InsertOptions insert = InsertOptions(),
-              PoseSource pose = PoseSource::Truth, MapUpdateRule map_update = MapUpdateRule())
-      : map_(map), inserter_(model, insert), pose_(pose), tracker_(MatchOptions(), map_update) {}
+              PoseSource pose = PoseSource::Truth, MapUpdateRule map_update = MapUpdateRule(),
+              MatchOptions match = MatchOptions())
+      : map_(map), inserter_(model, insert), pose_(pose), tracker_(match, map_update) {}
 
   // Inserts 'record' and returns the pose it was inserted at.
   Pose2D insert(const ScanRecord& record) {
