@@ -22,15 +22,20 @@ TEST(RelativePose, ComposingTheRelativePoseGivesTheTarget) {
   EXPECT_NEAR(std::hypot(zero.x, zero.y), 0.0, 1e-12);
 }
 
+// The test office's extent at 5 cm cells.
+GridConfig officeGrid() {
+  GridConfig config;
+  config.size = {12.0, 8.7};
+  config.resolution = 0.05;
+  return config;
+}
+
 // The rule's scans, by hand: 0.1 m steps with a 0.25 m threshold take every third scan (0.3 m
 // apart), then turning in place by 0.1 rad a scan with a 0.25 rad threshold does too. Without
 // a rule every scan is taken.
 TEST(PoseTracker, MapUpdateRuleTakesTheFirstScanAndThenOnePerThreshold) {
   const test::Room room = test::officeRoom();
-  GridConfig config;
-  config.size = {12.0, 8.7};
-  config.resolution = 0.05;
-  AdaptiveGrid<9> map(config);
+  AdaptiveGrid<9> map(officeGrid());
   ScanInserter<BeamModel> inserter(BeamModel(), InsertOptions{8.0});
   PoseTracker tracker(MatchOptions(), MapUpdateRule{0.25, 0.25}), every;
   std::vector<int> taken;
@@ -96,10 +101,7 @@ TEST(PoseTracker, TrackedPosesStayOnTheTruthWhileOdometryDrifts) {
 // by about a degree).
 TEST(PoseTracker, SurvivesOdometryThatStallsAndThenJumps) {
   const test::Room room = test::officeRoom();
-  GridConfig config;
-  config.size = {12.0, 8.7};
-  config.resolution = 0.05;
-  AdaptiveGrid<9> map(config);
+  AdaptiveGrid<9> map(officeGrid());
   ScanInserter<BeamModel> inserter(BeamModel(), InsertOptions{8.0});
   PoseTracker tracker;
   const double turn = 0.12;  // Radians a scan, about 7 degrees.
