@@ -72,6 +72,24 @@ std::vector<std::string> poseNames() {
   return names;
 }
 
+// Whether all of 'text' is one finite number >= 0, put in 'value'.
+bool nonNegativeNumber(const std::string& text, double& value) {
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size() && value >= 0.0 && std::isfinite(value);
+}
+
+// "A,B" with both finite and >= 0; throws agm::Error naming 'flag' and 'form' otherwise.
+std::pair<double, double> parseNumberPair(const std::string& text, const std::string& flag, const std::string& form) {
+  const std::size_t comma = text.find(',');
+  double a = 0.0, b = 0.0;
+  if (comma == std::string::npos || !nonNegativeNumber(text.substr(0, comma), a) ||
+      !nonNegativeNumber(text.substr(comma + 1), b)) {
+    throw Error(flag + ": expected '" + form + "' (both >= 0), got '" + text + "'");
+  }
+  return {a, b};
+}
+
 // A CLI11 check that 'parse' accepts the text; its agm::Error's message, less 'prefix', if not.
 template <class Parse>
 CLI::Validator parsedBy(Parse parse, std::string prefix, const std::string& form) {
@@ -135,35 +153,10 @@ void MappingOptions::addTo(CLI::App& command) {
 
 double parseNoReturn(const std::string& text) {
   if (text == "skip") return -1.0;
-  if (text.rfind("free:", 0) == 0) {
-    const std::string number = text.substr(5);
-    char* end = nullptr;
-    const double metres = std::strtod(number.c_str(), &end);
-    if (!number.empty() && end == number.c_str() + number.size() && metres >= 0.0 && std::isfinite(metres)) {
-      return metres;
-    }
-  }
+  double metres = 0.0;
+  if (text.rfind("free:", 0) == 0 && nonNegativeNumber(text.substr(5), metres)) return metres;
   throw Error("--no-return: expected 'skip' or 'free:METRES' (METRES >= 0), got '" + text + "'");
 }
-
-namespace {
-
-// "A,B" with both finite and >= 0; throws agm::Error naming 'flag' and 'form' otherwise.
-std::pair<double, double> parseNumberPair(const std::string& text, const std::string& flag, const std::string& form) {
-  const std::size_t comma = text.find(',');
-  const auto number = [](const std::string& part, double& value) {
-    char* end = nullptr;
-    value = std::strtod(part.c_str(), &end);
-    return !part.empty() && end == part.c_str() + part.size() && value >= 0.0 && std::isfinite(value);
-  };
-  double a = 0.0, b = 0.0;
-  if (comma == std::string::npos || !number(text.substr(0, comma), a) || !number(text.substr(comma + 1), b)) {
-    throw Error(flag + ": expected '" + form + "' (both >= 0), got '" + text + "'");
-  }
-  return {a, b};
-}
-
-}  // namespace
 
 MapUpdateRule parseMapUpdate(const std::string& text) {
   const auto [metres, degrees] = parseNumberPair(text, "--map-update", "METRES,DEGREES");

@@ -4,8 +4,10 @@
 #include "agm/core/error.hpp"
 #include "agm/core/map_agreement.hpp"
 #include "agm/io/agm_file.hpp"
+#include "agm/matching/pose_tracker.hpp"
 #include "agm/sensor/beam_model.hpp"
 #include "agm/sensor/paper_model.hpp"
+#include "agm/sensor/scan_inserter.hpp"
 #include "fingerprint.hpp"
 
 #include <chrono>
@@ -189,17 +191,20 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   double position_sq = 0.0, heading_sq = 0.0;
 
   // Graph poses first, in a pass of their own: each scan matched against a scratch 9-ary tree
-  // built from the matched poses, loops closed over keyframes; every map then inserts at them.
+  // of the matched poses (the scans the tracker's rule says; every one by default), loops
+  // closed over keyframes; every map then inserts at them.
   std::vector<Pose2D> graph_poses;
   if (graph) {
     AdaptiveGrid<9> scratch(maps.config);
-    RunInserter<AdaptiveGrid<9>, Model> tracker(scratch, model, maps.insert, PoseSource::Matched,
-                                                request.tracking_map_update, request.tracking_match);
+    ScanInserter<Model> inserter(model, maps.insert);
+    PoseTracker tracker(request.tracking_match, request.tracking_map_update);
     LoopClosingTrajectory trajectory(request.loop_closure);
     double seconds = 0.0;  // Of matching and loop closure, not of producing the scans.
     (void)scans.forEachRecord([&](const ScanRecord& record) {
       const auto start = std::chrono::steady_clock::now();
-      trajectory.add(record.scan, tracker.insert(record));
+      const Pose2D pose = tracker.track(scratch, record.scan, record.odometry_pose);
+      if (tracker.mapUpdateDue()) (void)inserter.insertScan(scratch, pose, record.scan);
+      trajectory.add(record.scan, pose);
       seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (progress) progress(++done, total);
     });

@@ -18,7 +18,6 @@
 #include <Eigen/Core>
 
 #include <array>
-
 #include <cstddef>
 #include <limits>
 #include <mutex>

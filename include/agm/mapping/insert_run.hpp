@@ -58,16 +58,14 @@ class RunInserter {
   // Inserts 'record' and returns the pose it was inserted at.
   Pose2D insert(const ScanRecord& record) {
     const auto start = std::chrono::steady_clock::now();
-    const bool matched = pose_ == PoseSource::Matched || pose_ == PoseSource::Graph;
-    if (matched && !tracker_.mapUpdateRule().everyScan()) {
-      if (!tracking_) tracking_.emplace(map_.config());
-      const Pose2D pose = tracker_.track(*tracking_, record.scan, record.odometry_pose);
-      if (tracker_.mapUpdateDue()) (void)inserter_.insertScan(*tracking_, pose, record.scan);
-      return insertTimed(record, pose, start);
+    if (pose_ != PoseSource::Matched && pose_ != PoseSource::Graph) {
+      return insertTimed(record, pose_ == PoseSource::Odometry ? record.odometry_pose : record.true_pose, start);
     }
-    const Pose2D pose = matched                         ? tracker_.track(map_, record.scan, record.odometry_pose)
-                        : pose_ == PoseSource::Odometry ? record.odometry_pose
-                                                        : record.true_pose;
+    // Matched against 'map' itself (every scan goes into it anyway), or against the tracking map.
+    if (!tracker_.mapUpdateRule().everyScan() && !tracking_) tracking_.emplace(map_.config());
+    Map& against = tracking_ ? *tracking_ : map_;
+    const Pose2D pose = tracker_.track(against, record.scan, record.odometry_pose);
+    if (tracking_ && tracker_.mapUpdateDue()) (void)inserter_.insertScan(*tracking_, pose, record.scan);
     return insertTimed(record, pose, start);
   }
 
@@ -77,8 +75,6 @@ class RunInserter {
   }
 
   [[nodiscard]] const InsertStats& stats() const { return stats_; }
-  // The map matched against with a MapUpdateRule (null before the first scan, or without one).
-  [[nodiscard]] const Map* trackingMap() const { return tracking_ ? &*tracking_ : nullptr; }
   [[nodiscard]] double seconds() const { return seconds_; }
 
  private:
@@ -101,9 +97,8 @@ class RunInserter {
 // Inserts every record into 'map' at the 'pose' poses; returns the statistics.
 template <class Map, class Model = BeamModel>
 InsertStats insertAll(Map& map, const std::vector<ScanRecord>& records, const Model& model = Model(),
-                      InsertOptions insert = InsertOptions(), PoseSource pose = PoseSource::Truth,
-                      MapUpdateRule map_update = MapUpdateRule()) {
-  RunInserter<Map, Model> inserter(map, model, insert, pose, map_update);
+                      InsertOptions insert = InsertOptions(), PoseSource pose = PoseSource::Truth) {
+  RunInserter<Map, Model> inserter(map, model, insert, pose);
   for (const ScanRecord& record : records) (void)inserter.insert(record);
   return inserter.stats();
 }

@@ -176,9 +176,9 @@ class PoseGraph {
     return norm <= edge.huber ? 1.0 : edge.huber / norm;
   }
   static double robustCost(const Edge& edge, const Eigen::Vector3d& e) {
-    const double squared = e.dot(edge.information * e);
-    if (edge.huber <= 0.0 || squared <= edge.huber * edge.huber) return squared;
-    return 2.0 * edge.huber * std::sqrt(squared) - edge.huber * edge.huber;
+    const double norm = whitened(edge, e);
+    if (edge.huber <= 0.0 || norm <= edge.huber) return norm * norm;
+    return 2.0 * edge.huber * norm - edge.huber * edge.huber;
   }
 
   std::vector<Pose2D> nodes_;
