@@ -67,9 +67,11 @@ if(AGM_BUILD_UNIT_TESTS)
     add_subdirectory(io)
   endif()
   add_subdirectory(bad_inputs)
-  if(AGM_BUILD_TOOLS)
-    add_subdirectory(cli)
-  endif()
+endif()
+# cli holds unit tests (refusals, files, the bad-input corpus) and whole maps (system); its
+# CMakeLists chooses.
+if(AGM_BUILD_TOOLS)
+  add_subdirectory(cli)
 endif()
 # sim and explore hold unit tests and slow ones; their CMakeLists choose.
 if(AGM_BUILD_SIM)
