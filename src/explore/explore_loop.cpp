@@ -5,8 +5,17 @@
 
 namespace agm::explore {
 
+namespace {
+
+sim::World withLookahead(sim::World world, double lookahead) {
+  world.trajectory.lookahead = lookahead;
+  return world;
+}
+
+}  // namespace
+
 ExploreLoop::ExploreLoop(const sim::World& world, const ExploreOptions& options)
-    : world_(world), options_(options), simulator_(world) {
+    : world_(world), options_(options), simulator_(withLookahead(world, options.follow_lookahead)) {
   simulator_.keepRunning(true);
   simulator_.setWaypoints({});
 }

@@ -76,6 +76,9 @@ void checkLimits(const World& world) {
     fail("trajectory.blocked_timeout", world.trajectory.blocked_timeout,
          range(0, limits::kMaxBlockedTimeout, "s"));
   }
+  if (!(world.trajectory.lookahead >= 0.0 && world.trajectory.lookahead <= limits::kMaxLookahead)) {
+    fail("trajectory.lookahead", world.trajectory.lookahead, range(0, limits::kMaxLookahead, "m"));
+  }
 }
 
 const World& checked(const World& world) {

@@ -20,6 +20,19 @@ void WaypointFollower::advance(WaypointEvent::Kind kind, const Pose2D& pose, dou
   best_time_ = time;
 }
 
+Eigen::Vector2d WaypointFollower::steeringTarget(const Eigen::Vector2d& position) {
+  const Eigen::Vector2d& end = trajectory_.waypoints[current_];
+  if (trajectory_.lookahead <= 0.0) return end;
+  if (!segment_start_) segment_start_ = position;
+  const Eigen::Vector2d start = current_ == 0 ? *segment_start_ : trajectory_.waypoints[current_ - 1];
+  const Eigen::Vector2d along = end - start;
+  const double length = along.norm();
+  if (length < 1e-9) return end;
+  const Eigen::Vector2d unit = along / length;
+  const double at = std::clamp((position - start).dot(unit), 0.0, length);
+  return start + std::min(at + trajectory_.lookahead, length) * unit;
+}
+
 VelocityCommand WaypointFollower::update(const Pose2D& pose, double time) {
   while (!finished()) {
     const Eigen::Vector2d to_goal = trajectory_.waypoints[current_] - pose.position();
@@ -35,7 +48,8 @@ VelocityCommand WaypointFollower::update(const Pose2D& pose, double time) {
       advance(WaypointEvent::Kind::Blocked, pose, time);
       continue;
     }
-    const double error = Pose2D::normalizeAngle(std::atan2(to_goal.y(), to_goal.x()) - pose.theta);
+    const Eigen::Vector2d to_target = steeringTarget(pose.position()) - pose.position();
+    const double error = Pose2D::normalizeAngle(std::atan2(to_target.y(), to_target.x()) - pose.theta);
     VelocityCommand command;
     command.angular = std::clamp(kTurnGain * error, -max_turn_rate_, max_turn_rate_);
     if (std::abs(error) < kTurnOnSpot) {

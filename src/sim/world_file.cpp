@@ -255,6 +255,9 @@ Trajectory parseTrajectory(const YamlValue& value, std::vector<YamlValue>& waypo
     trajectory.blocked_timeout = within(*v, v->positive(), 0.0, limits::kMaxBlockedTimeout,
                                         "a time", "s", /*open_low=*/true);
   }
+  if (auto v = fields.optional("lookahead")) {
+    trajectory.lookahead = within(*v, v->nonNegative(), 0.0, limits::kMaxLookahead, "a distance", "m");
+  }
   if (auto v = fields.optional("on_blocked")) {
     const std::string mode = v->isScalar() ? v->string() : std::string();
     if (mode == "skip") {

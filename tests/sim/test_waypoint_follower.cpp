@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace agm::sim {
@@ -53,6 +54,40 @@ TEST(WaypointFollower, DrivesStraightAtAWaypointAhead) {
   const VelocityCommand behind = follower.update({0, 0, kPi / 2 + 0.2}, 0.1);
   EXPECT_EQ(behind.linear, 0.0);
   EXPECT_LT(behind.angular, 0.0);
+}
+
+// The largest distance from the line x = 2 while y is past 1 m on the second leg of an L
+// (0,0) -> (2,0) -> (2,3), driven with 'lookahead'.
+double offsetOnSecondLeg(double lookahead) {
+  Trajectory trajectory;
+  trajectory.waypoints = {{2, 0}, {2, 3}};
+  trajectory.lookahead = lookahead;
+  RobotConfig robot;
+  WaypointFollower follower(trajectory, robot);
+  Pose2D pose{0, 0, 0};
+  double worst = 0.0;
+  for (double t = 0.0; t < 60.0 && !follower.finished(); t += 0.01) {
+    const VelocityCommand c = follower.update(pose, t);
+    EXPECT_LE(std::abs(c.linear), robot.max_speed + 1e-12);
+    EXPECT_LE(std::abs(c.angular), robot.max_turn_rate + 1e-12);
+    pose = integrate(pose, c, 0.01);
+    if (follower.current() == 1 && pose.y > 1.0) worst = std::max(worst, std::abs(pose.x - 2.0));
+  }
+  EXPECT_TRUE(follower.finished());
+  EXPECT_EQ(follower.events().size(), 2u);
+  for (const WaypointEvent& e : follower.events()) EXPECT_EQ(e.kind, WaypointEvent::Kind::Reached);
+  return worst;
+}
+
+TEST(WaypointFollower, ALookaheadHoldsTheLineAfterATurn) {
+  // The corner is reached 5 cm short of (2, 0) (the tolerance), 5 cm off the new leg's line.
+  // Heading straight for (2, 3), the robot sets off while still turning, swings across x = 2
+  // and closes on it only as it arrives: over 1 cm off past y = 1 (1.2 cm). Steering for a
+  // point 0.25 m ahead on the line from (2, 0) brings it within 5 mm in the first metre (4 mm).
+  const double heading_for_the_waypoint = offsetOnSecondLeg(0.0);
+  const double on_the_line = offsetOnSecondLeg(0.25);
+  EXPECT_GT(heading_for_the_waypoint, 0.01) << heading_for_the_waypoint;
+  EXPECT_LT(on_the_line, 0.005) << on_the_line;
 }
 
 TEST(WaypointFollower, BlockedWaypointIsReportedAndSkipped) {

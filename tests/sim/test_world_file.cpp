@@ -297,6 +297,18 @@ TEST(WorldFile, OnBlockedModes) {
                                 ": field 'trajectory.on_blocked': expected skip or stop, got 'retry'");
 }
 
+TEST(WorldFile, LookaheadIsADistance) {
+  std::vector<std::string> lines = baseLines();
+  EXPECT_EQ(parseWorld(join(lines), "t.yaml").trajectory.lookahead, 0.0);
+  lines.push_back("  lookahead: 0.3");
+  EXPECT_EQ(parseWorld(join(lines), "t.yaml").trajectory.lookahead, 0.3);
+  lines.back() = "  lookahead: -0.1";
+  EXPECT_CONTAINS(errorOf(lines), ": field 'trajectory.lookahead': expected ");
+  lines.back() = "  lookahead: 1e30";
+  EXPECT_EQ(errorOf(lines), at(lines, 10, "1e30") +
+                                ": field 'trajectory.lookahead': expected a distance in [0, 10000] m, got '1e30'");
+}
+
 TEST(WorldFile, MissingWorldFileIsNamed) {
   try {
     (void)loadWorld("no/such/world.yaml");

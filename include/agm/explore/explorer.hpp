@@ -37,6 +37,10 @@ struct ExploreOptions {
   double dwell = 1.0;  // Seconds the robot stands and scans at each goal it reaches.
   std::size_t max_replans = 8;  // Replans on the way to one goal before it is given up.
   int retries = 2;  // Times the goals given up are tried again before the run stops.
+  // The follower's sim::Trajectory::lookahead on the planned paths (metres; 0 heads straight
+  // for each waypoint, as the world files' tours do): it keeps the robot on the planned line,
+  // which holds the planner's clearance through doorways.
+  double follow_lookahead = 0.25;
 };
 
 struct ExploreProgress {

@@ -38,6 +38,7 @@ inline constexpr double kMaxPhysicsRate = 10000.0;  // Hz.
 inline constexpr double kMaxStepTranslation = 2.0;  // b2_maxTranslation, metres a step.
 inline constexpr double kMaxStepRotation = 1.5707963267948966;  // b2_maxRotation, rad a step.
 inline constexpr double kMaxBlockedTimeout = 3600.0;           // Seconds.
+inline constexpr double kMaxLookahead = kMaxCoordinate;        // trajectory.lookahead, metres.
 inline constexpr std::size_t kMaxObstacles = 10000;             // Entries of 'obstacles'.
 inline constexpr std::size_t kMaxOverlappingPairs = 1000000;    // Broad-phase pairs (8 MB).
 

@@ -1,6 +1,7 @@
 #pragma once
 // A turn-then-drive controller that takes the robot through a list of waypoints within its
-// speed limits, and says which waypoints it reached and which it could not.
+// speed limits, and says which waypoints it reached and which it could not. It steers for
+// the waypoint, or with Trajectory::lookahead for a point ahead on the segment to it.
 
 #include "agm/sensor/pose2d.hpp"
 #include "agm/sim/world.hpp"
@@ -9,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace agm::sim {
@@ -52,6 +54,8 @@ class WaypointFollower {
 
  private:
   void advance(WaypointEvent::Kind kind, const Pose2D& pose, double time);
+  // The point steered for: the current waypoint, or with a lookahead the point on its segment.
+  [[nodiscard]] Eigen::Vector2d steeringTarget(const Eigen::Vector2d& position);
 
   Trajectory trajectory_;
   double max_speed_;
@@ -59,6 +63,7 @@ class WaypointFollower {
   std::size_t current_ = 0;
   double best_distance_;      // Closest the robot came to the current waypoint...
   double best_time_ = 0.0;    // ...and when, for the blocked timer.
+  std::optional<Eigen::Vector2d> segment_start_;  // Where the first segment starts: set on the first update.
   std::vector<WaypointEvent> events_;
 };
 

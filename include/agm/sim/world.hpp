@@ -149,6 +149,12 @@ struct Trajectory {
   // A waypoint whose distance has not shrunk by 2 cm for this long is reported blocked.
   double blocked_timeout = 10.0;
   OnBlocked on_blocked = OnBlocked::Skip;  // Go on with the next waypoint, or end the run.
+  // 0: the follower heads straight for the current waypoint (and drifts off the line between
+  // waypoints after a wide turn). Above 0: it steers for the point this far (metres) along the
+  // segment from the previous waypoint (the start, for the first) ahead of its own projection
+  // onto it, the waypoint itself at the end (pure pursuit of the segment), so it closes on the
+  // line as a planner drew it.
+  double lookahead = 0.0;
 };
 
 struct World {
