@@ -62,7 +62,7 @@ std::string exploreJson(const std::string& world, const std::string& tree, doubl
 
 template <int N>
 void runExplore(const sim::World& world, const std::string& source, const std::string& out_dir, double resolution,
-                double max_time, std::ostream& out) {
+                const explore::ExploreOptions& options, std::ostream& out) {
   GridConfig config;
   config.origin = world.map.origin;
   config.size = world.map.size;
@@ -76,8 +76,6 @@ void runExplore(const sim::World& world, const std::string& source, const std::s
   std::ostream& json = files.add((dir / "explore.json").string());
   // A frame at every coverage sample (10 s simulated), shown at 10 a second: 100x real time.
   io::MapVideo video(files.addNamed((dir / "explore.avi").string()), config);
-  explore::ExploreOptions options;
-  options.max_time = max_time;
   const double radius = world.robot.diameter / 2.0;
   ProgressBar bar("exploring " + world.name, 1000);
   const explore::ExploreResult result = explore::explore(world, map, options, [&](const explore::ExploreProgress& p) {
@@ -114,7 +112,8 @@ CommandRunner addExploreCommand(CLI::App& app) {
     std::string out_dir;
     std::string tree = "9";
     double resolution = 0.05;
-    double max_time = 3600.0;
+    double max_time = explore::ExploreOptions{}.max_time;
+    double lookahead = explore::ExploreOptions{}.follow_lookahead;
   };
   auto state = std::make_shared<State>();
   CLI::App* command = app.add_subcommand(
@@ -128,6 +127,10 @@ CommandRunner addExploreCommand(CLI::App& app) {
   command->add_option("--resolution", state->resolution, "Finest cell size, metres")->check(finiteNumber(false));
   command->add_option("--max-time", state->max_time, "Simulated seconds before the run is stopped")
       ->check(finiteNumber(false));
+  command->add_option("--lookahead", state->lookahead,
+                      "The follower steers for the point this far (metres) ahead on the planned path's segment; 0 heads straight for each waypoint")
+      ->check(finiteNumber(true))
+      ->capture_default_str();
   return [state](const Streams& streams) {
     std::error_code error;
     if (std::filesystem::exists(state->out_dir, error) && !std::filesystem::is_directory(state->out_dir, error)) {
@@ -137,10 +140,13 @@ CommandRunner addExploreCommand(CLI::App& app) {
       io::checkWritableOutput((std::filesystem::path(state->out_dir) / name).string(), {state->world});
     }
     const sim::World world = sim::loadWorld(state->world);
+    explore::ExploreOptions options;
+    options.max_time = state->max_time;
+    options.follow_lookahead = state->lookahead;
     if (state->tree == "4") {
-      runExplore<4>(world, state->world, state->out_dir, state->resolution, state->max_time, streams.out);
+      runExplore<4>(world, state->world, state->out_dir, state->resolution, options, streams.out);
     } else {
-      runExplore<9>(world, state->world, state->out_dir, state->resolution, state->max_time, streams.out);
+      runExplore<9>(world, state->world, state->out_dir, state->resolution, options, streams.out);
     }
   };
 }

@@ -12,6 +12,7 @@
 
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -158,10 +159,14 @@ void bindPlanning(py::module_& m) {
       "reachable, goal, path_length); with from_, each goal is planned to from there.");
   m.def(
       "explore",
-      [](const sim::World& world, G& g, double max_time, double min_frontier) {
+      [](const sim::World& world, G& g, double max_time, double min_frontier, double lookahead) {
         explore::ExploreOptions options;
         options.max_time = max_time;
         options.min_frontier = min_frontier;
+        if (!(lookahead >= 0.0 && std::isfinite(lookahead))) {
+          throw py::value_error("lookahead: expected a finite distance >= 0 m, got " + std::to_string(lookahead));
+        }
+        options.follow_lookahead = lookahead;
         explore::ExploreResult result;
         {
           py::gil_scoped_release release;
@@ -185,7 +190,9 @@ void bindPlanning(py::module_& m) {
       },
       py::arg("world"), py::arg("grid"), py::kw_only(), py::arg("max_time") = explore::ExploreOptions{}.max_time,
       py::arg("min_frontier") = explore::ExploreOptions{}.min_frontier,
+      py::arg("lookahead") = explore::ExploreOptions{}.follow_lookahead,
       "Lets the robot map 'world' by itself into 'grid' (frontier goals planned and driven on the tree).\n"
+      "lookahead: the follower steers for the point this far (m) ahead on the path's segment (0: for each waypoint).\n"
       "Returns a dict: finished, coverage, collisions, path_length, sim_time, goals, replans, scans,\n"
       "coverage_over_time, trail (N x 2, the true path: a point every 0.1 m), searches, expanded.");
 }

@@ -36,6 +36,8 @@ std::vector<BadCase> badCases() {
       {"map_match_prior_not_numbers", {"map", "{world}", "-o", "{out}/run", "--match-prior", "strong"}, 2,
        "--match-prior: expected 'PER_M2,PER_RAD2' (both >= 0), got 'strong'"},
       {"map_negative_resolution", {"map", "{world}", "-o", "{out}/run", "--resolution", "-1"}, 2, "--resolution"},
+      {"explore_negative_lookahead", {"explore", "{world}", "-o", "{out}/run", "--lookahead", "-0.1"}, 2,
+       "--lookahead: expected a non-negative number, got '-0.1'"},
       {"map_robot_size_and_resolution",
        {"map", "{world}", "-o", "{out}/run", "--robot-size", "--resolution", "0.1"}, 2, "--robot-size"},
       {"map_output_is_a_file", {"map", "{world}", "-o", "{out}/existing_file"}, 1, "is a file"},

@@ -85,3 +85,5 @@ def test_the_robot_explores_the_small_room():
     steps = np.linalg.norm(np.diff(trail, axis=0), axis=1)
     assert (steps[:-1] >= 0.1).all() and steps.sum() <= result["path_length"] + 1e-9
     assert result["searches"] > 0 and result["expanded"] > 0
+    with pytest.raises(ValueError, match="lookahead"):
+        agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), lookahead=-0.1)
