@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, then
 #   1. builds agm (Release at -O1, warnings as errors) with its benchmarks, the Python module and
-#      the system tests (whole simulated tours, the README's examples), and runs them with the
-#      Python tests, the installed package's consumer and the benchmarks' smoke runs;
+#      the system tests (whole simulated tours, the CLI's whole maps, the README's examples), and
+#      runs them with the Python tests, the installed package's consumer and the benchmarks' smoke runs;
 #   2. builds the unit tests, the CLI and the libFuzzer targets with clang, AddressSanitizer and
 #      UndefinedBehaviorSanitizer (any report is fatal; the fuzz targets come from this same
 #      build) and runs the unit tests there;

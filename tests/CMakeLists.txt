@@ -2,8 +2,9 @@ find_package(GTest REQUIRED)
 # Two sets of tests, chosen apart so that scripts/test.sh compiles each once: its sanitizer
 # build has the unit tests only (AGM_BUILD_SYSTEM_TESTS=OFF), its Release build everything else
 # (AGM_BUILD_UNIT_TESTS=OFF). Compiling the unit tests in both was a third of its time.
-#  - unit: each library folder's binary, the bad-input corpus, the CLI's commands; quick.
-#  - system: whole simulated tours (label 'slow') and the README's examples. The Python tests
+#  - unit: each library folder's binary, the bad-input corpus, the CLI's files, folders and
+#    refusals; quick.
+#  - system: whole simulated tours (label 'slow'), the CLI's whole maps and the README's examples. The Python tests
 #    (AGM_BUILD_PYTHON) and the installed package's (AGM_INSTALL) have their own switches.
 option(AGM_BUILD_UNIT_TESTS "Build the unit tests (library folders, bad inputs, the CLI)" ON)
 option(AGM_BUILD_SYSTEM_TESTS "Build the system tests (whole simulated tours, the README's examples)" ON)
