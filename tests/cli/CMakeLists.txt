@@ -23,7 +23,7 @@ endif()
 # build of scripts/test.sh), as the library's own maps are checked cell for cell under the
 # sanitizers in test_mapping. Under them these took 53 s of the suite's CPU time.
 if(AGM_BUILD_SYSTEM_TESTS)
-  agm_add_test(test_cli_maps SOURCES test_cli_map.cpp LIBS agm_cli_lib ${OCTOMAP_LIBRARIES} LABELS cli)
+  agm_add_test(test_cli_maps SOURCES test_cli_map.cpp LIBS agm_cli_lib ${OCTOMAP_LIBRARIES} LABELS cli SHARDS 2 COST 8)
 endif()
 foreach(test test_cli test_cli_maps)
   if(TARGET ${test})
