@@ -40,18 +40,16 @@ CommandRunner addLogCommand(CLI::App& app) {
   command->add_option("--fov", state->fov_degrees, "FLASER field of view, degrees (default 180)")
       ->check(CLI::Validator(
           [](std::string& text) -> std::string {
-            char* end = nullptr;
-            const double value = std::strtod(text.c_str(), &end);
-            if (!text.empty() && end == text.c_str() + text.size() && value > 0.0 && value <= 360.0) return {};
+            double value = 0.0;
+            if (parseFiniteNumber(text, value) && value > 0.0 && value <= 360.0) return {};
             return "expected a field of view in (0, 360] degrees, got '" + text + "'";
           },
           "DEGREES"));
   command->add_option("--angle-min", state->angle_min_degrees, "FLASER first beam's bearing, degrees (default -90)")
       ->check(CLI::Validator(
           [](std::string& text) -> std::string {
-            char* end = nullptr;
-            const double value = std::strtod(text.c_str(), &end);
-            if (!text.empty() && end == text.c_str() + text.size() && std::abs(value) <= 360.0) return {};
+            double value = 0.0;
+            if (parseFiniteNumber(text, value) && std::abs(value) <= 360.0) return {};
             return "expected a bearing in [-360, 360] degrees, got '" + text + "'";
           },
           "DEGREES"));

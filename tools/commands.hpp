@@ -18,15 +18,20 @@ namespace agm::cli {
 
 using CommandRunner = std::function<void(const Streams& streams)>;
 
+// Whether all of 'text' is one finite number, put in 'value'.
+inline bool parseFiniteNumber(const std::string& text, double& value) {
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(value);
+}
+
 // A CLI11 check for a finite number above 0 (or, with 'allow_zero', at least 0). Its message
 // says what was expected, where CLI::PositiveNumber prints a range up to DBL_MAX in full.
 inline CLI::Validator finiteNumber(bool allow_zero) {
   return CLI::Validator(
       [allow_zero](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double value = std::strtod(text.c_str(), &end);
-        const bool number = !text.empty() && end == text.c_str() + text.size() && std::isfinite(value);
-        if (number && (allow_zero ? value >= 0.0 : value > 0.0)) return {};
+        double value = 0.0;
+        if (parseFiniteNumber(text, value) && (allow_zero ? value >= 0.0 : value > 0.0)) return {};
         return std::string("expected a ") + (allow_zero ? "non-negative" : "positive") + " number, got '" +
                text + "'";
       },

@@ -74,9 +74,7 @@ std::vector<std::string> poseNames() {
 
 // Whether all of 'text' is one finite number >= 0, put in 'value'.
 bool nonNegativeNumber(const std::string& text, double& value) {
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return !text.empty() && end == text.c_str() + text.size() && value >= 0.0 && std::isfinite(value);
+  return parseFiniteNumber(text, value) && value >= 0.0;
 }
 
 // "A,B" with both finite and >= 0; throws agm::Error naming 'flag' and 'form' otherwise.

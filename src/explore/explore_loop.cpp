@@ -1,5 +1,8 @@
 #include "agm/explore/explore_loop.hpp"
 
+#include "agm/core/error.hpp"
+#include "agm/sim/limits.hpp"
+
 #include <chrono>
 #include <utility>
 
@@ -7,7 +10,13 @@ namespace agm::explore {
 
 namespace {
 
+// The world whose tours the follower drives on the line 'lookahead' ahead (refused by the
+// option's name, not as the world's trajectory.lookahead, which the simulator would name).
 sim::World withLookahead(sim::World world, double lookahead) {
+  if (!(lookahead >= 0.0 && lookahead <= sim::limits::kMaxLookahead)) {
+    throw Error("ExploreOptions::follow_lookahead: expected a distance in [0, " +
+                shortestNumber(sim::limits::kMaxLookahead) + "] m, got " + shortestNumber(lookahead));
+  }
   world.trajectory.lookahead = lookahead;
   return world;
 }

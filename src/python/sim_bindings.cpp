@@ -164,7 +164,7 @@ void bindPlanning(py::module_& m) {
         options.max_time = max_time;
         options.min_frontier = min_frontier;
         if (!(lookahead >= 0.0 && std::isfinite(lookahead))) {
-          throw py::value_error("lookahead: expected a finite distance >= 0 m, got " + std::to_string(lookahead));
+          throw ValueError("lookahead: expected a number of metres >= 0, got " + shortestNumber(lookahead));
         }
         options.follow_lookahead = lookahead;
         explore::ExploreResult result;

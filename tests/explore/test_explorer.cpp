@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 namespace agm::explore {
 namespace {
 
@@ -17,6 +19,27 @@ TEST(ReachableSpace, IsTheRoomInsideTheWallsLessTheFurniture) {
   const double area = static_cast<double>(space.centres().size()) * 0.05 * 0.05;
   EXPECT_GT(area, 7.18 * 5.18 - 6.0);
   EXPECT_LT(area, 7.18 * 5.18 - 2.0);
+}
+
+TEST(Explore, AFollowLookaheadOutsideItsRangeIsRefusedByName) {
+  const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/worlds/small_room.yaml");
+  GridConfig config;
+  config.origin = world.map.origin;
+  config.size = world.map.size;
+  config.resolution = 0.05;
+  AdaptiveGrid<9> map(config);
+  for (double lookahead : {-0.1, 1e30}) {
+    ExploreOptions options;
+    options.follow_lookahead = lookahead;
+    try {
+      (void)explore(world, map, options);
+      ADD_FAILURE() << lookahead << " was taken";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("ExploreOptions::follow_lookahead: expected a distance in [0, 10000] m, got ", 0), 0u)
+          << e.what();
+    }
+  }
+  EXPECT_EQ(map.leafCount(), 1u) << "nothing was mapped";
 }
 
 TEST(Explore, MapsTheSmallRoomByItselfWithoutCollisions) {

@@ -28,7 +28,8 @@ class ExploreLoop {
     std::function<void(const Eigen::Vector2d& at)> check;
   };
 
-  // Throws agm::Error for a world the simulator refuses.
+  // Throws agm::Error for a world the simulator refuses, or a follow_lookahead outside
+  // [0, 10000] m.
   ExploreLoop(const sim::World& world, const ExploreOptions& options);
 
   // Drives 'path' (start first): its points after the first become the follower's waypoints.

@@ -95,7 +95,7 @@ class ReachableSpace {
 
 // Explores 'world' (its trajectory is ignored) with a tree made from 'config', mapping the true
 // poses' scans with the beam model. 'progress', when set, is called at every coverage sample.
-// Throws agm::Error for a world the simulator refuses.
+// Throws agm::Error for a world the simulator refuses, or options.follow_lookahead outside [0, 10000] m.
 template <int N>
 ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const ExploreOptions& options = ExploreOptions(),
                       const std::function<void(const ExploreProgress&)>& progress = {});
