@@ -21,12 +21,18 @@ TEST(ReachableSpace, IsTheRoomInsideTheWallsLessTheFurniture) {
   EXPECT_LT(area, 7.18 * 5.18 - 2.0);
 }
 
-TEST(Explore, AFollowLookaheadOutsideItsRangeIsRefusedByName) {
-  const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/worlds/small_room.yaml");
+// The world's map extent at 5 cm.
+GridConfig mapConfigOf(const sim::World& world) {
   GridConfig config;
   config.origin = world.map.origin;
   config.size = world.map.size;
   config.resolution = 0.05;
+  return config;
+}
+
+TEST(Explore, AFollowLookaheadOutsideItsRangeIsRefusedByName) {
+  const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/worlds/small_room.yaml");
+  const GridConfig config = mapConfigOf(world);
   AdaptiveGrid<9> map(config);
   for (double lookahead : {-0.1, 1e30}) {
     ExploreOptions options;
@@ -44,10 +50,7 @@ TEST(Explore, AFollowLookaheadOutsideItsRangeIsRefusedByName) {
 
 TEST(Explore, MapsTheSmallRoomByItselfWithoutCollisions) {
   const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/worlds/small_room.yaml");
-  GridConfig config;
-  config.origin = world.map.origin;
-  config.size = world.map.size;
-  config.resolution = 0.05;
+  const GridConfig config = mapConfigOf(world);
   for (int n : {9, 4}) {
     ExploreOptions options;
     options.max_time = 600.0;
