@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -81,41 +82,67 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   ScanInserter<BeamModel> inserter(BeamModel(), insert);
   std::size_t goal_replans = 0;  // Replans on the way to the current goal.
 
-  // Plans from 'from' to 'to' with the full margin; a goal beyond a doorway too narrow for it
-  // with a thinner one (radius + 2 cm). A robot that has drifted within the margin of a wall
-  // (the follower does not track its path exactly) plans with its bare radius, and failing that
-  // from the nearest point within 0.3 m clear for it, which it first backs out to.
   auto search = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, const planning::PlanOptions& plan) {
     planning::PlanResult found = planning::planPath(map, from, to, plan);
     ++result.plans;
     result.expanded += found.expanded;
     return found;
   };
-  auto planTo = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+  // Plans from 'from' to 'to' with the full margin; a goal beyond a doorway too narrow for it
+  // with a thinner one (radius + 2 cm).
+  auto planWithMargin = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
     planning::PlanOptions plan;
     plan.radius = plan_radius;
     planning::PlanResult result_plan = search(from, to, plan);
     if (result_plan.status == planning::PlanStatus::Unreachable && options.clearance_margin > 0.02) {
-      // A doorway narrower than the margin allows: through it with a thinner one.
       planning::PlanOptions thin = plan;
       thin.radius = radius + 0.02;
       planning::PlanResult squeezed = search(from, to, thin);
       if (squeezed.ok()) return squeezed;
     }
-    if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
-    plan.radius = radius;
-    result_plan = search(from, to, plan);
-    if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
+    return result_plan;
+  };
+  // Backs out of a start the margin does not clear, then plans (see planTo); nullopt when no
+  // point within 0.3 m of 'from' will do.
+  auto planFromEscape = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, double escape_radius,
+                            const std::function<planning::PlanResult(const Eigen::Vector2d&)>& plan_from)
+      -> std::optional<planning::PlanResult> {
+    const planning::Clearance<N> escape_clear(map, planning::ClearanceOptions{escape_radius, false});
+    const planning::Clearance<N> bare(map, planning::ClearanceOptions{radius, false});
+    const bool from_clear = bare.pointClear(from);
     for (const double step : {0.05, 0.1, 0.15, 0.2, 0.3}) {
       for (int k = 0; k < 16; ++k) {
         const double a = k * (2.0 * kPi / 16.0);
         const Eigen::Vector2d escape = from + step * Eigen::Vector2d(std::cos(a), std::sin(a));
-        if (!map.contains(escape) || map.occupancy(escape) != Occupancy::Free) continue;
-        planning::PlanResult escaped = search(escape, to, plan);
+        if (!map.contains(escape) || map.occupancy(escape) != Occupancy::Free || !escape_clear.pointClear(escape)) continue;
+        if (from_clear && !bare.segmentClear(from, escape)) continue;
+        planning::PlanResult escaped = plan_from(escape);
         if (escaped.status == planning::PlanStatus::StartBlocked) continue;
         if (escaped.ok()) escaped.waypoints.insert(escaped.waypoints.begin(), from);
         return escaped;
       }
+    }
+    return std::nullopt;
+  };
+  // A robot that has drifted within the margin of a wall (the follower does not track its path
+  // exactly, and walls appear as the map fills in) first backs out to the nearest point within
+  // 0.3 m that the margin clears and plans on from there with the margin: a plan from where it
+  // stands would need the bare radius all the way, and such a path grazes every wall it passes
+  // with nothing to spare for the follower's error or for an obstacle the map has not yet taken
+  // (Willow Garage's two contacts were both on such paths). Failing that, it plans with its bare
+  // radius, from where it stands or from the nearest point within 0.3 m clear for it.
+  auto planTo = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+    planning::PlanResult result_plan = planWithMargin(from, to);
+    if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
+    if (auto escaped = planFromEscape(from, to, plan_radius, [&](const Eigen::Vector2d& e) { return planWithMargin(e, to); })) {
+      return *escaped;
+    }
+    planning::PlanOptions plan;
+    plan.radius = radius;
+    result_plan = search(from, to, plan);
+    if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
+    if (auto escaped = planFromEscape(from, to, radius, [&](const Eigen::Vector2d& e) { return search(e, to, plan); })) {
+      return *escaped;
     }
     return result_plan;
   };
