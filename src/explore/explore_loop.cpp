@@ -111,7 +111,7 @@ ExploreResult ExploreLoop::run(const Hooks& hooks, const std::function<void(cons
       }
       continue;
     }
-    if (record->time < next_check_) continue;
+    if (record->time < next_check_ && !(hooks.guard && hooks.guard(at))) continue;
     next_check_ = record->time + 0.5;
     hooks.check(at);
   }

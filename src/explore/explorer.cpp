@@ -252,7 +252,22 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
       loop.nextGoal(at, true);
     }
   };
+  // The way just ahead (the next 0.6 m of the leg being driven), checked every scan: an
+  // obstacle the map takes late (a small one, seen only from close up) is then avoided while
+  // there is still room to brake and turn.
+  auto guard = [&](const Eigen::Vector2d& at) {
+    const std::vector<Eigen::Vector2d>& path = loop.path();
+    const std::size_t next = loop.nextPoint();
+    if (next >= path.size()) return false;
+    const planning::Clearance<N> bare(map, planning::ClearanceOptions{radius, false});
+    if (!bare.pointClear(at)) return false;
+    const Eigen::Vector2d to = path[next] - at;
+    const double length = to.norm();
+    const Eigen::Vector2d ahead = length > 0.6 ? Eigen::Vector2d(at + to * (0.6 / length)) : path[next];
+    return !bare.segmentClear(at, ahead);
+  };
   ExploreLoop::Hooks hooks;
+  hooks.guard = guard;
   hooks.insert = [&](const ScanRecord& record) { inserter.insertScan(map, record.true_pose, record.scan); };
   hooks.coverage = [&] { return reachable.coverage(map); };
   hooks.choose = chooseGoal;

@@ -26,6 +26,9 @@ class ExploreLoop {
     std::function<bool(const Eigen::Vector2d& at)> choose;
     // Every half second while driving: replans (drive(), nextGoal()) when the map blocks the way.
     std::function<void(const Eigen::Vector2d& at)> check;
+    // Optional, every scan while driving: true when the map blocks the way just ahead, and
+    // check() runs at once rather than at its next half second.
+    std::function<bool(const Eigen::Vector2d& at)> guard;
   };
 
   // Throws agm::Error for a world the simulator refuses, or a follow_lookahead outside
