@@ -3,7 +3,9 @@
 #include "agm/core/error.hpp"
 #include "agm/sim/limits.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstddef>
 #include <utility>
 
 namespace agm::explore {
@@ -36,6 +38,12 @@ void ExploreLoop::drive(std::vector<Eigen::Vector2d> path) {
   blocked_seen_ = 0;  // The new tour's events start again.
   arrived_at_ = -1.0;
   next_check_ = simulator_.time() + 1.0;  // Let the robot set off before the path is checked.
+}
+
+void ExploreLoop::pause(double seconds) {
+  paused_next_ = std::min(nextPoint(), path_.size());
+  paused_until_ = simulator_.time() + seconds;
+  simulator_.setWaypoints({});
 }
 
 void ExploreLoop::nextGoal(const Eigen::Vector2d& at, bool give_up) {
@@ -75,6 +83,16 @@ ExploreResult ExploreLoop::run(const Hooks& hooks, const std::function<void(cons
       }
     }
     if (record->time >= options_.max_time) break;
+    if (paused_until_ >= 0.0) {
+      if (record->time < paused_until_) continue;
+      paused_until_ = -1.0;
+      std::vector<Eigen::Vector2d> rest{at};
+      rest.insert(rest.end(), path_.begin() + static_cast<std::ptrdiff_t>(paused_next_), path_.end());
+      drive(std::move(rest));
+      next_check_ = record->time + 0.5;
+      hooks.check(at);
+      continue;
+    }
     const auto& events = simulator_.tourEvents();
     bool blocked = false;
     for (std::size_t i = blocked_seen_; i < events.size(); ++i) {

@@ -2,10 +2,12 @@
 // reachable free space mapped; coverage is measured against the world's own geometry.
 #include "agm/explore/explorer.hpp"
 
+#include "agm/explore/explore_loop.hpp"
 #include "agm/sim/world_file.hpp"
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 
 namespace agm::explore {
@@ -46,6 +48,57 @@ TEST(Explore, AFollowLookaheadOutsideItsRangeIsRefusedByName) {
     }
   }
   EXPECT_EQ(map.leafCount(), 1u) << "nothing was mapped";
+}
+
+// ExploreLoop::pause: the robot brakes and stands for the pause, keeping its goal and path,
+// and then drives the rest of the path to its end. Driven by hand: one straight 4 m path east
+// from the start, paused once 2 s after setting off.
+TEST(ExploreLoop, APauseStandsTheRobotAndThenDrivesTheRestOfThePath) {
+  const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/worlds/small_room.yaml");
+  ExploreOptions options;
+  options.max_time = 60.0;
+  ExploreLoop loop(world, options);
+  const Eigen::Vector2d start(world.robot.start.x, world.robot.start.y);
+  const Eigen::Vector2d end = start + Eigen::Vector2d(4.0, 0.0);
+  int chosen = 0;
+  std::optional<double> paused_at;
+  std::vector<std::pair<double, Eigen::Vector2d>> seen;  // Time, true position.
+  ExploreLoop::Hooks hooks;
+  hooks.insert = [&](const ScanRecord& record) { seen.emplace_back(record.time, record.true_pose.position()); };
+  hooks.coverage = [] { return 0.0; };
+  hooks.choose = [&](const Eigen::Vector2d& at) {
+    if (chosen++ > 0) return false;  // The one goal; then none is left.
+    loop.setGoal(end);
+    loop.drive({at, end});
+    return true;
+  };
+  hooks.check = [](const Eigen::Vector2d&) {};
+  hooks.guard = [&](const Eigen::Vector2d&) {
+    if (!paused_at && !seen.empty() && seen.back().first >= 4.0) {
+      paused_at = seen.back().first;
+      loop.pause(1.5);
+      EXPECT_TRUE(loop.paused());
+      EXPECT_TRUE(loop.goal().has_value()) << "the goal is kept";
+      EXPECT_EQ(loop.path().back(), end) << "and the path";
+    }
+    return false;
+  };
+  const ExploreResult result = loop.run(hooks, {});
+  ASSERT_TRUE(paused_at.has_value());
+  // Braking from at most 0.5 m/s at 1 m/s^2 takes 0.5 s and 0.125 m; from then to the end of
+  // the pause the robot stands.
+  std::optional<Eigen::Vector2d> at_pause, braked, before_resume;
+  for (const auto& [time, position] : seen) {
+    if (!at_pause && time >= *paused_at) at_pause = position;
+    if (!braked && time >= *paused_at + 0.7) braked = position;
+    if (time <= *paused_at + 1.4) before_resume = position;
+  }
+  ASSERT_TRUE(at_pause && braked && before_resume);
+  EXPECT_GT(at_pause->x() - start.x(), 0.5) << "it was driving when paused";
+  EXPECT_LE((*braked - *at_pause).norm(), 0.13);
+  EXPECT_LE((*before_resume - *braked).norm(), 1e-3) << "it stood";
+  EXPECT_LE((seen.back().second - end).norm(), world.trajectory.tolerance + 0.05) << "it drove on to the end";
+  EXPECT_TRUE(result.finished);
 }
 
 TEST(Explore, MapsTheSmallRoomByItselfWithoutCollisions) {

@@ -37,6 +37,10 @@ class ExploreLoop {
 
   // Drives 'path' (start first): its points after the first become the follower's waypoints.
   void drive(std::vector<Eigen::Vector2d> path);
+  // Stands for 'seconds' (the goal and the path kept), then drives the rest of the path, after
+  // the path check (Hooks::check) has had a chance to replan it.
+  void pause(double seconds);
+  [[nodiscard]] bool paused() const { return paused_until_ >= 0.0; }
   // Ends the current goal (spent when 'give_up') and chooses the next; the robot stands when
   // there is none, and the next scans look again.
   void nextGoal(const Eigen::Vector2d& at, bool give_up);
@@ -68,6 +72,8 @@ class ExploreLoop {
   std::size_t blocked_seen_ = 0;
   double next_check_ = 0.0;
   double arrived_at_ = -1.0;  // When the robot stopped driving; negative while it drives.
+  double paused_until_ = -1.0;  // While pause()d: when to drive on; else negative.
+  std::size_t paused_next_ = 0;  // The path point the robot drove to when it paused.
 };
 
 }  // namespace agm::explore
