@@ -2,8 +2,10 @@
 // nearest-frontier baseline on a flat grid (flat_explorer.hpp), in the same simulator with the
 // same options, world by world; prints one Markdown row per explorer and world.
 //
-//   agm_explore_compare [--resolution 0.05] [--max-time 6000] [--lookahead 0.25] [--explorer tree|flat|both] WORLD.yaml...
-// (--lookahead: the follower's, ExploreOptions::follow_lookahead; 0 heads straight for each waypoint.)
+//   agm_explore_compare [--resolution 0.05] [--max-time 6000] [--lookahead 0.25] [--turn-in-place 0.1]
+//                       [--explorer tree|flat|both] WORLD.yaml...
+// (--lookahead, --turn-in-place: the follower's, ExploreOptions::follow_lookahead and
+// follow_turn_in_place; a lookahead of 0 heads straight for each waypoint.)
 #include "program_main.hpp"
 #include "flat_explorer.hpp"
 
@@ -59,8 +61,9 @@ int run(int argc, char** argv) {
     if (arg == "--resolution") resolution = value();
     else if (arg == "--max-time") options.max_time = value();
     else if (arg == "--lookahead") options.follow_lookahead = value();
+    else if (arg == "--turn-in-place") options.follow_turn_in_place = value();
     else if (arg == "--explorer" && i + 1 < argc) explorer = argv[++i];
-    else if (!arg.empty() && arg[0] == '-') throw agm::Error("unknown option '" + arg + "' (expected --resolution, --max-time, --lookahead, --explorer)");
+    else if (!arg.empty() && arg[0] == '-') throw agm::Error("unknown option '" + arg + "' (expected --resolution, --max-time, --lookahead, --turn-in-place, --explorer)");
     else worlds.push_back(arg);
   }
   if (worlds.empty()) throw agm::Error("expected one or more world files");

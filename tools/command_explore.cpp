@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "progress_bar.hpp"
 
+#include "agm/core/angle.hpp"
 #include "agm/explore/explorer.hpp"
 #include "agm/io/agm_file.hpp"
 #include "agm/io/atomic_file.hpp"
@@ -114,6 +115,7 @@ CommandRunner addExploreCommand(CLI::App& app) {
     double resolution = 0.05;
     double max_time = explore::ExploreOptions{}.max_time;
     double lookahead = explore::ExploreOptions{}.follow_lookahead;
+    double turn_in_place = explore::ExploreOptions{}.follow_turn_in_place;
   };
   auto state = std::make_shared<State>();
   CLI::App* command = app.add_subcommand(
@@ -131,6 +133,16 @@ CommandRunner addExploreCommand(CLI::App& app) {
                       "The follower steers for the point this far (metres) ahead on the planned path's segment; 0 heads straight for each waypoint")
       ->check(finiteNumber(true))
       ->capture_default_str();
+  command->add_option("--turn-in-place", state->turn_in_place,
+                      "The follower turns on the spot while its heading is more than this (radians, at most pi) off the path")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            double value = 0.0;
+            if (parseFiniteNumber(text, value) && value > 0.0 && value <= kPi) return {};
+            return "expected an angle in (0, pi] radians, got '" + text + "'";
+          },
+          "RADIANS"))
+      ->capture_default_str();
   return [state](const Streams& streams) {
     std::error_code error;
     if (std::filesystem::exists(state->out_dir, error) && !std::filesystem::is_directory(state->out_dir, error)) {
@@ -143,6 +155,7 @@ CommandRunner addExploreCommand(CLI::App& app) {
     explore::ExploreOptions options;
     options.max_time = state->max_time;
     options.follow_lookahead = state->lookahead;
+    options.follow_turn_in_place = state->turn_in_place;
     if (state->tree == "4") {
       runExplore<4>(world, state->world, state->out_dir, state->resolution, options, streams.out);
     } else {

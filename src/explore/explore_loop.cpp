@@ -12,21 +12,26 @@ namespace agm::explore {
 
 namespace {
 
-// The world whose tours the follower drives on the line 'lookahead' ahead (refused by the
-// option's name, not as the world's trajectory.lookahead, which the simulator would name).
-sim::World withLookahead(sim::World world, double lookahead) {
-  if (!(lookahead >= 0.0 && lookahead <= sim::limits::kMaxLookahead)) {
+// The world whose tours the follower drives as 'options' say (refused by the options' names,
+// not as the world's trajectory.lookahead or turn_in_place, which the simulator would name).
+sim::World withFollowing(sim::World world, const ExploreOptions& options) {
+  if (!(options.follow_lookahead >= 0.0 && options.follow_lookahead <= sim::limits::kMaxLookahead)) {
     throw Error("ExploreOptions::follow_lookahead: expected a distance in [0, " +
-                shortestNumber(sim::limits::kMaxLookahead) + "] m, got " + shortestNumber(lookahead));
+                shortestNumber(sim::limits::kMaxLookahead) + "] m, got " + shortestNumber(options.follow_lookahead));
   }
-  world.trajectory.lookahead = lookahead;
+  if (!(options.follow_turn_in_place > 0.0 && options.follow_turn_in_place <= sim::limits::kMaxTurnInPlace)) {
+    throw Error("ExploreOptions::follow_turn_in_place: expected an angle in (0, pi] radians, got " +
+                shortestNumber(options.follow_turn_in_place));
+  }
+  world.trajectory.lookahead = options.follow_lookahead;
+  world.trajectory.turn_in_place = options.follow_turn_in_place;
   return world;
 }
 
 }  // namespace
 
 ExploreLoop::ExploreLoop(const sim::World& world, const ExploreOptions& options)
-    : world_(world), options_(options), simulator_(withLookahead(world, options.follow_lookahead)) {
+    : world_(world), options_(options), simulator_(withFollowing(world, options)) {
   simulator_.keepRunning(true);
   simulator_.setWaypoints({});
 }

@@ -3,6 +3,7 @@
 
 #include "bindings.hpp"
 
+#include "agm/core/angle.hpp"
 #include "agm/explore/explorer.hpp"
 #include "agm/planning/frontiers.hpp"
 #include "agm/planning/plan_path.hpp"
@@ -159,7 +160,7 @@ void bindPlanning(py::module_& m) {
       "reachable, goal, path_length); with from_, each goal is planned to from there.");
   m.def(
       "explore",
-      [](const sim::World& world, G& g, double max_time, double min_frontier, double lookahead) {
+      [](const sim::World& world, G& g, double max_time, double min_frontier, double lookahead, double turn_in_place) {
         explore::ExploreOptions options;
         options.max_time = max_time;
         options.min_frontier = min_frontier;
@@ -167,6 +168,10 @@ void bindPlanning(py::module_& m) {
           throw ValueError("lookahead: expected a number of metres >= 0, got " + shortestNumber(lookahead));
         }
         options.follow_lookahead = lookahead;
+        if (!(turn_in_place > 0.0 && turn_in_place <= kPi)) {
+          throw ValueError("turn_in_place: expected an angle in (0, pi] radians, got " + shortestNumber(turn_in_place));
+        }
+        options.follow_turn_in_place = turn_in_place;
         explore::ExploreResult result;
         {
           py::gil_scoped_release release;
@@ -191,8 +196,10 @@ void bindPlanning(py::module_& m) {
       py::arg("world"), py::arg("grid"), py::kw_only(), py::arg("max_time") = explore::ExploreOptions{}.max_time,
       py::arg("min_frontier") = explore::ExploreOptions{}.min_frontier,
       py::arg("lookahead") = explore::ExploreOptions{}.follow_lookahead,
+      py::arg("turn_in_place") = explore::ExploreOptions{}.follow_turn_in_place,
       "Lets the robot map 'world' by itself into 'grid' (frontier goals planned and driven on the tree).\n"
       "lookahead: the follower steers for the point this far (m) ahead on the path's segment (0: for each waypoint).\n"
+      "turn_in_place: it turns on the spot while its heading is more than this (radians, at most pi) off.\n"
       "Returns a dict: finished, coverage, collisions, path_length, sim_time, goals, replans, scans,\n"
       "coverage_over_time, trail (N x 2, the true path: a point every 0.1 m), searches, expanded.");
 }

@@ -79,6 +79,9 @@ void checkLimits(const World& world) {
   if (!(world.trajectory.lookahead >= 0.0 && world.trajectory.lookahead <= limits::kMaxLookahead)) {
     fail("trajectory.lookahead", world.trajectory.lookahead, range(0, limits::kMaxLookahead, "m"));
   }
+  if (!(world.trajectory.turn_in_place > 0.0 && world.trajectory.turn_in_place <= limits::kMaxTurnInPlace)) {
+    fail("trajectory.turn_in_place", world.trajectory.turn_in_place, "an angle in (0, pi] radians");
+  }
 }
 
 const World& checked(const World& world) {

@@ -258,6 +258,10 @@ Trajectory parseTrajectory(const YamlValue& value, std::vector<YamlValue>& waypo
   if (auto v = fields.optional("lookahead")) {
     trajectory.lookahead = within(*v, v->nonNegative(), 0.0, limits::kMaxLookahead, "a distance", "m");
   }
+  if (auto v = fields.optional("turn_in_place")) {
+    trajectory.turn_in_place = within(*v, v->positive(), 0.0, limits::kMaxTurnInPlace, "an angle", "rad",
+                                      /*open_low=*/true);
+  }
   if (auto v = fields.optional("on_blocked")) {
     const std::string mode = v->isScalar() ? v->string() : std::string();
     if (mode == "skip") {

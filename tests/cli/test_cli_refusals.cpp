@@ -38,6 +38,8 @@ std::vector<BadCase> badCases() {
       {"map_negative_resolution", {"map", "{world}", "-o", "{out}/run", "--resolution", "-1"}, 2, "--resolution"},
       {"explore_negative_lookahead", {"explore", "{world}", "-o", "{out}/run", "--lookahead", "-0.1"}, 2,
        "--lookahead: expected a non-negative number, got '-0.1'"},
+      {"explore_turn_in_place_past_pi", {"explore", "{world}", "-o", "{out}/run", "--turn-in-place", "4"}, 2,
+       "--turn-in-place: expected an angle in (0, pi] radians, got '4'"},
       {"map_robot_size_and_resolution",
        {"map", "{world}", "-o", "{out}/run", "--robot-size", "--resolution", "0.1"}, 2, "--robot-size"},
       {"map_output_is_a_file", {"map", "{world}", "-o", "{out}/existing_file"}, 1, "is a file"},

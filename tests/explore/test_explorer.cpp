@@ -32,7 +32,7 @@ GridConfig mapConfigOf(const sim::World& world) {
   return config;
 }
 
-TEST(Explore, AFollowLookaheadOutsideItsRangeIsRefusedByName) {
+TEST(Explore, AFollowLookaheadOrTurnInPlaceOutsideItsRangeIsRefusedByName) {
   const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/worlds/small_room.yaml");
   const GridConfig config = mapConfigOf(world);
   AdaptiveGrid<9> map(config);
@@ -44,6 +44,17 @@ TEST(Explore, AFollowLookaheadOutsideItsRangeIsRefusedByName) {
       ADD_FAILURE() << lookahead << " was taken";
     } catch (const Error& e) {
       EXPECT_EQ(std::string(e.what()).rfind("ExploreOptions::follow_lookahead: expected a distance in [0, 10000] m, got ", 0), 0u)
+          << e.what();
+    }
+  }
+  for (double turn : {0.0, -1.0, 3.2}) {
+    ExploreOptions options;
+    options.follow_turn_in_place = turn;
+    try {
+      (void)explore(world, map, options);
+      ADD_FAILURE() << turn << " was taken";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("ExploreOptions::follow_turn_in_place: expected an angle in (0, pi] radians, got ", 0), 0u)
           << e.what();
     }
   }

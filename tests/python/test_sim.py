@@ -87,3 +87,5 @@ def test_the_robot_explores_the_small_room():
     assert result["searches"] > 0 and result["expanded"] > 0
     with pytest.raises(ValueError, match="lookahead"):
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), lookahead=-0.1)
+    with pytest.raises(ValueError, match=r"turn_in_place: expected an angle in \(0, pi\] radians, got 0"):
+        agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), turn_in_place=0.0)

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <utility>
 
 namespace agm::sim {
 namespace {
@@ -88,6 +90,41 @@ TEST(WaypointFollower, ALookaheadHoldsTheLineAfterATurn) {
   const double on_the_line = offsetOnSecondLeg(0.25);
   EXPECT_GT(heading_for_the_waypoint, 0.01) << heading_for_the_waypoint;
   EXPECT_LT(on_the_line, 0.005) << on_the_line;
+}
+
+// Setting off from (0, 0) facing +x for (0, 2), on the line with a 0.25 m lookahead and the
+// given turn_in_place: the heading when the robot first moves forward, and the largest
+// distance from the line x = 0 on the way.
+std::pair<double, double> setOffFromATurn(double turn_in_place) {
+  Trajectory trajectory;
+  trajectory.waypoints = {{0, 2}};
+  trajectory.lookahead = 0.25;
+  trajectory.turn_in_place = turn_in_place;
+  RobotConfig robot;
+  WaypointFollower follower(trajectory, robot);
+  Pose2D pose{0, 0, 0};
+  double set_off_heading = -1.0, worst = 0.0;
+  for (double t = 0.0; t < 60.0 && !follower.finished(); t += 0.01) {
+    const VelocityCommand c = follower.update(pose, t);
+    if (c.linear > 0.0 && set_off_heading < 0.0) set_off_heading = pose.theta;
+    pose = integrate(pose, c, 0.01);
+    worst = std::max(worst, std::abs(pose.x));
+  }
+  EXPECT_TRUE(follower.finished());
+  return {set_off_heading, worst};
+}
+
+TEST(WaypointFollower, TurnsInPlaceUntilItsHeadingIsWithinTurnInPlace) {
+  // The line is at pi/2. With the default 0.3 rad the robot sets off 0.3 rad short of it and
+  // swings 3.3 cm off to the side before the lookahead brings it back; with 0.1 it sets off
+  // within 0.1 rad and strays 1.2 cm.
+  const auto [wide_heading, wide_offset] = setOffFromATurn(0.3);
+  const auto [tight_heading, tight_offset] = setOffFromATurn(0.1);
+  EXPECT_NEAR(wide_heading, kPi / 2 - 0.3, 0.02);
+  EXPECT_NEAR(tight_heading, kPi / 2 - 0.1, 0.02);
+  EXPECT_LT(tight_offset, 0.5 * wide_offset) << tight_offset << " against " << wide_offset;
+  std::cout << "set off at " << wide_heading << " / " << tight_heading << " rad, off the line "
+            << wide_offset << " / " << tight_offset << " m\n";
 }
 
 TEST(WaypointFollower, BlockedWaypointIsReportedAndSkipped) {

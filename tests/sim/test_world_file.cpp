@@ -309,6 +309,18 @@ TEST(WorldFile, LookaheadIsADistance) {
                                 ": field 'trajectory.lookahead': expected a distance in [0, 10000] m, got '1e30'");
 }
 
+TEST(WorldFile, TurnInPlaceIsAnAngleUpToPi) {
+  std::vector<std::string> lines = baseLines();
+  EXPECT_EQ(parseWorld(join(lines), "t.yaml").trajectory.turn_in_place, 0.3);
+  lines.push_back("  turn_in_place: 0.1");
+  EXPECT_EQ(parseWorld(join(lines), "t.yaml").trajectory.turn_in_place, 0.1);
+  lines.back() = "  turn_in_place: 0";
+  EXPECT_EQ(errorOf(lines), at(lines, 10, "0") + ": field 'trajectory.turn_in_place': expected a positive number, got '0'");
+  lines.back() = "  turn_in_place: 4";
+  EXPECT_EQ(errorOf(lines), at(lines, 10, "4") +
+                                ": field 'trajectory.turn_in_place': expected an angle in (0, 3.141592653589793] rad, got '4'");
+}
+
 TEST(WorldFile, MissingWorldFileIsNamed) {
   try {
     (void)loadWorld("no/such/world.yaml");

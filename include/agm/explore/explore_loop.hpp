@@ -31,7 +31,8 @@ class ExploreLoop {
     std::function<bool(const Eigen::Vector2d& at)> guard;
   };
 
-  // Throws agm::Error for a world the simulator refuses, or a follow_lookahead outside
+  // Throws agm::Error for a world the simulator refuses, a follow_turn_in_place outside (0, pi],
+  // or a follow_lookahead outside
   // [0, 10000] m.
   ExploreLoop(const sim::World& world, const ExploreOptions& options);
 

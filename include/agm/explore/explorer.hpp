@@ -41,6 +41,10 @@ struct ExploreOptions {
   // for each waypoint, as the world files' tours do): it keeps the robot on the planned line,
   // which holds the planner's clearance through doorways.
   double follow_lookahead = 0.25;
+  // The follower's sim::Trajectory::turn_in_place on the planned paths (radians, in (0, pi]):
+  // it turns on the spot until its heading is this close to the line before it drives on, so
+  // it does not set off swinging towards a wall the path passes a few centimetres clear of.
+  double follow_turn_in_place = 0.1;
 };
 
 struct ExploreProgress {
@@ -95,7 +99,8 @@ class ReachableSpace {
 
 // Explores 'world' (its trajectory is ignored) with a tree made from 'config', mapping the true
 // poses' scans with the beam model. 'progress', when set, is called at every coverage sample.
-// Throws agm::Error for a world the simulator refuses, or options.follow_lookahead outside [0, 10000] m.
+// Throws agm::Error for a world the simulator refuses, options.follow_lookahead outside
+// [0, 10000] m, or options.follow_turn_in_place outside (0, pi].
 template <int N>
 ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const ExploreOptions& options = ExploreOptions(),
                       const std::function<void(const ExploreProgress&)>& progress = {});

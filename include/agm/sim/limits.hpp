@@ -39,6 +39,7 @@ inline constexpr double kMaxStepTranslation = 2.0;  // b2_maxTranslation, metres
 inline constexpr double kMaxStepRotation = 1.5707963267948966;  // b2_maxRotation, rad a step.
 inline constexpr double kMaxBlockedTimeout = 3600.0;           // Seconds.
 inline constexpr double kMaxLookahead = kMaxCoordinate;        // trajectory.lookahead, metres.
+inline constexpr double kMaxTurnInPlace = kPi;                 // trajectory.turn_in_place, radians.
 inline constexpr std::size_t kMaxObstacles = 10000;             // Entries of 'obstacles'.
 inline constexpr std::size_t kMaxOverlappingPairs = 1000000;    // Broad-phase pairs (8 MB).
 

@@ -35,8 +35,6 @@ class WaypointFollower {
   // kSpeedGain * distance, both clipped to the robot's limits.
   static constexpr double kTurnGain = 2.5;
   static constexpr double kSpeedGain = 1.0;
-  // Heading errors above this turn on the spot; below it the robot drives and steers.
-  static constexpr double kTurnOnSpot = 0.3;
   // Progress smaller than this does not reset the blocked timer.
   static constexpr double kProgress = 0.02;
 

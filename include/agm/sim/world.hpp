@@ -155,6 +155,11 @@ struct Trajectory {
   // onto it, the waypoint itself at the end (pure pursuit of the segment), so it closes on the
   // line as a planner drew it.
   double lookahead = 0.0;
+  // Heading errors (radians, to the point steered for) above this turn the robot on the spot;
+  // below it the robot drives and steers. A robot that sets off with an error just under it
+  // swings off the line for the first few centimetres, so paths planned close to walls want
+  // less (the explorer's ExploreOptions::follow_turn_in_place).
+  double turn_in_place = 0.3;
 };
 
 struct World {
