@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
 #include <optional>
 #include <string>
 
@@ -36,28 +37,24 @@ TEST(Explore, AFollowLookaheadOrTurnInPlaceOutsideItsRangeIsRefusedByName) {
   const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/worlds/small_room.yaml");
   const GridConfig config = mapConfigOf(world);
   AdaptiveGrid<9> map(config);
-  for (double lookahead : {-0.1, 1e30}) {
-    ExploreOptions options;
-    options.follow_lookahead = lookahead;
-    try {
-      (void)explore(world, map, options);
-      ADD_FAILURE() << lookahead << " was taken";
-    } catch (const Error& e) {
-      EXPECT_EQ(std::string(e.what()).rfind("ExploreOptions::follow_lookahead: expected a distance in [0, 10000] m, got ", 0), 0u)
-          << e.what();
+  // Each value set into 'field' must be refused with a message that starts with 'refusal'.
+  auto expectRefused = [&](double ExploreOptions::*field, std::initializer_list<double> values,
+                           const std::string& refusal) {
+    for (double value : values) {
+      ExploreOptions options;
+      options.*field = value;
+      try {
+        (void)explore(world, map, options);
+        ADD_FAILURE() << value << " was taken";
+      } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(refusal, 0), 0u) << e.what();
+      }
     }
-  }
-  for (double turn : {0.0, -1.0, 3.2}) {
-    ExploreOptions options;
-    options.follow_turn_in_place = turn;
-    try {
-      (void)explore(world, map, options);
-      ADD_FAILURE() << turn << " was taken";
-    } catch (const Error& e) {
-      EXPECT_EQ(std::string(e.what()).rfind("ExploreOptions::follow_turn_in_place: expected an angle in (0, pi] radians, got ", 0), 0u)
-          << e.what();
-    }
-  }
+  };
+  expectRefused(&ExploreOptions::follow_lookahead, {-0.1, 1e30},
+                "ExploreOptions::follow_lookahead: expected a distance in [0, 10000] m, got ");
+  expectRefused(&ExploreOptions::follow_turn_in_place, {0.0, -1.0, 3.2},
+                "ExploreOptions::follow_turn_in_place: expected an angle in (0, pi] radians, got ");
   EXPECT_EQ(map.leafCount(), 1u) << "nothing was mapped";
 }
 
