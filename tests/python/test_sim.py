@@ -76,7 +76,7 @@ def test_the_robot_explores_the_small_room():
     world = agm.load_world(SMALL_ROOM)
     g = agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05)
     result = agm.explore(world, g, max_time=300.0)
-    # README: small_room is mapped in about 52 s simulated.
+    # README: small_room is mapped in about 58 s simulated.
     assert result["finished"] and result["coverage"] > 0.95 and result["collisions"] == 0
     assert result["sim_time"] < 300.0 and result["goals"] >= 1
     assert (g.to_numpy() == 12).sum() > 1000
