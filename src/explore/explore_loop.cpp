@@ -94,7 +94,7 @@ ExploreResult ExploreLoop::run(const Hooks& hooks, const std::function<void(cons
       std::vector<Eigen::Vector2d> rest{at};
       rest.insert(rest.end(), path_.begin() + static_cast<std::ptrdiff_t>(paused_next_), path_.end());
       drive(std::move(rest));
-      next_check_ = record->time + 0.5;
+      next_check_ = record->time + 0.5;  // The check runs now, not after drive()'s set-off second.
       hooks.check(at);
       continue;
     }
@@ -134,7 +134,7 @@ ExploreResult ExploreLoop::run(const Hooks& hooks, const std::function<void(cons
       }
       continue;
     }
-    if (record->time < next_check_ && !(hooks.guard && hooks.guard(at))) continue;
+    if (record->time < next_check_ && !(hooks.guard && hooks.guard(*record))) continue;
     next_check_ = record->time + 0.5;
     hooks.check(at);
   }

@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <optional>
 
@@ -82,7 +81,6 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   ScanInserter<BeamModel> inserter(BeamModel(), insert);
   std::size_t goal_replans = 0;  // Replans on the way to the current goal.
   int goal_pauses = 0;           // Stands on the way to it for an obstacle the map had not taken.
-  std::vector<Eigen::Vector2d> last_returns;  // The last scan's return points.
 
   auto search = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, const planning::PlanOptions& plan) {
     planning::PlanResult found = planning::planPath(map, from, to, plan);
@@ -106,8 +104,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   };
   // Backs out of a start the margin does not clear, then plans (see planTo); nullopt when no
   // point within 0.3 m of 'from' will do.
-  auto planFromEscape = [&](const Eigen::Vector2d& from, double escape_radius,
-                            const std::function<planning::PlanResult(const Eigen::Vector2d&)>& plan_from)
+  auto planFromEscape = [&](const Eigen::Vector2d& from, double escape_radius, const auto& plan_from)
       -> std::optional<planning::PlanResult> {
     const planning::Clearance<N> escape_clear(map, planning::ClearanceOptions{escape_radius, false});
     const planning::Clearance<N> bare(map, planning::ClearanceOptions{radius, false});
@@ -257,12 +254,12 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   };
   // The way just ahead (the next 0.6 m of the leg being driven), checked every scan: an
   // obstacle the map takes late (a small one, seen only from close up) is then avoided while
-  // there is still room to brake and turn.
-  // When the last scan's returns reach into that way but the map does not block it yet (one
-  // return in a cell clamped free leaves it free; it takes about three scans), the robot
-  // stands a moment so the map can take the obstacle before the path is checked again, at
-  // most twice a goal.
-  auto guard = [&](const Eigen::Vector2d& at) {
+  // there is still room to brake and turn. When the scan's returns reach into that way but the
+  // map does not block it yet (one return in a cell clamped free leaves it free; it takes about
+  // three scans), the robot stands a moment so the map can take the obstacle before the path
+  // is checked again, at most twice a goal.
+  auto guard = [&](const ScanRecord& record) {
+    const Eigen::Vector2d at = record.true_pose.position();
     const std::vector<Eigen::Vector2d>& path = loop.path();
     const std::size_t next = loop.nextPoint();
     if (next >= path.size()) return false;
@@ -273,8 +270,8 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     const Eigen::Vector2d ahead = length > 0.6 ? Eigen::Vector2d(at + to * (0.6 / length)) : path[next];
     if (!bare.segmentClear(at, ahead)) return true;
     if (goal_pauses < 2) {
-      for (const Eigen::Vector2d& p : last_returns) {
-        if (planning::pointSegmentDistance(p, at, ahead) < radius + 0.01) {
+      for (const Eigen::Vector2d& p : scanPoints(record.scan)) {
+        if (planning::pointSegmentDistance(record.true_pose.transform(p), at, ahead) < radius + 0.01) {
           ++goal_pauses;
           loop.pause(0.4);
           return false;
@@ -285,17 +282,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   };
   ExploreLoop::Hooks hooks;
   hooks.guard = guard;
-  hooks.insert = [&](const ScanRecord& record) {
-    inserter.insertScan(map, record.true_pose, record.scan);
-    last_returns.clear();
-    const Pose2D sensor = record.true_pose.compose(record.scan.mounting);
-    for (std::size_t i = 0; i < record.scan.size(); ++i) {
-      const double range = record.scan.ranges[i];
-      if (!(range >= record.scan.range_min && range < record.scan.range_max)) continue;
-      const double a = sensor.theta + record.scan.angle(i);
-      last_returns.push_back(sensor.position() + range * Eigen::Vector2d(std::cos(a), std::sin(a)));
-    }
-  };
+  hooks.insert = [&](const ScanRecord& record) { inserter.insertScan(map, record.true_pose, record.scan); };
   hooks.coverage = [&] { return reachable.coverage(map); };
   hooks.choose = chooseGoal;
   hooks.check = check;

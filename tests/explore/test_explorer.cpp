@@ -81,7 +81,7 @@ TEST(ExploreLoop, APauseStandsTheRobotAndThenDrivesTheRestOfThePath) {
     return true;
   };
   hooks.check = [](const Eigen::Vector2d&) {};
-  hooks.guard = [&](const Eigen::Vector2d&) {
+  hooks.guard = [&](const ScanRecord&) {
     if (!paused_at && !seen.empty() && seen.back().first >= 4.0) {
       paused_at = seen.back().first;
       loop.pause(1.5);

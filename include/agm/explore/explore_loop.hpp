@@ -26,14 +26,13 @@ class ExploreLoop {
     std::function<bool(const Eigen::Vector2d& at)> choose;
     // Every half second while driving: replans (drive(), nextGoal()) when the map blocks the way.
     std::function<void(const Eigen::Vector2d& at)> check;
-    // Optional, every scan while driving: true when the map blocks the way just ahead, and
-    // check() runs at once rather than at its next half second.
-    std::function<bool(const Eigen::Vector2d& at)> guard;
+    // Optional, every scan while driving, given that scan: true when the way just ahead is
+    // blocked, and check() runs at once rather than at its next half second.
+    std::function<bool(const ScanRecord& record)> guard;
   };
 
-  // Throws agm::Error for a world the simulator refuses, a follow_turn_in_place outside (0, pi],
-  // or a follow_lookahead outside
-  // [0, 10000] m.
+  // Throws agm::Error for a world the simulator refuses, a follow_lookahead outside [0, 10000] m
+  // or a follow_turn_in_place outside (0, pi].
   ExploreLoop(const sim::World& world, const ExploreOptions& options);
 
   // Drives 'path' (start first): its points after the first become the follower's waypoints.

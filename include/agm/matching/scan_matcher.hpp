@@ -110,25 +110,6 @@ struct HasLeafVisit<Map, std::void_t<decltype(std::declval<const Map&>().forEach
 
 }  // namespace detail
 
-// The scan's returns in the robot frame (mounting applied): finite readings with
-// range_min <= r < range_max, at a stride so at most 'max_points' remain (0: all).
-inline std::vector<Eigen::Vector2d> scanPoints(const LaserScan& scan, std::size_t max_points = 0) {
-  std::vector<Eigen::Vector2d> points;
-  std::size_t valid = 0;
-  for (float r : scan.ranges) valid += std::isfinite(r) && r >= scan.range_min && r < scan.range_max;
-  const std::size_t stride =
-      max_points == 0 || valid <= max_points ? 1 : (valid + max_points - 1) / max_points;
-  std::size_t seen = 0;
-  for (std::size_t i = 0; i < scan.size(); ++i) {
-    const double r = scan.ranges[i];
-    if (!(std::isfinite(r) && r >= scan.range_min && r < scan.range_max)) continue;
-    if (seen++ % stride != 0) continue;
-    const double a = scan.angle(i);
-    points.push_back(scan.mounting.transform({r * std::cos(a), r * std::sin(a)}));
-  }
-  return points;
-}
-
 // One matching problem: the map's values around a guess, their max-pooled pyramid, and the
 // scan's points. Build it once per scan; search and refine on it.
 class MatchProblem {
