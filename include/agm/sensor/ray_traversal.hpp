@@ -204,12 +204,12 @@ void walkRay(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
 namespace detail {
 // Moves the child (cx, cy) of a k x k node by (dx, dy) children. True when it stays inside the
 // node; else (dx, dy) becomes the step the parent takes (each -1, 0 or 1).
-template <int kSide>
-AGM_ALWAYS_INLINE bool stepChild(int& cx, int& cy, int& dx, int& dy) {
-  cx += dx;
-  cy += dy;
-  dx = cx < 0 ? -1 : (cx >= kSide ? 1 : 0);
-  dy = cy < 0 ? -1 : (cy >= kSide ? 1 : 0);
+template <int kSide, class Frame>
+AGM_ALWAYS_INLINE bool stepChild(Frame& frame, int& dx, int& dy) {
+  frame.cx += dx;
+  frame.cy += dy;
+  dx = frame.cx < 0 ? -1 : (frame.cx >= kSide ? 1 : 0);
+  dy = frame.cy < 0 ? -1 : (frame.cy >= kSide ? 1 : 0);
   return dx == 0 && dy == 0;
 }
 
@@ -319,7 +319,7 @@ void walkRay(const AdaptiveGrid<N>& grid, const RayParam& ray, Visit&& visit) {
     int dy = ty <= t_exit ? sy : 0;
     for (;;) {
       Frame& f = stack[static_cast<std::size_t>(level)];
-      if (detail::stepChild<k>(f.cx, f.cy, dx, dy)) break;
+      if (detail::stepChild<k>(f, dx, dy)) break;
       if (--level < 0) return;  // The ray left the root.
     }
   }

@@ -151,7 +151,7 @@ std::size_t TreeRayUpdater<N>::update(const RayParam& ray, Affects&& affects, Up
     first_descent = false;
     for (;;) {
       Frame& frame = stack[static_cast<std::size_t>(level)];
-      if (detail::stepChild<k>(frame.cx, frame.cy, dx, dy)) return true;
+      if (detail::stepChild<k>(frame, dx, dy)) return true;
       settle(level);
       if (--level < 0) return false;
     }
