@@ -82,7 +82,14 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   std::size_t goal_replans = 0;  // Replans on the way to the current goal.
   int goal_pauses = 0;           // Stands on the way to it for an obstacle the map had not taken.
 
-  auto search = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, const planning::PlanOptions& plan) {
+  // Nine in ten of the nodes the explorer's searches expanded went to goals it could not reach
+  // (Willow Garage: 409 such searches, 34 M of 38 M nodes), each search exhausting all the robot
+  // reaches; such a goal mostly lies in a pocket seen through a gap too narrow for the robot,
+  // which a search from the goal's side closes at the pocket's cost (PlanOptions::reverse_probe;
+  // with 3000 the unreachable goals cost 2.3 M nodes, and a search 2,990 in all against 13,819;
+  // 1000 left 11 M on pockets it did not close, and a larger budget costs reachable goals more).
+  auto search = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, planning::PlanOptions plan) {
+    plan.reverse_probe = 3000;
     planning::PlanResult found = planning::planPath(map, from, to, plan);
     ++result.plans;
     result.expanded += found.expanded;

@@ -96,13 +96,14 @@ void bindPlanning(py::module_& m) {
   cls.def(
       "plan_path",
       [](const G& g, const py::object& start_object, const py::object& goal_object, double radius,
-         bool unknown_blocks, bool smooth, std::size_t max_expansions) {
+         bool unknown_blocks, bool smooth, std::size_t max_expansions, std::size_t reverse_probe) {
         const Eigen::Vector2d start = pointArg(start_object, "start"), goal = pointArg(goal_object, "goal");
         planning::PlanOptions options;
         options.radius = radius;
         options.unknown_blocks = unknown_blocks;
         options.smooth = smooth;
         options.max_expansions = max_expansions;
+        options.reverse_probe = reverse_probe;
         planning::PlanResult plan;
         {
           py::gil_scoped_release release;
@@ -122,9 +123,11 @@ void bindPlanning(py::module_& m) {
       py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("radius") = planning::PlanOptions{}.radius,
       py::arg("unknown_blocks") = false, py::arg("smooth") = true,
       py::arg("max_expansions") = planning::PlanOptions{}.max_expansions,
+      py::arg("reverse_probe") = planning::PlanOptions{}.reverse_probe,
       "A* on the tree's free leaves with 'radius' of clearance: a dict with status ('found', 'start\n"
       "blocked', 'goal blocked', 'unreachable', 'outside the map'), ok, message, waypoints (N x 2),\n"
-      "raw, length and expanded.");
+      "raw, length and expanded. reverse_probe > 0 first searches from the goal's side for at\n"
+      "most that many nodes, so a goal in a small enclosed pocket is unreachable at once.");
   cls.def(
       "find_frontiers",
       [](const G& g, double radius, double min_length, const py::object& from, int goal_tries) {

@@ -139,5 +139,59 @@ TEST(PlanPath, NamesWhyThereIsNoPath) {
   EXPECT_DOUBLE_EQ(same.length, 0.0);
 }
 
+// PlanOptions::reverse_probe: a goal in a closed room is found unreachable by a search from its
+// side, at the room's cost; a reachable goal gets the very path it gets without the probe, the
+// probe's nodes counted on top.
+TEST(PlanPath, AReverseProbeClosesAnEnclosedGoalAtThePocketsCost) {
+  test::PlanningMaps maps = test::generatedMap(1);
+  // A closed room: walls round [2, 4] x [2, 4] m, free inside.
+  maps.fill(20, 20, 40, 21, Occupancy::Occupied);
+  maps.fill(20, 39, 40, 40, Occupancy::Occupied);
+  maps.fill(20, 20, 21, 40, Occupancy::Occupied);
+  maps.fill(39, 20, 40, 40, Occupancy::Occupied);
+  maps.fill(22, 22, 38, 38, Occupancy::Free);
+  maps.fill(60, 60, 70, 70, Occupancy::Free);
+  maps.commit();
+  PlanOptions plain;
+  plain.radius = kRadius;
+  PlanOptions probed = plain;
+  probed.reverse_probe = 1000;
+  const Eigen::Vector2d inside(3.0, 3.0), outside(6.5, 6.5);
+
+  const PlanResult full = planPath(maps.tree9, outside, inside, plain);
+  const PlanResult closed = planPath(maps.tree9, outside, inside, probed);
+  ASSERT_EQ(full.status, PlanStatus::Unreachable);
+  ASSERT_EQ(closed.status, PlanStatus::Unreachable);
+  // The room's inside, 1.3 m square for the robot's centre, is a handful of nodes; everything
+  // the start reaches is most of the 20 m floor.
+  EXPECT_LT(closed.expanded, 100u);
+  EXPECT_GT(full.expanded, 10 * closed.expanded);
+  EXPECT_NE(closed.message.find("goal's side closes"), std::string::npos) << closed.message;
+  EXPECT_NE(closed.message.find("(6.5, 6.5)"), std::string::npos) << closed.message;
+
+  // From inside the room the probe (from the goal's side, outside) cannot close within its
+  // budget; the forward search then closes the room itself.
+  const PlanResult from_inside = planPath(maps.tree9, inside, outside, probed);
+  EXPECT_EQ(from_inside.status, PlanStatus::Unreachable);
+  EXPECT_EQ(from_inside.expanded, probed.reverse_probe + planPath(maps.tree9, inside, outside, plain).expanded);
+
+  // Reachable goals: the same waypoints; the probe's nodes (at most its budget) on top.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.5, 19.5);
+  int compared = 0;
+  for (int i = 0; i < 40 && compared < 6; ++i) {
+    const Eigen::Vector2d a(u(rng), u(rng)), b(u(rng), u(rng));
+    const PlanResult without = planPath(maps.tree9, a, b, plain);
+    if (!without.ok()) continue;
+    const PlanResult with = planPath(maps.tree9, a, b, probed);
+    ASSERT_TRUE(with.ok()) << with.message;
+    EXPECT_EQ(with.waypoints, without.waypoints);
+    EXPECT_GT(with.expanded, without.expanded);
+    EXPECT_LE(with.expanded, without.expanded + probed.reverse_probe);
+    ++compared;
+  }
+  EXPECT_EQ(compared, 6);
+}
+
 }  // namespace
 }  // namespace agm::planning

@@ -60,6 +60,23 @@ def test_plan_path_goes_round_the_wall(Map):
     assert not blocked["ok"] and blocked["status"] == "start blocked" and blocked["message"]
 
 
+def test_plan_path_reverse_probe_closes_an_enclosed_goal():
+    g = walled_floor(agm.AdaptiveGrid9)
+    # A closed 1.5 m room round (3, 13): the goal inside it cannot be reached from (5, 5).
+    xs, ys = np.meshgrid(np.arange(40, 80), np.arange(240, 280))
+    ring = (xs < 44) | (xs >= 76) | (ys < 244) | (ys >= 276)
+    g.set(np.column_stack([xs[ring] * 0.05 + 0.025, ys[ring] * 0.05 + 0.025]), np.full(ring.sum(), np.log(0.95 / 0.05)))
+    full = g.plan_path((5.0, 5.0), (3.0, 13.0), radius=0.21)
+    probed = g.plan_path((5.0, 5.0), (3.0, 13.0), radius=0.21, reverse_probe=1000)
+    assert full["status"] == probed["status"] == "unreachable"
+    assert probed["expanded"] < 500 and full["expanded"] > 10 * probed["expanded"]
+    # A reachable goal: the same path, the probe's nodes on top.
+    plain = g.plan_path((5.0, 5.0), (15.0, 5.0), radius=0.21)
+    with_probe = g.plan_path((5.0, 5.0), (15.0, 5.0), radius=0.21, reverse_probe=1000)
+    np.testing.assert_array_equal(with_probe["waypoints"], plain["waypoints"])
+    assert plain["expanded"] < with_probe["expanded"] <= plain["expanded"] + 1000
+
+
 def test_frontiers_border_the_known_floor():
     g = agm.AdaptiveGrid9(size=(20.0, 20.0), resolution=0.05)
     xs, ys = np.meshgrid(np.arange(100, 300), np.arange(100, 300))

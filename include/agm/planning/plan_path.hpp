@@ -50,6 +50,14 @@ struct PlanOptions {
   bool unknown_blocks = false;       // Keep the radius from unknown cells too.
   bool smooth = true;                // Smooth the path by line of sight.
   std::size_t max_expansions = 5'000'000;  // Give up (Unreachable) after this many.
+  // When > 0, a search from the goal towards the start runs first, for at most this many
+  // expansions; if it runs out of nodes the goal lies in a pocket the start is not in, and the
+  // answer is Unreachable at the pocket's cost, not at the cost of searching everything the
+  // start reaches (an explorer's frontier goals seen through gaps too narrow for the robot).
+  // Otherwise the search from the start runs as usual and both searches' nodes are counted.
+  // Off by default: the graph's positions depend on the direction a square is entered from,
+  // so in a rare tie the two directions may disagree on a path that squeezes past a corner.
+  std::size_t reverse_probe = 0;
 };
 
 struct PlanResult {
@@ -425,8 +433,27 @@ class TreePlanner {
 template <int N>
 [[nodiscard]] PlanResult planPath(const AdaptiveGrid<N>& map, const Eigen::Vector2d& start,
                                   const Eigen::Vector2d& goal, const PlanOptions& options = PlanOptions()) {
+  std::size_t probed = 0, probe_generated = 0;
+  if (options.reverse_probe > 0) {
+    PlanOptions probe = options;
+    probe.max_expansions = options.reverse_probe;
+    probe.smooth = false;
+    detail::TreePlanner<N> reverse(map, probe);
+    PlanResult back = reverse.run(goal, start);
+    probed = back.expanded;
+    probe_generated = back.generated;
+    if (back.status == PlanStatus::Unreachable && back.expanded < probe.max_expansions) {
+      back.message = "no collision-free path from " + Lattice::toString(start) + " to " +
+                     Lattice::toString(goal) + " through free space (the goal's side closes after " +
+                     std::to_string(back.expanded) + " nodes)";
+      return back;
+    }
+  }
   detail::TreePlanner<N> planner(map, options);
-  return planner.run(start, goal);
+  PlanResult result = planner.run(start, goal);
+  result.expanded += probed;
+  result.generated += probe_generated;
+  return result;
 }
 
 }  // namespace agm::planning

@@ -203,7 +203,8 @@ void walkRay(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
 
 namespace detail {
 // Moves the child (cx, cy) of a k x k node by (dx, dy) children. True when it stays inside the
-// node; else (dx, dy) becomes the step the parent takes (each -1, 0 or 1).
+// node; else (dx, dy) becomes the step the parent takes (each -1, 0 or 1). It takes the walk's
+// frame, not references to its two fields: that form made the writing walk 6-14% slower.
 template <int kSide, class Frame>
 AGM_ALWAYS_INLINE bool stepChild(Frame& frame, int& dx, int& dy) {
   frame.cx += dx;
