@@ -319,6 +319,10 @@ TEST(AdaptiveGridCursor, UpdatesLikeTheGridAndAccessorsStayValidAcrossUpdates) {
                       : CellKey{std::clamp(key.x + near(rng), 0, 80), std::clamp(key.y + near(rng), 0, 80)};
     const LogOddsDelta delta{steps(rng)};
     ASSERT_EQ(cursor.update(key, delta), by_grid.update(key, delta)) << "update " << i;
+    // A key next to the last one the accessor read, so its same-block shortcut is taken
+    // between updates that split and merge that block.
+    const CellKey next_to{std::clamp(key.x + near(rng), 0, 80), std::clamp(key.y + near(rng), 0, 80)};
+    ASSERT_EQ(accessor.logOdds(next_to), by_grid.logOdds(next_to)) << "neighbour query " << i;
     if (i % 7 == 0) {
       const CellKey probe{coordinate(rng), coordinate(rng)};
       ASSERT_EQ(accessor.logOdds(probe), by_grid.logOdds(probe)) << "query " << i;
@@ -330,6 +334,28 @@ TEST(AdaptiveGridCursor, UpdatesLikeTheGridAndAccessorsStayValidAcrossUpdates) {
   }
   EXPECT_EQ(by_cursor.nodeCount(), by_grid.nodeCount());
   EXPECT_TRUE(test::isFullyMerged(by_cursor));
+}
+
+// The accessor's shortcut reads the block of finest cells it read last; a merge releases that
+// block and the next split reuses it for cells elsewhere, which the accessor must not read.
+TEST(AdaptiveGridAccessor, ForgetsABlockMergedAndReusedElsewhere) {
+  AdaptiveGrid<9> grid(config(8.1, 0.1));
+  grid.update(CellKey{0, 0}, kHit);  // Splits down to the block of cells (0..2, 0..2).
+  auto accessor = grid.accessor();
+  ASSERT_EQ(accessor.logOdds(CellKey{0, 0}), grid.logOdds(CellKey{0, 0}));
+  for (std::int32_t y = 0; y < 3; ++y) {
+    for (std::int32_t x = 0; x < 3; ++x) {
+      if (x != 0 || y != 0) grid.update(CellKey{x, y}, kHit);  // Nine equal cells: it merges.
+    }
+  }
+  ASSERT_EQ(grid.finestBlocks(), 0u);
+  grid.update(CellKey{40, 40}, kMiss);  // A split elsewhere takes the released block.
+  ASSERT_EQ(grid.finestBlocks(), 1u);
+  for (std::int32_t y = 0; y < 3; ++y) {
+    for (std::int32_t x = 0; x < 3; ++x) {
+      ASSERT_EQ(accessor.logOdds(CellKey{x, y}), grid.logOdds(CellKey{x, y})) << x << "," << y;
+    }
+  }
 }
 
 TEST(AdaptiveGridAccessor, MatchesDirectQueriesAlongAScan) {

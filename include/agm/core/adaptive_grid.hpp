@@ -420,6 +420,20 @@ class AdaptiveGrid {
   // Moves 'path' to the leaf holding the local cell 'l' and returns its value.
   // Precondition: 'l' is inside the root.
   [[nodiscard]] LogOdds findAlong(Path& path, CellKey l) const {
+    // The last leaf was a finest cell and 'l' lies in its block (a scan's neighbouring returns
+    // mostly do): one load, no climb. The block stays where it is until a merge, which
+    // advances the epoch.
+    if (path.level == depth_ && depth_ > 0 && path.epoch == epoch_) {
+      const CellKey min = path.min[static_cast<std::size_t>(depth_ - 1)];
+      const auto dx = static_cast<std::uint64_t>(std::int64_t{l.x} - min.x);
+      const auto dy = static_cast<std::uint64_t>(std::int64_t{l.y} - min.y);
+      if (dx < kSide && dy < kSide) {
+        Pos& pos = path.pos[static_cast<std::size_t>(depth_)];
+        pos.child = static_cast<int>(dy) * kSide + static_cast<int>(dx);
+        path.min[static_cast<std::size_t>(depth_)] = l;
+        return leaves_.at(pos.block, pos.child);
+      }
+    }
     climb(path, l);
     for (;;) {
       if (path.level == depth_) {
