@@ -50,7 +50,9 @@ TEST(CastRay, TreeAndFlatGridAgreeOnRandomRays) {
   for (std::int32_t y = 0; y < 81; ++y)
     for (std::int32_t x = 0; x < 81; ++x) {
       if (x > 30 && y > 30) continue;  // Leave an unknown quarter.
-      const LogOdds value = LogOdds::fromSteps(kind(rng) == 0 ? 3000 : -2000);
+      // Free cells of seven values, so free squares stay inner nodes that castRay passes by
+      // their summaries, not leaves.
+      const LogOdds value = LogOdds::fromSteps(kind(rng) == 0 ? 3000 : -2000 - 100 * (kind(rng) % 7));
       if (kind(rng) < 8 && (x / 9 + y / 9) % 3 != 0) continue;
       tree.set(CellKey{x, y}, value);
       flat.set(CellKey{x, y}, value);

@@ -1,13 +1,16 @@
 #pragma once
 // castRay: the first occupied cell along a ray, the query of localisation and of simulated
-// range sensors. On a tree, free (and unknown) leaves are skipped whole.
+// range sensors. On a tree, leaves and whole subtrees holding no cell the ray stops at (their
+// summaries say so) are passed in one step.
 
+#include "agm/core/node.hpp"
 #include "agm/core/occupancy.hpp"
 #include "agm/sensor/ray_traversal.hpp"
 
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 namespace agm {
@@ -35,14 +38,20 @@ template <class Map>
   const Eigen::Vector2d end = origin + direction * (max_range / norm);
   const RayParam ray(map.lattice(), origin, end);
   std::optional<RayHit> hit;
-  walkRay(map, ray, [&](const RaySpan& span) {
-    const Occupancy kind = map.rules().classify(span.value);
-    if (kind == Occupancy::Occupied || (options.unknown_is_occupied && kind == Occupancy::Unknown)) {
-      hit = RayHit{entryKey(ray, span), span.t_enter * max_range, ray.from() + span.t_enter * ray.delta()};
-      return false;
-    }
-    return true;
-  });
+  // A subtree that holds no cell the ray stops at is passed in one step, by its summary.
+  const std::uint8_t stops = Summary::kOccupied | (options.unknown_is_occupied ? Summary::kUnknown : 0);
+  walkRay(
+      map, ray,
+      [&](const RaySpan& span) {
+        if (span.summary != 0) return true;  // A subtree not entered: nothing here stops the ray.
+        const Occupancy kind = map.rules().classify(span.value);
+        if (kind == Occupancy::Occupied || (options.unknown_is_occupied && kind == Occupancy::Unknown)) {
+          hit = RayHit{entryKey(ray, span), span.t_enter * max_range, ray.from() + span.t_enter * ray.delta()};
+          return false;
+        }
+        return true;
+      },
+      [&](std::uint8_t summary) { return (summary & stops) != 0; });
   return hit;
 }
 

@@ -31,6 +31,9 @@ struct RaySpan {
   double t_enter = 0.0;     // Segment parameter where the ray enters (or starts in) the leaf ...
   double t_exit = 0.0;      // ... and leaves it (or ends in it), in [0, 1].
   bool ends_inside = false; // True for the last span of a walk that reached the segment's end.
+  // Non-zero when the span is a whole subtree the walk did not enter (walkRay's 'enter' said
+  // no): the kinds of space it holds (Summary bits); 'value' is then unknown, not its cells'.
+  std::uint8_t summary = 0;
 
   [[nodiscard]] bool containsKey(CellKey key) const {
     return key.x >= min_key.x && key.y >= min_key.y && key.x - min_key.x < cells &&
@@ -236,8 +239,13 @@ AGM_ALWAYS_INLINE int childAt(const RayParam& ray, int axis, double t, std::int6
 // The visitor may update the grid (the scan inserter does, through a cursor, in the leaf it is
 // given): a leaf it splits is walked on as the square it was; when an update merges blocks
 // (the grid's structure epoch moves), the walk finds its place again from the root.
-template <int N, class Visit>
-void walkRay(const AdaptiveGrid<N>& grid, const RayParam& ray, Visit&& visit) {
+//
+// enter(std::uint8_t summary) says whether to walk into an inner node whose subtree holds the
+// kinds of space 'summary' (Summary bits); one it says no to is visited as one span carrying
+// that summary (a query that stops only at occupied cells passes a subtree of free and unknown
+// cells in one step). The visitor must not update the grid when 'enter' can say no.
+template <int N, class Visit, class Enter>
+void walkRay(const AdaptiveGrid<N>& grid, const RayParam& ray, Visit&& visit, Enter&& enter) {
   constexpr int k = AdaptiveGrid<N>::kSide;
   if (!ray.valid()) return;
   const auto clipped = ray.clip(grid.bounds());
@@ -260,29 +268,33 @@ void walkRay(const AdaptiveGrid<N>& grid, const RayParam& ray, Visit&& visit) {
   };
   std::array<Frame, AdaptiveGrid<N>::kMaxDepth + 1> stack;
   int level = 0;
-  // Fills the stack from the root down to the leaf holding 'at'. False when the root is a leaf.
+  // Fills the stack from the root down to the leaf (or subtree not entered) holding 'at'.
+  // False when the root is a leaf or not entered.
   auto descendFromRoot = [&](CellKey at) {
     Node node = grid.rootNode();
     CellKey min = grid.rootMinKey();
+    if (node.isInner() && !enter(node.summary())) return false;
     for (level = 0; node.isInner(); ++level) {
       const std::int64_t c = grid.levelCells(level + 1);
       const int cx = AdaptiveGrid<N>::childIndex(std::int64_t{at.x} - min.x, c);
       const int cy = AdaptiveGrid<N>::childIndex(std::int64_t{at.y} - min.y, c);
       stack[static_cast<std::size_t>(level)] = Frame{node, min, cx, cy};
       const Node child = grid.childOf(node, level, cy * k + cx);
-      if (child.isLeaf()) return true;
+      if (child.isLeaf() || !enter(child.summary())) return true;
       min = CellKey{static_cast<std::int32_t>(min.x + cx * c), static_cast<std::int32_t>(min.y + cy * c)};
       node = child;
     }
     return false;
   };
-  // The whole map is one leaf: one span.
+  // The whole map is one leaf (or a root not entered): one span.
   auto visitRoot = [&] {
     const CellKey min = grid.rootMinKey();
     const std::int64_t c = grid.rootCells();
     CellKey next = key;
     const double t_exit = detail::leaveSquare(ray, min, c, next);
-    visit(RaySpan{min, c, grid.rootNode().value(), t, std::min(t_exit, t1), t_exit > t1 && t1 >= 1.0});
+    const Node root = grid.rootNode();
+    visit(RaySpan{min, c, root.isLeaf() ? root.value() : LogOdds::unknown(), t, std::min(t_exit, t1),
+                  t_exit > t1 && t1 >= 1.0, root.isLeaf() ? std::uint8_t{0} : root.summary()});
   };
   if (!descendFromRoot(key)) return visitRoot();
 
@@ -293,7 +305,7 @@ void walkRay(const AdaptiveGrid<N>& grid, const RayParam& ray, Visit&& visit) {
     const CellKey min{static_cast<std::int32_t>(frame.min.x + frame.cx * c),
                       static_cast<std::int32_t>(frame.min.y + frame.cy * c)};
     const Node child = grid.childOf(frame.node, level, frame.cy * k + frame.cx);
-    if (child.isInner()) {
+    if (child.isInner() && enter(child.summary())) {
       const std::int64_t g = c / k;
       stack[static_cast<std::size_t>(level + 1)] =
           Frame{child, min, detail::childAt<k>(ray, 0, t, min.x, g), detail::childAt<k>(ray, 1, t, min.y, g)};
@@ -304,7 +316,8 @@ void walkRay(const AdaptiveGrid<N>& grid, const RayParam& ray, Visit&& visit) {
     const double ty = ray.exitTime(1, min.y, c);
     const double t_exit = std::min(tx, ty);
     const std::uint64_t epoch = grid.structureEpoch();
-    const RaySpan span{min, c, child.value(), t, std::min(t_exit, t1), t_exit > t1 && t1 >= 1.0};
+    const RaySpan span{min, c, child.isLeaf() ? child.value() : LogOdds::unknown(), t, std::min(t_exit, t1),
+                       t_exit > t1 && t1 >= 1.0, child.isLeaf() ? std::uint8_t{0} : child.summary()};
     if (!visit(span) || t_exit > t1) return;
     if (grid.structureEpoch() != epoch) {
       // A merge may have released blocks on the stack: find the next leaf from the root.
@@ -324,6 +337,17 @@ void walkRay(const AdaptiveGrid<N>& grid, const RayParam& ray, Visit&& visit) {
       if (--level < 0) return;  // The ray left the root.
     }
   }
+}
+
+// Every inner node entered: every leaf visited.
+template <int N, class Visit>
+void walkRay(const AdaptiveGrid<N>& grid, const RayParam& ray, Visit&& visit) {
+  walkRay(grid, ray, visit, [](std::uint8_t) { return true; });
+}
+// A flat grid has no subtrees: 'enter' is never asked.
+template <class Visit, class Enter>
+void walkRay(const UniformGrid& grid, const RayParam& ray, Visit&& visit, Enter&&) {
+  walkRay(grid, ray, visit);
 }
 
 template <class Map, class Visit>
