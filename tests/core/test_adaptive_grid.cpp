@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <vector>
 #include <map>
 #include <random>
 
@@ -151,6 +152,47 @@ TEST(AdaptiveGrid, AnyInAgreesWithBruteForce) {
       bool brute = false;
       grid.forEachLeafIn(box, [&](const LeafInfo<9>& leaf) { brute = brute || leaf.occupancy == kind; });
       EXPECT_EQ(grid.anyIn(box, kind), brute) << toString(kind);
+    }
+  }
+}
+
+// The summaries settling writes (collapse) against the cells themselves, with values on every
+// side of both thresholds: unknown, free, between the thresholds (unknown), occupied.
+TEST(AdaptiveGrid, SummariesAgreeWithTheCellsOnEverySideOfTheThresholds) {
+  AdaptiveGrid<9> grid(config(8.1, 0.1));
+  const OccupancyRules& rules = grid.rules();
+  const int free_at_most = rules.freeAtMostSteps(), occupied_at_least = rules.occupiedAtLeastSteps();
+  ASSERT_LT(free_at_most + 1, occupied_at_least);  // The default rules leave a band between.
+  const std::vector<LogOdds> values{LogOdds::unknown(), rules.clampMin(), LogOdds::fromSteps(free_at_most),
+                                    LogOdds::fromSteps(free_at_most + 1), LogOdds::fromSteps(occupied_at_least - 1),
+                                    LogOdds::fromSteps(occupied_at_least), rules.clampMax()};
+  std::mt19937 rng(21);
+  std::uniform_int_distribution<int> cell(0, 80), pick(0, static_cast<int>(values.size()) - 1);
+  std::uniform_real_distribution<double> coord(-0.5, 8.6);
+  for (int round = 0; round < 20; ++round) {
+    // Patches of one value (so blocks merge and summaries come from merged leaves too) and
+    // single cells of another.
+    for (int i = 0; i < 30; ++i) {
+      const int x0 = cell(rng), y0 = cell(rng);
+      const LogOdds value = values[static_cast<std::size_t>(pick(rng))];
+      for (int y = y0; y < std::min(81, y0 + 9); ++y) {
+        for (int x = x0; x < std::min(81, x0 + 9); ++x) grid.set(CellKey{x, y}, value);
+      }
+      grid.set(CellKey{cell(rng), cell(rng)}, values[static_cast<std::size_t>(pick(rng))]);
+    }
+    for (int q = 0; q < 100; ++q) {
+      const Eigen::Vector2d a(coord(rng), coord(rng)), b(coord(rng), coord(rng));
+      const Eigen::AlignedBox2d box(a.cwiseMin(b), a.cwiseMax(b));
+      for (Occupancy kind : {Occupancy::Occupied, Occupancy::Free, Occupancy::Unknown}) {
+        bool brute = false;  // Cell by cell: any finest cell of that kind inside the box?
+        for (std::int32_t y = 0; y < 81 && !brute; ++y) {
+          for (std::int32_t x = 0; x < 81 && !brute; ++x) {
+            const CellKey key{x, y};
+            brute = grid.lattice().boxOf(key, 1).intersects(box) && rules.classify(grid.logOdds(key)) == kind;
+          }
+        }
+        ASSERT_EQ(grid.anyIn(box, kind), brute) << toString(kind) << " round " << round << " query " << q;
+      }
     }
   }
 }

@@ -190,6 +190,11 @@ class OccupancyRules {
     return Occupancy::Unknown;
   }
 
+  // The thresholds of classify() in steps: free at or below the first, occupied at or above
+  // the second (for loops that classify many cells without a branch each).
+  [[nodiscard]] constexpr int freeAtMostSteps() const { return free_at_most_; }
+  [[nodiscard]] constexpr int occupiedAtLeastSteps() const { return occupied_at_least_; }
+
   [[nodiscard]] constexpr LogOdds clampMin() const { return LogOdds::fromSteps(clamp_min_); }
   [[nodiscard]] constexpr LogOdds clampMax() const { return LogOdds::fromSteps(clamp_max_); }
 
