@@ -108,17 +108,23 @@ TEST(PlanPath, MatchesTheFlatReferenceOnGeneratedMaps) {
   }
 }
 
-TEST(PlanPath, NamesWhyThereIsNoPath) {
+// Generated map 1 with a closed room, walls round [2, 4] x [2, 4] m, free inside (the point
+// (3, 3)), and free round (6.5, 6.5) outside it; not yet committed.
+test::PlanningMaps mapWithAClosedRoom() {
   test::PlanningMaps maps = test::generatedMap(1);
-  // A closed room: walls round [2, 4] x [2, 4] m.
   maps.fill(20, 20, 40, 21, Occupancy::Occupied);
   maps.fill(20, 39, 40, 40, Occupancy::Occupied);
   maps.fill(20, 20, 21, 40, Occupancy::Occupied);
   maps.fill(39, 20, 40, 40, Occupancy::Occupied);
   maps.fill(22, 22, 38, 38, Occupancy::Free);
+  maps.fill(60, 60, 70, 70, Occupancy::Free);
+  return maps;
+}
+
+TEST(PlanPath, NamesWhyThereIsNoPath) {
+  test::PlanningMaps maps = mapWithAClosedRoom();
   maps.fill(100, 100, 110, 110, Occupancy::Occupied);
   maps.fill(150, 150, 160, 160, Occupancy::Unknown);
-  maps.fill(60, 60, 70, 70, Occupancy::Free);
   maps.commit();
   PlanOptions options;
   options.radius = kRadius;
@@ -143,14 +149,7 @@ TEST(PlanPath, NamesWhyThereIsNoPath) {
 // side, at the room's cost; a reachable goal gets the very path it gets without the probe, the
 // probe's nodes counted on top.
 TEST(PlanPath, AReverseProbeClosesAnEnclosedGoalAtThePocketsCost) {
-  test::PlanningMaps maps = test::generatedMap(1);
-  // A closed room: walls round [2, 4] x [2, 4] m, free inside.
-  maps.fill(20, 20, 40, 21, Occupancy::Occupied);
-  maps.fill(20, 39, 40, 40, Occupancy::Occupied);
-  maps.fill(20, 20, 21, 40, Occupancy::Occupied);
-  maps.fill(39, 20, 40, 40, Occupancy::Occupied);
-  maps.fill(22, 22, 38, 38, Occupancy::Free);
-  maps.fill(60, 60, 70, 70, Occupancy::Free);
+  test::PlanningMaps maps = mapWithAClosedRoom();
   maps.commit();
   PlanOptions plain;
   plain.radius = kRadius;
