@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace agm {
@@ -98,6 +99,21 @@ TEST(OccupancyRules, ApplyClampsDeltasUpToIntLimitsWithoutOverflow) {
   EXPECT_EQ(rules.apply(bottom, LogOddsDelta{max}), rules.clampMax());
   EXPECT_EQ(rules.apply(LogOdds::unknown(), LogOddsDelta{max}), rules.clampMax());
   EXPECT_EQ(rules.apply(LogOdds::fromSteps(100), LogOddsDelta{-50}).steps(), 50);
+}
+
+// changes() is the scan inserter's shortcut for apply(cell, delta) != cell: checked against it
+// for every int16 cell value (unknown included) and deltas of both signs, zero and the limits.
+TEST(OccupancyRules, ChangesIsExactlyApplyDiffers) {
+  for (const OccupancyRules& rules : {OccupancyRules(), OccupancyRules(OccupancyParams{0.3, 0.9, 0.4, 0.6})}) {
+    for (const int d : {std::numeric_limits<int>::min(), -70000, -405, -1, 0, 1, 847, 70000,
+                        std::numeric_limits<int>::max()}) {
+      const LogOddsDelta delta{d};
+      for (int steps = std::numeric_limits<std::int16_t>::min(); steps <= std::numeric_limits<std::int16_t>::max(); ++steps) {
+        const LogOdds cell = LogOdds::fromStepsUnchecked(static_cast<LogOdds::Steps>(steps));
+        ASSERT_EQ(rules.changes(cell, delta), rules.apply(cell, delta) != cell) << "cell " << steps << " delta " << d;
+      }
+    }
+  }
 }
 
 TEST(OccupancyParams, RejectsBadValuesByName) {

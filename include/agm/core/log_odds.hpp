@@ -181,6 +181,15 @@ class OccupancyRules {
     return LogOdds::fromSteps(static_cast<int>(next));
   }
 
+  // Whether apply(cell, delta) != cell, without the arithmetic: a negative delta leaves only a
+  // cell at the minimum clamp as it is, a positive one only a cell at the maximum, and a zero
+  // delta every known cell inside the clamps (an unknown cell always changes: it becomes known).
+  [[nodiscard]] constexpr bool changes(LogOdds cell, LogOddsDelta delta) const {
+    if (delta.steps < 0) return cell.steps() != clamp_min_;
+    if (delta.steps > 0) return cell.steps() != clamp_max_;
+    return cell.isUnknown() || cell.steps() < clamp_min_ || cell.steps() > clamp_max_;
+  }
+
   // Free at or below the free threshold, occupied at or above the occupied one, compared on
   // the quantised value so that every map type classifies a value the same way.
   [[nodiscard]] constexpr Occupancy classify(LogOdds cell) const {

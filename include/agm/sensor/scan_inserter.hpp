@@ -319,7 +319,7 @@ class ScanInserter {
       TreeRayUpdater<Map::kBranching> updater(map);
       for (const PlacedBeam& placed : placed_) {
         const LogOddsDelta miss = model_.freeCell(placed.beam, centre_unused);
-        auto affects = [&](LogOdds value) { return rules.apply(value, miss) != value; };
+        auto affects = [&](LogOdds value) { return rules.changes(value, miss); };
         auto update = [&](CellKey key, LogOdds old) {
           if (!marks_.mark(key)) return old;
           ++stats.cell_updates;
