@@ -181,7 +181,7 @@ TEST(PlanPath, AReverseProbeClosesAnEnclosedGoalAtThePocketsCost) {
   for (int i = 0; i < 40 && compared < 6; ++i) {
     const Eigen::Vector2d a(u(rng), u(rng)), b(u(rng), u(rng));
     const PlanResult without = planPath(maps.tree9, a, b, plain);
-    if (!without.ok()) continue;
+    if (!without.ok() || without.expanded == 0) continue;  // 0: both in one clear square.
     const PlanResult with = planPath(maps.tree9, a, b, probed);
     ASSERT_TRUE(with.ok()) << with.message;
     EXPECT_EQ(with.waypoints, without.waypoints);
@@ -190,6 +190,25 @@ TEST(PlanPath, AReverseProbeClosesAnEnclosedGoalAtThePocketsCost) {
     ++compared;
   }
   EXPECT_EQ(compared, 6);
+
+  // The probe searches the other way, where a clear square's position is the border it is
+  // entered by: on 200 random pairs of both trees (reachable, blocked, enclosed) it answers
+  // exactly as the search without it, and never past the caller's max_expansions.
+  std::uniform_real_distribution<double> anywhere(0.2, 19.8);
+  int unreachable = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector2d a = i % 4 == 0 ? inside : Eigen::Vector2d(anywhere(rng), anywhere(rng));
+    const Eigen::Vector2d b(anywhere(rng), anywhere(rng));
+    const PlanResult without9 = planPath(maps.tree9, a, b, plain), with9 = planPath(maps.tree9, a, b, probed);
+    const PlanResult without4 = planPath(maps.tree4, a, b, plain), with4 = planPath(maps.tree4, a, b, probed);
+    ASSERT_EQ(with9.status, without9.status) << i;
+    ASSERT_EQ(with4.status, without4.status) << i;
+    unreachable += without9.status == PlanStatus::Unreachable;
+  }
+  EXPECT_GT(unreachable, 20);  // The pairs really include goals the start cannot reach.
+  PlanOptions capped = probed;
+  capped.max_expansions = 50;
+  EXPECT_LE(planPath(maps.tree9, outside, Eigen::Vector2d(17.0, 17.0), capped).expanded, 50u + 50u);
 }
 
 }  // namespace

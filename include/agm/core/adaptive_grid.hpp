@@ -496,7 +496,7 @@ class AdaptiveGrid {
         const bool unknown = v == LogOdds::kUnknownSteps;
         equal &= v == first;
         any_free |= !unknown & (v <= free_at_most);
-        any_occupied |= v >= occupied_at_least;
+        any_occupied |= !unknown & (v >= occupied_at_least);
         any_unknown |= unknown | ((v > free_at_most) & (v < occupied_at_least));
       }
       summary = static_cast<std::uint8_t>((any_unknown ? Summary::kUnknown : 0) | (any_free ? Summary::kFree : 0) |
@@ -782,7 +782,7 @@ class AdaptiveGrid {
   std::int64_t root_cells_ = 1;  // k^depth_, asked on every query.
   std::array<std::int64_t, kMaxDepth + 1> level_cells_{};  // A level's side in finest cells.
   std::uint64_t epoch_ = 0;
-  std::uint64_t reclaims_ = 0;  // Advanced whenever a remembered Path may have gone stale.
+  std::uint64_t reclaims_ = 0;  // reclaim() calls, for its compaction every 128th.
   int max_depth_ = kMaxDepth;
   int growth_depth_ = kMaxDepth;  // The deepest the root may grow to: max_depth_ or max_extent.
   std::size_t max_blocks_ = Node::kMaxBlocks;

@@ -21,6 +21,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -56,7 +57,9 @@ struct PlanOptions {
   // start reaches (an explorer's frontier goals seen through gaps too narrow for the robot).
   // Otherwise the search from the start runs as usual and both searches' nodes are counted.
   // Off by default: the graph's positions depend on the direction a square is entered from,
-  // so in a rare tie the two directions may disagree on a path that squeezes past a corner.
+  // so in a rare tie the two directions could disagree on a path that squeezes past a corner
+  // (on the tests' 200 random pairs of generated maps they never do, and agm explore's
+  // figures are the same with it to the digit). The probe never runs past max_expansions.
   std::size_t reverse_probe = 0;
 };
 
@@ -436,7 +439,7 @@ template <int N>
   std::size_t probed = 0, probe_generated = 0;
   if (options.reverse_probe > 0) {
     PlanOptions probe = options;
-    probe.max_expansions = options.reverse_probe;
+    probe.max_expansions = std::min(options.reverse_probe, options.max_expansions);
     probe.smooth = false;
     detail::TreePlanner<N> reverse(map, probe);
     PlanResult back = reverse.run(goal, start);

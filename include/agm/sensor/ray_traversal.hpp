@@ -8,7 +8,9 @@
 //   descent stack: inside a node it steps from child to child with the Amanatides-Woo rule at
 //   the children's size, descends into an inner child at the grandchild the ray enters, and
 //   climbs when the ray leaves a node, carrying the step to the parent. No step searches the
-//   tree from the root, and every crossing time comes from ray_param.hpp's one formula.
+//   tree from the root, and every crossing time comes from ray_param.hpp's one formula. With
+//   an 'enter' test on inner nodes' summaries it passes a subtree it need not look into (for
+//   castRay: one holding no occupied cell) as one step too.
 // - walkFinestInside(...): the finest cells of one leaf along the ray, the same cells the flat
 //   walk would visit there.
 // Visitors return true to go on and false to stop. Rays starting or ending outside a map are
@@ -23,11 +25,12 @@
 
 namespace agm {
 
-// One step of a map walk: a leaf (a single finest cell in a flat grid) and when the ray is in it.
+// One step of a map walk: a leaf (a single finest cell in a flat grid), or a subtree the walk
+// did not enter (see 'summary'), and when the ray is in it.
 struct RaySpan {
-  CellKey min_key;          // The leaf's minimum finest cell.
+  CellKey min_key;          // The square's minimum finest cell.
   std::int64_t cells = 1;   // Its side in finest cells.
-  LogOdds value;            // Its value.
+  LogOdds value;            // A leaf's value.
   double t_enter = 0.0;     // Segment parameter where the ray enters (or starts in) the leaf ...
   double t_exit = 0.0;      // ... and leaves it (or ends in it), in [0, 1].
   bool ends_inside = false; // True for the last span of a walk that reached the segment's end.
@@ -234,11 +237,13 @@ AGM_ALWAYS_INLINE int childAt(const RayParam& ray, int axis, double t, std::int6
 }
 }  // namespace detail
 
-// Calls visit(const RaySpan&) for each leaf of 'grid' the segment touches, in order.
+// Calls visit(const RaySpan&) for each leaf of 'grid' the segment touches (and each subtree
+// 'enter' declines), in order.
 //
-// The visitor may update the grid (the scan inserter does, through a cursor, in the leaf it is
-// given): a leaf it splits is walked on as the square it was; when an update merges blocks
-// (the grid's structure epoch moves), the walk finds its place again from the root.
+// The visitor may update the grid (through a cursor, in the leaf it is given): a leaf it splits
+// is walked on as the square it was; when an update merges blocks (the grid's structure epoch
+// moves), the walk finds its place again from the root. (The scan inserter's misses no longer
+// go this way but through TreeRayUpdater, which edits the tree as it walks.)
 //
 // enter(std::uint8_t summary) says whether to walk into an inner node whose subtree holds the
 // kinds of space 'summary' (Summary bits); one it says no to is visited as one span carrying
