@@ -197,6 +197,22 @@ TEST(AdaptiveGrid, SummariesAgreeWithTheCellsOnEverySideOfTheThresholds) {
   }
 }
 
+// The arena grows by an eighth in whole blocks: at no size does it hold more spare capacity
+// than that (a capacity between two blocks once let the vector's resize double it: a tree at
+// 1.94x its compacted size while a scan was mapped).
+TEST(BlockArena, GrowsByAnEighthInWholeBlocks) {
+  BlockArena<9, LogOdds> finest;
+  BlockArena<9, Node> inner;
+  for (std::size_t blocks = 1; blocks <= 20000; ++blocks) {
+    (void)finest.allocate(LogOdds());
+    (void)inner.allocate(Node());
+    const std::size_t bound = blocks + std::max<std::size_t>(blocks / 8, 16) + 1;
+    ASSERT_LE(finest.heapBytes(), bound * 9 * sizeof(LogOdds)) << blocks << " blocks";
+    ASSERT_LE(inner.heapBytes(), bound * 9 * sizeof(Node)) << blocks << " blocks";
+    ASSERT_EQ(finest.heapBytes() % (9 * sizeof(LogOdds)), 0u) << blocks << " blocks";
+  }
+}
+
 TEST(AdaptiveGrid, MemoryBytesMatchesAnIndependentCount) {
   AdaptiveGrid<9> grid(config(24.3, 0.1));
   std::mt19937 rng(9);

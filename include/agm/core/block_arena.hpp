@@ -36,10 +36,12 @@ class BlockArena {
       --free_count_;
     } else {
       block = static_cast<std::uint32_t>(cells_.size() / N);
-      if (cells_.size() == cells_.capacity()) {
+      if (cells_.capacity() - cells_.size() < static_cast<std::size_t>(N)) {
         // Grow by an eighth, not the vector's doubling: a map being built then holds at most
-        // 1/8 spare capacity, at the price of copying each block about eight times over.
-        cells_.reserve(cells_.size() + std::max<std::size_t>(cells_.size() / 8, kMinGrowthBlocks * N));
+        // 1/8 spare capacity, at the price of copying each block about eight times over. In
+        // whole blocks: a capacity between two blocks would let the resize below double it.
+        const std::size_t blocks = cells_.size() / N;
+        cells_.reserve((blocks + std::max<std::size_t>(blocks / 8, kMinGrowthBlocks)) * N);
       }
       cells_.resize(cells_.size() + N);
     }
@@ -77,7 +79,7 @@ class BlockArena {
   void reserveBlocks(std::size_t blocks) { cells_.reserve(blocks * N); }
 
  private:
-  static constexpr std::size_t kMinGrowthBlocks = 64;
+  static constexpr std::size_t kMinGrowthBlocks = 16;
 
   static constexpr std::size_t index(std::uint32_t block, int child) {
     return static_cast<std::size_t>(block) * N + static_cast<std::size_t>(child);
