@@ -486,21 +486,13 @@ class AdaptiveGrid {
     std::uint8_t summary = 0;
     bool equal = true;
     if (level + 1 == depth_) {
-      // classify() of each cell without a branch: settling finest blocks was a tenth of an insert.
+      // Without a branch a cell (classify() and Summary::of() have none): settling finest blocks
+      // was a tenth of an insert.
       const LogOdds* cells = leaves_.blockData(block);
-      const int first = cells[0].steps(), free_at_most = rules_.freeAtMostSteps();
-      const int occupied_at_least = rules_.occupiedAtLeastSteps();
-      bool any_unknown = false, any_free = false, any_occupied = false;
       for (int i = 0; i < N; ++i) {
-        const int v = cells[i].steps();
-        const bool unknown = v == LogOdds::kUnknownSteps;
-        equal &= v == first;
-        any_free |= !unknown & (v <= free_at_most);
-        any_occupied |= !unknown & (v >= occupied_at_least);
-        any_unknown |= unknown | ((v > free_at_most) & (v < occupied_at_least));
+        equal &= cells[i] == cells[0];
+        summary |= Summary::of(rules_.classify(cells[i]));
       }
-      summary = static_cast<std::uint8_t>((any_unknown ? Summary::kUnknown : 0) | (any_free ? Summary::kFree : 0) |
-                                          (any_occupied ? Summary::kOccupied : 0));
       if (equal) {
         const LogOdds value = cells[0];
         leaves_.release(block);

@@ -192,15 +192,18 @@ class OccupancyRules {
 
   // Free at or below the free threshold, occupied at or above the occupied one, compared on
   // the quantised value so that every map type classifies a value the same way.
+  // Without a branch (tree settling classifies every cell of a block): free_at_most_ is below
+  // occupied_at_least_ (the thresholds are ordered), so at most one of the two terms is 1.
   [[nodiscard]] constexpr Occupancy classify(LogOdds cell) const {
-    if (cell.isUnknown()) return Occupancy::Unknown;
-    if (cell.steps() <= free_at_most_) return Occupancy::Free;
-    if (cell.steps() >= occupied_at_least_) return Occupancy::Occupied;
-    return Occupancy::Unknown;
+    const bool known = !cell.isUnknown();
+    const unsigned free = known & (cell.steps() <= free_at_most_);
+    const unsigned occupied = known & (cell.steps() >= occupied_at_least_);
+    return static_cast<Occupancy>(free * static_cast<unsigned>(Occupancy::Free) +
+                                  occupied * static_cast<unsigned>(Occupancy::Occupied));
   }
 
   // The thresholds of classify() in steps: free at or below the first, occupied at or above
-  // the second (for loops that classify many cells without a branch each).
+  // the second.
   [[nodiscard]] constexpr int freeAtMostSteps() const { return free_at_most_; }
   [[nodiscard]] constexpr int occupiedAtLeastSteps() const { return occupied_at_least_; }
 

@@ -22,12 +22,15 @@ struct Summary {
   static constexpr std::uint8_t kFree = 2;
   static constexpr std::uint8_t kOccupied = 4;
 
+  // One bit per Occupancy value, so this is a shift, not a branch.
   [[nodiscard]] static constexpr std::uint8_t of(Occupancy occupancy) {
-    return occupancy == Occupancy::Free       ? kFree
-           : occupancy == Occupancy::Occupied ? kOccupied
-                                              : kUnknown;
+    return static_cast<std::uint8_t>(1u << static_cast<unsigned>(occupancy));
   }
 };
+
+static_assert(Summary::of(Occupancy::Unknown) == Summary::kUnknown && Summary::of(Occupancy::Free) == Summary::kFree &&
+                  Summary::of(Occupancy::Occupied) == Summary::kOccupied,
+              "Summary's bits are 1 << Occupancy");
 
 class Node {
  public:
