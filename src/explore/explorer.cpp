@@ -74,6 +74,10 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   const double radius = world.robot.diameter / 2.0;
   const double plan_radius = radius + options.clearance_margin;
   const ReachableSpace reachable(world, map.resolution(), radius);
+  // The two clearances the explorer tests against: the robot's bare radius, and its planning
+  // margin. Each reads the map as it is when asked.
+  const planning::Clearance<N> bare(map, planning::ClearanceOptions{radius, false});
+  const planning::Clearance<N> margin(map, planning::ClearanceOptions{plan_radius, false});
   ExploreLoop loop(world, options);
   ExploreResult& result = loop.result();
   InsertOptions insert;
@@ -111,10 +115,8 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   };
   // Backs out of a start the margin does not clear, then plans (see planTo); nullopt when no
   // point within 0.3 m of 'from' will do.
-  auto planFromEscape = [&](const Eigen::Vector2d& from, double escape_radius, const auto& plan_from)
-      -> std::optional<planning::PlanResult> {
-    const planning::Clearance<N> escape_clear(map, planning::ClearanceOptions{escape_radius, false});
-    const planning::Clearance<N> bare(map, planning::ClearanceOptions{radius, false});
+  auto planFromEscape = [&](const Eigen::Vector2d& from, const planning::Clearance<N>& escape_clear,
+                            const auto& plan_from) -> std::optional<planning::PlanResult> {
     const bool from_clear = bare.pointClear(from);
     for (const double step : {0.05, 0.1, 0.15, 0.2, 0.3}) {
       for (int k = 0; k < 16; ++k) {
@@ -140,14 +142,14 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   auto planTo = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
     planning::PlanResult result_plan = planWithMargin(from, to);
     if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
-    if (auto escaped = planFromEscape(from, plan_radius, [&](const Eigen::Vector2d& e) { return planWithMargin(e, to); })) {
+    if (auto escaped = planFromEscape(from, margin, [&](const Eigen::Vector2d& e) { return planWithMargin(e, to); })) {
       return *escaped;
     }
     planning::PlanOptions plan;
     plan.radius = radius;
     result_plan = search(from, to, plan);
     if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
-    if (auto escaped = planFromEscape(from, radius, [&](const Eigen::Vector2d& e) { return search(e, to, plan); })) {
+    if (auto escaped = planFromEscape(from, bare, [&](const Eigen::Vector2d& e) { return search(e, to, plan); })) {
       return *escaped;
     }
     return result_plan;
@@ -156,7 +158,6 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   // straight leg past them is clear for the bare radius (the follower slows down at every
   // waypoint, and smoothing leaves a few close together round each corner).
   auto drive = [&](const planning::PlanResult& plan) {
-    const planning::Clearance<N> bare(map, planning::ClearanceOptions{radius, false});
     std::vector<Eigen::Vector2d> path(1, plan.waypoints.front());
     for (std::size_t i = 1; i < plan.waypoints.size(); ++i) {
       const bool last = i + 1 == plan.waypoints.size();
@@ -184,7 +185,6 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     const Eigen::Vector2d inset = Eigen::Vector2d::Constant(plan_radius);
     frontier.goal_bounds = Eigen::AlignedBox2d(world.map.origin + inset, world.map.max() - inset);
     const auto regions = planning::findFrontiers(map, frontier);
-    const planning::Clearance<N> clear(map, planning::ClearanceOptions{plan_radius, false});
     // Beams leave the world's extent where no wall bounds it: what lies out there is not the
     // world to map, and the robot is not sent past its edge.
     auto usable = [&](const Eigen::Vector2d& p) { return world.map.contains(p, plan_radius) && !loop.isSpent(p); };
@@ -203,7 +203,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
       if (!best) {
         for (const planning::FrontierPiece& piece : region.pieces) {
           const Eigen::Vector2d p = piece.midpoint() + (plan_radius + map.resolution()) * piece.into_free;
-          if (map.occupancy(p) == Occupancy::Free && clear.pointClear(p)) consider(p);
+          if (map.occupancy(p) == Occupancy::Free && margin.pointClear(p)) consider(p);
         }
       }
       if (best) choices.emplace_back(best_distance, *best);
@@ -237,15 +237,14 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
 
   // Replan when the map now blocks the rest of the path, or the goal stopped being free.
   auto check = [&](const Eigen::Vector2d& at) {
-    const planning::Clearance<N> clearance(map, planning::ClearanceOptions{radius, false});
     const std::vector<Eigen::Vector2d>& path = loop.path();
     const Eigen::Vector2d goal = *loop.goal();
     const std::size_t next = loop.nextPoint();
     // The leg being driven is checked from the robot only when the robot itself is clear (it
     // may have drifted close to a wall, or be backing out of one); the legs after it always.
     bool clear = map.occupancy(goal) == Occupancy::Free;
-    if (clear && next < path.size() && clearance.pointClear(at)) clear = clearance.segmentClear(at, path[next]);
-    for (std::size_t i = next + 1; clear && i < path.size(); ++i) clear = clearance.segmentClear(path[i - 1], path[i]);
+    if (clear && next < path.size() && bare.pointClear(at)) clear = bare.segmentClear(at, path[next]);
+    for (std::size_t i = next + 1; clear && i < path.size(); ++i) clear = bare.segmentClear(path[i - 1], path[i]);
     if (clear) return;
     ++result.replans;
     if (++goal_replans > options.max_replans) {  // The map keeps moving the way: give it up.
@@ -270,7 +269,6 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     const std::vector<Eigen::Vector2d>& path = loop.path();
     const std::size_t next = loop.nextPoint();
     if (next >= path.size()) return false;
-    const planning::Clearance<N> bare(map, planning::ClearanceOptions{radius, false});
     if (!bare.pointClear(at)) return false;
     const Eigen::Vector2d to = path[next] - at;
     const double length = to.norm();
