@@ -4,12 +4,12 @@
 #include "commands.hpp"
 #include "progress_bar.hpp"
 
-#include "agm/core/angle.hpp"
 #include "agm/explore/explorer.hpp"
 #include "agm/io/agm_file.hpp"
 #include "agm/io/atomic_file.hpp"
 #include "agm/io/map_image.hpp"
 #include "agm/io/map_video.hpp"
+#include "agm/sim/limits.hpp"
 #include "agm/sim/world_file.hpp"
 
 #include <charconv>
@@ -138,7 +138,7 @@ CommandRunner addExploreCommand(CLI::App& app) {
       ->check(CLI::Validator(
           [](std::string& text) -> std::string {
             double value = 0.0;
-            if (parseFiniteNumber(text, value) && value > 0.0 && value <= kPi) return {};
+            if (parseFiniteNumber(text, value) && value > 0.0 && value <= sim::limits::kMaxTurnInPlace) return {};
             return "expected an angle in (0, pi] radians, got '" + text + "'";
           },
           "RADIANS"))

@@ -3,10 +3,10 @@
 
 #include "bindings.hpp"
 
-#include "agm/core/angle.hpp"
 #include "agm/explore/explorer.hpp"
 #include "agm/planning/frontiers.hpp"
 #include "agm/planning/plan_path.hpp"
+#include "agm/sim/limits.hpp"
 #include "agm/sim/simulator.hpp"
 #include "agm/sim/world.hpp"
 #include "agm/sim/world_file.hpp"
@@ -171,7 +171,7 @@ void bindPlanning(py::module_& m) {
           throw ValueError("lookahead: expected a number of metres >= 0, got " + shortestNumber(lookahead));
         }
         options.follow_lookahead = lookahead;
-        if (!(turn_in_place > 0.0 && turn_in_place <= kPi)) {
+        if (!(turn_in_place > 0.0 && turn_in_place <= sim::limits::kMaxTurnInPlace)) {
           throw ValueError("turn_in_place: expected an angle in (0, pi] radians, got " + shortestNumber(turn_in_place));
         }
         options.follow_turn_in_place = turn_in_place;
