@@ -116,6 +116,8 @@ CommandRunner addExploreCommand(CLI::App& app) {
     double max_time = explore::ExploreOptions{}.max_time;
     double lookahead = explore::ExploreOptions{}.follow_lookahead;
     double turn_in_place = explore::ExploreOptions{}.follow_turn_in_place;
+    double speed_gain = explore::ExploreOptions{}.follow_speed_gain;
+    double turn_gain = explore::ExploreOptions{}.follow_turn_gain;
   };
   auto state = std::make_shared<State>();
   CLI::App* command = app.add_subcommand(
@@ -143,6 +145,21 @@ CommandRunner addExploreCommand(CLI::App& app) {
           },
           "RADIANS"))
       ->capture_default_str();
+  const CLI::Validator gain(
+      [](std::string& text) -> std::string {
+        double value = 0.0;
+        if (parseFiniteNumber(text, value) && value > 0.0 && value <= sim::limits::kMaxFollowerGain) return {};
+        return "expected a gain in (0, " + shortestNumber(sim::limits::kMaxFollowerGain) + "] 1/s, got '" + text + "'";
+      },
+      "1/S");
+  command->add_option("--speed-gain", state->speed_gain,
+                      "The follower drives at this many times its distance to the waypoint a second (1 on the tours)")
+      ->check(gain)
+      ->capture_default_str();
+  command->add_option("--turn-gain", state->turn_gain,
+                      "The follower turns at this many times its heading error a second (2.5 on the tours)")
+      ->check(gain)
+      ->capture_default_str();
   return [state](const Streams& streams) {
     std::error_code error;
     if (std::filesystem::exists(state->out_dir, error) && !std::filesystem::is_directory(state->out_dir, error)) {
@@ -156,6 +173,8 @@ CommandRunner addExploreCommand(CLI::App& app) {
     options.max_time = state->max_time;
     options.follow_lookahead = state->lookahead;
     options.follow_turn_in_place = state->turn_in_place;
+    options.follow_speed_gain = state->speed_gain;
+    options.follow_turn_gain = state->turn_gain;
     if (state->tree == "4") {
       runExplore<4>(world, state->world, state->out_dir, state->resolution, options, streams.out);
     } else {

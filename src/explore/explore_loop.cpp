@@ -13,7 +13,7 @@ namespace agm::explore {
 namespace {
 
 // The world whose tours the follower drives as 'options' say (refused by the options' names,
-// not as the world's trajectory.lookahead or turn_in_place, which the simulator would name).
+// not as the world's trajectory fields, which the simulator would name).
 sim::World withFollowing(sim::World world, const ExploreOptions& options) {
   if (!(options.follow_lookahead >= 0.0 && options.follow_lookahead <= sim::limits::kMaxLookahead)) {
     throw Error("ExploreOptions::follow_lookahead: expected a distance in [0, " +
@@ -23,8 +23,17 @@ sim::World withFollowing(sim::World world, const ExploreOptions& options) {
     throw Error("ExploreOptions::follow_turn_in_place: expected an angle in (0, pi] radians, got " +
                 shortestNumber(options.follow_turn_in_place));
   }
+  for (const auto& [name, gain] : {std::pair{"follow_speed_gain", options.follow_speed_gain},
+                                   std::pair{"follow_turn_gain", options.follow_turn_gain}}) {
+    if (!(gain > 0.0 && gain <= sim::limits::kMaxFollowerGain)) {
+      throw Error(std::string("ExploreOptions::") + name + ": expected a gain in (0, " +
+                  shortestNumber(sim::limits::kMaxFollowerGain) + "] 1/s, got " + shortestNumber(gain));
+    }
+  }
   world.trajectory.lookahead = options.follow_lookahead;
   world.trajectory.turn_in_place = options.follow_turn_in_place;
+  world.trajectory.speed_gain = options.follow_speed_gain;
+  world.trajectory.turn_gain = options.follow_turn_gain;
   return world;
 }
 

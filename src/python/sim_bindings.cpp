@@ -163,7 +163,8 @@ void bindPlanning(py::module_& m) {
       "reachable, goal, path_length); with from_, each goal is planned to from there.");
   m.def(
       "explore",
-      [](const sim::World& world, G& g, double max_time, double min_frontier, double lookahead, double turn_in_place) {
+      [](const sim::World& world, G& g, double max_time, double min_frontier, double lookahead, double turn_in_place,
+         double speed_gain, double turn_gain) {
         explore::ExploreOptions options;
         options.max_time = max_time;
         options.min_frontier = min_frontier;
@@ -175,6 +176,14 @@ void bindPlanning(py::module_& m) {
           throw ValueError("turn_in_place: expected an angle in (0, pi] radians, got " + shortestNumber(turn_in_place));
         }
         options.follow_turn_in_place = turn_in_place;
+        for (const auto& [name, gain] : {std::pair{"speed_gain", speed_gain}, std::pair{"turn_gain", turn_gain}}) {
+          if (!(gain > 0.0 && gain <= sim::limits::kMaxFollowerGain)) {
+            throw ValueError(std::string(name) + ": expected a gain in (0, " + shortestNumber(sim::limits::kMaxFollowerGain) +
+                             "] 1/s, got " + shortestNumber(gain));
+          }
+        }
+        options.follow_speed_gain = speed_gain;
+        options.follow_turn_gain = turn_gain;
         explore::ExploreResult result;
         {
           py::gil_scoped_release release;
@@ -200,9 +209,13 @@ void bindPlanning(py::module_& m) {
       py::arg("min_frontier") = explore::ExploreOptions{}.min_frontier,
       py::arg("lookahead") = explore::ExploreOptions{}.follow_lookahead,
       py::arg("turn_in_place") = explore::ExploreOptions{}.follow_turn_in_place,
+      py::arg("speed_gain") = explore::ExploreOptions{}.follow_speed_gain,
+      py::arg("turn_gain") = explore::ExploreOptions{}.follow_turn_gain,
       "Lets the robot map 'world' by itself into 'grid' (frontier goals planned and driven on the tree).\n"
       "lookahead: the follower steers for the point this far (m) ahead on the path's segment (0: for each waypoint).\n"
       "turn_in_place: it turns on the spot while its heading is more than this (radians, at most pi) off.\n"
+      "speed_gain, turn_gain: it drives at speed_gain x distance to the waypoint and turns at turn_gain x\n"
+      "heading error (1/s), within the robot's limits.\n"
       "Returns a dict: finished, coverage, collisions, path_length, sim_time, goals, replans, scans,\n"
       "coverage_over_time, trail (N x 2, the true path: a point every 0.1 m), searches, expanded.");
 }

@@ -82,6 +82,10 @@ void checkLimits(const World& world) {
   if (!(world.trajectory.turn_in_place > 0.0 && world.trajectory.turn_in_place <= limits::kMaxTurnInPlace)) {
     fail("trajectory.turn_in_place", world.trajectory.turn_in_place, "an angle in (0, pi] radians");
   }
+  for (const auto& [name, gain] : {std::pair{"trajectory.speed_gain", world.trajectory.speed_gain},
+                                   std::pair{"trajectory.turn_gain", world.trajectory.turn_gain}}) {
+    if (!(gain > 0.0 && gain <= limits::kMaxFollowerGain)) fail(name, gain, "a gain in (0, 10000] 1/s");
+  }
 }
 
 const World& checked(const World& world) {

@@ -51,10 +51,10 @@ VelocityCommand WaypointFollower::update(const Pose2D& pose, double time) {
     const Eigen::Vector2d to_target = steeringTarget(pose.position()) - pose.position();
     const double error = Pose2D::normalizeAngle(std::atan2(to_target.y(), to_target.x()) - pose.theta);
     VelocityCommand command;
-    command.angular = std::clamp(kTurnGain * error, -max_turn_rate_, max_turn_rate_);
+    command.angular = std::clamp(trajectory_.turn_gain * error, -max_turn_rate_, max_turn_rate_);
     if (std::abs(error) < trajectory_.turn_in_place) {
       // Slow down as the heading error grows, so the robot does not swing wide of the line.
-      command.linear = std::min(max_speed_, kSpeedGain * distance) * std::cos(error);
+      command.linear = std::min(max_speed_, trajectory_.speed_gain * distance) * std::cos(error);
     }
     return command;
   }

@@ -262,6 +262,12 @@ Trajectory parseTrajectory(const YamlValue& value, std::vector<YamlValue>& waypo
     trajectory.turn_in_place = within(*v, v->positive(), 0.0, limits::kMaxTurnInPlace, "an angle", "rad",
                                       /*open_low=*/true);
   }
+  if (auto v = fields.optional("speed_gain")) {
+    trajectory.speed_gain = within(*v, v->positive(), 0.0, limits::kMaxFollowerGain, "a gain", "1/s", /*open_low=*/true);
+  }
+  if (auto v = fields.optional("turn_gain")) {
+    trajectory.turn_gain = within(*v, v->positive(), 0.0, limits::kMaxFollowerGain, "a gain", "1/s", /*open_low=*/true);
+  }
   if (auto v = fields.optional("on_blocked")) {
     const std::string mode = v->isScalar() ? v->string() : std::string();
     if (mode == "skip") {

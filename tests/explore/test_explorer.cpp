@@ -55,6 +55,10 @@ TEST(Explore, AFollowLookaheadOrTurnInPlaceOutsideItsRangeIsRefusedByName) {
                 "ExploreOptions::follow_lookahead: expected a distance in [0, 10000] m, got ");
   expectRefused(&ExploreOptions::follow_turn_in_place, {0.0, -1.0, 3.2},
                 "ExploreOptions::follow_turn_in_place: expected an angle in (0, pi] radians, got ");
+  expectRefused(&ExploreOptions::follow_speed_gain, {0.0, -1.0, 1e5},
+                "ExploreOptions::follow_speed_gain: expected a gain in (0, 10000] 1/s, got ");
+  expectRefused(&ExploreOptions::follow_turn_gain, {0.0, 2e4},
+                "ExploreOptions::follow_turn_gain: expected a gain in (0, 10000] 1/s, got ");
   EXPECT_EQ(map.leafCount(), 1u) << "nothing was mapped";
 }
 

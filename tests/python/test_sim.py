@@ -106,3 +106,7 @@ def test_the_robot_explores_the_small_room():
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), lookahead=-0.1)
     with pytest.raises(ValueError, match=r"turn_in_place: expected an angle in \(0, pi\] radians, got 0"):
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), turn_in_place=0.0)
+    with pytest.raises(ValueError, match=r"speed_gain: expected a gain in \(0, 10000\] 1/s, got -1"):
+        agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), speed_gain=-1.0)
+    with pytest.raises(ValueError, match=r"turn_gain: expected a gain in \(0, 10000\] 1/s, got 0"):
+        agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), turn_gain=0.0)

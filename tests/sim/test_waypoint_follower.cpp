@@ -127,6 +127,59 @@ TEST(WaypointFollower, TurnsInPlaceUntilItsHeadingIsWithinTurnInPlace) {
             << wide_offset << " / " << tight_offset << " m\n";
 }
 
+// The time to drive the 2 m square of VisitsASquareInOrderWithinTheLimits with the given gains,
+// on a robot that reaches a command only within its acceleration limits (as DiffDriveRobot
+// does), and the farthest it ever comes past a corner: its distance from the corner along the
+// leg it arrived on, once it has reached it.
+std::pair<double, double> squareWithGains(double speed_gain, double turn_gain) {
+  Trajectory trajectory;
+  trajectory.waypoints = {{2, 0}, {2, 2}, {0, 2}, {0, 0}};
+  trajectory.speed_gain = speed_gain;
+  trajectory.turn_gain = turn_gain;
+  const RobotConfig robot;
+  WaypointFollower follower(trajectory, robot);
+  const auto approach = [](double v, double target, double step) {
+    return v + std::clamp(target - v, -step, step);
+  };
+  const double dt = 0.01;
+  Pose2D pose{0, 0, 0};
+  VelocityCommand velocity;
+  double t = 0.0, past = 0.0;
+  for (; t < 100.0 && !follower.finished(); t += dt) {
+    const VelocityCommand c = follower.update(pose, t);
+    velocity.linear = approach(velocity.linear, c.linear, robot.max_accel * dt);
+    velocity.angular = approach(velocity.angular, c.angular, robot.max_turn_accel * dt);
+    pose = integrate(pose, velocity, dt);
+    if (follower.current() > 0) {
+      const std::size_t corner = follower.current() - 1;
+      const Eigen::Vector2d from = corner == 0 ? Eigen::Vector2d(0, 0) : trajectory.waypoints[corner - 1];
+      const Eigen::Vector2d leg = (trajectory.waypoints[corner] - from).normalized();
+      past = std::max(past, (pose.position() - trajectory.waypoints[corner]).dot(leg));
+    }
+  }
+  EXPECT_TRUE(follower.finished());
+  EXPECT_EQ(follower.events().size(), 4u);
+  return {t, past};
+}
+
+TEST(WaypointFollower, BriskerGainsReachTheCornersSoonerAndStillBrakeInTime) {
+  // The tours' gains close the last half metre of each leg at a speed of the distance a
+  // second: about 2.3 s from 0.5 m to the 5 cm tolerance, four times over. Speed gain 3 starts
+  // braking 0.17 m short, farther than the 0.125 m the robot needs to stop from 0.5 m/s at
+  // 1 m/s^2, so it still stops on the corner; past 2 max_accel / max_speed = 4 it cannot, and
+  // runs past: speed gain 8 starts braking 6 cm short.
+  const auto [gentle, gentle_past] = squareWithGains(1.0, 2.5);
+  const auto [brisk, brisk_past] = squareWithGains(3.0, 5.0);
+  const auto [too_brisk, too_brisk_past] = squareWithGains(8.0, 5.0);
+  EXPECT_LT(brisk, gentle - 4.0) << brisk << " s against " << gentle << " s";
+  EXPECT_GT(brisk, 16.0);  // 8 m at 0.5 m/s.
+  EXPECT_LT(gentle_past, 0.01) << gentle_past;
+  EXPECT_LT(brisk_past, 0.01) << brisk_past;
+  EXPECT_GT(too_brisk_past, 0.03) << too_brisk_past;
+  std::cout << "square in " << gentle << " / " << brisk << " / " << too_brisk << " s, past a corner by "
+            << gentle_past << " / " << brisk_past << " / " << too_brisk_past << " m\n";
+}
+
 TEST(WaypointFollower, BlockedWaypointIsReportedAndSkipped) {
   Trajectory trajectory;
   trajectory.waypoints = {{5, 0}, {0, 0}};

@@ -321,6 +321,22 @@ TEST(WorldFile, TurnInPlaceIsAnAngleUpToPi) {
                                 ": field 'trajectory.turn_in_place': expected an angle in (0, 3.141592653589793] rad, got '4'");
 }
 
+TEST(WorldFile, FollowerGainsArePositiveRates) {
+  std::vector<std::string> lines = baseLines();
+  EXPECT_EQ(parseWorld(join(lines), "t.yaml").trajectory.speed_gain, 1.0);
+  EXPECT_EQ(parseWorld(join(lines), "t.yaml").trajectory.turn_gain, 2.5);
+  lines.push_back("  speed_gain: 3");
+  lines.push_back("  turn_gain: 5");
+  const World brisk = parseWorld(join(lines), "t.yaml");
+  EXPECT_EQ(brisk.trajectory.speed_gain, 3.0);
+  EXPECT_EQ(brisk.trajectory.turn_gain, 5.0);
+  lines.back() = "  turn_gain: 0";
+  EXPECT_EQ(errorOf(lines), at(lines, 11, "0") + ": field 'trajectory.turn_gain': expected a positive number, got '0'");
+  lines.back() = "  turn_gain: 20000";
+  EXPECT_EQ(errorOf(lines), at(lines, 11, "20000") +
+                                ": field 'trajectory.turn_gain': expected a gain in (0, 10000] 1/s, got '20000'");
+}
+
 TEST(WorldFile, MissingWorldFileIsNamed) {
   try {
     (void)loadWorld("no/such/world.yaml");

@@ -32,7 +32,8 @@ class ExploreLoop {
   };
 
   // Throws agm::Error for a world the simulator refuses, a follow_lookahead outside [0, 10000] m
-  // or a follow_turn_in_place outside (0, pi].
+  // a follow_turn_in_place outside (0, pi], or a follow_speed_gain or follow_turn_gain outside
+  // (0, 10000] 1/s.
   ExploreLoop(const sim::World& world, const ExploreOptions& options);
 
   // Drives 'path' (start first): its points after the first become the follower's waypoints.

@@ -45,6 +45,14 @@ struct ExploreOptions {
   // it turns on the spot until its heading is this close to the line before it drives on, so
   // it does not set off swinging towards a wall the path passes a few centimetres clear of.
   double follow_turn_in_place = 0.1;
+  // The follower's sim::Trajectory::speed_gain and turn_gain on the planned paths (1/s, in
+  // (0, 10000]). A planned path has a corner every few metres, and with the tours' gentle 1
+  // and 2.5 the robot spends more time closing on each corner (the last half metre at a speed
+  // of its distance a second) and turning there than driving: 3 and 5 start the braking
+  // 0.17 m and 0.3 rad short, where the Turtlebot2's limits still stop it from full speed
+  // (0.125 m, 0.28 rad), and took office50's exploration from 3112 s to 2431 s.
+  double follow_speed_gain = 3.0;
+  double follow_turn_gain = 5.0;
 };
 
 struct ExploreProgress {
@@ -100,7 +108,8 @@ class ReachableSpace {
 // Explores 'world' (its trajectory is ignored) with a tree made from 'config', mapping the true
 // poses' scans with the beam model. 'progress', when set, is called at every coverage sample.
 // Throws agm::Error for a world the simulator refuses, options.follow_lookahead outside
-// [0, 10000] m, or options.follow_turn_in_place outside (0, pi].
+// [0, 10000] m, options.follow_turn_in_place outside (0, pi], or options.follow_speed_gain or
+// follow_turn_gain outside (0, 10000] 1/s.
 template <int N>
 ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const ExploreOptions& options = ExploreOptions(),
                       const std::function<void(const ExploreProgress&)>& progress = {});

@@ -40,6 +40,9 @@ inline constexpr double kMaxStepRotation = 1.5707963267948966;  // b2_maxRotatio
 inline constexpr double kMaxBlockedTimeout = 3600.0;           // Seconds.
 inline constexpr double kMaxLookahead = kMaxCoordinate;        // trajectory.lookahead, metres.
 inline constexpr double kMaxTurnInPlace = kPi;                 // trajectory.turn_in_place, radians.
+// trajectory.speed_gain and turn_gain, 1/s: a gain past the physics rate (10,000 Hz at most)
+// only clips at the robot's limits, so more is no different.
+inline constexpr double kMaxFollowerGain = kMaxPhysicsRate;
 inline constexpr std::size_t kMaxObstacles = 10000;             // Entries of 'obstacles'.
 inline constexpr std::size_t kMaxOverlappingPairs = 1000000;    // Broad-phase pairs (8 MB).
 

@@ -31,10 +31,8 @@ struct WaypointEvent {
 
 class WaypointFollower {
  public:
-  // Gains of the controller: turn rate = kTurnGain * heading error, and speed =
-  // kSpeedGain * distance, both clipped to the robot's limits.
-  static constexpr double kTurnGain = 2.5;
-  static constexpr double kSpeedGain = 1.0;
+  // The controller: turn rate = Trajectory::turn_gain * heading error, and speed =
+  // Trajectory::speed_gain * distance, both clipped to the robot's limits.
   // Progress smaller than this does not reset the blocked timer.
   static constexpr double kProgress = 0.02;
 

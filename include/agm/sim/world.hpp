@@ -160,6 +160,14 @@ struct Trajectory {
   // swings off the line for the first few centimetres, so paths planned close to walls want
   // less (the explorer's ExploreOptions::follow_turn_in_place).
   double turn_in_place = 0.3;
+  // The controller's gains (1/s): it drives at speed_gain * distance to the waypoint and turns
+  // at turn_gain * heading error, within the robot's limits. The defaults stop the robot on
+  // each waypoint of a scripted tour gently; above them it reaches each sooner, and below
+  // 2 max_accel / max_speed and 2 max_turn_accel / max_turn_rate (4 and 5.3 for the
+  // Turtlebot2) it can still brake in time from full speed (the explorer's
+  // ExploreOptions::follow_speed_gain and follow_turn_gain).
+  double speed_gain = 1.0;
+  double turn_gain = 2.5;
 };
 
 struct World {
