@@ -146,9 +146,10 @@ int run(int argc, char** argv) {
     config.size = world.map.size;
     config.resolution = resolution;
     // The explorers' rows say when they first mapped as much as the tour does, so the tour is
-    // mapped (a few seconds) even when its row is not printed.
+    // mapped (a few seconds) even when its row is not printed; a world without one has "-".
     FirstCover tour_cover;
-    {
+    const bool toured = !world.trajectory.waypoints.empty();
+    if (toured) {
       agm::AdaptiveGrid<9> toured(config);
       FirstCover cover;
       const auto result = mapTheTour(world, toured, options.coverage_period, cover, tour_cover);
@@ -159,13 +160,13 @@ int run(int argc, char** argv) {
       FirstCover cover;
       FirstCover as_toured{tour_cover.share};
       const auto result = agm::explore::explore(world, tree, options, both(cover, as_toured));
-      printRow(world.name, "tree N=9 (agm::explore)", result, cover, &as_toured);
+      printRow(world.name, "tree N=9 (agm::explore)", result, cover, toured ? &as_toured : nullptr);
     }
     if (runs("flat")) {
       FirstCover cover;
       FirstCover as_toured{tour_cover.share};
       const auto result = agm::bench::exploreNearestFrontier(world, resolution, options, both(cover, as_toured));
-      printRow(world.name, "flat nearest frontier", result, cover, &as_toured);
+      printRow(world.name, "flat nearest frontier", result, cover, toured ? &as_toured : nullptr);
     }
   }
   return 0;

@@ -1,6 +1,7 @@
 #include "agm/explore/explorer.hpp"
 
 #include "agm/core/angle.hpp"
+#include "agm/core/error.hpp"
 #include "agm/explore/explore_loop.hpp"
 #include "agm/planning/clearance.hpp"
 #include "agm/planning/frontiers.hpp"
@@ -14,6 +15,8 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <string>
+#include <utility>
 
 namespace agm::explore {
 
@@ -69,8 +72,45 @@ ReachableSpace::ReachableSpace(const sim::World& world, double resolution, doubl
 }
 
 template <int N>
+double unknownAreaWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach) {
+  const double cell = map.resolution();
+  const int steps = static_cast<int>(std::ceil(reach / cell));
+  auto accessor = map.accessor();
+  std::size_t unknown = 0;
+  for (int i = -steps; i <= steps; ++i) {
+    for (int j = -steps; j <= steps; ++j) {
+      const Eigen::Vector2d p = centre + cell * Eigen::Vector2d(i, j);
+      if ((p - centre).norm() > reach || !map.contains(p)) continue;
+      unknown += accessor.occupancy(map.lattice().keyAt(p)) == Occupancy::Unknown;
+    }
+  }
+  return static_cast<double>(unknown) * cell * cell;
+}
+
+template <int N>
+bool isRemnant(const AdaptiveGrid<N>& map, const planning::FrontierRegion& region,
+               const std::vector<Eigen::Vector2d>& chosen_from, const ExploreOptions& options) {
+  if (!(region.length_m < options.remnant_length)) return false;
+  const bool looked = std::any_of(chosen_from.begin(), chosen_from.end(), [&](const Eigen::Vector2d& p) {
+    return (p - region.centroid).norm() <= options.remnant_reach;
+  });
+  return looked && unknownAreaWithin(map, region.centroid, options.remnant_reach) < options.remnant_unknown_area;
+}
+
+template <int N>
 ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const ExploreOptions& options,
                       const std::function<void(const ExploreProgress&)>& progress) {
+  for (const auto& [name, value] : {std::pair{"remnant_length", options.remnant_length},
+                                    std::pair{"remnant_unknown_area", options.remnant_unknown_area},
+                                    std::pair{"remnant_reach", options.remnant_reach}}) {
+    if (!(value >= 0.0 && std::isfinite(value))) {
+      throw Error(std::string("ExploreOptions::") + name + ": expected a finite number >= 0, got " + shortestNumber(value));
+    }
+  }
+  // The rule counts the cells of a disc of this radius for each short region it looks at.
+  if (options.remnant_reach > 10.0) {
+    throw Error("ExploreOptions::remnant_reach: expected at most 10 m, got " + shortestNumber(options.remnant_reach));
+  }
   const double radius = world.robot.diameter / 2.0;
   const double plan_radius = radius + options.clearance_margin;
   const ReachableSpace reachable(world, map.resolution(), radius);
@@ -177,8 +217,10 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   // planned to nearest in a straight line first, until kPlannedGoals plans are found or the
   // next goal is farther in a straight line than the shortest path found (no path to it can be
   // shorter); the shortest path wins.
+  std::vector<Eigen::Vector2d> chosen_from;  // Where the robot stood when it chose each goal.
   auto chooseGoal = [&](const Eigen::Vector2d& from) {
     constexpr int kPlannedGoals = 4;
+    chosen_from.push_back(from);
     planning::FrontierOptions frontier;
     frontier.radius = plan_radius;
     frontier.min_length = options.min_frontier;
@@ -190,6 +232,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     auto usable = [&](const Eigen::Vector2d& p) { return world.map.contains(p, plan_radius) && !loop.isSpent(p); };
     std::vector<std::pair<double, Eigen::Vector2d>> choices;  // Straight-line distance, goal.
     for (const planning::FrontierRegion& region : regions) {
+      if (isRemnant(map, region, chosen_from, options)) continue;
       std::optional<Eigen::Vector2d> best;
       double best_distance = std::numeric_limits<double>::infinity();
       auto consider = [&](const Eigen::Vector2d& p) {
@@ -212,18 +255,38 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     std::optional<planning::PlanResult> best_plan;
     Eigen::Vector2d best_goal = Eigen::Vector2d::Zero();
     int planned = 0;
+    std::vector<Eigen::Vector2d> unreachable;  // The nearest candidates no margin reached.
     for (const auto& [distance, candidate] : choices) {
       if (planned >= kPlannedGoals || (best_plan && distance >= best_plan->length)) break;
       planning::PlanResult plan = planTo(from, candidate);
       if (plan.status == planning::PlanStatus::StartBlocked) return false;  // Stand; look again.
       if (!plan.ok()) {
         loop.spend(candidate);
+        if (plan.status == planning::PlanStatus::Unreachable && unreachable.size() < kPlannedGoals) {
+          unreachable.push_back(candidate);
+        }
         continue;
       }
       ++planned;
       if (!best_plan || plan.length < best_plan->length) {
         best_plan = std::move(plan);
         best_goal = candidate;
+      }
+    }
+    // No candidate reachable with a margin: the map may have closed the way the robot came in
+    // by (a doorway now mapped narrower than radius + 2 cm), and without this the robot would
+    // conclude that nothing is left (Willow Garage stopped at 93% coverage). The bare radius,
+    // which the path checks use too, gets it out.
+    if (!best_plan) {
+      planning::PlanOptions plan;
+      plan.radius = radius;
+      for (const Eigen::Vector2d& candidate : unreachable) {
+        planning::PlanResult bare_plan = search(from, candidate, plan);
+        if (bare_plan.ok()) {
+          best_plan = std::move(bare_plan);
+          best_goal = candidate;
+          break;
+        }
       }
     }
     if (!best_plan) return false;
@@ -294,6 +357,12 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   return loop.run(hooks, progress);
 }
 
+template double unknownAreaWithin<9>(const AdaptiveGrid<9>&, const Eigen::Vector2d&, double);
+template double unknownAreaWithin<4>(const AdaptiveGrid<4>&, const Eigen::Vector2d&, double);
+template bool isRemnant<9>(const AdaptiveGrid<9>&, const planning::FrontierRegion&, const std::vector<Eigen::Vector2d>&,
+                           const ExploreOptions&);
+template bool isRemnant<4>(const AdaptiveGrid<4>&, const planning::FrontierRegion&, const std::vector<Eigen::Vector2d>&,
+                           const ExploreOptions&);
 template ExploreResult explore<9>(const sim::World&, AdaptiveGrid<9>&, const ExploreOptions&,
                                   const std::function<void(const ExploreProgress&)>&);
 template ExploreResult explore<4>(const sim::World&, AdaptiveGrid<4>&, const ExploreOptions&,

@@ -1,5 +1,6 @@
 #include "agm/mapping/runs.hpp"
 
+#include "agm/core/error.hpp"
 #include "agm/sim/simulator.hpp"
 #include "fingerprint.hpp"
 
@@ -14,6 +15,11 @@
 namespace agm::mapping {
 
 MappingRun simulatedRun(const sim::World& world, const std::string& source) {
+  if (world.trajectory.waypoints.empty()) {
+    throw Error(source + ": the world has no trajectory, and mapping a simulated world follows its tour; expected "
+                "a 'trajectory' with waypoints, or let the robot map the world by itself: agm explore " + source +
+                " -o DIR (agm.explore in Python)");
+  }
   MappingRun run;
   run.source = source;
   run.origin = world.map.origin;

@@ -382,7 +382,8 @@ World parseWorld(const std::string& text, const std::string& file_name, const st
   if (auto odometry = root.optional("odometry")) world.odometry = parseOdometry(*odometry);
 
   std::vector<YamlValue> waypoint_at;
-  world.trajectory = parseTrajectory(root.required("trajectory"), waypoint_at);
+  // Optional: a world without a tour is one for the explorer (agm explore) to map by itself.
+  if (auto trajectory = root.optional("trajectory")) world.trajectory = parseTrajectory(*trajectory, waypoint_at);
 
   if (auto seed = root.optional("seed")) world.seed = seed->unsignedInteger();
   const std::optional<YamlValue> physics_at = root.optional("physics_rate");

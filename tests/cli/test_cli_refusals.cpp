@@ -47,6 +47,9 @@ std::vector<BadCase> badCases() {
       {"map_robot_size_and_resolution",
        {"map", "{world}", "-o", "{out}/run", "--robot-size", "--resolution", "0.1"}, 2, "--robot-size"},
       {"map_output_is_a_file", {"map", "{world}", "-o", "{out}/existing_file"}, 1, "is a file"},
+      {"map_world_without_a_tour", {"map", "{in}/no_tour.yaml", "-o", "{out}/run"}, 1,
+       "{in}/no_tour.yaml: the world has no trajectory, and mapping a simulated world follows its tour; expected a "
+       "'trajectory' with waypoints, or let the robot map the world by itself: agm explore {in}/no_tour.yaml -o DIR"},
       // agm log
       {"log_missing_log", {"log", "{in}/no_such.log", "-o", "{out}/run"}, 2, "does not exist"},
       // Issue 14, item 8: --fov and --angle-min are checked in the degrees they are given in.
@@ -196,6 +199,9 @@ void makeBadInputs(const Scratch& scratch) {
     }
     writeText(scratch.in() / name, log);
   }
+  // The small room without its tour.
+  const std::string room = readText(kSmallRoom);
+  writeText(scratch.in() / "no_tour.yaml", room.substr(0, room.find("trajectory:")) + "seed: 42\n");
   fs::create_directories(scratch.in() / "ros");
   fs::copy_file(kTurtlebotMap, scratch.in() / "ros/map.yaml");
   fs::copy_file(kTurtlebotPgm, scratch.in() / "ros/map.pgm");

@@ -2,12 +2,17 @@
 // reachable free space mapped; coverage is measured against the world's own geometry.
 #include "agm/explore/explorer.hpp"
 
+#include "agm/core/angle.hpp"
 #include "agm/explore/explore_loop.hpp"
 #include "agm/sim/world_file.hpp"
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <initializer_list>
+#include <iterator>
+#include <limits>
+#include <vector>
 #include <optional>
 #include <string>
 
@@ -59,6 +64,11 @@ TEST(Explore, AFollowLookaheadOrTurnInPlaceOutsideItsRangeIsRefusedByName) {
                 "ExploreOptions::follow_speed_gain: expected a gain in (0, 10000] 1/s, got ");
   expectRefused(&ExploreOptions::follow_turn_gain, {0.0, 2e4},
                 "ExploreOptions::follow_turn_gain: expected a gain in (0, 10000] 1/s, got ");
+  expectRefused(&ExploreOptions::remnant_length, {-1.0, std::numeric_limits<double>::infinity()},
+                "ExploreOptions::remnant_length: expected a finite number >= 0, got ");
+  expectRefused(&ExploreOptions::remnant_unknown_area, {std::numeric_limits<double>::quiet_NaN()},
+                "ExploreOptions::remnant_unknown_area: expected a finite number >= 0, got ");
+  expectRefused(&ExploreOptions::remnant_reach, {11.0}, "ExploreOptions::remnant_reach: expected at most 10 m, got 11");
   EXPECT_EQ(map.leafCount(), 1u) << "nothing was mapped";
 }
 
@@ -111,6 +121,76 @@ TEST(ExploreLoop, APauseStandsTheRobotAndThenDrivesTheRestOfThePath) {
   EXPECT_LE((*before_resume - *braked).norm(), 1e-3) << "it stood";
   EXPECT_LE((seen.back().second - end).norm(), world.trajectory.tolerance + 0.05) << "it drove on to the end";
   EXPECT_TRUE(result.finished);
+}
+
+// A map of 8 x 4 m, all free but for a sliver of 2 x 6 unknown cells round (2, 2) (what the
+// beams graze but never settle), and a wall at x = 6 with a doorway of 0.6 m onto 2 x 4 m of
+// unknown space.
+TEST(Explore, ARemnantIsAShortBorderWithLittleUnknownBehindItWhereTheRobotHasLooked) {
+  GridConfig config;
+  config.size = {8.0, 4.0};
+  config.resolution = 0.05;
+  AdaptiveGrid<9> map(config);
+  const Lattice& lattice = map.lattice();
+  for (double x = 0.025; x < 8.0; x += 0.05) {
+    for (double y = 0.025; y < 4.0; y += 0.05) {
+      const bool beyond = x > 6.05;
+      const bool wall = x > 5.95 && x < 6.05 && !(y > 1.7 && y < 2.3);
+      const bool sliver = x > 1.95 && x < 2.05 && y > 1.85 && y < 2.15;
+      LogOdds value = LogOdds::fromProbability(0.12);
+      if (beyond || sliver) value = LogOdds::unknown();
+      else if (wall) value = LogOdds::fromProbability(0.97);
+      map.set(lattice.keyAt({x, y}), value);
+    }
+  }
+  EXPECT_NEAR(unknownAreaWithin(map, {2.0, 2.0}, 1.5), 12 * 0.05 * 0.05, 1e-12);
+  // Behind the doorway: the half of the disc past x = 6.05 (the disc's centre at 6.0).
+  const double half_disc = 0.5 * kPi * 1.5 * 1.5;
+  EXPECT_NEAR(unknownAreaWithin(map, {6.0, 2.0}, 1.5), half_disc - 1.5 * 2 * 0.05, 0.1);
+
+  planning::FrontierOptions frontier;
+  const auto regions = planning::findFrontiers(map, frontier);
+  const planning::FrontierRegion* sliver = nullptr;
+  const planning::FrontierRegion* doorway = nullptr;
+  for (const planning::FrontierRegion& r : regions) {
+    if ((r.centroid - Eigen::Vector2d(2.0, 2.0)).norm() < 0.3) sliver = &r;
+    if ((r.centroid - Eigen::Vector2d(6.0, 2.0)).norm() < 0.3) doorway = &r;
+  }
+  ASSERT_NE(sliver, nullptr);
+  ASSERT_NE(doorway, nullptr);
+  EXPECT_LT(sliver->length_m, 1.5);
+  EXPECT_LT(doorway->length_m, 1.5);
+
+  const ExploreOptions options;
+  const std::vector<Eigen::Vector2d> far{{4.0, 0.5}};          // 2.5 m from both.
+  const std::vector<Eigen::Vector2d> near{{3.2, 2.0}, {5.0, 2.0}};  // 1.2 m and 1.0 m.
+  EXPECT_FALSE(isRemnant(map, *sliver, {}, options)) << "the robot has not looked from close by";
+  EXPECT_FALSE(isRemnant(map, *sliver, far, options));
+  EXPECT_TRUE(isRemnant(map, *sliver, near, options));
+  EXPECT_FALSE(isRemnant(map, *doorway, near, options)) << "a doorway onto unknown space is no remnant";
+  ExploreOptions off;
+  off.remnant_length = 0.0;
+  EXPECT_FALSE(isRemnant(map, *sliver, near, off));
+  ExploreOptions shorter;
+  shorter.remnant_length = 0.9 * sliver->length_m;
+  EXPECT_FALSE(isRemnant(map, *sliver, near, shorter));
+}
+
+// A world file without a trajectory is the explorer's to map.
+TEST(Explore, MapsAWorldWithoutATour) {
+  std::ifstream file(AGM_SOURCE_DIR "/worlds/small_room.yaml");
+  const std::string room((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const std::size_t tour = room.find("trajectory:");
+  ASSERT_NE(tour, std::string::npos);
+  const sim::World world = sim::parseWorld(room.substr(0, tour), "no_tour.yaml");
+  ASSERT_TRUE(world.trajectory.waypoints.empty());
+  AdaptiveGrid<9> map(mapConfigOf(world));
+  ExploreOptions options;
+  options.max_time = 600.0;
+  const ExploreResult result = explore(world, map, options);
+  EXPECT_TRUE(result.finished);
+  EXPECT_EQ(result.collisions, 0u);
+  EXPECT_GE(result.coverage, 0.99);
 }
 
 TEST(Explore, MapsTheSmallRoomByItselfWithoutCollisions) {

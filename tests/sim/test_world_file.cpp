@@ -144,11 +144,18 @@ TEST(WorldFile, MissingFields) {
   EXPECT_EQ(errorOf(lines), at(lines, 5, "{") +
                                 ": field 'obstacles[0].radius': missing, expected a positive number");
   lines = baseLines();
-  lines.erase(lines.begin() + 7, lines.end());  // No trajectory.
-  EXPECT_EQ(errorOf(lines), "t.yaml:1:1: field 'trajectory': missing, expected a mapping");
-  lines = baseLines();
   lines.erase(lines.begin() + 1, lines.begin() + 3);  // No map and no image.
   EXPECT_EQ(errorOf(lines), "t.yaml:1:1: field 'map': missing, expected a mapping");
+}
+
+// A world without a tour is one for the explorer: it reads, with no waypoints.
+TEST(WorldFile, TrajectoryIsOptional) {
+  std::vector<std::string> lines = baseLines();
+  lines.erase(lines.begin() + 7, lines.end());
+  const World world = parseWorld(join(lines), "t.yaml");
+  EXPECT_TRUE(world.trajectory.waypoints.empty());
+  lines.push_back("trajectory:");  // But a trajectory, when there is one, has its waypoints.
+  EXPECT_EQ(errorOf(lines), "t.yaml:9:1: field 'trajectory': expected a mapping, got nothing");
 }
 
 TEST(WorldFile, WrongTypes) {

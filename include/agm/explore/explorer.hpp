@@ -16,6 +16,7 @@
 // chosen again.
 
 #include "agm/core/adaptive_grid.hpp"
+#include "agm/planning/frontiers.hpp"
 #include "agm/sensor/pose2d.hpp"
 #include "agm/sim/world.hpp"
 
@@ -53,6 +54,16 @@ struct ExploreOptions {
   // (0.125 m, 0.28 rad), and took office50's exploration from 3112 s to 2431 s.
   double follow_speed_gain = 3.0;
   double follow_turn_gain = 5.0;
+  // Frontier remnants (isRemnant): a region shorter than remnant_length (metres) with less than
+  // remnant_unknown_area (m^2) of unknown space within remnant_reach (metres) of its centroid,
+  // once the robot has chosen a goal from within remnant_reach of it, is not chosen again: the
+  // lidar has looked all round from close by, and what is still unknown there is what it cannot
+  // see (cells inside an obstacle, a sliver the beams graze). Without the rule the robot went
+  // back and forth between two such slivers in the TurtleBot3 house for 260 s after it had
+  // mapped all of it. A remnant_length of 0 turns the rule off.
+  double remnant_length = 1.5;
+  double remnant_unknown_area = 0.25;
+  double remnant_reach = 1.5;
 };
 
 struct ExploreProgress {
@@ -105,11 +116,23 @@ class ReachableSpace {
   std::vector<Eigen::Vector2d> centres_;
 };
 
+// The unknown area (m^2) of 'map' within 'reach' of 'centre': its finest cells there whose
+// centres lie in the disc, as cells of the map's resolution.
+template <int N>
+[[nodiscard]] double unknownAreaWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach);
+
+// Whether 'region' is a frontier remnant by options.remnant_length, remnant_unknown_area and
+// remnant_reach (see ExploreOptions), given the places the robot has chosen goals from.
+template <int N>
+[[nodiscard]] bool isRemnant(const AdaptiveGrid<N>& map, const planning::FrontierRegion& region,
+                             const std::vector<Eigen::Vector2d>& chosen_from, const ExploreOptions& options);
+
 // Explores 'world' (its trajectory is ignored) with a tree made from 'config', mapping the true
 // poses' scans with the beam model. 'progress', when set, is called at every coverage sample.
 // Throws agm::Error for a world the simulator refuses, options.follow_lookahead outside
-// [0, 10000] m, options.follow_turn_in_place outside (0, pi], or options.follow_speed_gain or
-// follow_turn_gain outside (0, 10000] 1/s.
+// [0, 10000] m, options.follow_turn_in_place outside (0, pi], options.follow_speed_gain or
+// follow_turn_gain outside (0, 10000] 1/s, or a remnant_ option negative or not finite (or
+// remnant_reach above 10 m).
 template <int N>
 ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const ExploreOptions& options = ExploreOptions(),
                       const std::function<void(const ExploreProgress&)>& progress = {});
