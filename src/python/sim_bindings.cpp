@@ -164,7 +164,8 @@ void bindPlanning(py::module_& m) {
   m.def(
       "explore",
       [](const sim::World& world, G& g, double max_time, double min_frontier, double lookahead, double turn_in_place,
-         double speed_gain, double turn_gain) {
+         double speed_gain, double turn_gain, double remnant_length, double remnant_unknown_area,
+         double remnant_reach) {
         explore::ExploreOptions options;
         options.max_time = max_time;
         options.min_frontier = min_frontier;
@@ -184,6 +185,17 @@ void bindPlanning(py::module_& m) {
         }
         options.follow_speed_gain = speed_gain;
         options.follow_turn_gain = turn_gain;
+        for (const auto& [name, value] : {std::pair{"remnant_length", remnant_length},
+                                          std::pair{"remnant_unknown_area", remnant_unknown_area},
+                                          std::pair{"remnant_reach", remnant_reach}}) {
+          if (!(value >= 0.0 && std::isfinite(value))) {
+            throw ValueError(std::string(name) + ": expected a finite number >= 0, got " + shortestNumber(value));
+          }
+        }
+        if (remnant_reach > 10.0) throw ValueError("remnant_reach: expected at most 10 m, got " + shortestNumber(remnant_reach));
+        options.remnant_length = remnant_length;
+        options.remnant_unknown_area = remnant_unknown_area;
+        options.remnant_reach = remnant_reach;
         explore::ExploreResult result;
         {
           py::gil_scoped_release release;
@@ -211,11 +223,17 @@ void bindPlanning(py::module_& m) {
       py::arg("turn_in_place") = explore::ExploreOptions{}.follow_turn_in_place,
       py::arg("speed_gain") = explore::ExploreOptions{}.follow_speed_gain,
       py::arg("turn_gain") = explore::ExploreOptions{}.follow_turn_gain,
+      py::arg("remnant_length") = explore::ExploreOptions{}.remnant_length,
+      py::arg("remnant_unknown_area") = explore::ExploreOptions{}.remnant_unknown_area,
+      py::arg("remnant_reach") = explore::ExploreOptions{}.remnant_reach,
       "Lets the robot map 'world' by itself into 'grid' (frontier goals planned and driven on the tree).\n"
       "lookahead: the follower steers for the point this far (m) ahead on the path's segment (0: for each waypoint).\n"
       "turn_in_place: it turns on the spot while its heading is more than this (radians, at most pi) off.\n"
       "speed_gain, turn_gain: it drives at speed_gain x distance to the waypoint and turns at turn_gain x\n"
       "heading error (1/s), within the robot's limits.\n"
+      "remnant_length, remnant_unknown_area, remnant_reach: a border shorter than remnant_length (m) with less\n"
+      "than remnant_unknown_area (m^2) unknown within remnant_reach (m), once a goal was chosen from within\n"
+      "remnant_reach of it, is not chosen again (remnant_length=0: off).\n"
       "Returns a dict: finished, coverage, collisions, path_length, sim_time, goals, replans, scans,\n"
       "coverage_over_time, trail (N x 2, the true path: a point every 0.1 m), searches, expanded.");
 }

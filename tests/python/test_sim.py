@@ -110,3 +110,8 @@ def test_the_robot_explores_the_small_room():
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), speed_gain=-1.0)
     with pytest.raises(ValueError, match=r"turn_gain: expected a gain in \(0, 10000\] 1/s, got 0"):
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), turn_gain=0.0)
+    with pytest.raises(ValueError, match=r"remnant_unknown_area: expected a finite number >= 0, got -1"):
+        agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
+                    remnant_unknown_area=-1.0)
+    with pytest.raises(ValueError, match=r"remnant_reach: expected at most 10 m, got 20"):
+        agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), remnant_reach=20.0)
