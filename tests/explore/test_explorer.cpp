@@ -193,6 +193,43 @@ TEST(Explore, MapsAWorldWithoutATour) {
   EXPECT_GE(result.coverage, 0.99);
 }
 
+// Two rooms of 3.8 x 3.6 m joined by a gap of 0.52 m in the wall at x = 4, the robot (0.42 m)
+// in the west one, a lidar without noise. A path with the planning margin (radius + 5 cm) or the
+// thinner one (radius + 2 cm) does not fit through the gap as the map holds it; the explorer
+// then plans with the bare radius, goes through, and maps the east room too (without that
+// fallback it stops at 61% coverage, having mapped what it sees through the gap).
+TEST(Explore, PassesAGapOnlyItsBareRadiusClears) {
+  const sim::World world = sim::parseWorld(
+      "name: gap\n"
+      "map:\n"
+      "  size: [8, 4]\n"
+      "obstacles:\n"
+      "  - type: wall\n"
+      "    points: [[0.1, 0.1], [7.9, 0.1], [7.9, 3.9], [0.1, 3.9], [0.1, 0.1]]\n"
+      "    thickness: 0.2\n"
+      "  - type: box\n"
+      "    centre: [4.0, 0.97]\n"
+      "    size: [0.1, 1.54]\n"
+      "  - type: box\n"
+      "    centre: [4.0, 3.03]\n"
+      "    size: [0.1, 1.54]\n"
+      "robot:\n"
+      "  start: [1.5, 2.0, 0.0]\n"
+      "lidar:\n"
+      "  range_noise: 0\n"
+      "  bearing_noise: 0\n"
+      "seed: 1\n"
+      , "gap.yaml");
+  AdaptiveGrid<9> map(mapConfigOf(world));
+  ExploreOptions options;
+  options.max_time = 600.0;
+  const ExploreResult result = explore(world, map, options);
+  EXPECT_TRUE(result.finished);
+  EXPECT_EQ(result.collisions, 0u);
+  EXPECT_GE(result.coverage, 0.99);
+  EXPECT_EQ(map.occupancy(Eigen::Vector2d(6.0, 2.0)), Occupancy::Free) << "the east room is mapped";
+}
+
 TEST(Explore, MapsTheSmallRoomByItselfWithoutCollisions) {
   const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/worlds/small_room.yaml");
   const GridConfig config = mapConfigOf(world);
