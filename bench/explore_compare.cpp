@@ -150,9 +150,9 @@ int run(int argc, char** argv) {
     FirstCover tour_cover;
     const bool toured = !world.trajectory.waypoints.empty();
     if (toured) {
-      agm::AdaptiveGrid<9> toured(config);
+      agm::AdaptiveGrid<9> tour_map(config);
       FirstCover cover;
-      const auto result = mapTheTour(world, toured, options.coverage_period, cover, tour_cover);
+      const auto result = mapTheTour(world, tour_map, options.coverage_period, cover, tour_cover);
       if (runs("tour")) printRow(world.name, "hand-written tour (mapped)", result, cover, nullptr);
     }
     agm::AdaptiveGrid<9> tree(config);

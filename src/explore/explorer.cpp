@@ -73,18 +73,25 @@ ReachableSpace::ReachableSpace(const sim::World& world, double resolution, doubl
 
 template <int N>
 double unknownAreaWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach) {
+  // Every finest cell whose centre is in the disc, or, past 100 cells of reach, every
+  // 'stride'-th one standing for stride^2 cells: the count stays under 201^2 lookups.
+  const Lattice& lattice = map.lattice();
   const double cell = map.resolution();
-  const int steps = static_cast<int>(std::ceil(reach / cell));
+  const std::int64_t steps = static_cast<std::int64_t>(std::ceil(reach / cell));
+  const std::int64_t stride = std::max<std::int64_t>(1, (steps + 99) / 100);
+  const CellKey middle = lattice.keyAt(centre);
   auto accessor = map.accessor();
   std::size_t unknown = 0;
-  for (int i = -steps; i <= steps; ++i) {
-    for (int j = -steps; j <= steps; ++j) {
-      const Eigen::Vector2d p = centre + cell * Eigen::Vector2d(i, j);
+  for (std::int64_t i = -steps; i <= steps; i += stride) {
+    for (std::int64_t j = -steps; j <= steps; j += stride) {
+      const CellKey key{static_cast<std::int32_t>(middle.x + i), static_cast<std::int32_t>(middle.y + j)};
+      const Eigen::Vector2d p = lattice.centreOf(key);
       if ((p - centre).norm() > reach || !map.contains(p)) continue;
-      unknown += accessor.occupancy(map.lattice().keyAt(p)) == Occupancy::Unknown;
+      unknown += accessor.occupancy(key) == Occupancy::Unknown;
     }
   }
-  return static_cast<double>(unknown) * cell * cell;
+  const double sample = cell * static_cast<double>(stride);
+  return static_cast<double>(unknown) * sample * sample;
 }
 
 template <int N>
@@ -217,10 +224,12 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   // planned to nearest in a straight line first, until kPlannedGoals plans are found or the
   // next goal is farther in a straight line than the shortest path found (no path to it can be
   // shorter); the shortest path wins.
-  std::vector<Eigen::Vector2d> chosen_from;  // Where the robot stood when it chose each goal.
+  // Where the robot stood when it looked for a goal (whether or not it found one; its lidar
+  // scanned all round there), a point per 5 cm moved.
+  std::vector<Eigen::Vector2d> chosen_from;
   auto chooseGoal = [&](const Eigen::Vector2d& from) {
     constexpr int kPlannedGoals = 4;
-    chosen_from.push_back(from);
+    if (chosen_from.empty() || (chosen_from.back() - from).norm() >= 0.05) chosen_from.push_back(from);
     planning::FrontierOptions frontier;
     frontier.radius = plan_radius;
     frontier.min_length = options.min_frontier;
@@ -285,6 +294,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
         if (bare_plan.ok()) {
           best_plan = std::move(bare_plan);
           best_goal = candidate;
+          ++result.bare_radius_goals;
           break;
         }
       }

@@ -84,7 +84,9 @@ void checkLimits(const World& world) {
   }
   for (const auto& [name, gain] : {std::pair{"trajectory.speed_gain", world.trajectory.speed_gain},
                                    std::pair{"trajectory.turn_gain", world.trajectory.turn_gain}}) {
-    if (!(gain > 0.0 && gain <= limits::kMaxFollowerGain)) fail(name, gain, "a gain in (0, 10000] 1/s");
+    if (!(gain > 0.0 && gain <= limits::kMaxFollowerGain)) {
+      fail(name, gain, "a gain in (0, " + shortestNumber(limits::kMaxFollowerGain) + "] 1/s");
+    }
   }
 }
 

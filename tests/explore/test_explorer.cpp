@@ -148,6 +148,23 @@ TEST(Explore, ARemnantIsAShortBorderWithLittleUnknownBehindItWhereTheRobotHasLoo
   const double half_disc = 0.5 * kPi * 1.5 * 1.5;
   EXPECT_NEAR(unknownAreaWithin(map, {6.0, 2.0}, 1.5), half_disc - 1.5 * 2 * 0.05, 0.1);
 
+  {
+    // Past 100 cells of reach it samples every other cell: a 4 m square of unknown in a free
+    // map of 12 m, all of it within 5.5 m (110 cells) of the query.
+    GridConfig wide;
+    wide.size = {12.0, 12.0};
+    wide.resolution = 0.05;
+    AdaptiveGrid<9> square(wide);
+    for (double x = 0.025; x < 12.0; x += 0.05) {
+      for (double y = 0.025; y < 12.0; y += 0.05) {
+        const bool inside = x > 4.0 && x < 8.0 && y > 4.0 && y < 8.0;
+        square.set(square.lattice().keyAt({x, y}), inside ? LogOdds::unknown() : LogOdds::fromProbability(0.12));
+      }
+    }
+    EXPECT_NEAR(unknownAreaWithin(square, {6.0, 6.0}, 5.5), 16.0, 0.1);
+    EXPECT_NEAR(unknownAreaWithin(square, {6.0, 6.0}, 5.0), 16.0, 1e-9) << "every cell, at 100 cells";
+  }
+
   planning::FrontierOptions frontier;
   const auto regions = planning::findFrontiers(map, frontier);
   const planning::FrontierRegion* sliver = nullptr;
@@ -228,6 +245,7 @@ TEST(Explore, PassesAGapOnlyItsBareRadiusClears) {
   EXPECT_EQ(result.collisions, 0u);
   EXPECT_GE(result.coverage, 0.99);
   EXPECT_EQ(map.occupancy(Eigen::Vector2d(6.0, 2.0)), Occupancy::Free) << "the east room is mapped";
+  EXPECT_GE(result.bare_radius_goals, 1u) << "through the gap with the bare radius";
 }
 
 TEST(Explore, MapsTheSmallRoomByItselfWithoutCollisions) {

@@ -154,8 +154,10 @@ TEST(WorldFile, TrajectoryIsOptional) {
   lines.erase(lines.begin() + 7, lines.end());
   const World world = parseWorld(join(lines), "t.yaml");
   EXPECT_TRUE(world.trajectory.waypoints.empty());
-  lines.push_back("trajectory:");  // But a trajectory, when there is one, has its waypoints.
+  lines.push_back("trajectory:");  // But a trajectory, when there is one, is a mapping...
   EXPECT_EQ(errorOf(lines), "t.yaml:9:1: field 'trajectory': expected a mapping, got nothing");
+  lines.push_back("  tolerance: 0.1");  // ... with its waypoints.
+  EXPECT_EQ(errorOf(lines), at(lines, 9, "tolerance") + ": field 'trajectory.waypoints': missing, expected a list of at least 1 points [x, y]");
 }
 
 TEST(WorldFile, WrongTypes) {

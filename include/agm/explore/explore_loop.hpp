@@ -31,7 +31,7 @@ class ExploreLoop {
     std::function<bool(const ScanRecord& record)> guard;
   };
 
-  // Throws agm::Error for a world the simulator refuses, a follow_lookahead outside [0, 10000] m
+  // Throws agm::Error for a world the simulator refuses, a follow_lookahead outside [0, 10000] m,
   // a follow_turn_in_place outside (0, pi], or a follow_speed_gain or follow_turn_gain outside
   // (0, 10000] 1/s.
   ExploreLoop(const sim::World& world, const ExploreOptions& options);

@@ -56,7 +56,7 @@ struct ExploreOptions {
   double follow_turn_gain = 5.0;
   // Frontier remnants (isRemnant): a region shorter than remnant_length (metres) with less than
   // remnant_unknown_area (m^2) of unknown space within remnant_reach (metres) of its centroid,
-  // once the robot has chosen a goal from within remnant_reach of it, is not chosen again: the
+  // once the robot has looked for a goal from within remnant_reach of it, is not chosen again: the
   // lidar has looked all round from close by, and what is still unknown there is what it cannot
   // see (cells inside an obstacle, a sliver the beams graze). Without the rule the robot went
   // back and forth between two such slivers in the TurtleBot3 house for 260 s after it had
@@ -84,6 +84,8 @@ struct ExploreResult {
   std::size_t replans = 0;      // Plans made again on the way to a goal.
   std::size_t plans = 0;        // Searches run (goal choices, replans, escapes).
   std::size_t expanded = 0;     // Nodes those searches took from their open lists.
+  // Goals planned to with the bare radius because no frontier was reachable with the margin.
+  std::size_t bare_radius_goals = 0;
   double wall_time_s = 0.0;
   std::size_t scans = 0;
   std::vector<std::pair<double, double>> coverage_over_time;  // (sim seconds, coverage).
@@ -116,13 +118,14 @@ class ReachableSpace {
   std::vector<Eigen::Vector2d> centres_;
 };
 
-// The unknown area (m^2) of 'map' within 'reach' of 'centre': its finest cells there whose
-// centres lie in the disc, as cells of the map's resolution.
+// The unknown area (m^2) of 'map' within 'reach' of 'centre': its finest cells whose centres
+// lie in the disc (sampled every few cells past a reach of 100 cells, so it costs at most
+// 201^2 lookups).
 template <int N>
 [[nodiscard]] double unknownAreaWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach);
 
 // Whether 'region' is a frontier remnant by options.remnant_length, remnant_unknown_area and
-// remnant_reach (see ExploreOptions), given the places the robot has chosen goals from.
+// remnant_reach (see ExploreOptions), given the places the robot has looked for goals from.
 template <int N>
 [[nodiscard]] bool isRemnant(const AdaptiveGrid<N>& map, const planning::FrontierRegion& region,
                              const std::vector<Eigen::Vector2d>& chosen_from, const ExploreOptions& options);
