@@ -215,6 +215,7 @@ void bindPlanning(py::module_& m) {
         d["trail"] = pointsArray(result.trail);
         d["searches"] = result.plans;
         d["expanded"] = result.expanded;
+        d["bare_radius_goals"] = result.bare_radius_goals;
         return d;
       },
       py::arg("world"), py::arg("grid"), py::kw_only(), py::arg("max_time") = explore::ExploreOptions{}.max_time,
@@ -235,7 +236,8 @@ void bindPlanning(py::module_& m) {
       "than remnant_unknown_area (m^2) unknown within remnant_reach (m), once a goal was chosen from within\n"
       "remnant_reach of it, is not chosen again (remnant_length=0: off).\n"
       "Returns a dict: finished, coverage, collisions, path_length, sim_time, goals, replans, scans,\n"
-      "coverage_over_time, trail (N x 2, the true path: a point every 0.1 m), searches, expanded.");
+      "coverage_over_time, trail (N x 2, the true path: a point every 0.1 m), searches, expanded,\n"
+      "bare_radius_goals (goals planned to with the bare radius, none being reachable with the margin).");
 }
 
 }  // namespace

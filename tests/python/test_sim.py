@@ -93,7 +93,7 @@ def test_the_robot_explores_the_small_room():
     world = agm.load_world(SMALL_ROOM)
     g = agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05)
     result = agm.explore(world, g, max_time=300.0)
-    # README: small_room is mapped in about 58 s simulated.
+    # README: small_room is mapped in about 49 s simulated.
     assert result["finished"] and result["coverage"] > 0.95 and result["collisions"] == 0
     assert result["sim_time"] < 300.0 and result["goals"] >= 1
     assert (g.to_numpy() == 12).sum() > 1000
@@ -102,6 +102,7 @@ def test_the_robot_explores_the_small_room():
     steps = np.linalg.norm(np.diff(trail, axis=0), axis=1)
     assert (steps[:-1] >= 0.1).all() and steps.sum() <= result["path_length"] + 1e-9
     assert result["searches"] > 0 and result["expanded"] > 0
+    assert result["bare_radius_goals"] == 0  # The room has no doorway the planning margin misses.
     with pytest.raises(ValueError, match="lookahead"):
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), lookahead=-0.1)
     with pytest.raises(ValueError, match=r"turn_in_place: expected an angle in \(0, pi\] radians, got 0"):
