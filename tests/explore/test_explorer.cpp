@@ -193,6 +193,18 @@ TEST(Explore, ARemnantIsAShortBorderWithLittleUnknownBehindItWhereTheRobotHasLoo
   EXPECT_FALSE(isRemnant(map, *sliver, near, shorter));
 }
 
+// Explores 'world' into 'map' for at most 600 s, expecting it to stop by itself with no
+// contact and 99% coverage.
+ExploreResult exploresFully(const sim::World& world, AdaptiveGrid<9>& map) {
+  ExploreOptions options;
+  options.max_time = 600.0;
+  const ExploreResult result = explore(world, map, options);
+  EXPECT_TRUE(result.finished);
+  EXPECT_EQ(result.collisions, 0u);
+  EXPECT_GE(result.coverage, 0.99);
+  return result;
+}
+
 // A world file without a trajectory is the explorer's to map.
 TEST(Explore, MapsAWorldWithoutATour) {
   std::ifstream file(AGM_SOURCE_DIR "/worlds/small_room.yaml");
@@ -202,12 +214,7 @@ TEST(Explore, MapsAWorldWithoutATour) {
   const sim::World world = sim::parseWorld(room.substr(0, tour), "no_tour.yaml");
   ASSERT_TRUE(world.trajectory.waypoints.empty());
   AdaptiveGrid<9> map(mapConfigOf(world));
-  ExploreOptions options;
-  options.max_time = 600.0;
-  const ExploreResult result = explore(world, map, options);
-  EXPECT_TRUE(result.finished);
-  EXPECT_EQ(result.collisions, 0u);
-  EXPECT_GE(result.coverage, 0.99);
+  (void)exploresFully(world, map);
 }
 
 // Two rooms of 3.8 x 3.6 m joined by a gap of 0.52 m in the wall at x = 4, the robot (0.42 m)
@@ -238,12 +245,7 @@ TEST(Explore, PassesAGapOnlyItsBareRadiusClears) {
       "seed: 1\n"
       , "gap.yaml");
   AdaptiveGrid<9> map(mapConfigOf(world));
-  ExploreOptions options;
-  options.max_time = 600.0;
-  const ExploreResult result = explore(world, map, options);
-  EXPECT_TRUE(result.finished);
-  EXPECT_EQ(result.collisions, 0u);
-  EXPECT_GE(result.coverage, 0.99);
+  const ExploreResult result = exploresFully(world, map);
   EXPECT_EQ(map.occupancy(Eigen::Vector2d(6.0, 2.0)), Occupancy::Free) << "the east room is mapped";
   EXPECT_GE(result.bare_radius_goals, 1u) << "through the gap with the bare radius";
 }
