@@ -51,6 +51,9 @@ std::string exploreJson(const std::string& world, const std::string& tree, doubl
   field("goals", std::to_string(r.goals));
   field("replans", std::to_string(r.replans));
   field("scans", std::to_string(r.scans));
+  field("searches", std::to_string(r.plans));
+  field("expanded", std::to_string(r.expanded));
+  field("bare_radius_goals", std::to_string(r.bare_radius_goals));
   field("wall_time_s", number(r.wall_time_s));
   std::string samples = "[";
   for (std::size_t i = 0; i < r.coverage_over_time.size(); ++i) {
