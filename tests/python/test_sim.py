@@ -116,3 +116,15 @@ def test_the_robot_explores_the_small_room():
                     remnant_unknown_area=-1.0)
     with pytest.raises(ValueError, match=r"remnant_reach: expected at most 10 m, got 20"):
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), remnant_reach=20.0)
+
+
+def test_a_world_without_a_tour_is_explored_and_not_mapped(tmp_path):
+    room = SMALL_ROOM.read_text()
+    no_tour = tmp_path / "no_tour.yaml"
+    no_tour.write_text(room[:room.index("trajectory:")])
+    with pytest.raises(agm.Error, match=r"no_tour.yaml: the world has no trajectory.*agm.explore in Python"):
+        agm.map_world(no_tour)
+    world = agm.load_world(no_tour)
+    g = agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05)
+    result = agm.explore(world, g, max_time=300.0)
+    assert result["finished"] and result["coverage"] >= 0.99 and result["collisions"] == 0
