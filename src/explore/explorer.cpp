@@ -216,6 +216,9 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     }
     loop.drive(std::move(path));
   };
+  // Where the robot stood when it looked for a goal (whether or not it found one; its lidar
+  // scanned all round there), a point per 5 cm moved.
+  std::vector<Eigen::Vector2d> chosen_from;
   // Chooses and plans to the next goal; false when no reachable frontier is left. A frontier
   // region's goal is findFrontiers' (near its centroid: going to the middle of a border shows
   // more of what lies behind it than going to its nearest end, 2.2x less driving on the
@@ -223,10 +226,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   // region (the border of all that is unseen) is not given up with one goal. The regions are
   // planned to nearest in a straight line first, until kPlannedGoals plans are found or the
   // next goal is farther in a straight line than the shortest path found (no path to it can be
-  // shorter); the shortest path wins.
-  // Where the robot stood when it looked for a goal (whether or not it found one; its lidar
-  // scanned all round there), a point per 5 cm moved.
-  std::vector<Eigen::Vector2d> chosen_from;
+  // shorter); the shortest path wins. Frontier remnants (isRemnant) are passed over.
   auto chooseGoal = [&](const Eigen::Vector2d& from) {
     constexpr int kPlannedGoals = 4;
     if (chosen_from.empty() || (chosen_from.back() - from).norm() >= 0.05) chosen_from.push_back(from);

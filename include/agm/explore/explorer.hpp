@@ -13,7 +13,9 @@
 // the nearest frontier inside the robot's coarse square first) was this explorer's rule
 // before; it drove 1.4x farther on office50 and 2.4x on the warehouse (bench/README.md,
 // "Exploration", has the runs), so it was dropped. Goals already reached or given up are not
-// chosen again.
+// chosen again, nor are frontier remnants (isRemnant: short borders with little unknown space
+// near them that the robot has looked at from close by); when no goal is reachable with the
+// planning margin, the nearest four are planned to with the bare radius.
 
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/planning/frontiers.hpp"
