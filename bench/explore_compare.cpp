@@ -88,7 +88,7 @@ agm::explore::ExploreResult mapTheTour(const agm::sim::World& world, agm::Adapti
     (void)inserter.insertScan(tree, record->true_pose, record->scan);
     const Eigen::Vector2d at = record->true_pose.position();
     if (trail.empty() || (at - trail.back()).norm() >= 0.1) trail.push_back(at);
-    const bool contact = agm::explore::obstacleDistance(world, at, radius) < radius - 0.01;
+    const bool contact = agm::explore::inContact(world, at, radius);
     result.collisions += contact && !in_contact;
     in_contact = contact;
     if (record->time >= next_sample) {

@@ -151,7 +151,7 @@ CommandRunner addExploreCommand(CLI::App& app) {
   const CLI::Validator gain(
       [](std::string& text) -> std::string {
         double value = 0.0;
-        if (parseFiniteNumber(text, value) && value > 0.0 && value <= sim::limits::kMaxFollowerGain) return {};
+        if (parseFiniteNumber(text, value) && sim::limits::isFollowerGain(value)) return {};
         return "expected a gain in (0, " + shortestNumber(sim::limits::kMaxFollowerGain) + "] 1/s, got '" + text + "'";
       },
       "1/S");

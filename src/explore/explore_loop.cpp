@@ -25,7 +25,7 @@ sim::World withFollowing(sim::World world, const ExploreOptions& options) {
   }
   for (const auto& [name, gain] : {std::pair{"follow_speed_gain", options.follow_speed_gain},
                                    std::pair{"follow_turn_gain", options.follow_turn_gain}}) {
-    if (!(gain > 0.0 && gain <= sim::limits::kMaxFollowerGain)) {
+    if (!sim::limits::isFollowerGain(gain)) {
       throw Error(std::string("ExploreOptions::") + name + ": expected a gain in (0, " +
                   shortestNumber(sim::limits::kMaxFollowerGain) + "] 1/s, got " + shortestNumber(gain));
     }
@@ -86,7 +86,7 @@ ExploreResult ExploreLoop::run(const Hooks& hooks, const std::function<void(cons
     hooks.insert(*record);
     const Eigen::Vector2d at = record->true_pose.position();
     if (result_.trail.empty() || (at - result_.trail.back()).norm() >= 0.1) result_.trail.push_back(at);
-    const bool contact = obstacleDistance(world_, at, radius) < radius - 0.01;
+    const bool contact = inContact(world_, at, radius);
     if (contact && !in_contact) ++result_.collisions;
     in_contact = contact;
     if (record->time >= next_sample) {

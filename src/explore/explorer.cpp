@@ -71,6 +71,18 @@ ReachableSpace::ReachableSpace(const sim::World& world, double resolution, doubl
   }
 }
 
+std::string remnantOptionsProblem(const ExploreOptions& options) {
+  for (const auto& [name, value] : {std::pair{"remnant_length", options.remnant_length},
+                                    std::pair{"remnant_unknown_area", options.remnant_unknown_area},
+                                    std::pair{"remnant_reach", options.remnant_reach}}) {
+    if (!(value >= 0.0 && std::isfinite(value))) {
+      return std::string(name) + ": expected a finite number >= 0, got " + shortestNumber(value);
+    }
+  }
+  if (options.remnant_reach > 10.0) return "remnant_reach: expected at most 10 m, got " + shortestNumber(options.remnant_reach);
+  return {};
+}
+
 template <int N>
 double unknownAreaWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach) {
   // Every finest cell whose centre is in the disc, or, past 100 cells of reach, every
@@ -107,16 +119,8 @@ bool isRemnant(const AdaptiveGrid<N>& map, const planning::FrontierRegion& regio
 template <int N>
 ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const ExploreOptions& options,
                       const std::function<void(const ExploreProgress&)>& progress) {
-  for (const auto& [name, value] : {std::pair{"remnant_length", options.remnant_length},
-                                    std::pair{"remnant_unknown_area", options.remnant_unknown_area},
-                                    std::pair{"remnant_reach", options.remnant_reach}}) {
-    if (!(value >= 0.0 && std::isfinite(value))) {
-      throw Error(std::string("ExploreOptions::") + name + ": expected a finite number >= 0, got " + shortestNumber(value));
-    }
-  }
-  // The rule counts the cells of a disc of this radius for each short region it looks at.
-  if (options.remnant_reach > 10.0) {
-    throw Error("ExploreOptions::remnant_reach: expected at most 10 m, got " + shortestNumber(options.remnant_reach));
+  if (const std::string problem = remnantOptionsProblem(options); !problem.empty()) {
+    throw Error("ExploreOptions::" + problem);
   }
   const double radius = world.robot.diameter / 2.0;
   const double plan_radius = radius + options.clearance_margin;

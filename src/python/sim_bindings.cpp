@@ -178,24 +178,19 @@ void bindPlanning(py::module_& m) {
         }
         options.follow_turn_in_place = turn_in_place;
         for (const auto& [name, gain] : {std::pair{"speed_gain", speed_gain}, std::pair{"turn_gain", turn_gain}}) {
-          if (!(gain > 0.0 && gain <= sim::limits::kMaxFollowerGain)) {
+          if (!sim::limits::isFollowerGain(gain)) {
             throw ValueError(std::string(name) + ": expected a gain in (0, " + shortestNumber(sim::limits::kMaxFollowerGain) +
                              "] 1/s, got " + shortestNumber(gain));
           }
         }
         options.follow_speed_gain = speed_gain;
         options.follow_turn_gain = turn_gain;
-        for (const auto& [name, value] : {std::pair{"remnant_length", remnant_length},
-                                          std::pair{"remnant_unknown_area", remnant_unknown_area},
-                                          std::pair{"remnant_reach", remnant_reach}}) {
-          if (!(value >= 0.0 && std::isfinite(value))) {
-            throw ValueError(std::string(name) + ": expected a finite number >= 0, got " + shortestNumber(value));
-          }
-        }
-        if (remnant_reach > 10.0) throw ValueError("remnant_reach: expected at most 10 m, got " + shortestNumber(remnant_reach));
         options.remnant_length = remnant_length;
         options.remnant_unknown_area = remnant_unknown_area;
         options.remnant_reach = remnant_reach;
+        if (const std::string problem = explore::remnantOptionsProblem(options); !problem.empty()) {
+          throw ValueError(problem);
+        }
         explore::ExploreResult result;
         {
           py::gil_scoped_release release;
@@ -233,8 +228,8 @@ void bindPlanning(py::module_& m) {
       "speed_gain, turn_gain: it drives at speed_gain x distance to the waypoint and turns at turn_gain x\n"
       "heading error (1/s), within the robot's limits.\n"
       "remnant_length, remnant_unknown_area, remnant_reach: a border shorter than remnant_length (m) with less\n"
-      "than remnant_unknown_area (m^2) unknown within remnant_reach (m), once a goal was chosen from within\n"
-      "remnant_reach of it, is not chosen again (remnant_length=0: off).\n"
+      "than remnant_unknown_area (m^2) unknown within remnant_reach (m), once the robot looked for a goal from\n"
+      "within remnant_reach of it, is not chosen again (remnant_length=0: off).\n"
       "Returns a dict: finished, coverage, collisions, path_length, sim_time, goals, replans, scans,\n"
       "coverage_over_time, trail (N x 2, the true path: a point every 0.1 m), searches, expanded,\n"
       "bare_radius_goals (goals planned to with the bare radius, none being reachable with the margin).");

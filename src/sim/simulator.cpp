@@ -84,7 +84,7 @@ void checkLimits(const World& world) {
   }
   for (const auto& [name, gain] : {std::pair{"trajectory.speed_gain", world.trajectory.speed_gain},
                                    std::pair{"trajectory.turn_gain", world.trajectory.turn_gain}}) {
-    if (!(gain > 0.0 && gain <= limits::kMaxFollowerGain)) {
+    if (!limits::isFollowerGain(gain)) {
       fail(name, gain, "a gain in (0, " + shortestNumber(limits::kMaxFollowerGain) + "] 1/s");
     }
   }

@@ -172,7 +172,7 @@ TEST(WaypointFollower, BriskerGainsReachTheCornersSoonerAndStillBrakeInTime) {
   const auto [brisk, brisk_past] = squareWithGains(3.0, 5.0);
   const auto [too_brisk, too_brisk_past] = squareWithGains(8.0, 5.0);
   EXPECT_LT(brisk, gentle - 4.0) << brisk << " s against " << gentle << " s";
-  EXPECT_GT(brisk, 16.0);  // 8 m at 0.5 m/s.
+  EXPECT_GT(brisk, 16.0);  // 7.8 m (the legs less the tolerance) at 0.5 m/s is 15.6 s, and each corner stops.
   EXPECT_LT(gentle_past, 0.01) << gentle_past;
   EXPECT_LT(brisk_past, 0.01) << brisk_past;
   EXPECT_GT(too_brisk_past, 0.03) << too_brisk_past;

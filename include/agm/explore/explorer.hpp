@@ -24,6 +24,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -95,9 +96,15 @@ struct ExploreResult {
 };
 
 // Distance from 'p' to the nearest obstacle of 'world' (its shapes and its image's walls),
-// looking no farther than 'reach' (returned when nothing is nearer). The robot's disc is in
-// contact when this is below its radius.
+// looking no farther than 'reach' (returned when nothing is nearer).
 [[nodiscard]] double obstacleDistance(const sim::World& world, const Eigen::Vector2d& p, double reach);
+
+// Whether a disc of 'radius' at 'p' touches an obstacle of 'world', as the explorers' and the
+// tours' contacts are counted: more than 1 cm deep (Box2D keeps bodies apart only to within
+// its slop, so a disc that merely grazes a wall does not count).
+[[nodiscard]] inline bool inContact(const sim::World& world, const Eigen::Vector2d& p, double radius) {
+  return obstacleDistance(world, p, radius) < radius - 0.01;
+}
 
 // The world's free space a disc of 'radius' can reach from the robot's start, at 'resolution':
 // the centres of the cells of the world's extent whose disc clears every obstacle, joined
@@ -119,6 +126,11 @@ class ReachableSpace {
  private:
   std::vector<Eigen::Vector2d> centres_;
 };
+
+// The first of the remnant_ options out of range, as "remnant_reach: expected at most 10 m, got
+// 20" (each finite and >= 0; remnant_reach at most 10 m, since the rule counts the cells of a
+// disc that wide for each short region); empty when they are all valid.
+[[nodiscard]] std::string remnantOptionsProblem(const ExploreOptions& options);
 
 // The unknown area (m^2) of 'map' within 'reach' of 'centre': its finest cells whose centres
 // lie in the disc (sampled every few cells past a reach of 100 cells, so it costs at most

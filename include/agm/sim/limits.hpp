@@ -43,6 +43,7 @@ inline constexpr double kMaxTurnInPlace = kPi;                 // trajectory.tur
 // trajectory.speed_gain and turn_gain, 1/s: a gain past the physics rate (10,000 Hz at most)
 // only clips at the robot's limits, so more is no different.
 inline constexpr double kMaxFollowerGain = kMaxPhysicsRate;
+[[nodiscard]] constexpr bool isFollowerGain(double gain) { return gain > 0.0 && gain <= kMaxFollowerGain; }
 inline constexpr std::size_t kMaxObstacles = 10000;             // Entries of 'obstacles'.
 inline constexpr std::size_t kMaxOverlappingPairs = 1000000;    // Broad-phase pairs (8 MB).
 
