@@ -136,6 +136,9 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   ScanInserter<BeamModel> inserter(BeamModel(), insert);
   std::size_t goal_replans = 0;  // Replans on the way to the current goal.
   int goal_pauses = 0;           // Stands on the way to it for an obstacle the map had not taken.
+  // Whether the current goal was planned to through a narrow place with the bare radius, by
+  // chooseGoal's last fallback: its replans may then use the bare radius too.
+  bool goal_through_narrow = false;
 
   // Nine in ten of the nodes the explorer's searches expanded went to goals it could not reach
   // (Willow Garage: 409 such searches, 34 M of 38 M nodes), each search exhausting all the robot
@@ -190,20 +193,26 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   // with nothing to spare for the follower's error or for an obstacle the map has not yet taken
   // (Willow Garage's two contacts were both on such paths). Failing that, it plans with its bare
   // radius, from where it stands or from the nearest point within 0.3 m clear for it.
+  // Plans with the bare radius, from where the robot stands or, when that is not clear for it,
+  // from the nearest point within 0.3 m that is.
+  auto planBare = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, bool unknown_blocks = false) {
+    planning::PlanOptions plan;
+    plan.radius = radius;
+    plan.unknown_blocks = unknown_blocks;
+    planning::PlanResult result_plan = search(from, to, plan);
+    if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
+    if (auto escaped = planFromEscape(from, bare, [&](const Eigen::Vector2d& e) { return search(e, to, plan); })) {
+      return *escaped;
+    }
+    return result_plan;
+  };
   auto planTo = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
     planning::PlanResult result_plan = planWithMargin(from, to);
     if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
     if (auto escaped = planFromEscape(from, margin, [&](const Eigen::Vector2d& e) { return planWithMargin(e, to); })) {
       return *escaped;
     }
-    planning::PlanOptions plan;
-    plan.radius = radius;
-    result_plan = search(from, to, plan);
-    if (result_plan.status != planning::PlanStatus::StartBlocked) return result_plan;
-    if (auto escaped = planFromEscape(from, bare, [&](const Eigen::Vector2d& e) { return search(e, to, plan); })) {
-      return *escaped;
-    }
-    return result_plan;
+    return planBare(from, to);
   };
   // Drives the plan. Waypoints closer than 0.3 m to the last one kept are dropped where the
   // straight leg past them is clear for the bare radius (the follower slows down at every
@@ -223,6 +232,16 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   // Where the robot stood when it looked for a goal (whether or not it found one; its lidar
   // scanned all round there), a point per 5 cm moved.
   std::vector<Eigen::Vector2d> chosen_from;
+  // Goals no margin reached (Unreachable), one per 0.5 m, for the last fallback of chooseGoal,
+  // and the goals that fallback has chosen (each is chosen once).
+  std::vector<Eigen::Vector2d> narrow_goals;
+  std::vector<Eigen::Vector2d> narrow_chosen;
+  auto within = [](const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& p, double distance) {
+    return std::any_of(points.begin(), points.end(), [&](const Eigen::Vector2d& q) { return (q - p).norm() < distance; });
+  };
+  auto rememberNarrow = [&](const Eigen::Vector2d& goal) {
+    if (!within(narrow_goals, goal, 0.5) && !within(narrow_chosen, goal, 0.5)) narrow_goals.push_back(goal);
+  };
   // Chooses and plans to the next goal; false when no reachable frontier is left. A frontier
   // region's goal is findFrontiers' (near its centroid: going to the middle of a border shows
   // more of what lies behind it than going to its nearest end, 2.2x less driving on the
@@ -275,6 +294,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
       if (plan.status == planning::PlanStatus::StartBlocked) return false;  // Stand; look again.
       if (!plan.ok()) {
         loop.spend(candidate);
+        if (plan.status == planning::PlanStatus::Unreachable) rememberNarrow(candidate);
         if (plan.status == planning::PlanStatus::Unreachable && unreachable.size() < kPlannedGoals) {
           unreachable.push_back(candidate);
         }
@@ -303,7 +323,50 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
         }
       }
     }
+    // Still nothing: the goals no margin reached earlier in the run (narrow_goals) are planned
+    // to with the bare radius, nearest first, eight a call, each chosen at most once. A door
+    // only a few centimetres wider than the robot, seen from the side, comes out with thick
+    // edges in the map (the range noise runs along the wall), so the margin never fits, and the
+    // goals behind it are given up one by one while others are reachable; the fallback above
+    // then sees only the four nearest the robot (docs/explore/apartment_doors_058.yaml: 93%
+    // coverage without this, 100% with it).
+    bool through_narrow = false;
+    if (!best_plan && options.retry_narrow_goals) {
+      // Passed over: a goal no frontier borders any more (the map has filled it in since), and
+      // one with less unknown space near it than a remnant (ExploreOptions::remnant_*), which
+      // is not worth a trip through a narrow place.
+      auto worthIt = [&](const Eigen::Vector2d& g) {
+        const bool bordered = std::any_of(regions.begin(), regions.end(), [&](const planning::FrontierRegion& region) {
+          return std::any_of(region.pieces.begin(), region.pieces.end(),
+                             [&](const planning::FrontierPiece& piece) { return (piece.midpoint() - g).norm() < 1.0; });
+        });
+        return bordered && unknownAreaWithin(map, g, options.remnant_reach) >= options.remnant_unknown_area;
+      };
+      std::vector<std::pair<double, Eigen::Vector2d>> narrow;  // Straight-line distance, goal.
+      for (const Eigen::Vector2d& g : narrow_goals) {
+        if (worthIt(g)) narrow.emplace_back((g - from).norm(), g);
+      }
+      narrow_goals.clear();
+      std::sort(narrow.begin(), narrow.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      std::size_t tried = 0;
+      for (const auto& [distance, candidate] : narrow) {
+        if (best_plan || tried == 2 * static_cast<std::size_t>(kPlannedGoals)) {
+          narrow_goals.push_back(candidate);  // Not tried this time.
+          continue;
+        }
+        ++tried;
+        planning::PlanResult through = planBare(from, candidate, true);
+        if (through.ok()) {
+          best_plan = std::move(through);
+          best_goal = candidate;
+          ++result.bare_radius_goals;
+          through_narrow = true;
+          narrow_chosen.push_back(candidate);
+        }
+      }
+    }
     if (!best_plan) return false;
+    goal_through_narrow = through_narrow;
     loop.setGoal(best_goal);
     goal_replans = 0;
     goal_pauses = 0;
@@ -328,10 +391,15 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
       loop.nextGoal(at, true);
       return;
     }
-    const planning::PlanResult plan = planTo(at, goal);
+    planning::PlanResult plan = planTo(at, goal);
+    if (!plan.ok() && goal_through_narrow) {
+      planning::PlanResult through = planBare(at, goal);
+      if (through.ok()) plan = std::move(through);
+    }
     if (plan.ok()) {
       drive(plan);
     } else if (plan.status != planning::PlanStatus::StartBlocked) {
+      if (plan.status == planning::PlanStatus::Unreachable) rememberNarrow(goal);
       loop.nextGoal(at, true);
     }
   };

@@ -250,6 +250,34 @@ TEST(Explore, PassesAGapOnlyItsBareRadiusClears) {
   EXPECT_GE(result.bare_radius_goals, 1u) << "through the gap with the bare radius";
 }
 
+// The flat of docs/explore/apartment_doors_058.yaml: five rooms off a corridor, doors 0.58 m
+// clear (0.7 m between the wall ends, the walls 0.12 m thick), which the robot first sees from
+// the side along the corridor; the lidar has its usual 2 cm of range noise. The doors' edges
+// come out thick in the map, so no margin plans through them, and the goals in the rooms are
+// given up while the corridor still has others; once nothing else is left,
+// ExploreOptions::retry_narrow_goals plans to them with the bare radius. Without it the
+// explorer stops with three rooms unmapped (93% coverage).
+TEST(Explore, GoesBackToGoalsBehindDoorsOnlyItsBareRadiusClears) {
+  const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/docs/explore/apartment_doors_058.yaml");
+  ExploreOptions without;
+  without.max_time = 1200.0;
+  without.retry_narrow_goals = false;
+  AdaptiveGrid<9> stopped(mapConfigOf(world));
+  const ExploreResult before = explore(world, stopped, without);
+  EXPECT_TRUE(before.finished);
+  EXPECT_LT(before.coverage, 0.95) << "without the retry rooms stay unmapped";
+  EXPECT_NE(stopped.occupancy(Eigen::Vector2d(0.6, 0.8)), Occupancy::Free) << "the south-west room";
+  AdaptiveGrid<9> map(mapConfigOf(world));
+  ExploreOptions options;
+  options.max_time = 1200.0;
+  const ExploreResult result = explore(world, map, options);
+  EXPECT_TRUE(result.finished);
+  EXPECT_EQ(result.collisions, 0u);
+  EXPECT_GE(result.coverage, 0.99);
+  EXPECT_EQ(map.occupancy(Eigen::Vector2d(0.6, 0.8)), Occupancy::Free) << "the south-west room is mapped";
+  EXPECT_GT(result.bare_radius_goals, before.bare_radius_goals);
+}
+
 TEST(Explore, MapsTheSmallRoomByItselfWithoutCollisions) {
   const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/worlds/small_room.yaml");
   const GridConfig config = mapConfigOf(world);

@@ -103,6 +103,10 @@ def test_the_robot_explores_the_small_room():
     assert (steps[:-1] >= 0.1).all() and steps.sum() <= result["path_length"] + 1e-9
     assert result["searches"] > 0 and result["expanded"] > 0
     assert result["bare_radius_goals"] == 0  # The room has no doorway the planning margin misses.
+    # Nor a goal behind one, so the retry of such goals changes nothing here.
+    without = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
+                          max_time=300.0, retry_narrow_goals=False)
+    assert without["sim_time"] == result["sim_time"] and without["goals"] == result["goals"]
     with pytest.raises(ValueError, match="lookahead"):
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), lookahead=-0.1)
     with pytest.raises(ValueError, match=r"turn_in_place: expected an angle in \(0, pi\] radians, got 0"):

@@ -15,7 +15,8 @@
 // "Exploration", has the runs), so it was dropped. Goals already reached or given up are not
 // chosen again, nor are frontier remnants (isRemnant: short borders with little unknown space
 // near them that the robot has looked at from close by); when no goal is reachable with the
-// planning margin, the nearest four are planned to with the bare radius.
+// planning margin, the nearest four are planned to with the bare radius, and failing that every
+// goal no margin reached earlier in the run (ExploreOptions::retry_narrow_goals).
 
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/planning/frontiers.hpp"
@@ -67,6 +68,11 @@ struct ExploreOptions {
   double remnant_length = 1.5;
   double remnant_unknown_area = 0.25;
   double remnant_reach = 1.5;
+  // When no frontier is reachable with the margin, nor the nearest four with the bare radius,
+  // plan with the bare radius to the goals no margin reached earlier in the run, and replan to
+  // such a goal with it too. Doors a few centimetres wider than the robot need it
+  // (docs/explore/apartment_doors_058.yaml); false is the explorer as it was before.
+  bool retry_narrow_goals = true;
 };
 
 struct ExploreProgress {
