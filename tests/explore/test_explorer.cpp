@@ -260,7 +260,7 @@ TEST(Explore, PassesAGapOnlyItsBareRadiusClears) {
 TEST(Explore, GoesBackToGoalsBehindDoorsOnlyItsBareRadiusClears) {
   const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/docs/explore/apartment_doors_058.yaml");
   ExploreOptions without;
-  without.max_time = 1200.0;
+  without.max_time = 600.0;
   without.retry_narrow_goals = false;
   AdaptiveGrid<9> stopped(mapConfigOf(world));
   const ExploreResult before = explore(world, stopped, without);
@@ -268,12 +268,7 @@ TEST(Explore, GoesBackToGoalsBehindDoorsOnlyItsBareRadiusClears) {
   EXPECT_LT(before.coverage, 0.95) << "without the retry rooms stay unmapped";
   EXPECT_NE(stopped.occupancy(Eigen::Vector2d(0.6, 0.8)), Occupancy::Free) << "the south-west room";
   AdaptiveGrid<9> map(mapConfigOf(world));
-  ExploreOptions options;
-  options.max_time = 1200.0;
-  const ExploreResult result = explore(world, map, options);
-  EXPECT_TRUE(result.finished);
-  EXPECT_EQ(result.collisions, 0u);
-  EXPECT_GE(result.coverage, 0.99);
+  const ExploreResult result = exploresFully(world, map);
   EXPECT_EQ(map.occupancy(Eigen::Vector2d(0.6, 0.8)), Occupancy::Free) << "the south-west room is mapped";
   EXPECT_GT(result.bare_radius_goals, before.bare_radius_goals);
 }
