@@ -147,6 +147,11 @@ void MappingOptions::addTo(CLI::App& command) {
                          shortestNumber(MatchOptions().translation_penalty) + "," +
                          shortestNumber(MatchOptions().rotation_penalty) + ")")
       ->check(parsedBy(parseMatchPrior, "--match-prior: ", "PER_M2,PER_RAD2"));
+  command.add_option("--tracking-miss", tracking_miss,
+                     "With --pose matched|graph: match against a tracking map of its own, inserted with the beam "
+                     "model's miss probability P in (0, 0.5) (the maps keep theirs); nearer 0.5 keeps the walls the "
+                     "lidar grazes (default: match against the map itself)")
+      ->check(parsedBy(parseTrackingMiss, "--tracking-miss: ", "P"));
 }
 
 double parseNoReturn(const std::string& text) {
@@ -165,10 +170,19 @@ std::pair<double, double> parseMatchPrior(const std::string& text) {
   return parseNumberPair(text, "--match-prior", "PER_M2,PER_RAD2");
 }
 
+double parseTrackingMiss(const std::string& text) {
+  double p = 0.0;
+  if (!nonNegativeNumber(text, p) || !(p > 0.0 && p < 0.5)) {
+    throw Error("--tracking-miss: expected a miss probability in (0, 0.5), got '" + text + "'");
+  }
+  return p;
+}
+
 void MappingOptions::validate() const {
   if (!no_return.empty()) (void)parseNoReturn(no_return);
   if (!map_update.empty()) (void)parseMapUpdate(map_update);
   if (!match_prior.empty()) (void)parseMatchPrior(match_prior);
+  if (!tracking_miss.empty()) (void)parseTrackingMiss(tracking_miss);
   std::error_code error;
   if (fs::exists(out_dir, error) && !fs::is_directory(out_dir, error)) {
     throw Error("output folder '" + out_dir + "' is a file, expected a folder");
@@ -189,6 +203,7 @@ mapping::MapRequest MappingOptions::request() const {
     std::tie(request.tracking_match.translation_penalty, request.tracking_match.rotation_penalty) =
         parseMatchPrior(match_prior);
   }
+  if (!tracking_miss.empty()) request.tracking_miss_probability = parseTrackingMiss(tracking_miss);
   return request;
 }
 

@@ -158,12 +158,23 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   std::optional<UniformGrid> truth_map;
   if (run.truth_known && request.pose != PoseSource::Truth) truth_map.emplace(maps.config);
 
+  std::optional<BeamModel> tracking_model;
+  if (request.tracking_miss_probability) tracking_model.emplace(kDefaultHitProbability, *request.tracking_miss_probability);
   std::optional<RunInserter<UniformGrid, Model>> uniform, truth;
   std::optional<RunInserter<AdaptiveGrid<9>, Model>> tree9;
   std::optional<RunInserter<AdaptiveGrid<4>, Model>> tree4;
-  if (maps.uniform) uniform.emplace(*maps.uniform, model, maps.insert, request.pose, request.tracking_map_update, request.tracking_match);
-  if (maps.tree9) tree9.emplace(*maps.tree9, model, maps.insert, request.pose, request.tracking_map_update, request.tracking_match);
-  if (maps.tree4) tree4.emplace(*maps.tree4, model, maps.insert, request.pose, request.tracking_map_update, request.tracking_match);
+  if (maps.uniform) {
+    uniform.emplace(*maps.uniform, model, maps.insert, request.pose, request.tracking_map_update, request.tracking_match,
+                    tracking_model);
+  }
+  if (maps.tree9) {
+    tree9.emplace(*maps.tree9, model, maps.insert, request.pose, request.tracking_map_update, request.tracking_match,
+                  tracking_model);
+  }
+  if (maps.tree4) {
+    tree4.emplace(*maps.tree4, model, maps.insert, request.pose, request.tracking_map_update, request.tracking_match,
+                  tracking_model);
+  }
   if (truth_map) truth.emplace(*truth_map, model, maps.insert, PoseSource::Truth);
   const bool graph = request.pose == PoseSource::Graph;
   const std::size_t passes = std::size_t{uniform.has_value()} + std::size_t{tree9.has_value()} +
@@ -197,13 +208,21 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   if (graph) {
     AdaptiveGrid<9> scratch(maps.config);
     ScanInserter<Model> inserter(model, maps.insert);
+    std::optional<ScanInserter<BeamModel>> tracking_inserter;
+    if (tracking_model) tracking_inserter.emplace(*tracking_model, maps.insert);
     PoseTracker tracker(request.tracking_match, request.tracking_map_update);
     LoopClosingTrajectory trajectory(request.loop_closure);
     double seconds = 0.0;  // Of matching and loop closure, not of producing the scans.
     (void)scans.forEachRecord([&](const ScanRecord& record) {
       const auto start = std::chrono::steady_clock::now();
       const Pose2D pose = tracker.track(scratch, record.scan, record.odometry_pose);
-      if (tracker.mapUpdateDue()) (void)inserter.insertScan(scratch, pose, record.scan);
+      if (tracker.mapUpdateDue()) {
+        if (tracking_inserter) {
+          (void)tracking_inserter->insertScan(scratch, pose, record.scan);
+        } else {
+          (void)inserter.insertScan(scratch, pose, record.scan);
+        }
+      }
       trajectory.add(record.scan, pose);
       seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (progress) progress(++done, total);

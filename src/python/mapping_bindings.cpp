@@ -20,7 +20,7 @@ namespace {
 
 mapping::MapRequest requestOf(const std::string& tree, bool compare, const std::string& model, double resolution,
                               bool robot_size, const std::string& pose, const py::object& map_update,
-                              const py::object& match_prior) {
+                              const py::object& match_prior, const py::object& tracking_miss) {
   mapping::MapRequest request;
   const std::optional<mapping::MapKind> kind = mapping::parseMapKind(tree);
   if (!kind) throw ValueError("tree: expected '9', '4' or 'uniform', got '" + tree + "'");
@@ -41,6 +41,11 @@ mapping::MapRequest requestOf(const std::string& tree, bool compare, const std::
     const auto prior = nonNegativePairArg(match_prior, "match_prior", "(per m^2, per rad^2)");
     request.tracking_match.translation_penalty = prior[0];
     request.tracking_match.rotation_penalty = prior[1];
+  }
+  if (!tracking_miss.is_none()) {
+    const double p = tracking_miss.cast<double>();
+    if (!(p > 0.0 && p < 0.5)) throw ValueError("tracking_miss: expected a miss probability in (0, 0.5), got " + shortestNumber(p));
+    request.tracking_miss_probability = p;
   }
   return request;
 }
@@ -127,8 +132,9 @@ void bindMapping(py::module_& m) {
       "map_world",
       [](const py::object& world, const std::string& tree, bool compare, const std::string& model, double resolution,
          bool robot_size, const std::string& pose, const py::object& map_update,
-         const py::object& match_prior, const py::object& out_dir) {
-        const mapping::MapRequest request = requestOf(tree, compare, model, resolution, robot_size, pose, map_update, match_prior);
+         const py::object& match_prior, const py::object& tracking_miss, const py::object& out_dir) {
+        const mapping::MapRequest request =
+            requestOf(tree, compare, model, resolution, robot_size, pose, map_update, match_prior, tracking_miss);
         const std::string path = pathArg(world);
         mapping::MappingRun run;
         {
@@ -139,20 +145,23 @@ void bindMapping(py::module_& m) {
       },
       py::arg("world"), py::arg("tree") = "9", py::arg("compare") = false, py::arg("model") = "beam",
       py::arg("resolution") = 0.05, py::arg("robot_size") = false, py::arg("pose") = "truth",
-      py::arg("map_update") = py::none(), py::arg("match_prior") = py::none(), py::arg("out_dir") = py::none(),
+      py::arg("map_update") = py::none(), py::arg("match_prior") = py::none(), py::arg("tracking_miss") = py::none(),
+      py::arg("out_dir") = py::none(),
       "Simulates the world file and maps every scan as it is produced, as `agm map` does (no-returns "
       "cleared to the lidar's range_max). Returns a dict: scans, beams, seconds, resolution, origin, size, "
       "rows (Table 1's figures per map), chosen_row, pose_error, pose_graph, warnings, written, and maps {'uniform', "
       "'9', '4'}: the built maps (None for kinds not built; trees compacted). map_update (metres, degrees) "
       "is --map-update: with pose 'matched' or 'graph', match against a tracking map that takes a scan "
-      "only after that much motion; match_prior (per m^2, per rad^2) is --match-prior. With out_dir, also writes "
+      "only after that much motion; match_prior (per m^2, per rad^2) is --match-prior; tracking_miss (a miss "
+      "probability in (0, 0.5)) is --tracking-miss. With out_dir, also writes "
       "map.agm, the pictures, summary.json and poses.csv there, all or nothing.");
   m.def(
       "map_log",
       [](const py::object& log, double margin, const std::string& tree, bool compare, const std::string& model,
          double resolution, bool robot_size, const std::string& pose, const py::object& map_update,
-         const py::object& match_prior, const py::object& out_dir) {
-        const mapping::MapRequest request = requestOf(tree, compare, model, resolution, robot_size, pose, map_update, match_prior);
+         const py::object& match_prior, const py::object& tracking_miss, const py::object& out_dir) {
+        const mapping::MapRequest request =
+            requestOf(tree, compare, model, resolution, robot_size, pose, map_update, match_prior, tracking_miss);
         if (!(margin >= 0.0 && std::isfinite(margin))) {
           throw ValueError("margin: expected a number of metres >= 0, got " + shortestNumber(margin));
         }
@@ -166,7 +175,8 @@ void bindMapping(py::module_& m) {
       },
       py::arg("log"), py::arg("margin") = 10.0, py::arg("tree") = "9", py::arg("compare") = false,
       py::arg("model") = "beam", py::arg("resolution") = 0.05, py::arg("robot_size") = false,
-      py::arg("pose") = "truth", py::arg("map_update") = py::none(), py::arg("match_prior") = py::none(), py::arg("out_dir") = py::none(),
+      py::arg("pose") = "truth", py::arg("map_update") = py::none(), py::arg("match_prior") = py::none(),
+      py::arg("tracking_miss") = py::none(), py::arg("out_dir") = py::none(),
       "Maps a CARMEN log as `agm log` does (the poses' box plus 'margin' metres, no-returns skipped). "
       "Returns the dict map_world returns.");
 }

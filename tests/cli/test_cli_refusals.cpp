@@ -35,6 +35,8 @@ std::vector<BadCase> badCases() {
        "got '0.4,-1'"},
       {"map_match_prior_not_numbers", {"map", "{world}", "-o", "{out}/run", "--match-prior", "strong"}, 2,
        "--match-prior: expected 'PER_M2,PER_RAD2' (both >= 0), got 'strong'"},
+      {"map_tracking_miss_past_a_half", {"map", "{world}", "-o", "{out}/run", "--tracking-miss", "0.6"}, 2,
+       "--tracking-miss: expected a miss probability in (0, 0.5), got '0.6'"},
       {"map_negative_resolution", {"map", "{world}", "-o", "{out}/run", "--resolution", "-1"}, 2, "--resolution"},
       {"explore_negative_lookahead", {"explore", "{world}", "-o", "{out}/run", "--lookahead", "-0.1"}, 2,
        "--lookahead: expected a non-negative number, got '-0.1'"},

@@ -249,45 +249,70 @@ TEST(BuildMaps, GraphPosesAreTheLoopClosedTrackedPosesAndEveryMapIsBuiltAtThem) 
   EXPECT_EQ(produced_maps.graph->loops, held_maps.graph->loops);
 }
 
-// With a MapUpdateRule the scans are matched against a tracking map that takes only the rule's
-// scans, while the map built takes them all: the pipeline's poses and map are a plain loop's
-// (with the request's MatchOptions).
-TEST(BuildMaps, MatchedPosesWithAMapUpdateRuleComeFromATrackingMapOfTheRulesScans) {
-  const MappingRun run = officeRun();
-  MapRequest request;
-  request.pose = PoseSource::Matched;
-  request.tracking_map_update = MapUpdateRule{0.5, 0.5};
-  request.tracking_match.translation_penalty = 5.0;  // The tracker's options reach it too.
+// Builds 'request' (Matched, with a tracking map of its own) from 'run' and checks it against a
+// plain loop: a tracker matching each scan against a tracking map that 'tracking_model' fills
+// with the scans the tracker's rule takes, every scan going into a tree with the default model
+// at the tracked pose. Returns how many scans the tracking map took, and how many poses differ
+// from those of matching against the tree itself.
+struct TrackingReplay {
+  std::size_t taken = 0;
+  std::size_t differ = 0;
+};
+TrackingReplay expectTrackingMapLoop(const MappingRun& run, const MapRequest& request, const BeamModel& tracking_model) {
   std::vector<Pose2D> handed_out;
   const BuiltMaps maps = buildMaps(run, request, {}, [&](std::size_t, const ScanRecord&, const Pose2D& pose) {
     handed_out.push_back(pose);
   });
-  AdaptiveGrid<9> tracking(maps.config), tree9(maps.config), every_scan(maps.config);
-  ScanInserter<BeamModel> inserter(BeamModel(), run.insert);
+  AdaptiveGrid<9> tracking(maps.config), tree9(maps.config), itself(maps.config);
+  ScanInserter<BeamModel> inserter(BeamModel(), run.insert), tracking_inserter(tracking_model, run.insert);
   PoseTracker tracker(request.tracking_match, request.tracking_map_update), plain(request.tracking_match);
-  std::size_t taken = 0, differ = 0;
-  ASSERT_EQ(handed_out.size(), run.records.size());
-  for (std::size_t i = 0; i < run.records.size(); ++i) {
+  TrackingReplay replay;
+  EXPECT_EQ(handed_out.size(), run.records.size());
+  for (std::size_t i = 0; i < run.records.size() && i < handed_out.size(); ++i) {
     const ScanRecord& record = run.records[i];
     const Pose2D pose = tracker.track(tracking, record.scan, record.odometry_pose);
     if (tracker.mapUpdateDue()) {
-      (void)inserter.insertScan(tracking, pose, record.scan);
-      ++taken;
+      (void)tracking_inserter.insertScan(tracking, pose, record.scan);
+      ++replay.taken;
     }
     (void)inserter.insertScan(tree9, pose, record.scan);
     EXPECT_EQ(handed_out[i].x, pose.x) << i;
     EXPECT_EQ(handed_out[i].y, pose.y) << i;
     EXPECT_EQ(handed_out[i].theta, pose.theta) << i;
-    const Pose2D every = plain.track(every_scan, record.scan, record.odometry_pose);
-    (void)inserter.insertScan(every_scan, every, record.scan);
-    differ += every.x != pose.x;
+    const Pose2D matched_to_itself = plain.track(itself, record.scan, record.odometry_pose);
+    (void)inserter.insertScan(itself, matched_to_itself, record.scan);
+    replay.differ += matched_to_itself.x != pose.x;
   }
   tree9.compact();
   EXPECT_TRUE(io::encodeMap(*maps.tree9) == io::encodeMap(tree9));
+  return replay;
+}
+
+// With a MapUpdateRule the scans are matched against a tracking map that takes only the rule's
+// scans, while the map built takes them all: the pipeline's poses and map are a plain loop's
+// (with the request's MatchOptions).
+TEST(BuildMaps, MatchedPosesWithAMapUpdateRuleComeFromATrackingMapOfTheRulesScans) {
+  MapRequest request;
+  request.pose = PoseSource::Matched;
+  request.tracking_map_update = MapUpdateRule{0.5, 0.5};
+  request.tracking_match.translation_penalty = 5.0;  // The tracker's options reach it too.
+  const TrackingReplay replay = expectTrackingMapLoop(officeRun(), request, BeamModel());
   // The loop turns 0.13 rad a scan, so about every fourth scan is taken; and the rule matters.
-  EXPECT_GT(taken, 8u);
-  EXPECT_LT(taken, 20u);
-  EXPECT_GT(differ, 0u);
+  EXPECT_GT(replay.taken, 8u);
+  EXPECT_LT(replay.taken, 20u);
+  EXPECT_GT(replay.differ, 0u);
+}
+
+// With a tracking miss probability the scans are matched against a tracking map of their own,
+// every scan inserted with that beam model, while the map built keeps the request's model.
+TEST(BuildMaps, MatchedPosesWithATrackingMissComeFromATrackingMapOfThatModel) {
+  const MappingRun run = officeRun();
+  MapRequest request;
+  request.pose = PoseSource::Matched;
+  request.tracking_miss_probability = 0.48;
+  const TrackingReplay replay = expectTrackingMapLoop(run, request, BeamModel(kDefaultHitProbability, 0.48));
+  EXPECT_EQ(replay.taken, run.records.size());
+  EXPECT_GT(replay.differ, 0u);  // The tracking map's model matters.
 }
 
 TEST(BuildMaps, ReferencePosesAreAlignedOnce) {

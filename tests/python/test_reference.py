@@ -176,3 +176,5 @@ def test_map_world_refuses_a_bad_tracking_option_by_name():
         agm.map_world("no_such_world.yaml", pose="matched", map_update=(0.4,))
     with pytest.raises(ValueError, match=r"match_prior: expected \(per m\^2, per rad\^2\), both >= 0"):
         agm.map_world("no_such_world.yaml", pose="matched", match_prior=(-1.0, 2.0))
+    with pytest.raises(ValueError, match=r"tracking_miss: expected a miss probability in \(0, 0.5\), got 0.5"):
+        agm.map_log("no_such_log.clf", pose="matched", tracking_miss=0.5)

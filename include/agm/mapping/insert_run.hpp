@@ -47,13 +47,16 @@ inline constexpr PoseSource kPoseSources[] = {PoseSource::Truth, PoseSource::Odo
 template <class Map, class Model = BeamModel>
 class RunInserter {
  public:
-  // With Matched and a MapUpdateRule other than every scan, the scans are matched against a
-  // tracking map of their own (of Map's type and config) that takes only the rule's scans;
-  // 'map' still takes every scan.
+  // With Matched and a MapUpdateRule other than every scan, or a 'tracking_model', the scans
+  // are matched against a tracking map of their own (of Map's type and config) that takes only
+  // the rule's scans, inserted with 'tracking_model' when one is given (else with 'model');
+  // 'map' still takes every scan, with 'model'.
   RunInserter(Map& map, const Model& model = Model(), InsertOptions insert = InsertOptions(),
               PoseSource pose = PoseSource::Truth, MapUpdateRule map_update = MapUpdateRule(),
-              MatchOptions match = MatchOptions())
-      : map_(map), inserter_(model, insert), pose_(pose), tracker_(match, map_update) {}
+              MatchOptions match = MatchOptions(), std::optional<BeamModel> tracking_model = std::nullopt)
+      : map_(map), inserter_(model, insert), pose_(pose), tracker_(match, map_update) {
+    if (tracking_model) tracking_inserter_.emplace(*tracking_model, insert);
+  }
 
   // Inserts 'record' and returns the pose it was inserted at.
   Pose2D insert(const ScanRecord& record) {
@@ -62,10 +65,16 @@ class RunInserter {
       return insertTimed(record, pose_ == PoseSource::Odometry ? record.odometry_pose : record.true_pose, start);
     }
     // Matched against 'map' itself (every scan goes into it anyway), or against the tracking map.
-    if (!tracker_.mapUpdateRule().everyScan() && !tracking_) tracking_.emplace(map_.config());
+    if ((tracking_inserter_ || !tracker_.mapUpdateRule().everyScan()) && !tracking_) tracking_.emplace(map_.config());
     Map& against = tracking_ ? *tracking_ : map_;
     const Pose2D pose = tracker_.track(against, record.scan, record.odometry_pose);
-    if (tracking_ && tracker_.mapUpdateDue()) (void)inserter_.insertScan(*tracking_, pose, record.scan);
+    if (tracking_ && tracker_.mapUpdateDue()) {
+      if (tracking_inserter_) {
+        (void)tracking_inserter_->insertScan(*tracking_, pose, record.scan);
+      } else {
+        (void)inserter_.insertScan(*tracking_, pose, record.scan);
+      }
+    }
     return insertTimed(record, pose, start);
   }
 
@@ -90,6 +99,7 @@ class RunInserter {
   PoseSource pose_;
   PoseTracker tracker_;
   std::optional<Map> tracking_;
+  std::optional<ScanInserter<BeamModel>> tracking_inserter_;
   InsertStats stats_;
   double seconds_ = 0.0;
 };
