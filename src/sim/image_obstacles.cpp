@@ -64,7 +64,7 @@ void traceOutlines(ImageObstacles& image, double tolerance_pixels) {
   }
 }
 
-ImageObstacles loadImageObstacles(const std::string& yaml_path) {
+ImageObstacles loadImageObstacles(const std::string& yaml_path, bool unknown_is_occupied) {
 #ifdef AGM_SIM_HAVE_IO
   const io::RosMap map = io::readRosMap(yaml_path);
   const std::string ext = lowerExtension(map.image_path);
@@ -82,7 +82,8 @@ ImageObstacles loadImageObstacles(const std::string& yaml_path) {
   image.occupied.assign(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height), 0);
   for (int row = 0; row < image.height; ++row) {
     for (int col = 0; col < image.width; ++col) {
-      if (map.classify(col, row) == Occupancy::Occupied) {
+      const Occupancy pixel = map.classify(col, row);
+      if (pixel == Occupancy::Occupied || (unknown_is_occupied && pixel == Occupancy::Unknown)) {
         image.occupied[static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width) +
                        static_cast<std::size_t>(col)] = 1;
       }
@@ -92,6 +93,7 @@ ImageObstacles loadImageObstacles(const std::string& yaml_path) {
   return image;
 #else
   (void)lowerExtension;
+  (void)unknown_is_occupied;
   throw Error(yaml_path + ": image worlds need agm built with agm::io (AGM_BUILD_IO=ON)");
 #endif
 }

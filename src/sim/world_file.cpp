@@ -282,7 +282,7 @@ Trajectory parseTrajectory(const YamlValue& value, std::vector<YamlValue>& waypo
   return trajectory;
 }
 
-ImageObstacles parseImage(const YamlValue& value, const std::string& base_dir) {
+ImageObstacles parseImage(const YamlValue& value, const std::string& base_dir, bool unknown_is_occupied) {
   const std::string given = value.string();
   std::filesystem::path path(given);
   if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
@@ -295,7 +295,7 @@ ImageObstacles parseImage(const YamlValue& value, const std::string& base_dir) {
     value.fail("cannot open the map '" + path.string() + "', expected an existing ROS map YAML");
   }
   try {
-    return loadImageObstacles(path.string());
+    return loadImageObstacles(path.string(), unknown_is_occupied);
   } catch (const Error& e) {
     value.fail(std::string("cannot load the map: ") + e.what());
   }
@@ -337,7 +337,14 @@ World parseWorld(const std::string& text, const std::string& file_name, const st
   world.name = root.required("name").string();
 
   const std::optional<YamlValue> image_at = root.optional("image");
-  if (image_at) world.image = parseImage(*image_at, base_dir);
+  bool unknown_is_occupied = false;
+  if (const std::optional<YamlValue> unknown_at = root.optional("image_unknown")) {
+    if (!image_at) unknown_at->fail("is set, but the world has no 'image'; expected it only with an image");
+    const std::string kind = unknown_at->string();
+    if (kind != "free" && kind != "occupied") unknown_at->expected("free or occupied");
+    unknown_is_occupied = kind == "occupied";
+  }
+  if (image_at) world.image = parseImage(*image_at, base_dir, unknown_is_occupied);
   if (const std::optional<YamlValue> map_at = root.optional("map")) {
     world.map = parseMap(*map_at);
     if (world.image) {

@@ -124,8 +124,8 @@ TEST(WorldFile, UnknownKeys) {
   std::vector<std::string> lines = baseLines();
   lines.push_back("colour: red");
   EXPECT_EQ(errorOf(lines), "t.yaml:10:1: field 'colour': unknown key, expected one of: name, "
-                            "image, map, obstacles, robot, lidar, odometry, trajectory, seed, "
-                            "physics_rate");
+                            "image, image_unknown, map, obstacles, robot, lidar, odometry, trajectory, "
+                            "seed, physics_rate");
   lines = baseLines();
   lines.insert(lines.begin() + 7, "  wheels: 2");
   EXPECT_STARTS_WITH(errorOf(lines), "t.yaml:8:3: field 'robot.wheels': unknown key, expected one "
@@ -412,6 +412,36 @@ TEST_F(ImageWorldFile, GoodImageWorldTakesItsExtentFromTheMap) {
   EXPECT_FALSE(world.image->occupiedPixel(19, 20));
   EXPECT_FALSE(world.image->occupiedPixel(20, 25));
   EXPECT_EQ(world.image->outlines.size(), 1u);
+}
+
+// image_unknown: occupied makes the map's unknown pixels obstacles too (a ROS map's unmapped
+// outside then bounds the world, as its walls do); free, the default, leaves them open.
+TEST_F(ImageWorldFile, UnknownPixelsAreObstaclesWhenAsked) {
+  cv::Mat image = picture();
+  image(cv::Rect(0, 25, 40, 5)).setTo(205);  // The bottom five rows unknown (205: p = 0.196..0.65).
+  cv::imwrite((dir_ / "block.pgm").string(), image);
+  writeMap("block", "block.pgm");
+  std::vector<std::string> lines = imageWorld("image: block.yaml");
+  const World open = parseWorld(join(lines), "t.yaml", dir_.string());
+  EXPECT_EQ(std::count(open.image->occupied.begin(), open.image->occupied.end(), 1), 50);
+  lines.push_back("image_unknown: free");
+  const World free = parseWorld(join(lines), "t.yaml", dir_.string());
+  EXPECT_EQ(free.image->occupied, open.image->occupied);
+  lines.back() = "image_unknown: occupied";
+  const World closed = parseWorld(join(lines), "t.yaml", dir_.string());
+  EXPECT_EQ(std::count(closed.image->occupied.begin(), closed.image->occupied.end(), 1), 50 + 5 * 40);
+  EXPECT_TRUE(closed.image->occupiedPixel(0, 0));
+  EXPECT_TRUE(closed.image->occupiedPixel(39, 4));
+  EXPECT_FALSE(closed.image->occupiedPixel(0, 5));
+  EXPECT_EQ(closed.image->outlines.size(), 2u);
+  lines.back() = "image_unknown: maybe";
+  EXPECT_EQ(errorOf(lines, dir_.string()),
+            at(lines, 7, "maybe") + ": field 'image_unknown': expected free or occupied, got 'maybe'");
+  std::vector<std::string> no_image = {"name: t", "map:", "  size: [4, 3]", "robot:", "  start: [1, 1, 0]",
+                                       "image_unknown: occupied"};
+  EXPECT_EQ(errorOf(no_image, dir_.string()),
+            at(no_image, 6, "occupied") +
+                ": field 'image_unknown': is set, but the world has no 'image'; expected it only with an image");
 }
 
 TEST_F(ImageWorldFile, StartOnOccupiedPixelsIsRejected) {

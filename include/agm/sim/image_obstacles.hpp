@@ -15,9 +15,10 @@ namespace agm::sim {
 inline constexpr double kOutlineTolerancePixels = 0.5;
 
 // Reads the map at 'yaml_path' with agm::io::readRosMap, marks the pixels its trinary rule
-// calls occupied, and traces them (traceOutlines). Throws agm::Error as readRosMap does, when
-// the image is neither a PGM nor a PNG, or when agm was built without agm::io.
-[[nodiscard]] ImageObstacles loadImageObstacles(const std::string& yaml_path);
+// calls occupied (and, with 'unknown_is_occupied', those it calls unknown), and traces them
+// (traceOutlines). Throws agm::Error as readRosMap does, when the image is neither a PGM nor a
+// PNG, or when agm was built without agm::io.
+[[nodiscard]] ImageObstacles loadImageObstacles(const std::string& yaml_path, bool unknown_is_occupied = false);
 
 // Replaces 'image.outlines' with the contours of the occupied regions of 'image.occupied'
 // (outer boundaries and holes alike), simplified to within 'tolerance_pixels'. A region of
