@@ -4,6 +4,7 @@
 #include "agm/core/error.hpp"
 #include "agm/io/format.hpp"
 #include "agm/mapping/mapping_folder.hpp"
+#include "agm/sensor/beam_model.hpp"
 #include "commands.hpp"
 #include "progress_bar.hpp"
 
@@ -172,7 +173,7 @@ std::pair<double, double> parseMatchPrior(const std::string& text) {
 
 double parseTrackingMiss(const std::string& text) {
   double p = 0.0;
-  if (!nonNegativeNumber(text, p) || !(p > 0.0 && p < 0.5)) {
+  if (!nonNegativeNumber(text, p) || !BeamModel::isMissProbability(p)) {
     throw Error("--tracking-miss: expected a miss probability in (0, 0.5), got '" + text + "'");
   }
   return p;

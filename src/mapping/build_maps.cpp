@@ -216,13 +216,7 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
     (void)scans.forEachRecord([&](const ScanRecord& record) {
       const auto start = std::chrono::steady_clock::now();
       const Pose2D pose = tracker.track(scratch, record.scan, record.odometry_pose);
-      if (tracker.mapUpdateDue()) {
-        if (tracking_inserter) {
-          (void)tracking_inserter->insertScan(scratch, pose, record.scan);
-        } else {
-          (void)inserter.insertScan(scratch, pose, record.scan);
-        }
-      }
+      if (tracker.mapUpdateDue()) insertTracking(scratch, pose, record.scan, tracking_inserter, inserter);
       trajectory.add(record.scan, pose);
       seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (progress) progress(++done, total);

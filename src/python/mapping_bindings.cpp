@@ -6,6 +6,7 @@
 #include "agm/mapping/build_maps.hpp"
 #include "agm/mapping/mapping_folder.hpp"
 #include "agm/mapping/runs.hpp"
+#include "agm/sensor/beam_model.hpp"
 #include "agm/sim/world_file.hpp"
 #include "bindings.hpp"
 
@@ -44,7 +45,7 @@ mapping::MapRequest requestOf(const std::string& tree, bool compare, const std::
   }
   if (!tracking_miss.is_none()) {
     const double p = tracking_miss.cast<double>();
-    if (!(p > 0.0 && p < 0.5)) throw ValueError("tracking_miss: expected a miss probability in (0, 0.5), got " + shortestNumber(p));
+    if (!BeamModel::isMissProbability(p)) throw ValueError("tracking_miss: expected a miss probability in (0, 0.5), got " + shortestNumber(p));
     request.tracking_miss_probability = p;
   }
   return request;

@@ -41,6 +41,18 @@ inline constexpr PoseSource kPoseSources[] = {PoseSource::Truth, PoseSource::Odo
   return std::nullopt;
 }
 
+// Inserts a scan into a map matched against: with the tracking map's own beam model when there
+// is one (MapRequest::tracking_miss_probability), else with the maps' model.
+template <class Map, class Model>
+void insertTracking(Map& tracking, const Pose2D& pose, const LaserScan& scan,
+                    std::optional<ScanInserter<BeamModel>>& own, ScanInserter<Model>& maps) {
+  if (own) {
+    (void)own->insertScan(tracking, pose, scan);
+  } else {
+    (void)maps.insertScan(tracking, pose, scan);
+  }
+}
+
 // Inserts records into one map, one at a time, timing the insertion (and with Matched, the
 // matching) alone. Graph poses need the whole run first (buildMaps makes them and hands them to
 // insertAt()); insert() with PoseSource::Graph tracks as Matched does.
@@ -68,13 +80,7 @@ class RunInserter {
     if ((tracking_inserter_ || !tracker_.mapUpdateRule().everyScan()) && !tracking_) tracking_.emplace(map_.config());
     Map& against = tracking_ ? *tracking_ : map_;
     const Pose2D pose = tracker_.track(against, record.scan, record.odometry_pose);
-    if (tracking_ && tracker_.mapUpdateDue()) {
-      if (tracking_inserter_) {
-        (void)tracking_inserter_->insertScan(*tracking_, pose, record.scan);
-      } else {
-        (void)inserter_.insertScan(*tracking_, pose, record.scan);
-      }
-    }
+    if (tracking_ && tracker_.mapUpdateDue()) insertTracking(*tracking_, pose, record.scan, tracking_inserter_, inserter_);
     return insertTimed(record, pose, start);
   }
 

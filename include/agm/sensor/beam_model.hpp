@@ -15,14 +15,19 @@ class BeamModel {
   static constexpr bool kFreeCellsOnlyLower = true;
   static constexpr bool kUniformDeltas = true;  // One hit and one miss for every cell.
 
+  // The probabilities the constructor takes (also what --tracking-miss and Python's tracking_miss
+  // are checked against before any work).
+  [[nodiscard]] static constexpr bool isHitProbability(double p) { return p > 0.5 && p < 1.0; }
+  [[nodiscard]] static constexpr bool isMissProbability(double p) { return p > 0.0 && p < 0.5; }
+
   // 'hit_probability' must be in (0.5, 1) and 'miss_probability' in (0, 0.5).
   explicit BeamModel(double hit_probability = kDefaultHitProbability,
                      double miss_probability = kDefaultMissProbability) {
-    if (!(hit_probability > 0.5 && hit_probability < 1.0)) {
+    if (!isHitProbability(hit_probability)) {
       throw Error("BeamModel: hit probability must be in (0.5, 1), got " +
                   shortestNumber(hit_probability));
     }
-    if (!(miss_probability > 0.0 && miss_probability < 0.5)) {
+    if (!isMissProbability(miss_probability)) {
       throw Error("BeamModel: miss probability must be in (0, 0.5), got " +
                   shortestNumber(miss_probability));
     }
