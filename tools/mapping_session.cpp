@@ -150,9 +150,19 @@ void MappingOptions::addTo(CLI::App& command) {
       ->check(parsedBy(parseMatchPrior, "--match-prior: ", "PER_M2,PER_RAD2"));
   command.add_option("--tracking-miss", tracking_miss,
                      "With --pose matched|graph: match against a tracking map of its own, inserted with the beam "
-                     "model's miss probability P in (0, 0.5) (the maps keep theirs); nearer 0.5 keeps the walls the "
-                     "lidar grazes (default: match against the map itself)")
-      ->check(parsedBy(parseTrackingMiss, "--tracking-miss: ", "P"));
+                     "model's miss probability P in (0, 0.5) (the maps keep theirs; nearer 0.5 keeps the walls the "
+                     "lidar grazes), or 'map': against the map itself (default " +
+                         shortestNumber(kTrackingMissProbability) + ")")
+      ->check(parsedBy(parseTrackingMiss, "--tracking-miss: ", "P|map"));
+  command.add_option("--match-score", match_score,
+                     "With --pose matched|graph: what a scan point scores in a cell, evidence (max(0, 2p - 1) of "
+                     "its occupancy probability p: free scores as unknown) or probability (p) (default evidence)")
+      ->check(parsedBy(parseMatchScore, "--match-score: ", "evidence|probability"));
+  command.add_option("--match-information", match_information,
+                     "With --pose matched|graph: directions the scan constrains less than this keep the odometry's "
+                     "prediction (0: none; default " +
+                         shortestNumber(MatchOptions().min_information) + ")")
+      ->check(parsedBy(parseMatchInformation, "--match-information: ", "X"));
 }
 
 double parseNoReturn(const std::string& text) {
@@ -171,12 +181,25 @@ std::pair<double, double> parseMatchPrior(const std::string& text) {
   return parseNumberPair(text, "--match-prior", "PER_M2,PER_RAD2");
 }
 
-double parseTrackingMiss(const std::string& text) {
+std::optional<double> parseTrackingMiss(const std::string& text) {
+  if (text == "map") return std::nullopt;
   double p = 0.0;
   if (!nonNegativeNumber(text, p) || !BeamModel::isMissProbability(p)) {
-    throw Error("--tracking-miss: expected a miss probability in (0, 0.5), got '" + text + "'");
+    throw Error("--tracking-miss: expected a miss probability in (0, 0.5) or 'map', got '" + text + "'");
   }
   return p;
+}
+
+MatchValue parseMatchScore(const std::string& text) {
+  if (text == "evidence") return MatchValue::Evidence;
+  if (text == "probability") return MatchValue::Probability;
+  throw Error("--match-score: expected 'evidence' or 'probability', got '" + text + "'");
+}
+
+double parseMatchInformation(const std::string& text) {
+  double x = 0.0;
+  if (!nonNegativeNumber(text, x)) throw Error("--match-information: expected a number >= 0, got '" + text + "'");
+  return x;
 }
 
 void MappingOptions::validate() const {
@@ -184,6 +207,8 @@ void MappingOptions::validate() const {
   if (!map_update.empty()) (void)parseMapUpdate(map_update);
   if (!match_prior.empty()) (void)parseMatchPrior(match_prior);
   if (!tracking_miss.empty()) (void)parseTrackingMiss(tracking_miss);
+  if (!match_score.empty()) (void)parseMatchScore(match_score);
+  if (!match_information.empty()) (void)parseMatchInformation(match_information);
   std::error_code error;
   if (fs::exists(out_dir, error) && !fs::is_directory(out_dir, error)) {
     throw Error("output folder '" + out_dir + "' is a file, expected a folder");
@@ -205,6 +230,8 @@ mapping::MapRequest MappingOptions::request() const {
         parseMatchPrior(match_prior);
   }
   if (!tracking_miss.empty()) request.tracking_miss_probability = parseTrackingMiss(tracking_miss);
+  if (!match_score.empty()) request.tracking_match.value = parseMatchScore(match_score);
+  if (!match_information.empty()) request.tracking_match.min_information = parseMatchInformation(match_information);
   return request;
 }
 

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -27,7 +28,9 @@ struct MappingOptions {
   std::string no_return;         // "skip" or "free:METRES"; empty: the command's default.
   std::string map_update;        // "METRES,DEGREES": the tracking map's update rule; empty: every scan.
   std::string match_prior;       // "PER_M2,PER_RAD2": the tracker's prior; empty: MatchOptions' default.
-  std::string tracking_miss;     // "P": the tracking map's miss probability; empty: no tracking map of its own.
+  std::string tracking_miss;     // "P" or "map": the tracking map's miss probability, or none of its own; empty: the default.
+  std::string match_score;       // "evidence" or "probability": MatchOptions::value; empty: its default.
+  std::string match_information; // "X" >= 0: MatchOptions::min_information; empty: its default.
 
   // Adds these flags to 'command'.
   void addTo(CLI::App& command);
@@ -49,8 +52,13 @@ struct MappingOptions {
 // Parses --match-prior: "PER_M2,PER_RAD2" (both >= 0, finite) -> MatchOptions'
 // (translation_penalty, rotation_penalty). Throws agm::Error otherwise.
 [[nodiscard]] std::pair<double, double> parseMatchPrior(const std::string& text);
-// Parses --tracking-miss: "P" with 0 < P < 0.5. Throws agm::Error otherwise.
-[[nodiscard]] double parseTrackingMiss(const std::string& text);
+// Parses --tracking-miss: "P" with 0 < P < 0.5, or "map" (no tracking map of its own: nullopt).
+// Throws agm::Error otherwise.
+[[nodiscard]] std::optional<double> parseTrackingMiss(const std::string& text);
+// Parses --match-score: "evidence" or "probability". Throws agm::Error otherwise.
+[[nodiscard]] MatchValue parseMatchScore(const std::string& text);
+// Parses --match-information: a finite number >= 0. Throws agm::Error otherwise.
+[[nodiscard]] double parseMatchInformation(const std::string& text);
 
 // Maps 'run' into OUT_DIR with the library's pipeline (mapping::mapToFolder: the set of files is
 // written all or nothing) and prints the summary to 'streams.out', the run's warnings to

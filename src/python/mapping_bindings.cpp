@@ -43,9 +43,13 @@ mapping::MapRequest requestOf(const std::string& tree, bool compare, const std::
     request.tracking_match.translation_penalty = prior[0];
     request.tracking_match.rotation_penalty = prior[1];
   }
-  if (!tracking_miss.is_none()) {
+  if (tracking_miss.is_none()) {
+    request.tracking_miss_probability.reset();
+  } else {
     const double p = tracking_miss.cast<double>();
-    if (!BeamModel::isMissProbability(p)) throw ValueError("tracking_miss: expected a miss probability in (0, 0.5), got " + shortestNumber(p));
+    if (!BeamModel::isMissProbability(p)) {
+      throw ValueError("tracking_miss: expected a miss probability in (0, 0.5) or None, got " + shortestNumber(p));
+    }
     request.tracking_miss_probability = p;
   }
   return request;
@@ -146,7 +150,7 @@ void bindMapping(py::module_& m) {
       },
       py::arg("world"), py::arg("tree") = "9", py::arg("compare") = false, py::arg("model") = "beam",
       py::arg("resolution") = 0.05, py::arg("robot_size") = false, py::arg("pose") = "truth",
-      py::arg("map_update") = py::none(), py::arg("match_prior") = py::none(), py::arg("tracking_miss") = py::none(),
+      py::arg("map_update") = py::none(), py::arg("match_prior") = py::none(), py::arg("tracking_miss") = kTrackingMissProbability,
       py::arg("out_dir") = py::none(),
       "Simulates the world file and maps every scan as it is produced, as `agm map` does (no-returns "
       "cleared to the lidar's range_max). Returns a dict: scans, beams, seconds, resolution, origin, size, "
@@ -154,7 +158,7 @@ void bindMapping(py::module_& m) {
       "'9', '4'}: the built maps (None for kinds not built; trees compacted). map_update (metres, degrees) "
       "is --map-update: with pose 'matched' or 'graph', match against a tracking map that takes a scan "
       "only after that much motion; match_prior (per m^2, per rad^2) is --match-prior; tracking_miss (a miss "
-      "probability in (0, 0.5)) is --tracking-miss. With out_dir, also writes "
+      "probability in (0, 0.5), default 0.49, or None: against the map itself) is --tracking-miss. With out_dir, also writes "
       "map.agm, the pictures, summary.json and poses.csv there, all or nothing.");
   m.def(
       "map_log",
@@ -177,7 +181,7 @@ void bindMapping(py::module_& m) {
       py::arg("log"), py::arg("margin") = 10.0, py::arg("tree") = "9", py::arg("compare") = false,
       py::arg("model") = "beam", py::arg("resolution") = 0.05, py::arg("robot_size") = false,
       py::arg("pose") = "truth", py::arg("map_update") = py::none(), py::arg("match_prior") = py::none(),
-      py::arg("tracking_miss") = py::none(), py::arg("out_dir") = py::none(),
+      py::arg("tracking_miss") = kTrackingMissProbability, py::arg("out_dir") = py::none(),
       "Maps a CARMEN log as `agm log` does (the poses' box plus 'margin' metres, no-returns skipped). "
       "Returns the dict map_world returns.");
 }

@@ -6,14 +6,24 @@
 #include "agm/matching/pose_tracker.hpp"
 #include "agm/matching/scan_matcher.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace agm::python {
 namespace {
 
 MatchOptions matchOptions(double linear_window, double angular_window, double translation_penalty,
-                          double rotation_penalty, std::size_t max_points, bool refine) {
+                          double rotation_penalty, std::size_t max_points, bool refine, const std::string& score,
+                          double min_information) {
   MatchOptions options;
+  if (score != "evidence" && score != "probability") {
+    throw ValueError("score: expected 'evidence' or 'probability', got '" + score + "'");
+  }
+  if (!(min_information >= 0.0 && std::isfinite(min_information))) {
+    throw ValueError("min_information: expected a number >= 0, got " + shortestNumber(min_information));
+  }
+  options.value = score == "evidence" ? MatchValue::Evidence : MatchValue::Probability;
+  options.min_information = min_information;
   options.linear_window = linear_window;
   options.angular_window = angular_window;
   options.translation_penalty = translation_penalty;
@@ -32,6 +42,8 @@ py::dict resultDict(const MatchResult& r) {
   d["iterations"] = r.iterations;
   d["candidates"] = r.candidates;
   d["points"] = r.points;
+  d["information"] = py::make_tuple(r.information[0], r.information[1], r.information[2]);
+  d["degenerate_directions"] = r.degenerate_directions;
   return d;
 }
 
@@ -41,7 +53,8 @@ py::dict resultDict(const MatchResult& r) {
       py::arg("angular_window") = MatchOptions{}.angular_window,                                    \
       py::arg("translation_penalty") = MatchOptions{}.translation_penalty,                          \
       py::arg("rotation_penalty") = MatchOptions{}.rotation_penalty,                                \
-      py::arg("max_points") = MatchOptions{}.max_points, py::arg("refine") = MatchOptions{}.refine
+      py::arg("max_points") = MatchOptions{}.max_points, py::arg("refine") = MatchOptions{}.refine, \
+      py::arg("score") = "evidence", py::arg("min_information") = MatchOptions{}.min_information
 
 template <class Map>
 void bindMatchScan(py::module_& m) {
@@ -50,10 +63,10 @@ void bindMatchScan(py::module_& m) {
       "match_scan",
       [](const G& g, const LaserScan& scan, const py::object& guess_object, double linear_window,
          double angular_window, double translation_penalty, double rotation_penalty, std::size_t max_points,
-         bool refine) {
+         bool refine, const std::string& score, double min_information) {
         const Pose2D guess = poseArg(guess_object, "guess");
-        const MatchOptions options =
-            matchOptions(linear_window, angular_window, translation_penalty, rotation_penalty, max_points, refine);
+        const MatchOptions options = matchOptions(linear_window, angular_window, translation_penalty, rotation_penalty,
+                                                  max_points, refine, score, min_information);
         MatchResult result;
         {
           py::gil_scoped_release release;
@@ -64,7 +77,10 @@ void bindMatchScan(py::module_& m) {
       },
       py::arg("scan"), py::arg("guess"), py::kw_only(), AGM_MATCH_ARGS,
       "Matches an agm.LaserScan against the map around the robot pose 'guess' (x, y, theta): branch\n"
-      "and bound over the window, then Gauss-Newton. A dict: pose, found, score, refined_score, ...");
+      "and bound over the window, then Gauss-Newton; directions the scan constrains less than\n"
+      "min_information keep the guess. score: 'evidence' (a cell of probability p scores max(0, 2p - 1))\n"
+      "or 'probability' (p). A dict: pose, found, score, refined_score, information (the eigenvalues),\n"
+      "degenerate_directions, ...");
 }
 
 // PoseTracker::track for a map type, as an overload of the Python method.
@@ -95,15 +111,17 @@ void bindMatching(py::module_& m) {
   bindMatchScan<UniformGrid>(m);
   py::class_<PoseTracker> tracker(m, "PoseTracker", "Positioning while mapping (agm::PoseTracker).");
   tracker.def(py::init([](double linear_window, double angular_window, double translation_penalty,
-                          double rotation_penalty, std::size_t max_points, bool refine,
-                          const py::object& map_update) {
+                          double rotation_penalty, std::size_t max_points, bool refine, const std::string& score,
+                          double min_information, const py::object& map_update) {
                 return PoseTracker(matchOptions(linear_window, angular_window, translation_penalty,
-                                                rotation_penalty, max_points, refine),
+                                                rotation_penalty, max_points, refine, score, min_information),
                                    mapUpdateArg(map_update));
               }),
               py::kw_only(), AGM_MATCH_ARGS, py::arg("map_update") = py::none(),
               "map_update: None (every scan goes into the map tracked against) or (metres, degrees):\n"
-              "map_update_due then says which scans to insert into the map passed to track().");
+              "map_update_due then says which scans to insert into the map passed to track().\n"
+              "Track against a map of your own inserted with miss_probability=agm.TRACKING_MISS_PROBABILITY\n"
+              "(0.49): with the default 0.4 the walls a lidar grazes erode and the pose lags along aisles.");
   addTrack<AdaptiveGrid<9>>(tracker);
   addTrack<AdaptiveGrid<4>>(tracker);
   addTrack<UniformGrid>(tracker);
@@ -112,6 +130,7 @@ void bindMatching(py::module_& m) {
   tracker.def_property_readonly("matched", &PoseTracker::matched);
   tracker.def_property_readonly("map_update_due", &PoseTracker::mapUpdateDue);
   tracker.def_property_readonly("last_match", [](const PoseTracker& t) { return resultDict(t.lastMatch()); });
+  m.attr("TRACKING_MISS_PROBABILITY") = kTrackingMissProbability;
 }
 
 }  // namespace agm::python

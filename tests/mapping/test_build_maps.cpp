@@ -198,14 +198,15 @@ TEST(BuildMaps, GraphPosesAreTheLoopClosedTrackedPosesAndEveryMapIsBuiltAtThem) 
     EXPECT_EQ(index, handed_out.size());
     handed_out.push_back(pose);
   });
-  // The poses by hand.
+  // The poses by hand: tracked against a scratch tree of the tracking model's.
   AdaptiveGrid<9> scratch(maps.config);
   ScanInserter<BeamModel> inserter(BeamModel(), run.insert);
+  ScanInserter<BeamModel> tracking_inserter(BeamModel(kDefaultHitProbability, kTrackingMissProbability), run.insert);
   PoseTracker tracker;
   LoopClosingTrajectory trajectory(request.loop_closure);
   for (const ScanRecord& record : run.records) {
     const Pose2D pose = tracker.track(scratch, record.scan, record.odometry_pose);
-    (void)inserter.insertScan(scratch, pose, record.scan);
+    (void)tracking_inserter.insertScan(scratch, pose, record.scan);
     trajectory.add(record.scan, pose);
   }
   const std::vector<Pose2D> poses = trajectory.correctedPoses();
@@ -296,23 +297,28 @@ TEST(BuildMaps, MatchedPosesWithAMapUpdateRuleComeFromATrackingMapOfTheRulesScan
   request.pose = PoseSource::Matched;
   request.tracking_map_update = MapUpdateRule{0.5, 0.5};
   request.tracking_match.translation_penalty = 5.0;  // The tracker's options reach it too.
-  const TrackingReplay replay = expectTrackingMapLoop(officeRun(), request, BeamModel());
+  const TrackingReplay replay =
+      expectTrackingMapLoop(officeRun(), request, BeamModel(kDefaultHitProbability, kTrackingMissProbability));
   // The loop turns 0.13 rad a scan, so about every fourth scan is taken; and the rule matters.
   EXPECT_GT(replay.taken, 8u);
   EXPECT_LT(replay.taken, 20u);
   EXPECT_GT(replay.differ, 0u);
 }
 
-// With a tracking miss probability the scans are matched against a tracking map of their own,
-// every scan inserted with that beam model, while the map built keeps the request's model.
+// With a tracking miss probability (by default kTrackingMissProbability) the scans are matched
+// against a tracking map of their own, every scan inserted with that beam model, while the map
+// built keeps the request's model.
 TEST(BuildMaps, MatchedPosesWithATrackingMissComeFromATrackingMapOfThatModel) {
   const MappingRun run = officeRun();
   MapRequest request;
   request.pose = PoseSource::Matched;
-  request.tracking_miss_probability = 0.48;
-  const TrackingReplay replay = expectTrackingMapLoop(run, request, BeamModel(kDefaultHitProbability, 0.48));
-  EXPECT_EQ(replay.taken, run.records.size());
-  EXPECT_GT(replay.differ, 0u);  // The tracking map's model matters.
+  const TrackingReplay by_default =
+      expectTrackingMapLoop(run, request, BeamModel(kDefaultHitProbability, kTrackingMissProbability));
+  EXPECT_EQ(by_default.taken, run.records.size());
+  EXPECT_GT(by_default.differ, 0u);  // The tracking map's model matters.
+  request.tracking_miss_probability = 0.45;
+  const TrackingReplay other = expectTrackingMapLoop(run, request, BeamModel(kDefaultHitProbability, 0.45));
+  EXPECT_GT(other.differ, 0u);
 }
 
 TEST(BuildMaps, ReferencePosesAreAlignedOnce) {

@@ -45,7 +45,7 @@ Map mappedRoom(const test::Room& room, double resolution) {
 
 // The test's own reference: every discrete candidate scored straight from the map's cells
 // (no window, no pyramid), the cell of a point being the cell at the guess plus the offset,
-// less the prior's penalty.
+// less the prior's penalty. A cell of probability p scores p, or its evidence max(0, 2p - 1).
 template <class Map>
 double referenceScore(const Map& map, const std::vector<Eigen::Vector2d>& points,
                       const Pose2D& guess, double theta, int dx, int dy, const MatchOptions& options) {
@@ -56,7 +56,9 @@ double referenceScore(const Map& map, const std::vector<Eigen::Vector2d>& points
     const Eigen::Vector2d q(guess.x + c * p.x() - s * p.y(), guess.y + s * p.x() + c * p.y());
     const CellKey key = map.lattice().keyAt(q);
     const LogOdds v = map.logOdds(CellKey{key.x + dx, key.y + dy});
-    sum += v.isUnknown() ? unknown : static_cast<double>(static_cast<float>(v.probability()));
+    const double probability = v.isUnknown() ? 0.0 : v.probability();
+    const double value = options.value == MatchValue::Evidence ? std::max(0.0, 2.0 * probability - 1.0) : probability;
+    sum += v.isUnknown() ? unknown : static_cast<double>(static_cast<float>(value));
   }
   const double res = map.resolution(), turn = theta - guess.theta;
   return sum / static_cast<double>(points.size()) -
@@ -95,12 +97,15 @@ TEST(ScanMatcher, BranchAndBoundFindsTheExhaustiveBestOnEveryMap) {
   MatchOptions options;
   options.angular_window = 3.0 * kDegree;  // Keeps the reference search short.
   const Pose2D truths[] = {{4.1, 5.2, 0.7}, {9.3, 2.6, -2.0}, {2.0, 7.0, 3.0}};
-  for (const Pose2D& truth : truths) {
-    const LaserScan scan = room.scan(truth, 400, 8.0);
-    const Pose2D guess{truth.x + 0.17, truth.y - 0.12, truth.theta + 1.5 * kDegree};
-    expectBranchAndBoundIsExhaustiveBest(tree9, scan, guess, options);
-    expectBranchAndBoundIsExhaustiveBest(tree4, scan, guess, options);
-    expectBranchAndBoundIsExhaustiveBest(flat, scan, guess, options);
+  for (const MatchValue value : {MatchValue::Evidence, MatchValue::Probability}) {
+    options.value = value;
+    for (const Pose2D& truth : truths) {
+      const LaserScan scan = room.scan(truth, 400, 8.0);
+      const Pose2D guess{truth.x + 0.17, truth.y - 0.12, truth.theta + 1.5 * kDegree};
+      expectBranchAndBoundIsExhaustiveBest(tree9, scan, guess, options);
+      expectBranchAndBoundIsExhaustiveBest(tree4, scan, guess, options);
+      expectBranchAndBoundIsExhaustiveBest(flat, scan, guess, options);
+    }
   }
 }
 
@@ -135,6 +140,7 @@ void expectRecovers(const Map& map, const test::Room& room) {
       const Pose2D guess{truth.x + e.x, truth.y + e.y, truth.theta + e.theta};
       const MatchResult result = matchScan(map, scan, guess);
       ASSERT_TRUE(result.found);
+      EXPECT_EQ(result.degenerate_directions, 0) << "the room constrains every direction";
       EXPECT_LT(std::hypot(result.pose.x - truth.x, result.pose.y - truth.y), map.resolution())
           << "truth (" << truth.x << ", " << truth.y << ") guess error (" << e.x << ", " << e.y << ")";
       EXPECT_LT(std::abs(Pose2D::normalizeAngle(result.pose.theta - truth.theta)), 0.5 * kDegree);
@@ -182,6 +188,49 @@ TEST(ScanMatcher, RefinementReachesSubCellAccuracy) {
               std::sqrt(search_sq / n), std::sqrt(refined_sq / n));
   EXPECT_LT(std::sqrt(refined_sq / n), 0.5 * map.resolution());
   EXPECT_LT(refined_sq, search_sq);
+}
+
+// A corridor 40 m long whose ends the 8 m lidar does not see, mapped from scans every 5 cm along
+// it up to x = 25 m. Across the corridor and in heading the scan fixes the pose; along it only
+// the map's own pattern does (where the mapped stretch ends, the last scans' hits), and that
+// slope pulls an unconstrained match off the guess. With min_information the match keeps the
+// guess along the corridor (its smallest eigenvalue is below the threshold, the others above).
+TEST(ScanMatcher, AlongACorridorWhoseEndsAreNotSeenTheGuessIsKept) {
+  test::Room corridor;
+  corridor.walls = Eigen::AlignedBox2d(Eigen::Vector2d(0.3, 0.4), Eigen::Vector2d(40.3, 2.4));
+  GridConfig config;
+  config.origin = {-0.037, -0.061};  // Walls off the cell boundaries (see the test above).
+  config.size = {40.7, 2.9};
+  config.resolution = 0.05;
+  AdaptiveGrid<9> map(config);
+  ScanInserter<BeamModel> inserter(BeamModel(kDefaultHitProbability, 0.49), InsertOptions{8.0});
+  for (int i = 0; i <= 200; ++i) {
+    const Pose2D pose{15.0 + 0.05 * i, 1.4, 0.0};
+    (void)inserter.insertScan(map, pose, corridor.scan(pose, 400, 8.0));
+  }
+  const Pose2D truth{25.05, 1.37, 0.05};
+  const LaserScan scan = corridor.scan(truth, 400, 8.0);
+  const Pose2D guesses[] = {{25.14, 1.43, 0.05 + 1.5 * kDegree}, {25.1, 1.31, 0.05 - 2.0 * kDegree},
+                            {25.2, 1.40, 0.05}};
+  MatchOptions unconstrained;
+  unconstrained.min_information = 0.0;
+  double slid = 0.0;
+  for (const Pose2D& guess : guesses) {
+    const MatchResult result = matchScan(map, scan, guess);
+    ASSERT_TRUE(result.found);
+    EXPECT_EQ(result.degenerate_directions, 1);
+    EXPECT_LT(result.information[0], MatchOptions().min_information);
+    EXPECT_GE(result.information[1], MatchOptions().min_information);
+    EXPECT_NEAR(result.pose.x, guess.x, 0.005) << "along the corridor: the guess";
+    // Across it: the truth, to the half cell by which both walls' cells are off their lines.
+    EXPECT_NEAR(result.pose.y, truth.y, 0.5 * config.resolution) << "across it: the truth";
+    EXPECT_NEAR(Pose2D::normalizeAngle(result.pose.theta - truth.theta), 0.0, 0.3 * kDegree);
+    const MatchResult free_to_slide = matchScan(map, scan, guess, unconstrained);
+    EXPECT_EQ(free_to_slide.degenerate_directions, 0);
+    EXPECT_NEAR(free_to_slide.pose.y, result.pose.y, 0.005);
+    slid = std::max(slid, std::abs(free_to_slide.pose.x - guess.x));
+  }
+  EXPECT_GT(slid, 0.03) << "without the threshold the match slides along the corridor";
 }
 
 TEST(ScanMatcher, AnEmptyMapOrScanLeavesTheGuess) {

@@ -60,6 +60,17 @@ def test_graph_poses_report_their_pose_graph():
     assert result["pose_error"]["rms_position_m"] < matched["pose_error"]["rms_position_m"] + 0.01
 
 
+def test_matched_poses_track_against_a_map_of_their_own_by_default():
+    # The default tracking map is the library's (miss agm.TRACKING_MISS_PROBABILITY); None
+    # matches against the map itself, which gives other poses.
+    assert agm.TRACKING_MISS_PROBABILITY == 0.49
+    default = agm.map_world(SMALL_ROOM, pose="matched", resolution=0.1)
+    named = agm.map_world(SMALL_ROOM, pose="matched", resolution=0.1, tracking_miss=agm.TRACKING_MISS_PROBABILITY)
+    itself = agm.map_world(SMALL_ROOM, pose="matched", resolution=0.1, tracking_miss=None)
+    assert default["pose_error"] == named["pose_error"]
+    assert default["pose_error"] != itself["pose_error"]
+
+
 def test_bad_options_and_files_raise():
     with pytest.raises(ValueError, match="tree: expected '9', '4' or 'uniform', got '7'"):
         agm.map_world(SMALL_ROOM, tree="7")

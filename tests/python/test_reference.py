@@ -176,5 +176,9 @@ def test_map_world_refuses_a_bad_tracking_option_by_name():
         agm.map_world("no_such_world.yaml", pose="matched", map_update=(0.4,))
     with pytest.raises(ValueError, match=r"match_prior: expected \(per m\^2, per rad\^2\), both >= 0"):
         agm.map_world("no_such_world.yaml", pose="matched", match_prior=(-1.0, 2.0))
-    with pytest.raises(ValueError, match=r"tracking_miss: expected a miss probability in \(0, 0.5\), got 0.5"):
+    with pytest.raises(ValueError, match=r"tracking_miss: expected a miss probability in \(0, 0.5\) or None, got 0.5"):
         agm.map_log("no_such_log.clf", pose="matched", tracking_miss=0.5)
+    with pytest.raises(ValueError, match="score: expected 'evidence' or 'probability', got 'p'"):
+        agm.PoseTracker(score="p")
+    with pytest.raises(ValueError, match="min_information: expected a number >= 0, got -1"):
+        agm.PoseTracker(min_information=-1.0)

@@ -48,12 +48,11 @@ struct MapRequest {
   // scan by default; otherwise a tracking map of its own is kept beside each map.
   MapUpdateRule tracking_map_update;
   MatchOptions tracking_match;  // With Matched or Graph: the tracker's matching options.
-  // With Matched or Graph: when set, the scans are matched against a tracking map of their own,
-  // inserted with the beam model with this miss probability (in (0, 0.5); hit as the default's)
-  // whatever model the maps use. Misses nearer 0.5 keep the walls a lidar grazes: with 0.4
-  // every ray passing a far wall at a shallow angle erodes it between the cells its own beams
-  // hit, so the scan matches best where the last scan stood (Cartographer's misses are 0.49).
-  std::optional<double> tracking_miss_probability;
+  // With Matched or Graph: the scans are matched against a tracking map of their own, inserted
+  // with the beam model with this miss probability (in (0, 0.5); hit as the default's) whatever
+  // model the maps use (kTrackingMissProbability, pose_tracker.hpp, says why). Unset: against
+  // the map itself.
+  std::optional<double> tracking_miss_probability = kTrackingMissProbability;
   // How many bytes of a produced, not replayable run's scans (a simulation's) may be held for
   // several passes (the records and their vector's capacity); a longer run is produced again
   // for each pass instead. 0: never held.

@@ -70,6 +70,10 @@ struct LoopClosureOptions {
     options.linear_window = 1.0;
     options.angular_window = radians(15.0);
     options.max_points = 180;
+    // Scored and kept as they were tuned on the CSAIL log (min_score is a probability): the
+    // loop search is after the drift, so no direction keeps the estimate.
+    options.value = MatchValue::Probability;
+    options.min_information = 0.0;
     return options;
   }
 };

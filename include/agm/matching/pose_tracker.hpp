@@ -21,6 +21,14 @@
 
 namespace agm {
 
+// The beam model's miss probability for a map kept to track against (hit as the default's; the
+// maps a user keeps need not change). With the default 0.4, every ray that passes a far wall at
+// a shallow angle erodes it between the cells its own beams hit, so the next scan fits best
+// where the last one stood, and along an aisle the tracked pose lags the robot (the warehouse
+// with perfect odometry: 3.5 m RMS). Nearer 0.5 keeps the walls whole (Cartographer's misses
+// are 0.49); free cells are then barely below 0.5, which MatchValue::Evidence scores as 0.
+inline constexpr double kTrackingMissProbability = 0.49;
+
 // When the map the tracker matches against takes a scan: every scan (both thresholds 0), or the
 // first and then each one whose pose is at least 'distance' metres or 'angle' radians from the
 // pose of the last one taken.

@@ -14,10 +14,20 @@
 //    search (searchExhaustive() is the brute-force reference it must agree with).
 // 2. A Gauss-Newton refinement on the bilinearly interpolated cell value (Hector SLAM's
 //    scan matcher), from the search's best, to sub-cell accuracy.
+// 3. Degeneracy: where the scan does not constrain the pose (along an aisle whose ends the
+//    lidar does not see), the correction's component in that direction is dropped and the
+//    prediction kept there ("solution remapping", Zhang, Kaess and Singh, ICRA 2016): the
+//    eigenvectors of the scan's information (the mean of J J^T over its points, at the
+//    refined pose) whose eigenvalue is below MatchOptions::min_information. Without it the
+//    small slopes a real map has along an aisle (the last scans' own pattern of hits on a
+//    wall it grazes) move the pose anywhere along it: office50 with the paper's Q slid 4.3 m
+//    in six metres of corridor.
 //
-// Scoring: a scan point scores the occupancy probability of the cell it lands in; a cell never
-// observed scores MatchOptions::unknown_value. The score of a pose is the mean over the scan's
-// returns, in [0, 1].
+// Scoring: a scan point scores the value of the cell it lands in: by default its occupancy
+// evidence, max(0, 2p - 1) for occupancy probability p (MatchValue::Evidence), so a point on
+// a free cell scores no more than one on an unknown cell and only walls attract; or p itself
+// (MatchValue::Probability). A cell never observed scores MatchOptions::unknown_value. The
+// score of a pose is the mean over the scan's returns, in [0, 1].
 //
 // Works on any map with lattice(), logOdds(CellKey) and rules() (AdaptiveGrid<N>, UniformGrid);
 // maps with forEachLeafIn(box, visitor) are read leaf by leaf.
@@ -32,6 +42,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -46,6 +57,12 @@
 
 namespace agm {
 
+// What a scan point scores in an observed cell of occupancy probability p.
+enum class MatchValue : std::uint8_t {
+  Evidence,     // max(0, 2p - 1): free cells score as little as unknown ones.
+  Probability,  // p.
+};
+
 struct MatchOptions {
   // Half-widths of the search window around the guess: metres, and radians.
   double linear_window = 0.3;
@@ -56,7 +73,8 @@ struct MatchOptions {
   // Pyramid levels above the finest cells; -1: enough that one top candidate covers the
   // linear window (at most 6).
   int max_height = -1;
-  // What a scan point scores in a cell never observed.
+  // What a scan point scores in an observed cell, and in a cell never observed.
+  MatchValue value = MatchValue::Evidence;
   double unknown_value = 0.0;
   // A search result scoring below this is "not found" (the guess is returned).
   double min_score = 0.0;
@@ -73,6 +91,14 @@ struct MatchOptions {
   int max_iterations = 20;
   double stop_translation = 1e-4;  // metres
   double stop_rotation = 1e-5;     // radians
+  // Degeneracy (the file comment): directions whose information is below this keep the
+  // prediction. The information is the mean over the scan's points of J J^T, J the gradient
+  // of a point's value with respect to the pose in cells (a heading change in cells of motion
+  // at the points' RMS range), so it does not depend on the cell size. With evidence scores,
+  // office50's scans (the paper's Q) measured 0.025 to 0.05 in their least constrained
+  // direction in rooms, 0.003 to 0.009 in a corridor whose ends the lidar did not see. 0 turns
+  // it off (the refined pose is returned as it is).
+  double min_information = 0.015;
 };
 
 struct MatchResult {
@@ -84,6 +110,10 @@ struct MatchResult {
   std::size_t candidates = 0;  // Candidates scored by the search (all levels).
   std::size_t points = 0;      // Scan returns used.
   double angular_step = 0.0;   // The heading step searched, radians.
+  // The scan's information at 'pose' (eigenvalues, ascending; see min_information), and how
+  // many of its directions kept the prediction.
+  std::array<double, 3> information{};
+  int degenerate_directions = 0;
 };
 
 // The search's discretisation and its best: heading index, and translation in cells.
@@ -109,6 +139,11 @@ struct HasLeafVisit<Map, std::void_t<decltype(std::declval<const Map&>().forEach
     : std::true_type {};
 
 }  // namespace detail
+
+// What a scan point scores in an observed cell of occupancy probability 'p'.
+[[nodiscard]] inline double cellValue(double p, MatchValue value) {
+  return value == MatchValue::Evidence ? std::max(0.0, 2.0 * p - 1.0) : p;
+}
 
 // One matching problem: the map's values around a guess, their max-pooled pyramid, and the
 // scan's points. Build it once per scan; search and refine on it.
@@ -260,6 +295,49 @@ class MatchProblem {
     return sum + n * (options_.translation_penalty * (dx * dx + dy * dy) + options_.rotation_penalty * da * da);
   }
 
+  // The scan's information at 'pose' (MatchOptions::min_information): J J^T averaged over the
+  // points, in cells, with the heading scaled to cells of motion at the points' RMS range.
+  [[nodiscard]] Eigen::Matrix3d information(const Pose2D& pose) const {
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    if (points_.empty()) return h;
+    const double res = lattice_.resolution();
+    const double n = static_cast<double>(points_.size());
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta), range = rmsRange();
+    for (const auto& p : points_) {
+      Eigen::Vector2d grad;
+      (void)interpolate(pose.transform(p), &grad);
+      const double turn = grad.x() * (-s * p.x() - c * p.y()) + grad.y() * (c * p.x() - s * p.y());
+      const Eigen::Vector3d j(grad.x(), grad.y(), turn / range);
+      h += j * j.transpose();
+    }
+    return h * (res * res / n);
+  }
+
+  // 'pose' with its offset from the guess kept only along the directions the scan constrains
+  // (information at least MatchOptions::min_information; all of them when it is 0); the
+  // eigenvalues go to 'eigenvalues' and the count of directions that kept the guess to 'dropped'.
+  [[nodiscard]] Pose2D keepGuessWhereUnconstrained(const Pose2D& pose, std::array<double, 3>& eigenvalues,
+                                                   int& dropped) const {
+    dropped = 0;
+    eigenvalues = {0.0, 0.0, 0.0};
+    if (points_.empty()) return pose;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(information(pose));
+    const double res = lattice_.resolution(), range = rmsRange();
+    Eigen::Vector3d offset((pose.x - guess_.x) / res, (pose.y - guess_.y) / res,
+                           Pose2D::normalizeAngle(pose.theta - guess_.theta) * range / res);
+    for (int i = 0; i < 3; ++i) {
+      eigenvalues[static_cast<std::size_t>(i)] = solver.eigenvalues()(i);
+      if (options_.min_information > 0.0 && !(solver.eigenvalues()(i) >= options_.min_information)) {
+        const Eigen::Vector3d v = solver.eigenvectors().col(i);
+        offset -= v.dot(offset) * v;
+        ++dropped;
+      }
+    }
+    if (dropped == 0) return pose;
+    return {guess_.x + offset.x() * res, guess_.y + offset.y() * res,
+            Pose2D::normalizeAngle(guess_.theta + offset.z() * res / range)};
+  }
+
   // Gauss-Newton on cost() from 'start' (Hector SLAM). A step that does not lower the cost is
   // halved (up to four times); the refinement stops when a step is below both thresholds of
   // the stopping rule, after 'max_iterations', or when no halving helps. It never leaves the
@@ -316,13 +394,21 @@ class MatchProblem {
     double score;
   };
 
+  // The points' RMS distance from the scan's origin (at least a cell): heading changes are
+  // weighed as the motion they give there.
+  [[nodiscard]] double rmsRange() const {
+    double sum = 0.0;
+    for (const auto& p : points_) sum += p.squaredNorm();
+    return std::max(lattice_.resolution(), std::sqrt(sum / static_cast<double>(std::max<std::size_t>(points_.size(), 1))));
+  }
+
   template <class Map>
   void fill(const Map& map) {
     const std::size_t count = static_cast<std::size_t>(width_) * static_cast<std::size_t>(rows_);
     std::vector<float> base(count, static_cast<float>(options_.unknown_value));
     const auto valueOf = [&](LogOdds v) {
       return v.isUnknown() ? static_cast<float>(options_.unknown_value)
-                           : static_cast<float>(v.probability());
+                           : static_cast<float>(cellValue(v.probability(), options_.value));
     };
     if constexpr (detail::HasLeafVisit<Map>::value) {
       const Eigen::AlignedBox2d box = lattice_.boxOf(min_).extend(
@@ -453,6 +539,7 @@ template <class Map>
     result.pose = pose;
     result.iterations = iterations;
   }
+  result.pose = problem.keepGuessWhereUnconstrained(result.pose, result.information, result.degenerate_directions);
   result.refined_score = problem.smoothScore(result.pose);
   return result;
 }
