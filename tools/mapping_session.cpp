@@ -136,33 +136,38 @@ void MappingOptions::addTo(CLI::App& command) {
       ->capture_default_str();
   command.add_flag("--compare", compare, "Also map with the uniform grid and the other tree; print Table 1");
   command.add_flag("--ml", max_likelihood, "Save map.agm max-likelihood (classes only, smallest file)");
-  command.add_option("--no-return", no_return, "No-return readings: skip, or free:METRES to clear that far")
-      ->check(parsedBy(parseNoReturn, "--no-return: ", "skip|free:METRES"));
-  command.add_option("--map-update", map_update,
-                     "With --pose matched|graph: match against a tracking map that takes a scan only after "
-                     "METRES or DEGREES of motion since the last one it took (default: every scan)")
-      ->check(parsedBy(parseMapUpdate, "--map-update: ", "METRES,DEGREES"));
-  command.add_option("--match-prior", match_prior,
-                     "With --pose matched|graph: the tracker's prior on its prediction, score lost per m^2 of "
-                     "offset and per rad^2 of turn (default " +
-                         shortestNumber(MatchOptions().translation_penalty) + "," +
-                         shortestNumber(MatchOptions().rotation_penalty) + ")")
-      ->check(parsedBy(parseMatchPrior, "--match-prior: ", "PER_M2,PER_RAD2"));
-  command.add_option("--tracking-miss", tracking_miss,
-                     "With --pose matched|graph: match against a tracking map of its own, inserted with the beam "
-                     "model's miss probability P in (0, 0.5) (the maps keep theirs; nearer 0.5 keeps the walls the "
-                     "lidar grazes), or 'map': against the map itself (default " +
-                         shortestNumber(kTrackingMissProbability) + ")")
-      ->check(parsedBy(parseTrackingMiss, "--tracking-miss: ", "P|map"));
-  command.add_option("--match-score", match_score,
-                     "With --pose matched|graph: what a scan point scores in a cell, evidence (max(0, 2p - 1) of "
-                     "its occupancy probability p: free scores as unknown) or probability (p) (default evidence)")
-      ->check(parsedBy(parseMatchScore, "--match-score: ", "evidence|probability"));
-  command.add_option("--match-information", match_information,
-                     "With --pose matched|graph: directions the scan constrains less than this keep the odometry's "
-                     "prediction (0: none; default " +
-                         shortestNumber(MatchOptions().min_information) + ")")
-      ->check(parsedBy(parseMatchInformation, "--match-information: ", "X"));
+  // A text option whose form 'parse' checks, its error less the flag's name.
+  auto addParsed = [&](const std::string& flag, std::string& text, const std::string& help, auto parse,
+                       const std::string& form) {
+    command.add_option(flag, text, help)->check(parsedBy(parse, flag + ": ", form));
+  };
+  addParsed("--no-return", no_return, "No-return readings: skip, or free:METRES to clear that far", parseNoReturn,
+            "skip|free:METRES");
+  addParsed("--map-update", map_update,
+            "With --pose matched|graph: match against a tracking map that takes a scan only after "
+            "METRES or DEGREES of motion since the last one it took (default: every scan)",
+            parseMapUpdate, "METRES,DEGREES");
+  addParsed("--match-prior", match_prior,
+            "With --pose matched|graph: the tracker's prior on its prediction, score lost per m^2 of "
+            "offset and per rad^2 of turn (default " +
+                shortestNumber(MatchOptions().translation_penalty) + "," +
+                shortestNumber(MatchOptions().rotation_penalty) + ")",
+            parseMatchPrior, "PER_M2,PER_RAD2");
+  addParsed("--tracking-miss", tracking_miss,
+            "With --pose matched|graph: match against a tracking map of its own, inserted with the beam "
+            "model's miss probability P in (0, 0.5) (the maps keep theirs; nearer 0.5 keeps the walls the "
+            "lidar grazes), or 'map': against the map itself (default " +
+                shortestNumber(kTrackingMissProbability) + ")",
+            parseTrackingMiss, "P|map");
+  addParsed("--match-score", match_score,
+            "With --pose matched|graph: what a scan point scores in a cell, evidence (max(0, 2p - 1) of "
+            "its occupancy probability p: free scores as unknown) or probability (p) (default evidence)",
+            parseMatchScore, "evidence|probability");
+  addParsed("--match-information", match_information,
+            "With --pose matched|graph: directions the scan constrains less than this keep the odometry's "
+            "prediction (0: none; default " +
+                shortestNumber(MatchOptions().min_information) + ")",
+            parseMatchInformation, "X");
 }
 
 double parseNoReturn(const std::string& text) {
