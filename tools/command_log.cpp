@@ -7,6 +7,7 @@
 #include "agm/mapping/runs.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -25,6 +26,8 @@ CommandRunner addLogCommand(CLI::App& app) {
     std::optional<double> fov_degrees, angle_min_degrees, max_range;
     double margin = 10.0;
     std::string reference;
+    std::string odometry;  // "paper", "default", "none"; empty: the log's own odometry poses.
+    std::uint64_t odometry_seed = 1;
   };
   auto state = std::make_shared<State>();
   CLI::App* command = app.add_subcommand(
@@ -62,6 +65,14 @@ CommandRunner addLogCommand(CLI::App& app) {
                       "A corrected log of the same run: its scans are paired with this log's by identical "
                       "range vectors, and the mapping poses scored against its poses after one rigid alignment")
       ->check(CLI::ExistingFile);
+  command->add_option("--odometry", state->odometry,
+                      "For a corrected log: take its poses as the truth and map with the odometry a robot "
+                      "would have measured along them, with paper (the paper's full Q), default (Q at a "
+                      "hundredth) or none (no noise) drift; the mapping poses are then scored against the "
+                      "log's (default: the log's own odometry poses, unscored)")
+      ->check(CLI::IsMember({"paper", "default", "none"}));
+  command->add_option("--odometry-seed", state->odometry_seed, "With --odometry: the noise's seed")
+      ->capture_default_str();
   return [state](const Streams& streams) {
     state->options.validate();
     io::CarmenOptions options;
@@ -97,6 +108,12 @@ CommandRunner addLogCommand(CLI::App& app) {
                                   : " (none detected: every reading is a return)");
     // The map covers the poses plus what the laser sees around them.
     mapping::MappingRun run = mapping::logRun(file, state->log, state->margin);
+    if (!state->odometry.empty()) {
+      const sim::OdometryNoise noise = state->odometry == "paper"     ? sim::OdometryNoise::paper()
+                                       : state->odometry == "default" ? sim::OdometryNoise()
+                                                                      : sim::OdometryNoise::none();
+      run = mapping::withSimulatedOdometry(std::move(run), noise, sim::RobotConfig().wheel_base, state->odometry_seed);
+    }
     if (!state->reference.empty()) {
       const io::CarmenLogFile reference(state->reference, options);
       const std::size_t paired = mapping::pairReference(run, reference, state->reference);

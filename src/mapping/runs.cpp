@@ -1,6 +1,7 @@
 #include "agm/mapping/runs.hpp"
 
 #include "agm/core/error.hpp"
+#include "agm/sim/odometry.hpp"
 #include "agm/sim/simulator.hpp"
 #include "fingerprint.hpp"
 
@@ -9,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -77,6 +79,43 @@ MappingRun logRun(std::shared_ptr<const io::CarmenLogFile> log, const std::strin
     end.seconds = log->summary().duration.value_or(std::numeric_limits<double>::quiet_NaN());
     return end;
   };
+  return run;
+}
+
+MappingRun withSimulatedOdometry(MappingRun run, const sim::OdometryNoise& noise, double wheel_base,
+                                 std::uint64_t seed) {
+  const auto good = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  if (!good(noise.sigma_along) || !good(noise.sigma_across) || !good(noise.sigma_theta) || !good(noise.scale)) {
+    throw Error(run.source + ": the odometry noise must be finite and >= 0");
+  }
+  if (!(std::isfinite(wheel_base) && wheel_base > 0.0)) {
+    throw Error(run.source + ": the wheel base must be a finite number of metres > 0");
+  }
+  run.truth_known = true;
+  // Dead-reckons the records in order, from the first one's true pose (where the two agree).
+  auto perturb = [noise, wheel_base, seed](auto&& for_each, const RecordSink& sink) {
+    std::optional<sim::Odometry> odometry;
+    return for_each([&](const ScanRecord& record) {
+      ScanRecord noisy = record;
+      if (!odometry) odometry.emplace(noise, wheel_base, record.true_pose, seed);
+      noisy.odometry_pose = odometry->update(record.true_pose);
+      sink(noisy);
+    });
+  };
+  if (run.produce) {
+    run.produce = [perturb, produce = run.produce](const RecordSink& sink) {
+      return perturb([&](const RecordSink& each) { return produce(each); }, sink);
+    };
+  } else {
+    std::vector<ScanRecord> records;
+    records.reserve(run.records.size());
+    perturb(
+        [&](const RecordSink& each) {
+          for (const ScanRecord& record : run.records) each(record);
+        },
+        [&](const ScanRecord& record) { records.push_back(record); });
+    run.records = std::move(records);
+  }
   return run;
 }
 

@@ -315,6 +315,32 @@ TEST(CliLog, IntelResearchLabIsTheLibrarysMapWithClosedWalls) {
   EXPECT_EQ(picture.rows, static_cast<int>(std::lround(config.size.y() / 0.05)));
 }
 
+// --odometry on a corrected log: its poses become the truth, the odometry the library's
+// simulated drift along them (seeded), and the pose error is reported: 0 when mapping with the
+// truth's own poses as odometry (--odometry none --pose odometry), more with the paper's Q.
+TEST(CliLog, SimulatedOdometryOnACorrectedLogIsScoredAgainstItsPoses) {
+  const Scratch scratch;
+  const fs::path exact_dir = scratch.out() / "exact", noisy_dir = scratch.out() / "noisy";
+  const CliRun exact = runAgm(scratch, {"log", kIntelLog, "-o", exact_dir.string(), "--resolution", "0.2",
+                                        "--odometry", "none", "--pose", "odometry"});
+  ASSERT_EQ(exact.exit_code, 0) << describe(exact);
+  EXPECT_NEAR(readSummary(exact_dir / "summary.json")["pose_error"]["rms_position_m"].number, 0.0, 1e-6);
+  const CliRun noisy = runAgm(scratch, {"log", kIntelLog, "-o", noisy_dir.string(), "--resolution", "0.2",
+                                        "--odometry", "paper", "--odometry-seed", "3", "--pose", "odometry"});
+  ASSERT_EQ(noisy.exit_code, 0) << describe(noisy);
+  EXPECT_NE(noisy.out.find("pose error (RMS against the truth)"), std::string::npos) << noisy.out;
+  const double rms = readSummary(noisy_dir / "summary.json")["pose_error"]["rms_position_m"].number;
+  EXPECT_GT(rms, 0.3);
+  // The library's run, the same seed: the same odometry poses, so the same error.
+  const mapping::MappingRun run = mapping::withSimulatedOdometry(
+      mapping::logRun(io::readCarmenLog(kIntelLog), kIntelLog, mapping::BoxOf::Poses, 10.0),
+      sim::OdometryNoise::paper(), sim::RobotConfig().wheel_base, 3);
+  double sum_sq = 0.0;
+  for (const ScanRecord& record : run.records) {
+    sum_sq += (record.odometry_pose.position() - record.true_pose.position()).squaredNorm();
+  }
+  EXPECT_NEAR(rms, std::sqrt(sum_sq / static_cast<double>(run.records.size())), 1e-9);
+}
 
 }  // namespace
 }  // namespace agm

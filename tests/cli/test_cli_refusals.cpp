@@ -41,6 +41,7 @@ std::vector<BadCase> badCases() {
        "--match-score: expected 'evidence' or 'probability', got 'hits'"},
       {"map_match_information_negative", {"map", "{world}", "-o", "{out}/run", "--match-information", "-0.1"}, 2,
        "--match-information: expected a number >= 0, got '-0.1'"},
+      {"log_odometry_unknown", {"log", "{log}", "-o", "{out}/run", "--odometry", "wheels"}, 2, "--odometry"},
       {"map_negative_resolution", {"map", "{world}", "-o", "{out}/run", "--resolution", "-1"}, 2, "--resolution"},
       {"explore_negative_lookahead", {"explore", "{world}", "-o", "{out}/run", "--lookahead", "-0.1"}, 2,
        "--lookahead: expected a non-negative number, got '-0.1'"},

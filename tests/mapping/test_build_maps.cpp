@@ -497,6 +497,49 @@ TEST(BuildMaps, AStreamedLogMapsAsTheHeldOneAndIsReadAgainForEachMap) {
   EXPECT_TRUE(io::encodeMap(*from_file.tree4) == io::encodeMap(*from_memory.tree4));
 }
 
+// A corrected log with simulated odometry: the log's poses stay (now the truth), the odometry is
+// dead-reckoned along them with the noise asked for, the same held or streamed and for the same
+// seed, and exact without noise.
+TEST(MappingRun, SimulatedOdometryDriftsAlongTheLogsPosesWhichBecomeTheTruth) {
+  const std::string path = AGM_SHARED_DIR "/datasets/intel_research_lab/intel.gfs.log";
+  const MappingRun held = logRun(io::readCarmenLog(path), path, BoxOf::Poses, 10.0);
+  const MappingRun streamed = logRun(std::make_shared<const io::CarmenLogFile>(path), path, 10.0);
+  auto odometryOf = [](const MappingRun& run) {
+    std::vector<ScanRecord> records;
+    (void)run.forEachRecord([&](const ScanRecord& record) { records.push_back(record); });
+    return records;
+  };
+  const sim::OdometryNoise paper = sim::OdometryNoise::paper();
+  const MappingRun noisy = withSimulatedOdometry(held, paper, 0.23, 7);
+  EXPECT_TRUE(noisy.truth_known);
+  EXPECT_FALSE(held.truth_known);
+  const std::vector<ScanRecord> a = odometryOf(noisy);
+  const std::vector<ScanRecord> b = odometryOf(withSimulatedOdometry(streamed, paper, 0.23, 7));
+  const std::vector<ScanRecord> other_seed = odometryOf(withSimulatedOdometry(held, paper, 0.23, 8));
+  const std::vector<ScanRecord> exact = odometryOf(withSimulatedOdometry(held, sim::OdometryNoise::none(), 0.23, 7));
+  ASSERT_EQ(a.size(), held.records.size());
+  ASSERT_EQ(b.size(), a.size());
+  EXPECT_EQ(a.front().odometry_pose.x, held.records.front().true_pose.x);  // They agree at the start.
+  double drift = 0.0, exact_error = 0.0;
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].true_pose.x, held.records[i].true_pose.x);
+    EXPECT_EQ(a[i].odometry_pose.x, b[i].odometry_pose.x) << i;
+    EXPECT_EQ(a[i].odometry_pose.theta, b[i].odometry_pose.theta) << i;
+    differ += other_seed[i].odometry_pose.x != a[i].odometry_pose.x;
+    drift = std::max(drift, (a[i].odometry_pose.position() - a[i].true_pose.position()).norm());
+    exact_error = std::max(exact_error, (exact[i].odometry_pose.position() - exact[i].true_pose.position()).norm());
+  }
+  // 500 m of path with the paper's 0.1 m per root metre: metres of drift, not centimetres.
+  EXPECT_GT(drift, 0.5);
+  EXPECT_LT(exact_error, 1e-6);
+  EXPECT_GT(differ, a.size() / 2);
+  EXPECT_THROW((void)withSimulatedOdometry(held, paper, 0.0, 7), Error);
+  sim::OdometryNoise bad = paper;
+  bad.sigma_theta = -1.0;
+  EXPECT_THROW((void)withSimulatedOdometry(held, bad, 0.23, 7), Error);
+}
+
 TEST(MappingRun, AReferencePairsTheSameRecordsWhetherTheRunIsHeldOrStreamed) {
   const std::string path = AGM_SHARED_DIR "/datasets/mit_csail/mit-csail.clf";
   const io::CarmenLog reference = io::readCarmenLog(AGM_SHARED_DIR "/datasets/mit_csail/csail.corrected.log");

@@ -7,6 +7,7 @@
 #include "agm/sim/world.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -28,6 +29,15 @@ namespace agm::mapping {
 // with its records streamed from the file on every pass (MappingRun::replayable), never held.
 [[nodiscard]] MappingRun logRun(std::shared_ptr<const io::CarmenLogFile> log, const std::string& source,
                                 double margin);
+
+// 'run' (a corrected log's: its poses taken as the truth) with the odometry a robot of
+// 'wheel_base' metres would have measured along them: each record's odometry_pose dead-reckoned
+// from its true_pose's increments with 'noise' (sim::Odometry), from the generator 'seed', the
+// same on every pass. truth_known is set, so the mapping poses are scored against the log's
+// own: scan matching judged on real scans. Throws agm::Error for noise that is not finite
+// and >= 0 or a wheel base that is not finite and > 0.
+[[nodiscard]] MappingRun withSimulatedOdometry(MappingRun run, const sim::OdometryNoise& noise, double wheel_base,
+                                               std::uint64_t seed);
 
 // Pairs each record of 'reference' (a corrected log of the same run) with the first unpaired
 // record of 'run' whose readings are identical, and keeps its pose as the reference for that
