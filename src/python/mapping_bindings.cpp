@@ -12,6 +12,7 @@
 
 #include <pybind11/stl.h>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -164,26 +165,38 @@ void bindMapping(py::module_& m) {
       "map_log",
       [](const py::object& log, double margin, const std::string& tree, bool compare, const std::string& model,
          double resolution, bool robot_size, const std::string& pose, const py::object& map_update,
-         const py::object& match_prior, const py::object& tracking_miss, const py::object& out_dir) {
+         const py::object& match_prior, const py::object& tracking_miss, const py::object& odometry,
+         std::uint64_t odometry_seed, const py::object& out_dir) {
         const mapping::MapRequest request =
             requestOf(tree, compare, model, resolution, robot_size, pose, map_update, match_prior, tracking_miss);
         if (!(margin >= 0.0 && std::isfinite(margin))) {
           throw ValueError("margin: expected a number of metres >= 0, got " + shortestNumber(margin));
+        }
+        std::optional<sim::OdometryNoise> noise;
+        if (!odometry.is_none()) {
+          const std::string name = odometry.cast<std::string>();
+          if (name == "paper") noise = sim::OdometryNoise::paper();
+          if (name == "default") noise = sim::OdometryNoise();
+          if (name == "none") noise = sim::OdometryNoise::none();
+          if (!noise) throw ValueError("odometry: expected 'paper', 'default', 'none' or None, got '" + name + "'");
         }
         const std::string path = pathArg(log);
         mapping::MappingRun run;
         {
           py::gil_scoped_release release;
           run = mapping::logRun(std::make_shared<const io::CarmenLogFile>(path), path, margin);
+          if (noise) run = mapping::withSimulatedOdometry(std::move(run), *noise, sim::RobotConfig().wheel_base, odometry_seed);
         }
         return mapRun(run, request, out_dir);
       },
       py::arg("log"), py::arg("margin") = 10.0, py::arg("tree") = "9", py::arg("compare") = false,
       py::arg("model") = "beam", py::arg("resolution") = 0.05, py::arg("robot_size") = false,
       py::arg("pose") = "truth", py::arg("map_update") = py::none(), py::arg("match_prior") = py::none(),
-      py::arg("tracking_miss") = kTrackingMissProbability, py::arg("out_dir") = py::none(),
+      py::arg("tracking_miss") = kTrackingMissProbability, py::arg("odometry") = py::none(),
+      py::arg("odometry_seed") = 1, py::arg("out_dir") = py::none(),
       "Maps a CARMEN log as `agm log` does (the poses' box plus 'margin' metres, no-returns skipped). "
-      "Returns the dict map_world returns.");
+      "odometry ('paper', 'default', 'none') is --odometry: the log's poses taken as the truth, the odometry "
+      "simulated along them with odometry_seed, and pose_error reported. Returns the dict map_world returns.");
 }
 
 }  // namespace agm::python

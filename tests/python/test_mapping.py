@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import agm
-from conftest import SHARED_DIR, SOURCE_DIR
+from conftest import SHARED_DIR, SOURCE_DIR, shared
 
 SMALL_ROOM = SOURCE_DIR / "worlds" / "small_room.yaml"
 INTEL = SHARED_DIR / "datasets" / "intel_research_lab" / "intel.gfs.log"
@@ -69,6 +69,18 @@ def test_matched_poses_track_against_a_map_of_their_own_by_default():
     itself = agm.map_world(SMALL_ROOM, pose="matched", resolution=0.1, tracking_miss=None)
     assert default["pose_error"] == named["pose_error"]
     assert default["pose_error"] != itself["pose_error"]
+
+
+def test_a_corrected_log_with_simulated_odometry_is_scored_as_agm_log_does():
+    log = shared("intel_research_lab/intel.gfs.log")
+    exact = agm.map_log(log, resolution=0.2, pose="odometry", odometry="none")
+    assert exact["pose_error"]["rms_position_m"] == pytest.approx(0.0, abs=1e-6)
+    a = agm.map_log(log, resolution=0.2, pose="odometry", odometry="paper", odometry_seed=3)
+    b = agm.map_log(log, resolution=0.2, pose="odometry", odometry="paper", odometry_seed=4)
+    assert a["pose_error"]["rms_position_m"] > 0.3
+    assert a["pose_error"] != b["pose_error"]
+    with pytest.raises(ValueError, match="odometry: expected 'paper', 'default', 'none' or None, got 'wheels'"):
+        agm.map_log(log, odometry="wheels")
 
 
 def test_bad_options_and_files_raise():
