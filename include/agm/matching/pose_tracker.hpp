@@ -5,12 +5,11 @@
 //
 // Which scans go into the map matched against is a choice (MapUpdateRule). Every scan is the
 // default. Hector SLAM instead updates the map it matches against only once the robot has moved
-// or turned far enough, and on 360-degree simulated scans that drifts far less: a scan inserted
-// at a slightly wrong pose moves the walls the next scan is matched to, so fewer insertions
-// mean fewer such steps (worlds/maze.yaml with the paper's Q: 0.32 m RMS with every scan,
-// 0.07 m with 0.4 m / 15 degrees). It is not the default because it does not always help: on
-// the MIT CSAIL log it scores worse, and office50's start, where the lidar sees only a hall's
-// pillars, is lost while the map holds one scan (README.md has the table).
+// or turned far enough: a scan inserted at a slightly wrong pose moves the walls the next scan
+// is matched to, so fewer insertions mean fewer such steps (worlds/maze.yaml with the paper's Q:
+// 0.138 m RMS with every scan, 0.087 m with 0.4 m / 15 degrees). It is not the default because
+// it does not always help: office50's start, where the lidar sees only a hall's pillars, is lost
+// while the map holds one scan, and the MIT CSAIL log scores worse (README.md has the figures).
 
 #include "agm/matching/scan_matcher.hpp"
 #include "agm/sensor/laser_scan.hpp"
@@ -25,8 +24,10 @@ namespace agm {
 // maps a user keeps need not change). With the default 0.4, every ray that passes a far wall at
 // a shallow angle erodes it between the cells its own beams hit, so the next scan fits best
 // where the last one stood, and along an aisle the tracked pose lags the robot (the warehouse
-// with perfect odometry: 3.5 m RMS). Nearer 0.5 keeps the walls whole (Cartographer's misses
-// are 0.49); free cells are then barely below 0.5, which MatchValue::Evidence scores as 0.
+// with perfect odometry: 3.5 m RMS; 0.13 m with this map, evidence scores and the degeneracy
+// check). Nearer 0.5 keeps the walls whole (Cartographer's misses are 0.49); free cells are
+// then barely below 0.5, which MatchValue::Evidence scores as 0. Scans thinned to one a metre
+// fare worse with all three (README.md: the corrected logs).
 inline constexpr double kTrackingMissProbability = 0.49;
 
 // When the map the tracker matches against takes a scan: every scan (both thresholds 0), or the
