@@ -49,11 +49,15 @@ struct LoopClosureOptions {
   double submap_resolution = 0.05;
   // The loop search: its window (wider than the tracker's: the drift is what is being found)
   // and the tracker's prior on the estimate, and the score a match needs to become an edge
-  // (the search's score, after the prior's penalty: with 0.5 per m^2 a correction of d metres
-  // needs a raw score of min_score + 0.5 d^2). Without the prior, aliased corridors gave loop
-  // edges that slid along them (CSAIL: 0.38 m instead of 0.09 m).
+  // (the search's score, an occupancy evidence, after the prior's penalty: with 0.5 per m^2 a
+  // correction of d metres needs a raw score of min_score + 0.5 d^2). Without the prior,
+  // aliased corridors gave loop edges that slid along them (CSAIL: 0.38 m instead of 0.09 m).
+  // A match that leaves a direction unconstrained (MatchResult::degenerate_directions, an
+  // aisle) is no edge: it would hold the graph to the estimate along the aisle. On CSAIL,
+  // min_score 0.4, 0.45, 0.5, 0.55 and 0.6 gave 0.087, 0.081, 0.086, 0.093 and 0.090 m; at
+  // 0.5 a drift of 0.76 m (the tests' two laps of the office) kept too few loops to undo it.
   MatchOptions match = loopMatchOptions();
-  double min_score = 0.6;
+  double min_score = 0.45;
   // Standard deviations of the edges: the tracked motion between keyframes, and a loop.
   double motion_sigma_xy = 0.02;  // metres
   double motion_sigma_theta = radians(0.5);
@@ -70,10 +74,6 @@ struct LoopClosureOptions {
     options.linear_window = 1.0;
     options.angular_window = radians(15.0);
     options.max_points = 180;
-    // Scored and kept as they were tuned on the CSAIL log (min_score is a probability): the
-    // loop search is after the drift, so no direction keeps the estimate.
-    options.value = MatchValue::Probability;
-    options.min_information = 0.0;
     return options;
   }
 };
@@ -173,7 +173,7 @@ class LoopClosingTrajectory {
       tried.push_back(i);
       const UniformGrid submap = localMap(i, node > submapReach() ? node - submapReach() : 0);
       const MatchResult match = matchScan(submap, current.scan, estimate, options_.match);
-      if (!match.found || match.score < options_.min_score) continue;
+      if (!match.found || match.score < options_.min_score || match.degenerate_directions > 0) continue;
       PoseGraph::Edge edge;
       edge.from = i;
       edge.to = node;
