@@ -70,7 +70,7 @@ CommandRunner addLogCommand(CLI::App& app) {
                       "would have measured along them, with paper (the paper's full Q), default (Q at a "
                       "hundredth) or none (no noise) drift; the mapping poses are then scored against the "
                       "log's (default: the log's own odometry poses, unscored)")
-      ->check(CLI::IsMember({"paper", "default", "none"}));
+      ->check(CLI::IsMember(odometryPresetNames()));
   command->add_option("--odometry-seed", state->odometry_seed, "With --odometry: the noise's seed")
       ->capture_default_str();
   return [state](const Streams& streams) {
@@ -109,10 +109,8 @@ CommandRunner addLogCommand(CLI::App& app) {
     // The map covers the poses plus what the laser sees around them.
     mapping::MappingRun run = mapping::logRun(file, state->log, state->margin);
     if (!state->odometry.empty()) {
-      const sim::OdometryNoise noise = state->odometry == "paper"     ? sim::OdometryNoise::paper()
-                                       : state->odometry == "default" ? sim::OdometryNoise()
-                                                                      : sim::OdometryNoise::none();
-      run = mapping::withSimulatedOdometry(std::move(run), noise, sim::RobotConfig().wheel_base, state->odometry_seed);
+      run = mapping::withSimulatedOdometry(std::move(run), *sim::OdometryNoise::preset(state->odometry),
+                                           sim::RobotConfig().wheel_base, state->odometry_seed);
     }
     if (!state->reference.empty()) {
       const io::CarmenLogFile reference(state->reference, options);

@@ -26,13 +26,11 @@ CommandRunner addMapCommand(CLI::App& app) {
   command->add_option("--odometry", state->odometry,
                       "Odometry noise, overriding the world's: paper (the paper's full Q), default (Q at "
                       "a hundredth) or none")
-      ->check(CLI::IsMember({"paper", "default", "none"}));
+      ->check(CLI::IsMember(odometryPresetNames()));
   return [state](const Streams& streams) {
     state->options.validate();
     sim::World world = sim::loadWorld(state->world);
-    if (state->odometry == "paper") world.odometry = sim::OdometryNoise::paper();
-    if (state->odometry == "default") world.odometry = sim::OdometryNoise();
-    if (state->odometry == "none") world.odometry = sim::OdometryNoise::none();
+    if (!state->odometry.empty()) world.odometry = *sim::OdometryNoise::preset(state->odometry);
     // The scans are simulated as they are mapped: memory does not grow with the tour.
     runMapping(mapping::simulatedRun(world, state->world), state->options, streams);
   };

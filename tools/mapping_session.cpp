@@ -5,6 +5,7 @@
 #include "agm/io/format.hpp"
 #include "agm/mapping/mapping_folder.hpp"
 #include "agm/sensor/beam_model.hpp"
+#include "agm/sim/world.hpp"
 #include "commands.hpp"
 #include "progress_bar.hpp"
 
@@ -195,9 +196,12 @@ std::optional<double> parseTrackingMiss(const std::string& text) {
   return p;
 }
 
+std::vector<std::string> odometryPresetNames() {
+  return {sim::OdometryNoise::kPresetNames.begin(), sim::OdometryNoise::kPresetNames.end()};
+}
+
 MatchValue parseMatchScore(const std::string& text) {
-  if (text == "evidence") return MatchValue::Evidence;
-  if (text == "probability") return MatchValue::Probability;
+  if (const std::optional<MatchValue> value = matchValueNamed(text)) return *value;
   throw Error("--match-score: expected 'evidence' or 'probability', got '" + text + "'");
 }
 

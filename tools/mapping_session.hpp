@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace agm::cli {
 
@@ -55,6 +56,8 @@ struct MappingOptions {
 // Parses --tracking-miss: "P" with 0 < P < 0.5, or "map" (no tracking map of its own: nullopt).
 // Throws agm::Error otherwise.
 [[nodiscard]] std::optional<double> parseTrackingMiss(const std::string& text);
+// The names --odometry takes (sim::OdometryNoise's presets), for CLI11's IsMember.
+[[nodiscard]] std::vector<std::string> odometryPresetNames();
 // Parses --match-score: "evidence" or "probability". Throws agm::Error otherwise.
 [[nodiscard]] MatchValue parseMatchScore(const std::string& text);
 // Parses --match-information: a finite number >= 0. Throws agm::Error otherwise.

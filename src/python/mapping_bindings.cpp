@@ -175,9 +175,7 @@ void bindMapping(py::module_& m) {
         std::optional<sim::OdometryNoise> noise;
         if (!odometry.is_none()) {
           const std::string name = odometry.cast<std::string>();
-          if (name == "paper") noise = sim::OdometryNoise::paper();
-          if (name == "default") noise = sim::OdometryNoise();
-          if (name == "none") noise = sim::OdometryNoise::none();
+          noise = sim::OdometryNoise::preset(name);
           if (!noise) throw ValueError("odometry: expected 'paper', 'default', 'none' or None, got '" + name + "'");
         }
         const std::string path = pathArg(log);

@@ -7,6 +7,7 @@
 #include "agm/matching/scan_matcher.hpp"
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace agm::python {
@@ -16,13 +17,12 @@ MatchOptions matchOptions(double linear_window, double angular_window, double tr
                           double rotation_penalty, std::size_t max_points, bool refine, const std::string& score,
                           double min_information) {
   MatchOptions options;
-  if (score != "evidence" && score != "probability") {
-    throw ValueError("score: expected 'evidence' or 'probability', got '" + score + "'");
-  }
+  const std::optional<MatchValue> value = matchValueNamed(score);
+  if (!value) throw ValueError("score: expected 'evidence' or 'probability', got '" + score + "'");
   if (!(min_information >= 0.0 && std::isfinite(min_information))) {
     throw ValueError("min_information: expected a number >= 0, got " + shortestNumber(min_information));
   }
-  options.value = score == "evidence" ? MatchValue::Evidence : MatchValue::Probability;
+  options.value = *value;
   options.min_information = min_information;
   options.linear_window = linear_window;
   options.angular_window = angular_window;

@@ -223,10 +223,7 @@ LidarConfig parseLidar(const YamlValue& value, std::optional<YamlValue>& rate_at
 
 OdometryNoise parseOdometry(const YamlValue& value) {
   if (value.isScalar()) {
-    const std::string preset = value.string();
-    if (preset == "paper") return OdometryNoise::paper();
-    if (preset == "default") return OdometryNoise{};
-    if (preset == "none") return OdometryNoise::none();
+    if (const std::optional<OdometryNoise> preset = OdometryNoise::preset(value.string())) return *preset;
     value.expected("one of paper, default, none, or a mapping with sigma and scale");
   }
   YamlMap fields = value.map();

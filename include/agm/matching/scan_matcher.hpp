@@ -51,6 +51,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -62,6 +64,13 @@ enum class MatchValue : std::uint8_t {
   Evidence,     // max(0, 2p - 1): free cells score as little as unknown ones.
   Probability,  // p.
 };
+
+// The value by its name, "evidence" or "probability" (the CLI's --match-score, Python's score=).
+[[nodiscard]] inline std::optional<MatchValue> matchValueNamed(std::string_view name) {
+  if (name == "evidence") return MatchValue::Evidence;
+  if (name == "probability") return MatchValue::Probability;
+  return std::nullopt;
+}
 
 struct MatchOptions {
   // Half-widths of the search window around the guess: metres, and radians.
@@ -155,7 +164,14 @@ class MatchProblem {
       : points_(points), guess_(guess), options_(options), lattice_(map.lattice()) {
     const double res = lattice_.resolution();
     double reach = 0.0;
-    for (const auto& p : points_) reach = std::max(reach, p.norm());
+    double sum_sq = 0.0;
+    for (const auto& p : points_) {
+      reach = std::max(reach, p.norm());
+      sum_sq += p.squaredNorm();
+    }
+    // Heading changes are weighed as the motion they give at the points' RMS range (at least a
+    // cell): the information and the degeneracy check measure them in cells of that motion.
+    rms_range_ = std::max(res, std::sqrt(sum_sq / static_cast<double>(std::max<std::size_t>(points_.size(), 1))));
     angular_step_ = options.angular_step > 0.0 ? options.angular_step
                     : reach > res ? std::acos(1.0 - res * res / (2.0 * reach * reach))
                                   : options.angular_window;
@@ -302,7 +318,7 @@ class MatchProblem {
     if (points_.empty()) return h;
     const double res = lattice_.resolution();
     const double n = static_cast<double>(points_.size());
-    const double c = std::cos(pose.theta), s = std::sin(pose.theta), range = rmsRange();
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta), range = rms_range_;
     for (const auto& p : points_) {
       Eigen::Vector2d grad;
       (void)interpolate(pose.transform(p), &grad);
@@ -322,7 +338,7 @@ class MatchProblem {
     eigenvalues = {0.0, 0.0, 0.0};
     if (points_.empty()) return pose;
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(information(pose));
-    const double res = lattice_.resolution(), range = rmsRange();
+    const double res = lattice_.resolution(), range = rms_range_;
     Eigen::Vector3d offset((pose.x - guess_.x) / res, (pose.y - guess_.y) / res,
                            Pose2D::normalizeAngle(pose.theta - guess_.theta) * range / res);
     for (int i = 0; i < 3; ++i) {
@@ -393,14 +409,6 @@ class MatchProblem {
     int a, dx, dy;
     double score;
   };
-
-  // The points' RMS distance from the scan's origin (at least a cell): heading changes are
-  // weighed as the motion they give there.
-  [[nodiscard]] double rmsRange() const {
-    double sum = 0.0;
-    for (const auto& p : points_) sum += p.squaredNorm();
-    return std::max(lattice_.resolution(), std::sqrt(sum / static_cast<double>(std::max<std::size_t>(points_.size(), 1))));
-  }
 
   template <class Map>
   void fill(const Map& map) {
@@ -504,6 +512,7 @@ class MatchProblem {
   MatchOptions options_;
   Lattice lattice_;
   double angular_step_ = 0.0;
+  double rms_range_ = 0.0;  // The points' RMS distance from the scan's origin, at least a cell.
   int angles_ = 0;
   int linear_cells_ = 0;
   int height_ = 0;

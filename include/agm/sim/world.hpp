@@ -8,10 +8,12 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -139,6 +141,15 @@ struct OdometryNoise {
   [[nodiscard]] static OdometryNoise paper() { return {0.1, 0.1, 0.02, 1.0}; }
   // Perfect odometry.
   [[nodiscard]] static OdometryNoise none() { return {0.1, 0.1, 0.02, 0.0}; }
+  // The presets by name (a world file's `odometry:`, the commands' --odometry): paper, default
+  // (the default scale) or none; nothing for any other name.
+  [[nodiscard]] static std::optional<OdometryNoise> preset(std::string_view name) {
+    if (name == "paper") return paper();
+    if (name == "default") return OdometryNoise{};
+    if (name == "none") return none();
+    return std::nullopt;
+  }
+  static constexpr std::array<std::string_view, 3> kPresetNames{"paper", "default", "none"};
 };
 
 enum class OnBlocked : std::uint8_t { Skip, Stop };
