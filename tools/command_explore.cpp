@@ -121,6 +121,8 @@ CommandRunner addExploreCommand(CLI::App& app) {
     double turn_in_place = explore::ExploreOptions{}.follow_turn_in_place;
     double speed_gain = explore::ExploreOptions{}.follow_speed_gain;
     double turn_gain = explore::ExploreOptions{}.follow_turn_gain;
+    std::uint64_t seed = 0;
+    bool seed_given = false;
   };
   auto state = std::make_shared<State>();
   CLI::App* command = app.add_subcommand(
@@ -163,6 +165,7 @@ CommandRunner addExploreCommand(CLI::App& app) {
                       "The follower turns at this many times its heading error a second (2.5 on the tours)")
       ->check(gain)
       ->capture_default_str();
+  addSeedOption(*command, state->seed, state->seed_given);
   return [state](const Streams& streams) {
     std::error_code error;
     if (std::filesystem::exists(state->out_dir, error) && !std::filesystem::is_directory(state->out_dir, error)) {
@@ -171,7 +174,8 @@ CommandRunner addExploreCommand(CLI::App& app) {
     for (const char* name : {"map.agm", "map.png", "map_cells.png", "explore.json", "explore.avi"}) {
       io::checkWritableOutput((std::filesystem::path(state->out_dir) / name).string(), {state->world});
     }
-    const sim::World world = sim::loadWorld(state->world);
+    sim::World world = sim::loadWorld(state->world);
+    if (state->seed_given) world.seed = state->seed;
     explore::ExploreOptions options;
     options.max_time = state->max_time;
     options.follow_lookahead = state->lookahead;

@@ -72,6 +72,7 @@ CommandRunner addLogCommand(CLI::App& app) {
                       "log's (default: the log's own odometry poses, unscored)")
       ->check(CLI::IsMember(odometryPresetNames()));
   command->add_option("--odometry-seed", state->odometry_seed, "With --odometry: the noise's seed")
+      ->check(seedNumber())
       ->capture_default_str();
   return [state](const Streams& streams) {
     state->options.validate();

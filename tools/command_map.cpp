@@ -15,6 +15,8 @@ CommandRunner addMapCommand(CLI::App& app) {
     std::string world;
     MappingOptions options;
     std::string odometry;  // "paper", "default", "none"; empty: the world's own.
+    std::uint64_t seed = 0;
+    bool seed_given = false;
   };
   auto state = std::make_shared<State>();
   CLI::App* command = app.add_subcommand(
@@ -27,10 +29,12 @@ CommandRunner addMapCommand(CLI::App& app) {
                       "Odometry noise, overriding the world's: paper (the paper's full Q), default (Q at "
                       "a hundredth) or none")
       ->check(CLI::IsMember(odometryPresetNames()));
+  addSeedOption(*command, state->seed, state->seed_given);
   return [state](const Streams& streams) {
     state->options.validate();
     sim::World world = sim::loadWorld(state->world);
     if (!state->odometry.empty()) world.odometry = *sim::OdometryNoise::preset(state->odometry);
+    if (state->seed_given) world.seed = state->seed;
     // The scans are simulated as they are mapped: memory does not grow with the tour.
     runMapping(mapping::simulatedRun(world, state->world), state->options, streams);
   };

@@ -8,11 +8,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <system_error>
 
 namespace agm::cli {
 
@@ -36,6 +39,35 @@ inline CLI::Validator finiteNumber(bool allow_zero) {
                text + "'";
       },
       allow_zero ? "NON-NEGATIVE" : "POSITIVE");
+}
+
+// A CLI11 check for a seed: a whole number from 0 to 2^64 - 1, digits only (CLI11's own
+// conversion to an unsigned type takes "-3" and wraps it, and takes an empty value as 0).
+inline CLI::Validator seedNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, error] = std::from_chars(text.data(), end, value);
+        if (!text.empty() && error == std::errc() && ptr == end) return {};
+        return "expected a whole number from 0 to 18446744073709551615, got '" + text + "'";
+      },
+      "N");
+}
+
+// --seed N: the simulator's seed (lidar and odometry noise), overriding the world file's
+// `seed:`, so one world gives other draws of its noise without a copy of the file. Sets
+// 'seed' when given; 'given' says whether it was.
+inline void addSeedOption(CLI::App& command, std::uint64_t& seed, bool& given) {
+  command
+      .add_option_function<std::uint64_t>(
+          "--seed",
+          [&seed, &given](const std::uint64_t& value) {
+            seed = value;
+            given = true;
+          },
+          "The simulator's seed (its lidar and odometry noise), overriding the world's seed:")
+      ->check(seedNumber());
 }
 
 // Makes the folder that holds the output file 'path' (and its parents) when it is missing.

@@ -131,6 +131,29 @@ py::dict mapRun(const mapping::MappingRun& run, const mapping::MapRequest& reque
   return result;
 }
 
+// odometry=: a preset's name ('paper', 'default', 'none'), or None for the input's own.
+std::optional<sim::OdometryNoise> odometryArg(const py::object& odometry) {
+  if (odometry.is_none()) return std::nullopt;
+  const std::string name = odometry.cast<std::string>();
+  std::optional<sim::OdometryNoise> noise = sim::OdometryNoise::preset(name);
+  if (!noise) throw ValueError("odometry: expected 'paper', 'default', 'none' or None, got '" + name + "'");
+  return noise;
+}
+
+// seed=: a whole number that fits 64 bits, or None for the world's own.
+std::optional<std::uint64_t> seedArg(const py::object& seed) {
+  if (seed.is_none()) return std::nullopt;
+  if (!py::isinstance<py::int_>(seed) || py::isinstance<py::bool_>(seed)) {
+    throw TypeError("seed: expected an int or None, got " + std::string(py::str(py::type::of(seed).attr("__name__"))));
+  }
+  const unsigned long long value = PyLong_AsUnsignedLongLong(seed.ptr());
+  if (PyErr_Occurred()) {
+    PyErr_Clear();
+    throw ValueError("seed: expected a whole number from 0 to 18446744073709551615, got " + std::string(py::str(seed)));
+  }
+  return static_cast<std::uint64_t>(value);
+}
+
 }  // namespace
 
 void bindMapping(py::module_& m) {
@@ -138,28 +161,35 @@ void bindMapping(py::module_& m) {
       "map_world",
       [](const py::object& world, const std::string& tree, bool compare, const std::string& model, double resolution,
          bool robot_size, const std::string& pose, const py::object& map_update,
-         const py::object& match_prior, const py::object& tracking_miss, const py::object& out_dir) {
+         const py::object& match_prior, const py::object& tracking_miss, const py::object& odometry,
+         const py::object& seed, const py::object& out_dir) {
         const mapping::MapRequest request =
             requestOf(tree, compare, model, resolution, robot_size, pose, map_update, match_prior, tracking_miss);
+        const std::optional<sim::OdometryNoise> noise = odometryArg(odometry);
+        const std::optional<std::uint64_t> world_seed = seedArg(seed);
         const std::string path = pathArg(world);
         mapping::MappingRun run;
         {
           py::gil_scoped_release release;
-          run = mapping::simulatedRun(sim::loadWorld(path), path);
+          sim::World loaded = sim::loadWorld(path);
+          if (noise) loaded.odometry = *noise;
+          if (world_seed) loaded.seed = *world_seed;
+          run = mapping::simulatedRun(std::move(loaded), path);
         }
         return mapRun(run, request, out_dir);
       },
       py::arg("world"), py::arg("tree") = "9", py::arg("compare") = false, py::arg("model") = "beam",
       py::arg("resolution") = 0.05, py::arg("robot_size") = false, py::arg("pose") = "truth",
       py::arg("map_update") = py::none(), py::arg("match_prior") = py::none(), py::arg("tracking_miss") = kTrackingMissProbability,
-      py::arg("out_dir") = py::none(),
+      py::arg("odometry") = py::none(), py::arg("seed") = py::none(), py::arg("out_dir") = py::none(),
       "Simulates the world file and maps every scan as it is produced, as `agm map` does (no-returns "
       "cleared to the lidar's range_max). Returns a dict: scans, beams, seconds, resolution, origin, size, "
       "rows (Table 1's figures per map), chosen_row, pose_error, pose_graph, warnings, written, and maps {'uniform', "
       "'9', '4'}: the built maps (None for kinds not built; trees compacted). map_update (metres, degrees) "
       "is --map-update: with pose 'matched' or 'graph', match against a tracking map that takes a scan "
       "only after that much motion; match_prior (per m^2, per rad^2) is --match-prior; tracking_miss (a miss "
-      "probability in (0, 0.5), default 0.49, or None: against the map itself) is --tracking-miss. With out_dir, also writes "
+      "probability in (0, 0.5), default 0.49, or None: against the map itself) is --tracking-miss; odometry "
+      "('paper', 'default', 'none') is --odometry and seed (an int) --seed. With out_dir, also writes "
       "map.agm, the pictures, summary.json and poses.csv there, all or nothing.");
   m.def(
       "map_log",
@@ -172,12 +202,7 @@ void bindMapping(py::module_& m) {
         if (!(margin >= 0.0 && std::isfinite(margin))) {
           throw ValueError("margin: expected a number of metres >= 0, got " + shortestNumber(margin));
         }
-        std::optional<sim::OdometryNoise> noise;
-        if (!odometry.is_none()) {
-          const std::string name = odometry.cast<std::string>();
-          noise = sim::OdometryNoise::preset(name);
-          if (!noise) throw ValueError("odometry: expected 'paper', 'default', 'none' or None, got '" + name + "'");
-        }
+        const std::optional<sim::OdometryNoise> noise = odometryArg(odometry);
         const std::string path = pathArg(log);
         mapping::MappingRun run;
         {

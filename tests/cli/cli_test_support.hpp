@@ -143,6 +143,19 @@ inline const SimulatedRun& smallRoom() {
   return run;
 }
 
+// small_room.yaml with its `seed:` line changed to 'seed', written to the test's input folder:
+// what `--seed` must give without the copy.
+inline fs::path smallRoomWithSeed(const Scratch& scratch, const std::string& seed) {
+  std::string world = readText(kSmallRoom);
+  const std::string line = "\nseed: 42\n";
+  const std::size_t at = world.find(line);
+  if (at == std::string::npos) throw std::runtime_error(kSmallRoom + ": no 'seed: 42' line");
+  world.replace(at, line.size(), "\nseed: " + seed + "\n");
+  const fs::path path = scratch.in() / ("small_room_seed_" + seed + ".yaml");
+  writeText(path, world);
+  return path;
+}
+
 // Clearing no-returns to 'length' metres, as `agm map` does to the lidar's range_max (a
 // negative length skips them, as `agm log` does).
 inline InsertOptions noReturnsTo(double length) {

@@ -41,6 +41,14 @@ std::vector<BadCase> badCases() {
        "--match-score: expected 'evidence' or 'probability', got 'hits'"},
       {"map_match_information_negative", {"map", "{world}", "-o", "{out}/run", "--match-information", "-0.1"}, 2,
        "--match-information: expected a number >= 0, got '-0.1'"},
+      {"map_seed_negative", {"map", "{world}", "-o", "{out}/run", "--seed", "-3"}, 2,
+       "--seed: expected a whole number from 0 to 18446744073709551615, got '-3'"},
+      {"map_seed_past_64_bits", {"map", "{world}", "-o", "{out}/run", "--seed", "18446744073709551616"}, 2,
+       "got '18446744073709551616'"},
+      {"explore_seed_empty", {"explore", "{world}", "-o", "{out}/run", "--seed", ""}, 2,
+       "--seed: expected a whole number from 0 to 18446744073709551615, got ''"},
+      {"log_odometry_seed_negative", {"log", "{log}", "-o", "{out}/run", "--odometry-seed", "-1"}, 2,
+       "--odometry-seed: expected a whole number from 0 to 18446744073709551615, got '-1'"},
       {"log_odometry_unknown", {"log", "{log}", "-o", "{out}/run", "--odometry", "wheels"}, 2, "--odometry"},
       {"map_negative_resolution", {"map", "{world}", "-o", "{out}/run", "--resolution", "-1"}, 2, "--resolution"},
       {"explore_negative_lookahead", {"explore", "{world}", "-o", "{out}/run", "--lookahead", "-0.1"}, 2,
@@ -271,6 +279,7 @@ void checkBadCases(const std::string& command) {
 
 TEST(CliBadInput, Map) { checkBadCases("map"); }
 TEST(CliBadInput, Log) { checkBadCases("log"); }
+TEST(CliBadInput, Explore) { checkBadCases("explore"); }
 TEST(CliBadInput, Info) { checkBadCases("info"); }
 TEST(CliBadInput, Render) { checkBadCases("render"); }
 TEST(CliBadInput, Export) { checkBadCases("export"); }

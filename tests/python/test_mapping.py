@@ -71,6 +71,29 @@ def test_matched_poses_track_against_a_map_of_their_own_by_default():
     assert default["pose_error"] != itself["pose_error"]
 
 
+def test_seed_and_odometry_are_those_of_a_world_file_that_says_them(tmp_path):
+    text = SMALL_ROOM.read_text()
+    assert "\nseed: 42\n" in text
+    copy = tmp_path / "small_room_seed_7.yaml"
+    copy.write_text(text.replace("\nseed: 42\n", "\nseed: 7\n"))
+    flag = agm.map_world(SMALL_ROOM, pose="odometry", resolution=0.1, odometry="paper", seed=7)
+    file = agm.map_world(copy, pose="odometry", resolution=0.1, odometry="paper")
+    own = agm.map_world(SMALL_ROOM, pose="odometry", resolution=0.1, odometry="paper")
+    assert flag["pose_error"] == file["pose_error"]
+    assert flag["pose_error"] != own["pose_error"]
+    assert flag["pose_error"]["rms_position_m"] > 0.05
+    exact = agm.map_world(SMALL_ROOM, pose="odometry", resolution=0.1, odometry="none", seed=7)
+    assert exact["pose_error"]["rms_position_m"] == pytest.approx(0.0, abs=1e-9)
+    for bad in (-1, 2**64):
+        with pytest.raises(ValueError, match="seed: expected a whole number from 0 to 18446744073709551615, got "):
+            agm.map_world(SMALL_ROOM, seed=bad)
+    for bad in (1.5, True, "7"):
+        with pytest.raises(TypeError, match="seed: expected an int or None, got "):
+            agm.map_world(SMALL_ROOM, seed=bad)
+    with pytest.raises(ValueError, match="odometry: expected 'paper', 'default', 'none' or None, got 'wheels'"):
+        agm.map_world(SMALL_ROOM, odometry="wheels")
+
+
 def test_a_corrected_log_with_simulated_odometry_is_scored_as_agm_log_does():
     log = shared("intel_research_lab/intel.gfs.log")
     exact = agm.map_log(log, resolution=0.2, pose="odometry", odometry="none")
