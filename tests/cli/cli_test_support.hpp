@@ -156,6 +156,28 @@ inline fs::path smallRoomWithSeed(const Scratch& scratch, const std::string& see
   return path;
 }
 
+// `agm COMMAND WORLD -o DIR EXTRA...` three times on small_room, each expected to succeed: with
+// --seed 7 (into 'flag'), on a copy of the world that says seed: 7 ('copy'), and on the world
+// as it is, seed 42 ('own').
+struct SeedRuns {
+  fs::path flag, copy, own;
+};
+inline SeedRuns runSmallRoomWithSeed7(const Scratch& scratch, const std::string& command,
+                                      const std::vector<std::string>& extra) {
+  const SeedRuns dirs{scratch.out() / "flag", scratch.out() / "copy", scratch.out() / "own"};
+  const auto run = [&](const std::string& world, const fs::path& dir, const std::vector<std::string>& seed) {
+    std::vector<std::string> args = {command, world, "-o", dir.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    args.insert(args.end(), seed.begin(), seed.end());
+    const CliRun result = runAgm(scratch, args);
+    EXPECT_EQ(result.exit_code, 0) << describe(result);
+  };
+  run(kSmallRoom, dirs.flag, {"--seed", "7"});
+  run(smallRoomWithSeed(scratch, "7").string(), dirs.copy, {});
+  run(kSmallRoom, dirs.own, {});
+  return dirs;
+}
+
 // Clearing no-returns to 'length' metres, as `agm map` does to the lidar's range_max (a
 // negative length skips them, as `agm log` does).
 inline InsertOptions noReturnsTo(double length) {

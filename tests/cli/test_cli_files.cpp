@@ -41,18 +41,9 @@ TEST(CliExplore, WritesTheMapItsPicturesTheFiguresAndAVideoOfAFrameASample) {
 // --seed on explore: the run of a copy of the world that says that seed, not the world's own.
 TEST(CliExplore, SeedGivesTheRunOfAWorldFileWithThatSeed) {
   const Scratch scratch;
-  const fs::path flag = scratch.out() / "flag", copy = scratch.out() / "copy", own = scratch.out() / "own";
-  auto explore = [&](const std::string& world, const fs::path& dir, std::vector<std::string> extra) {
-    std::vector<std::string> args = {"explore", world, "-o", dir.string(), "--max-time", "600"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    const CliRun run = runAgm(scratch, args);
-    EXPECT_EQ(run.exit_code, 0) << describe(run);
-  };
-  explore(kSmallRoom, flag, {"--seed", "7"});
-  explore(smallRoomWithSeed(scratch, "7").string(), copy, {});
-  explore(kSmallRoom, own, {});
-  EXPECT_EQ(readText(flag / "map.agm"), readText(copy / "map.agm"));
-  EXPECT_NE(readText(flag / "map.agm"), readText(own / "map.agm"));
+  const SeedRuns runs = runSmallRoomWithSeed7(scratch, "explore", {"--max-time", "600"});
+  EXPECT_EQ(readText(runs.flag / "map.agm"), readText(runs.copy / "map.agm"));
+  EXPECT_NE(readText(runs.flag / "map.agm"), readText(runs.own / "map.agm"));
 }
 
 // ---- agm info -----------------------------------------------------------------------------

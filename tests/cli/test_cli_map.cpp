@@ -319,21 +319,10 @@ TEST(CliLog, IntelResearchLabIsTheLibrarysMapWithClosedWalls) {
 // a copy of the world that says that seed, and other ones than the world's seed 42.
 TEST(CliMap, SeedGivesTheRunOfAWorldFileWithThatSeed) {
   const Scratch scratch;
-  const fs::path flag = scratch.out() / "flag", copy = scratch.out() / "copy", own = scratch.out() / "own";
-  const std::vector<std::string> noisy = {"--odometry", "paper", "--pose", "odometry"};
-  auto map = [&](const std::string& world, const fs::path& dir, std::vector<std::string> extra) {
-    std::vector<std::string> args = {"map", world, "-o", dir.string()};
-    args.insert(args.end(), noisy.begin(), noisy.end());
-    args.insert(args.end(), extra.begin(), extra.end());
-    const CliRun run = runAgm(scratch, args);
-    EXPECT_EQ(run.exit_code, 0) << describe(run);
-  };
-  map(kSmallRoom, flag, {"--seed", "7"});
-  map(smallRoomWithSeed(scratch, "7").string(), copy, {});
-  map(kSmallRoom, own, {});
-  EXPECT_EQ(readText(flag / "poses.csv"), readText(copy / "poses.csv"));
-  EXPECT_EQ(readText(flag / "map.agm"), readText(copy / "map.agm"));
-  EXPECT_NE(readText(flag / "poses.csv"), readText(own / "poses.csv"));
+  const SeedRuns runs = runSmallRoomWithSeed7(scratch, "map", {"--odometry", "paper", "--pose", "odometry"});
+  EXPECT_EQ(readText(runs.flag / "poses.csv"), readText(runs.copy / "poses.csv"));
+  EXPECT_EQ(readText(runs.flag / "map.agm"), readText(runs.copy / "map.agm"));
+  EXPECT_NE(readText(runs.flag / "poses.csv"), readText(runs.own / "poses.csv"));
 }
 
 // --odometry on a corrected log: its poses become the truth, the odometry the library's
