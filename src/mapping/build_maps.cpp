@@ -205,6 +205,7 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
   // of the matched poses (the scans the tracker's rule says; every one by default), loops
   // closed over keyframes; every map then inserts at them.
   std::vector<Pose2D> graph_poses;
+  std::vector<MatchResult> graph_matches;  // The tracker's, a scan each, for the pose sink.
   if (graph) {
     AdaptiveGrid<9> scratch(maps.config);
     ScanInserter<Model> inserter(model, maps.insert);
@@ -218,6 +219,7 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
       const Pose2D pose = tracker.track(scratch, record.scan, record.odometry_pose);
       if (tracker.mapUpdateDue()) insertTracking(scratch, pose, record.scan, tracking_inserter, inserter);
       trajectory.add(record.scan, pose);
+      if (on_pose) graph_matches.push_back(tracker.lastMatch());
       seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (progress) progress(++done, total);
     });
@@ -248,7 +250,11 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
           odometry[slot->second] = record.odometry_pose;
           seen[slot->second] = true;
         }
-        if (on_pose) on_pose(index, record, pose);
+        if (on_pose) {
+          const bool tracked = request.pose == PoseSource::Matched || request.pose == PoseSource::Graph;
+          const MatchResult* match = !tracked ? nullptr : at_graph_poses ? &graph_matches[index] : &inserter->lastMatch();
+          on_pose(index, record, pose, match);
+        }
       }
       ++index;
       if (progress) progress(++done, total);

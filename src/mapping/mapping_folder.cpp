@@ -117,13 +117,22 @@ MappedFolder mapToFolder(const MappingRun& run, const MapRequest& request, const
   io::OutputFolder made(out_dir);
   io::AtomicFileSet files;
   std::ostream& poses = files.add((dir / "poses.csv").string());
-  poses << (run.truth_known ? "index,time,x,y,theta,true_x,true_y,true_theta\n" : "index,time,x,y,theta\n");
-  const PoseSink write_pose = [&](std::size_t index, const ScanRecord& record, const Pose2D& pose) {
+  const bool tracked = request.pose == PoseSource::Matched || request.pose == PoseSource::Graph;
+  poses << "index,time,x,y,theta" << (run.truth_known ? ",true_x,true_y,true_theta" : "")
+        << (tracked ? ",match_found,match_score,match_information,match_kept_directions" : "") << '\n';
+  const PoseSink write_pose = [&](std::size_t index, const ScanRecord& record, const Pose2D& pose,
+                                  const MatchResult* match) {
     poses << index << ',' << shortestNumber(record.time) << ',' << shortestNumber(pose.x) << ','
           << shortestNumber(pose.y) << ',' << shortestNumber(pose.theta);
     if (run.truth_known) {
       poses << ',' << shortestNumber(record.true_pose.x) << ',' << shortestNumber(record.true_pose.y) << ','
             << shortestNumber(record.true_pose.theta);
+    }
+    if (tracked && match) {
+      // Where the tracker kept its prediction: not found (all of it), or the directions the scan
+      // constrained less than MatchOptions::min_information (the least eigenvalue, in cells).
+      poses << ',' << (match->found ? 1 : 0) << ',' << shortestNumber(match->score) << ','
+            << shortestNumber(match->information[0]) << ',' << (match->found ? match->degenerate_directions : 3);
     }
     poses << '\n';
   };

@@ -106,18 +106,34 @@ TEST(CliMap, MatchedPosesAreWrittenAndScoredAgainstTheTruth) {
   std::istringstream csv(readText(dir / "poses.csv"));
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "index,time,x,y,theta,true_x,true_y,true_theta");
-  std::size_t rows = 0;
+  EXPECT_EQ(line,
+            "index,time,x,y,theta,true_x,true_y,true_theta,match_found,match_score,match_information,"
+            "match_kept_directions");
+  std::size_t rows = 0, found = 0;
   double sum_sq = 0.0;
+  const double min_information = MatchOptions().min_information;
   while (std::getline(csv, line)) {
     std::vector<double> v;
     std::istringstream fields(line);
     for (std::string field; std::getline(fields, field, ',');) v.push_back(std::stod(field));
-    ASSERT_EQ(v.size(), 8u) << line;
+    ASSERT_EQ(v.size(), 12u) << line;
     EXPECT_EQ(v[0], static_cast<double>(rows));
     sum_sq += (v[2] - v[5]) * (v[2] - v[5]) + (v[3] - v[6]) * (v[3] - v[6]);
+    // The match columns: a match found keeps the prediction in exactly the directions whose
+    // information is below MatchOptions::min_information, so some are kept iff the least is;
+    // one not found (the first scan: an empty map) keeps all three.
+    EXPECT_TRUE(v[8] == 0.0 || v[8] == 1.0) << line;
+    EXPECT_GE(v[9], 0.0) << line;
+    EXPECT_LE(v[9], 1.0) << line;
+    if (v[8] == 1.0) {
+      ++found;
+      EXPECT_EQ(v[11] > 0.0, v[10] < min_information) << line;
+    } else {
+      EXPECT_EQ(v[11], 3.0) << line;
+    }
     ++rows;
   }
+  EXPECT_EQ(found + 1, rows) << "every scan but the first matched";
   const Json summary = readSummary(dir / "summary.json");
   EXPECT_EQ(rows, summary["scans"].count());
   const double rms = summary["pose_error"]["rms_position_m"].number;

@@ -138,9 +138,11 @@ TEST(BuildMaps, OdometryPosesAreScoredAgainstTheTruthByHand) {
   request.pose = PoseSource::Odometry;
   std::vector<std::size_t> indices;
   const BuiltMaps maps =
-      buildMaps(run, request, {}, [&](std::size_t index, const ScanRecord& record, const Pose2D& pose) {
+      buildMaps(run, request, {}, [&](std::size_t index, const ScanRecord& record, const Pose2D& pose,
+                                      const MatchResult* match) {
         indices.push_back(index);
         EXPECT_EQ(pose.x, record.odometry_pose.x);
+        EXPECT_EQ(match, nullptr) << "no tracker with odometry poses";
       });
   ASSERT_EQ(indices.size(), 48u);
   for (std::size_t i = 0; i < indices.size(); ++i) EXPECT_EQ(indices[i], i);
@@ -194,10 +196,14 @@ TEST(BuildMaps, GraphPosesAreTheLoopClosedTrackedPosesAndEveryMapIsBuiltAtThem) 
   request.compare = true;
   request.loop_closure.min_path_gap = 5.0;  // The loop is about 11 m round: close it once.
   std::vector<Pose2D> handed_out;
-  const BuiltMaps maps = buildMaps(run, request, {}, [&](std::size_t index, const ScanRecord&, const Pose2D& pose) {
+  std::size_t matches = 0;
+  const BuiltMaps maps = buildMaps(run, request, {}, [&](std::size_t index, const ScanRecord&, const Pose2D& pose,
+                                                         const MatchResult* match) {
     EXPECT_EQ(index, handed_out.size());
     handed_out.push_back(pose);
+    matches += match != nullptr && match->found;
   });
+  EXPECT_EQ(matches + 1, run.records.size()) << "the tracker's match of every scan but the first";
   // The poses by hand: tracked against a scratch tree of the tracking model's.
   AdaptiveGrid<9> scratch(maps.config);
   ScanInserter<BeamModel> inserter(BeamModel(), run.insert);
@@ -261,8 +267,12 @@ struct TrackingReplay {
 };
 TrackingReplay expectTrackingMapLoop(const MappingRun& run, const MapRequest& request, const BeamModel& tracking_model) {
   std::vector<Pose2D> handed_out;
-  const BuiltMaps maps = buildMaps(run, request, {}, [&](std::size_t, const ScanRecord&, const Pose2D& pose) {
+  std::vector<MatchResult> handed_matches;
+  const BuiltMaps maps = buildMaps(run, request, {}, [&](std::size_t, const ScanRecord&, const Pose2D& pose,
+                                                         const MatchResult* match) {
     handed_out.push_back(pose);
+    EXPECT_NE(match, nullptr);
+    if (match) handed_matches.push_back(*match);
   });
   AdaptiveGrid<9> tracking(maps.config), tree9(maps.config), itself(maps.config);
   ScanInserter<BeamModel> inserter(BeamModel(), run.insert), tracking_inserter(tracking_model, run.insert);
@@ -280,6 +290,13 @@ TrackingReplay expectTrackingMapLoop(const MappingRun& run, const MapRequest& re
     EXPECT_EQ(handed_out[i].x, pose.x) << i;
     EXPECT_EQ(handed_out[i].y, pose.y) << i;
     EXPECT_EQ(handed_out[i].theta, pose.theta) << i;
+    // The match handed out beside the pose is the tracker's own.
+    if (i < handed_matches.size()) {
+      EXPECT_EQ(handed_matches[i].found, tracker.lastMatch().found) << i;
+      EXPECT_EQ(handed_matches[i].score, tracker.lastMatch().score) << i;
+      EXPECT_EQ(handed_matches[i].information, tracker.lastMatch().information) << i;
+      EXPECT_EQ(handed_matches[i].degenerate_directions, tracker.lastMatch().degenerate_directions) << i;
+    }
     const Pose2D matched_to_itself = plain.track(itself, record.scan, record.odometry_pose);
     (void)inserter.insertScan(itself, matched_to_itself, record.scan);
     replay.differ += matched_to_itself.x != pose.x;

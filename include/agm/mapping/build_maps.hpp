@@ -15,6 +15,7 @@
 #include "agm/mapping/mapping_run.hpp"
 #include "agm/mapping/report.hpp"
 #include "agm/matching/loop_closure.hpp"
+#include "agm/matching/scan_matcher.hpp"
 #include "agm/matching/trajectory_alignment.hpp"
 
 #include <cstddef>
@@ -99,8 +100,11 @@ struct BuiltMaps {
 // Called as the scans go in: 'done' records so far (simulated into memory for the passes, then
 // inserted, over every pass), of about 'expected' (0: unknown).
 using MappingProgress = std::function<void(std::size_t done, std::size_t expected)>;
-// The requested map's pose for each record, in order, as it was inserted.
-using PoseSink = std::function<void(std::size_t index, const ScanRecord& record, const Pose2D& pose)>;
+// The requested map's pose for each record, in order, as it was inserted; with PoseSource
+// Matched or Graph also the tracker's match of that scan ('match', else null): with Graph the
+// match before loops were closed, the pose after.
+using PoseSink =
+    std::function<void(std::size_t index, const ScanRecord& record, const Pose2D& pose, const MatchResult* match)>;
 
 // The config of the requested map: the run's extent and robot, the request's cells. Throws
 // agm::Error (GridConfig::validate) when that map cannot be made.

@@ -89,6 +89,8 @@ class RunInserter {
     return insertTimed(record, pose, std::chrono::steady_clock::now());
   }
 
+  // The tracker's match of the last scan insert() took (Matched, Graph).
+  [[nodiscard]] const MatchResult& lastMatch() const { return tracker_.lastMatch(); }
   [[nodiscard]] const InsertStats& stats() const { return stats_; }
   [[nodiscard]] double seconds() const { return seconds_; }
 
