@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <string>
 #include <system_error>
 
@@ -50,7 +51,8 @@ inline CLI::Validator seedNumber() {
         const char* end = text.data() + text.size();
         const auto [ptr, error] = std::from_chars(text.data(), end, value);
         if (!text.empty() && error == std::errc() && ptr == end) return {};
-        return "expected a whole number from 0 to 18446744073709551615, got '" + text + "'";
+        return "expected a whole number from 0 to " + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
+               ", got '" + text + "'";
       },
       "N");
 }

@@ -251,8 +251,9 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
           seen[slot->second] = true;
         }
         if (on_pose) {
-          const bool tracked = request.pose == PoseSource::Matched || request.pose == PoseSource::Graph;
-          const MatchResult* match = !tracked ? nullptr : at_graph_poses ? &graph_matches[index] : &inserter->lastMatch();
+          const MatchResult* match = !isTracked(request.pose) ? nullptr
+                                     : at_graph_poses             ? &graph_matches[index]
+                                                                  : &inserter->lastMatch();
           on_pose(index, record, pose, match);
         }
       }

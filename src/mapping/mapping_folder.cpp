@@ -117,7 +117,7 @@ MappedFolder mapToFolder(const MappingRun& run, const MapRequest& request, const
   io::OutputFolder made(out_dir);
   io::AtomicFileSet files;
   std::ostream& poses = files.add((dir / "poses.csv").string());
-  const bool tracked = request.pose == PoseSource::Matched || request.pose == PoseSource::Graph;
+  const bool tracked = isTracked(request.pose);
   poses << "index,time,x,y,theta" << (run.truth_known ? ",true_x,true_y,true_theta" : "")
         << (tracked ? ",match_found,match_score,match_information,match_kept_directions" : "") << '\n';
   const PoseSink write_pose = [&](std::size_t index, const ScanRecord& record, const Pose2D& pose,

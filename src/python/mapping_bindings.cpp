@@ -13,9 +13,11 @@
 #include <pybind11/stl.h>
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace agm::python {
 namespace {
@@ -136,7 +138,11 @@ std::optional<sim::OdometryNoise> odometryArg(const py::object& odometry) {
   if (odometry.is_none()) return std::nullopt;
   const std::string name = odometry.cast<std::string>();
   std::optional<sim::OdometryNoise> noise = sim::OdometryNoise::preset(name);
-  if (!noise) throw ValueError("odometry: expected 'paper', 'default', 'none' or None, got '" + name + "'");
+  if (!noise) {
+    std::string names;
+    for (const std::string_view preset : sim::OdometryNoise::kPresetNames) names += "'" + std::string(preset) + "', ";
+    throw ValueError("odometry: expected " + names.substr(0, names.size() - 2) + " or None, got '" + name + "'");
+  }
   return noise;
 }
 
@@ -149,7 +155,8 @@ std::optional<std::uint64_t> seedArg(const py::object& seed) {
   const unsigned long long value = PyLong_AsUnsignedLongLong(seed.ptr());
   if (PyErr_Occurred()) {
     PyErr_Clear();
-    throw ValueError("seed: expected a whole number from 0 to 18446744073709551615, got " + std::string(py::str(seed)));
+    throw ValueError("seed: expected a whole number from 0 to " +
+                     std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got " + std::string(py::str(seed)));
   }
   return static_cast<std::uint64_t>(value);
 }

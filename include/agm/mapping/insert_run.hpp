@@ -32,6 +32,11 @@ enum class PoseSource {
   }
   return "truth";
 }
+// Whether poses from 'source' come from the pose tracker (scan matching), which then has a
+// match for each scan.
+[[nodiscard]] constexpr bool isTracked(PoseSource source) {
+  return source == PoseSource::Matched || source == PoseSource::Graph;
+}
 inline constexpr PoseSource kPoseSources[] = {PoseSource::Truth, PoseSource::Odometry, PoseSource::Matched,
                                               PoseSource::Graph};
 [[nodiscard]] constexpr std::optional<PoseSource> parsePoseSource(std::string_view name) {
@@ -73,7 +78,7 @@ class RunInserter {
   // Inserts 'record' and returns the pose it was inserted at.
   Pose2D insert(const ScanRecord& record) {
     const auto start = std::chrono::steady_clock::now();
-    if (pose_ != PoseSource::Matched && pose_ != PoseSource::Graph) {
+    if (!isTracked(pose_)) {
       return insertTimed(record, pose_ == PoseSource::Odometry ? record.odometry_pose : record.true_pose, start);
     }
     // Matched against 'map' itself (every scan goes into it anyway), or against the tracking map.
