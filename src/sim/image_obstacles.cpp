@@ -28,11 +28,19 @@ std::string lowerExtension(const std::string& path) {
 void traceOutlines(ImageObstacles& image, double tolerance_pixels) {
   image.outlines.clear();
   if (image.width <= 0 || image.height <= 0) return;
+  // OpenCV traces a region through the centres of its border pixels, which would make every
+  // obstacle half a pixel thinner than the image says (the pixels the contacts and the
+  // reachable space are counted against), and a line one pixel wide a segment of no width that
+  // a beam along it passes (Willow Garage's robot ran into such table legs it never saw). So
+  // the mask is traced at twice the image's scale, where each pixel is a 2 x 2 block whose
+  // border sub-pixels lie a quarter pixel inside its edges, and each traced point is moved onto
+  // the pixel corner beside it: the outlines run along the pixels' edges.
   // OpenCV wants row 0 at the top, and a free border so regions touching the edge close.
-  cv::Mat mask(image.height + 2, image.width + 2, CV_8UC1, cv::Scalar(0));
+  cv::Mat mask(2 * (image.height + 2), 2 * (image.width + 2), CV_8UC1, cv::Scalar(0));
   for (int row = 0; row < image.height; ++row) {
     for (int col = 0; col < image.width; ++col) {
-      if (image.occupiedPixel(col, row)) mask.at<std::uint8_t>(image.height - row, col + 1) = 255;
+      if (!image.occupiedPixel(col, row)) continue;
+      mask(cv::Rect(2 * (col + 1), 2 * (image.height - row), 2, 2)).setTo(255);
     }
   }
   std::vector<std::vector<cv::Point>> contours;
@@ -40,26 +48,24 @@ void traceOutlines(ImageObstacles& image, double tolerance_pixels) {
   cv::findContours(mask, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
 
   const double res = image.resolution;
-  // Pixel centre (column 'c', row 'r' from the top of 'mask') in the map frame.
-  const auto toMap = [&](double c, double r) {
-    return Eigen::Vector2d(image.origin.x() + (c - 1 + 0.5) * res,
-                           image.origin.y() + (image.height - r + 0.5) * res);
+  // The corner of the 1-pixel-bordered mask at column 'c', row 'r' (from its top-left corner,
+  // in pixels) in the map frame.
+  const auto toMap = [&](int c, int r) {
+    return Eigen::Vector2d(image.origin.x() + (c - 1) * res, image.origin.y() + (image.height + 1 - r) * res);
   };
   for (const std::vector<cv::Point>& contour : contours) {
-    const cv::Rect box = cv::boundingRect(contour);
-    std::vector<Eigen::Vector2d> outline;
-    if (box.width == 1 && box.height == 1) {
-      // One pixel: its four corners, since a point has no edges to hit.
-      const Eigen::Vector2d centre = toMap(box.x, box.y);
-      for (const auto& corner : {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(0.5, -0.5),
-                                 Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(-0.5, 0.5)}) {
-        outline.push_back(centre + res * corner);
-      }
-    } else {
-      std::vector<cv::Point> simplified;
-      cv::approxPolyDP(contour, simplified, tolerance_pixels, /*closed=*/true);
-      for (const cv::Point& p : simplified) outline.push_back(toMap(p.x, p.y));
+    // A sub-pixel at 2k lies on the left (top) half of pixel k, whose edge there is corner k;
+    // one at 2k + 1 on its right (bottom) half, beside corner k + 1.
+    std::vector<cv::Point> corners;
+    for (const cv::Point& p : contour) {
+      const cv::Point corner((p.x + 1) / 2, (p.y + 1) / 2);
+      if (corners.empty() || corners.back() != corner) corners.push_back(corner);
     }
+    while (corners.size() > 1 && corners.back() == corners.front()) corners.pop_back();
+    std::vector<cv::Point> simplified;
+    cv::approxPolyDP(corners, simplified, tolerance_pixels, /*closed=*/true);
+    std::vector<Eigen::Vector2d> outline;
+    for (const cv::Point& p : simplified) outline.push_back(toMap(p.x, p.y));
     image.outlines.push_back(std::move(outline));
   }
 }

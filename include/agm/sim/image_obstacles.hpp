@@ -9,10 +9,11 @@
 
 namespace agm::sim {
 
-// Outlines follow the pixels to within this many pixels. Half a pixel keeps straight walls
-// straight: OpenCV traces the corners of a hole diagonally, and with a whole pixel of slack
-// approxPolyDP drops those corner points and tilts the sides instead.
-inline constexpr double kOutlineTolerancePixels = 0.5;
+// Outlines follow the pixels' edges to within this many pixels. 0: exactly, only points on a
+// straight run merged, so the lidar, the robot's body and the contacts all meet the image's
+// own pixels (a staircase wall at an angle keeps its steps; Willow Garage's map has 30,000
+// corners so, against 26,000 with half a pixel of slack, for a simulation 6% slower).
+inline constexpr double kOutlineTolerancePixels = 0.0;
 
 // Reads the map at 'yaml_path' with agm::io::readRosMap, marks the pixels its trinary rule
 // calls occupied (and, with 'unknown_is_occupied', those it calls unknown), and traces them
@@ -21,8 +22,9 @@ inline constexpr double kOutlineTolerancePixels = 0.5;
 [[nodiscard]] ImageObstacles loadImageObstacles(const std::string& yaml_path, bool unknown_is_occupied = false);
 
 // Replaces 'image.outlines' with the contours of the occupied regions of 'image.occupied'
-// (outer boundaries and holes alike), simplified to within 'tolerance_pixels'. A region of
-// one pixel becomes that pixel's square.
+// (outer boundaries and holes alike) along the pixels' edges, simplified to within
+// 'tolerance_pixels' (at most half a pixel keeps every region some width): a region of one
+// pixel becomes that pixel's square, a line one pixel wide a strip of that width.
 void traceOutlines(ImageObstacles& image, double tolerance_pixels = kOutlineTolerancePixels);
 
 }  // namespace agm::sim
