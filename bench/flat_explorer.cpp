@@ -221,7 +221,7 @@ explore::ExploreResult exploreNearestFrontier(const sim::World& world, double re
   config.resolution = resolution;
   UniformGrid map(config);
   FrontierGrid cells(map, plan_radius);
-  const FrontierGrid bare(map, radius);
+  FrontierGrid bare(map, radius);
   const explore::ReachableSpace reachable(world, resolution, radius);
   explore::ExploreLoop loop(world, options);
   explore::ExploreResult& result = loop.result();
@@ -230,35 +230,35 @@ explore::ExploreResult exploreNearestFrontier(const sim::World& world, double re
   ScanInserter<BeamModel> inserter(BeamModel(), insert);
   const auto min_cells = static_cast<std::size_t>(std::ceil(options.min_frontier / resolution));
 
-  // Chooses the nearest frontier by path from 'from' and drives there; false when none is
-  // reachable.
-  auto chooseGoal = [&](const Eigen::Vector2d& from) {
-    cells.markClear();
+  // Searches 'grid' (clear for 'clearance') for the nearest frontier from 'from' and drives
+  // there; false when none is reachable.
+  auto goToNearest = [&](FrontierGrid& grid, double clearance, const Eigen::Vector2d& from) {
+    grid.markClear();
     // Frontier cells within 1 m of a goal already reached or given up are passed over: the goal
     // near them did not resolve them (a border at the edge of what the lidar can see), and the
     // grown mask would otherwise offer the cell next to each spent goal, one after another. So
     // are those nearer the world's edge than the robot may go: what lies beyond is not the
     // world to map (the tree explorer's goals keep the same distance).
-    std::vector<std::uint8_t> raw = cells.frontier(min_cells);
+    std::vector<std::uint8_t> raw = grid.frontier(min_cells);
     for (std::size_t i = 0; i < raw.size(); ++i) {
-      if (raw[i] && (!world.map.contains(cells.centre(i), plan_radius) || loop.isSpent(cells.centre(i), 1.0))) raw[i] = 0;
+      if (raw[i] && (!world.map.contains(grid.centre(i), plan_radius) || loop.isSpent(grid.centre(i), 1.0))) raw[i] = 0;
     }
     // The goal is the nearest clear cell whose disc reaches a frontier cell: the frontier cells
     // themselves lie on the edge of the known free space and are seldom clear positions.
-    const std::vector<std::uint8_t> frontier = cells.grown(raw);
+    const std::vector<std::uint8_t> frontier = grid.grown(raw);
     // A robot that drifted within the clearance of a wall starts from the nearest clear cell
     // within 0.3 m, which it first drives to.
-    const auto here = cells.cellOf(from);
+    const auto here = grid.cellOf(from);
     if (!here) return false;
     std::optional<std::size_t> start;
     double best = 0.3;
     const int window = static_cast<int>(std::ceil(0.3 / resolution));
     for (int dy = -window; dy <= window; ++dy) {
       for (int dx = -window; dx <= window; ++dx) {
-        if (!cells.inside(here->x + dx, here->y + dy)) continue;
-        const std::size_t i = cells.index(here->x + dx, here->y + dy);
-        const double d = (cells.centre(i) - from).norm();
-        if (cells.clear(i) && d <= best) {
+        if (!grid.inside(here->x + dx, here->y + dy)) continue;
+        const std::size_t i = grid.index(here->x + dx, here->y + dy);
+        const double d = (grid.centre(i) - from).norm();
+        if (grid.clear(i) && d <= best) {
           best = d;
           start = i;
         }
@@ -267,10 +267,10 @@ explore::ExploreResult exploreNearestFrontier(const sim::World& world, double re
     if (!start) return false;
     auto wanted = [&](std::size_t i) {
       if (!frontier[i]) return false;
-      const Eigen::Vector2d g = cells.centre(i);
-      return world.map.contains(g, plan_radius) && !loop.isSpent(g);
+      const Eigen::Vector2d g = grid.centre(i);
+      return world.map.contains(g, clearance) && !loop.isSpent(g);
     };
-    FrontierGrid::Search search = cells.nearest(*start, wanted);
+    FrontierGrid::Search search = grid.nearest(*start, wanted);
     ++result.plans;
     result.expanded += search.expanded;
     if (!search.goal) return false;
@@ -278,8 +278,18 @@ explore::ExploreResult exploreNearestFrontier(const sim::World& world, double re
     loop.setGoal(search.path.back());
     ++result.goals;
     loop.drive(planning::smoothPath(search.path, [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-      return cells.segmentClear(a, b, true);
+      return grid.segmentClear(a, b, true);
     }));
+    return true;
+  };
+  // The nearest frontier with the planning margin; when none is reachable so, with the bare
+  // radius, as the tree explorer falls back to it (a doorway the map draws a few centimetres
+  // wider than the robot: without this the baseline stopped at 34% of Willow Garage and 42% of
+  // the TurtleBot3 house once the simulator's walls were as thick as their maps draw them).
+  auto chooseGoal = [&](const Eigen::Vector2d& from) {
+    if (goToNearest(cells, plan_radius, from)) return true;
+    if (!goToNearest(bare, radius, from)) return false;
+    ++result.bare_radius_goals;
     return true;
   };
   // The rest of the path, checked with the bare radius as the tree explorer checks it; a blocked
