@@ -11,8 +11,9 @@ namespace agm::sim {
 
 // Outlines follow the pixels' edges to within this many pixels. 0: exactly, only points on a
 // straight run merged, so the lidar, the robot's body and the contacts all meet the image's
-// own pixels (a staircase wall at an angle keeps its steps; Willow Garage's map has 30,000
-// corners so, against 26,000 with half a pixel of slack, for a simulation 6% slower).
+// own pixels (a staircase wall at an angle keeps its steps). Willow Garage's map has 29,708
+// corners so (17,707 traced through the pixels' centres), and its tour simulates in 5.8 s of
+// CPU against 4.2 s.
 inline constexpr double kOutlineTolerancePixels = 0.0;
 
 // Reads the map at 'yaml_path' with agm::io::readRosMap, marks the pixels its trinary rule
