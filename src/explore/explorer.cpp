@@ -83,27 +83,52 @@ std::string remnantOptionsProblem(const ExploreOptions& options) {
   return {};
 }
 
-template <int N>
-double unknownAreaWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach) {
-  // Every finest cell whose centre is in the disc, or, past 100 cells of reach, every
-  // 'stride'-th one standing for stride^2 cells: the count stays under 201^2 lookups.
+namespace {
+
+// Calls 'visit(key, centre)' for every finest cell of 'map' whose centre lies within 'reach' of
+// 'centre', or, past 100 cells of reach, for every 'stride'-th one standing for stride^2 cells
+// (the count stays under 201^2 lookups), until it returns false; returns the stride.
+template <int N, typename Visit>
+std::int64_t visitCellsWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach, Visit&& visit) {
   const Lattice& lattice = map.lattice();
-  const double cell = map.resolution();
-  const std::int64_t steps = static_cast<std::int64_t>(std::ceil(reach / cell));
+  const std::int64_t steps = static_cast<std::int64_t>(std::ceil(reach / map.resolution()));
   const std::int64_t stride = std::max<std::int64_t>(1, (steps + 99) / 100);
   const CellKey middle = lattice.keyAt(centre);
-  auto accessor = map.accessor();
-  std::size_t unknown = 0;
   for (std::int64_t i = -steps; i <= steps; i += stride) {
     for (std::int64_t j = -steps; j <= steps; j += stride) {
       const CellKey key{static_cast<std::int32_t>(middle.x + i), static_cast<std::int32_t>(middle.y + j)};
       const Eigen::Vector2d p = lattice.centreOf(key);
       if ((p - centre).norm() > reach || !map.contains(p)) continue;
-      unknown += accessor.occupancy(key) == Occupancy::Unknown;
+      if (!visit(key, p)) return stride;
     }
   }
-  const double sample = cell * static_cast<double>(stride);
+  return stride;
+}
+
+}  // namespace
+
+template <int N>
+double unknownAreaWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach) {
+  auto accessor = map.accessor();
+  std::size_t unknown = 0;
+  const std::int64_t stride = visitCellsWithin(map, centre, reach, [&](const CellKey& key, const Eigen::Vector2d&) {
+    unknown += accessor.occupancy(key) == Occupancy::Unknown;
+    return true;
+  });
+  const double sample = map.resolution() * static_cast<double>(stride);
   return static_cast<double>(unknown) * sample * sample;
+}
+
+template <int N>
+bool roomWithin(const AdaptiveGrid<N>& map, const planning::Clearance<N>& clearance, const Eigen::Vector2d& centre,
+                double reach) {
+  auto accessor = map.accessor();
+  bool room = false;
+  visitCellsWithin(map, centre, reach, [&](const CellKey& key, const Eigen::Vector2d& p) {
+    room = accessor.occupancy(key) == Occupancy::Unknown && clearance.pointClear(p);
+    return !room;
+  });
+  return room;
 }
 
 template <int N>
@@ -265,6 +290,10 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     std::vector<std::pair<double, Eigen::Vector2d>> choices;  // Straight-line distance, goal.
     for (const planning::FrontierRegion& region : regions) {
       if (isRemnant(map, region, chosen_from, options)) continue;
+      if (options.remnant_without_room && region.length_m < options.remnant_length &&
+          !roomWithin(map, margin, region.centroid, options.remnant_reach)) {
+        continue;
+      }
       std::optional<Eigen::Vector2d> best;
       double best_distance = std::numeric_limits<double>::infinity();
       auto consider = [&](const Eigen::Vector2d& p) {
@@ -441,6 +470,8 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
 
 template double unknownAreaWithin<9>(const AdaptiveGrid<9>&, const Eigen::Vector2d&, double);
 template double unknownAreaWithin<4>(const AdaptiveGrid<4>&, const Eigen::Vector2d&, double);
+template bool roomWithin<9>(const AdaptiveGrid<9>&, const planning::Clearance<9>&, const Eigen::Vector2d&, double);
+template bool roomWithin<4>(const AdaptiveGrid<4>&, const planning::Clearance<4>&, const Eigen::Vector2d&, double);
 template bool isRemnant<9>(const AdaptiveGrid<9>&, const planning::FrontierRegion&, const std::vector<Eigen::Vector2d>&,
                            const ExploreOptions&);
 template bool isRemnant<4>(const AdaptiveGrid<4>&, const planning::FrontierRegion&, const std::vector<Eigen::Vector2d>&,

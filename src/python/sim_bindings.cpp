@@ -165,9 +165,10 @@ void bindPlanning(py::module_& m) {
       "explore",
       [](const sim::World& world, G& g, double max_time, double min_frontier, double lookahead, double turn_in_place,
          double speed_gain, double turn_gain, double remnant_length, double remnant_unknown_area,
-         double remnant_reach, bool retry_narrow_goals) {
+         double remnant_reach, bool remnant_without_room, bool retry_narrow_goals) {
         explore::ExploreOptions options;
         options.retry_narrow_goals = retry_narrow_goals;
+        options.remnant_without_room = remnant_without_room;
         options.max_time = max_time;
         options.min_frontier = min_frontier;
         if (!(lookahead >= 0.0 && std::isfinite(lookahead))) {
@@ -223,6 +224,7 @@ void bindPlanning(py::module_& m) {
       py::arg("remnant_length") = explore::ExploreOptions{}.remnant_length,
       py::arg("remnant_unknown_area") = explore::ExploreOptions{}.remnant_unknown_area,
       py::arg("remnant_reach") = explore::ExploreOptions{}.remnant_reach,
+      py::arg("remnant_without_room") = explore::ExploreOptions{}.remnant_without_room,
       py::arg("retry_narrow_goals") = explore::ExploreOptions{}.retry_narrow_goals,
       "Lets the robot map 'world' by itself into 'grid' (frontier goals planned and driven on the tree).\n"
       "lookahead: the follower steers for the point this far (m) ahead on the path's segment (0: for each waypoint).\n"
@@ -232,6 +234,8 @@ void bindPlanning(py::module_& m) {
       "remnant_length, remnant_unknown_area, remnant_reach: a border shorter than remnant_length (m) with less\n"
       "than remnant_unknown_area (m^2) unknown within remnant_reach (m), once the robot looked for a goal from\n"
       "within remnant_reach of it, is not chosen again (remnant_length=0: off).\n"
+      "remnant_without_room: nor is such a short border with no unknown cell within remnant_reach that\n"
+      "has room for the robot (clear of every known obstacle by its planning radius).\n"
       "retry_narrow_goals: when nothing else is reachable, plan with the bare radius to the goals no margin\n"
       "reached earlier (doors a few cm wider than the robot).\n"
       "Returns a dict: finished, coverage, collisions, path_length, sim_time, goals, replans, scans,\n"

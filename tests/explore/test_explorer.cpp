@@ -15,6 +15,7 @@
 #include <vector>
 #include <optional>
 #include <string>
+#include <tuple>
 
 namespace agm::explore {
 namespace {
@@ -191,6 +192,35 @@ TEST(Explore, ARemnantIsAShortBorderWithLittleUnknownBehindItWhereTheRobotHasLoo
   ExploreOptions shorter;
   shorter.remnant_length = 0.9 * sliver->length_m;
   EXPECT_FALSE(isRemnant(map, *sliver, near, shorter));
+}
+
+// A free map of 6 x 4 m with two cabinets open to the south, their insides unknown: one 0.4 m
+// wide inside (x 1.8 .. 2.2, y 1.8 .. 2.2), where no cell is 0.26 m from its sides, one 1.0 m
+// wide (x 3.5 .. 4.5, y 1.8 .. 2.4), whose middle is 0.5 m from its sides and 0.4 m from its back.
+TEST(Explore, RoomWithinFindsUnknownCellsTheRobotsDiscFitsInto) {
+  GridConfig config;
+  config.size = {6.0, 4.0};
+  config.resolution = 0.05;
+  AdaptiveGrid<9> map(config);
+  const Lattice& lattice = map.lattice();
+  auto inside = [](double v, double lo, double hi) { return v > lo && v < hi; };
+  for (double x = 0.025; x < 6.0; x += 0.05) {
+    for (double y = 0.025; y < 4.0; y += 0.05) {
+      LogOdds value = LogOdds::fromProbability(0.12);
+      for (const auto& [x0, x1, y1] : {std::tuple{1.8, 2.2, 2.2}, std::tuple{3.5, 4.5, 2.4}}) {
+        const bool shell = inside(x, x0 - 0.05, x1 + 0.05) && inside(y, 1.8, y1 + 0.05);
+        if (!shell) continue;
+        value = inside(x, x0, x1) && y < y1 ? LogOdds::unknown() : LogOdds::fromProbability(0.97);
+      }
+      map.set(lattice.keyAt({x, y}), value);
+    }
+  }
+  const planning::Clearance<9> margin(map, planning::ClearanceOptions{0.26, false});
+  EXPECT_FALSE(roomWithin(map, margin, {2.0, 1.8}, 1.5)) << "the narrow cabinet";
+  EXPECT_TRUE(roomWithin(map, margin, {4.0, 1.8}, 1.5)) << "the wide one";
+  EXPECT_TRUE(roomWithin(map, margin, {2.0, 1.8}, 2.1)) << "the wide one, 2 m away, within reach";
+  const planning::Clearance<9> thin(map, planning::ClearanceOptions{0.15, false});
+  EXPECT_TRUE(roomWithin(map, thin, {2.0, 1.8}, 1.5)) << "a disc of 0.15 m fits the narrow one's middle";
 }
 
 // Explores 'world' into 'map' for at most 600 s, expecting it to stop by itself with no

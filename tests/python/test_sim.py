@@ -107,6 +107,11 @@ def test_the_robot_explores_the_small_room():
     without = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
                           max_time=300.0, retry_narrow_goals=False)
     assert without["sim_time"] == result["sim_time"] and without["goals"] == result["goals"]
+    # The room has a border whose unknown cells no disc of the robot fits (bench/README: 48.9 s
+    # with such borders chosen, 44.0 s without), so the rule changes the run.
+    roomless = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
+                           max_time=300.0, remnant_without_room=False)
+    assert roomless["finished"] and roomless["sim_time"] > result["sim_time"]
     with pytest.raises(ValueError, match="lookahead"):
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), lookahead=-0.1)
     with pytest.raises(ValueError, match=r"turn_in_place: expected an angle in \(0, pi\] radians, got 0"):

@@ -19,6 +19,7 @@
 // goal no margin reached earlier in the run (ExploreOptions::retry_narrow_goals).
 
 #include "agm/core/adaptive_grid.hpp"
+#include "agm/planning/clearance.hpp"
 #include "agm/planning/frontiers.hpp"
 #include "agm/sensor/pose2d.hpp"
 #include "agm/sim/world.hpp"
@@ -68,6 +69,13 @@ struct ExploreOptions {
   double remnant_length = 1.5;
   double remnant_unknown_area = 0.25;
   double remnant_reach = 1.5;
+  // A region shorter than remnant_length with no unknown cell within remnant_reach of its
+  // centroid that has room for the robot (its centre clear of every known obstacle by the
+  // planning radius: roomWithin) is not chosen either, looked at or not: what is unknown there
+  // lies inside furniture or behind gaps the robot does not pass, and reaching it adds none of
+  // the space the robot can reach. Willow Garage's explorer drove hundreds of metres to such
+  // borders after its map was complete.
+  bool remnant_without_room = true;
   // When no frontier is reachable with the margin, nor the nearest four with the bare radius,
   // plan with the bare radius to the goals no margin reached earlier in the run, and replan to
   // such a goal with it too. Doors a few centimetres wider than the robot need it
@@ -143,6 +151,13 @@ class ReachableSpace {
 // 201^2 lookups).
 template <int N>
 [[nodiscard]] double unknownAreaWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach);
+
+// Whether some unknown finest cell of 'map' within 'reach' of 'centre' (sampled as
+// unknownAreaWithin samples) has room for the robot: its centre clear by 'clearance' of every
+// cell the map knows occupied.
+template <int N>
+[[nodiscard]] bool roomWithin(const AdaptiveGrid<N>& map, const planning::Clearance<N>& clearance,
+                              const Eigen::Vector2d& centre, double reach);
 
 // Whether 'region' is a frontier remnant by options.remnant_length, remnant_unknown_area and
 // remnant_reach (see ExploreOptions), given the places the robot has looked for goals from.
