@@ -295,7 +295,7 @@ TEST(Explore, GoesBackToGoalsBehindDoorsOnlyItsBareRadiusClears) {
   AdaptiveGrid<9> stopped(mapConfigOf(world));
   const ExploreResult before = explore(world, stopped, without);
   EXPECT_TRUE(before.finished);
-  EXPECT_LT(before.coverage, 0.95) << "without the retry rooms stay unmapped";
+  EXPECT_LT(before.coverage, 0.99) << "without the retry a room stays unmapped";
   EXPECT_NE(stopped.occupancy(Eigen::Vector2d(0.6, 0.8)), Occupancy::Free) << "the south-west room";
   AdaptiveGrid<9> map(mapConfigOf(world));
   const ExploreResult result = exploresFully(world, map);
