@@ -93,7 +93,7 @@ def test_the_robot_explores_the_small_room():
     world = agm.load_world(SMALL_ROOM)
     g = agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05)
     result = agm.explore(world, g, max_time=300.0)
-    # README: small_room is mapped in about 49 s simulated.
+    # README: small_room is mapped in about 44 s simulated.
     assert result["finished"] and result["coverage"] > 0.95 and result["collisions"] == 0
     assert result["sim_time"] < 300.0 and result["goals"] >= 1
     assert (g.to_numpy() == 12).sum() > 1000
@@ -107,7 +107,7 @@ def test_the_robot_explores_the_small_room():
     without = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
                           max_time=300.0, retry_narrow_goals=False)
     assert without["sim_time"] == result["sim_time"] and without["goals"] == result["goals"]
-    # The room has a border whose unknown cells no disc of the robot fits (bench/README: 48.9 s
+    # The room has a border whose unknown cells no disc of the robot fits (48.9 s
     # with such borders chosen, 44.0 s without), so the rule changes the run.
     roomless = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
                            max_time=300.0, remnant_without_room=False)
