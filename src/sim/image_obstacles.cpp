@@ -36,13 +36,14 @@ void traceOutlines(ImageObstacles& image, double tolerance_pixels) {
   // border sub-pixels lie a quarter pixel inside its edges, and each traced point is moved onto
   // the pixel corner beside it: the outlines run along the pixels' edges.
   // OpenCV wants row 0 at the top, and a free border so regions touching the edge close.
-  cv::Mat mask(2 * (image.height + 2), 2 * (image.width + 2), CV_8UC1, cv::Scalar(0));
+  cv::Mat pixels(image.height + 2, image.width + 2, CV_8UC1, cv::Scalar(0));
   for (int row = 0; row < image.height; ++row) {
     for (int col = 0; col < image.width; ++col) {
-      if (!image.occupiedPixel(col, row)) continue;
-      mask(cv::Rect(2 * (col + 1), 2 * (image.height - row), 2, 2)).setTo(255);
+      if (image.occupiedPixel(col, row)) pixels.at<std::uint8_t>(image.height - row, col + 1) = 255;
     }
   }
+  cv::Mat mask;  // Pixel (c, r) of 'pixels' as the block (2c .. 2c + 1, 2r .. 2r + 1).
+  cv::resize(pixels, mask, cv::Size(), 2.0, 2.0, cv::INTER_NEAREST);
   std::vector<std::vector<cv::Point>> contours;
   // Every contour, holes included: a ring of walls has its inside surface on the hole.
   cv::findContours(mask, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);

@@ -8,7 +8,8 @@
 // The order of the goals: the reachable frontier region nearest along a planned path. The
 // regions are planned to in the order of their goals' straight-line distance, four at most,
 // none farther in a straight line than the shortest path already found, and no more once four
-// goals no path reaches have been met beside a plan; the shortest path wins (Yamauchi's nearest frontier, with the tree's A* instead of a search of every cell).
+// goals no path reaches have been met beside a plan; the shortest path wins (Yamauchi's
+// nearest frontier, with the tree's A* instead of a search of every cell).
 // The paper's order (explore its first 3 x 3 division's unknown squares one after another:
 // the nearest frontier inside the robot's coarse square first) was this explorer's rule
 // before; it drove 1.4x farther on office50 and 2.4x on the warehouse (bench/README.md,
