@@ -124,26 +124,30 @@ TEST(ExploreLoop, APauseStandsTheRobotAndThenDrivesTheRestOfThePath) {
   EXPECT_TRUE(result.finished);
 }
 
+// A 'width' x 'height' m map of 5 cm cells, each set to 'value' of its centre.
+template <typename Value>
+AdaptiveGrid<9> paintedMap(double width, double height, Value&& value) {
+  GridConfig config;
+  config.size = {width, height};
+  config.resolution = 0.05;
+  AdaptiveGrid<9> map(config);
+  for (double x = 0.025; x < width; x += 0.05) {
+    for (double y = 0.025; y < height; y += 0.05) map.set(map.lattice().keyAt({x, y}), value(x, y));
+  }
+  return map;
+}
+
 // A map of 8 x 4 m, all free but for a sliver of 2 x 6 unknown cells round (2, 2) (what the
 // beams graze but never settle), and a wall at x = 6 with a doorway of 0.6 m onto 2 x 4 m of
 // unknown space.
 TEST(Explore, ARemnantIsAShortBorderWithLittleUnknownBehindItWhereTheRobotHasLooked) {
-  GridConfig config;
-  config.size = {8.0, 4.0};
-  config.resolution = 0.05;
-  AdaptiveGrid<9> map(config);
-  const Lattice& lattice = map.lattice();
-  for (double x = 0.025; x < 8.0; x += 0.05) {
-    for (double y = 0.025; y < 4.0; y += 0.05) {
-      const bool beyond = x > 6.05;
-      const bool wall = x > 5.95 && x < 6.05 && !(y > 1.7 && y < 2.3);
-      const bool sliver = x > 1.95 && x < 2.05 && y > 1.85 && y < 2.15;
-      LogOdds value = LogOdds::fromProbability(0.12);
-      if (beyond || sliver) value = LogOdds::unknown();
-      else if (wall) value = LogOdds::fromProbability(0.97);
-      map.set(lattice.keyAt({x, y}), value);
-    }
-  }
+  const AdaptiveGrid<9> map = paintedMap(8.0, 4.0, [](double x, double y) {
+    const bool beyond = x > 6.05;
+    const bool wall = x > 5.95 && x < 6.05 && !(y > 1.7 && y < 2.3);
+    const bool sliver = x > 1.95 && x < 2.05 && y > 1.85 && y < 2.15;
+    if (beyond || sliver) return LogOdds::unknown();
+    return wall ? LogOdds::fromProbability(0.97) : LogOdds::fromProbability(0.12);
+  });
   EXPECT_NEAR(unknownAreaWithin(map, {2.0, 2.0}, 1.5), 12 * 0.05 * 0.05, 1e-12);
   // Behind the doorway: the half of the disc past x = 6.05 (the disc's centre at 6.0).
   const double half_disc = 0.5 * kPi * 1.5 * 1.5;
@@ -152,16 +156,10 @@ TEST(Explore, ARemnantIsAShortBorderWithLittleUnknownBehindItWhereTheRobotHasLoo
   {
     // Past 100 cells of reach it samples every other cell: a 4 m square of unknown in a free
     // map of 12 m, all of it within 5.5 m (110 cells) of the query.
-    GridConfig wide;
-    wide.size = {12.0, 12.0};
-    wide.resolution = 0.05;
-    AdaptiveGrid<9> square(wide);
-    for (double x = 0.025; x < 12.0; x += 0.05) {
-      for (double y = 0.025; y < 12.0; y += 0.05) {
-        const bool inside = x > 4.0 && x < 8.0 && y > 4.0 && y < 8.0;
-        square.set(square.lattice().keyAt({x, y}), inside ? LogOdds::unknown() : LogOdds::fromProbability(0.12));
-      }
-    }
+    const AdaptiveGrid<9> square = paintedMap(12.0, 12.0, [](double x, double y) {
+      const bool inside = x > 4.0 && x < 8.0 && y > 4.0 && y < 8.0;
+      return inside ? LogOdds::unknown() : LogOdds::fromProbability(0.12);
+    });
     EXPECT_NEAR(unknownAreaWithin(square, {6.0, 6.0}, 5.5), 16.0, 0.1);
     EXPECT_NEAR(unknownAreaWithin(square, {6.0, 6.0}, 5.0), 16.0, 1e-9) << "every cell, at 100 cells";
   }
@@ -198,23 +196,15 @@ TEST(Explore, ARemnantIsAShortBorderWithLittleUnknownBehindItWhereTheRobotHasLoo
 // wide inside (x 1.8 .. 2.2, y 1.8 .. 2.2), where no cell is 0.26 m from its sides, one 1.0 m
 // wide (x 3.5 .. 4.5, y 1.8 .. 2.4), whose middle is 0.5 m from its sides and 0.4 m from its back.
 TEST(Explore, RoomWithinFindsUnknownCellsTheRobotsDiscFitsInto) {
-  GridConfig config;
-  config.size = {6.0, 4.0};
-  config.resolution = 0.05;
-  AdaptiveGrid<9> map(config);
-  const Lattice& lattice = map.lattice();
-  auto inside = [](double v, double lo, double hi) { return v > lo && v < hi; };
-  for (double x = 0.025; x < 6.0; x += 0.05) {
-    for (double y = 0.025; y < 4.0; y += 0.05) {
-      LogOdds value = LogOdds::fromProbability(0.12);
-      for (const auto& [x0, x1, y1] : {std::tuple{1.8, 2.2, 2.2}, std::tuple{3.5, 4.5, 2.4}}) {
-        const bool shell = inside(x, x0 - 0.05, x1 + 0.05) && inside(y, 1.8, y1 + 0.05);
-        if (!shell) continue;
-        value = inside(x, x0, x1) && y < y1 ? LogOdds::unknown() : LogOdds::fromProbability(0.97);
-      }
-      map.set(lattice.keyAt({x, y}), value);
+  const AdaptiveGrid<9> map = paintedMap(6.0, 4.0, [](double x, double y) {
+    auto inside = [](double v, double lo, double hi) { return v > lo && v < hi; };
+    LogOdds value = LogOdds::fromProbability(0.12);
+    for (const auto& [x0, x1, y1] : {std::tuple{1.8, 2.2, 2.2}, std::tuple{3.5, 4.5, 2.4}}) {
+      if (!(inside(x, x0 - 0.05, x1 + 0.05) && inside(y, 1.8, y1 + 0.05))) continue;  // Not its shell.
+      value = inside(x, x0, x1) && y < y1 ? LogOdds::unknown() : LogOdds::fromProbability(0.97);
     }
-  }
+    return value;
+  });
   const planning::Clearance<9> margin(map, planning::ClearanceOptions{0.26, false});
   EXPECT_FALSE(roomWithin(map, margin, {2.0, 1.8}, 1.5)) << "the narrow cabinet";
   EXPECT_TRUE(roomWithin(map, margin, {4.0, 1.8}, 1.5)) << "the wide one";
