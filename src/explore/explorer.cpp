@@ -316,26 +316,23 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     std::optional<planning::PlanResult> best_plan;
     Eigen::Vector2d best_goal = Eigen::Vector2d::Zero();
     int planned = 0;
-    std::vector<Eigen::Vector2d> unreachable;  // The nearest candidates no margin reached.
-    // A goal no path reaches costs a search of all the robot can reach (unless the reverse
-    // probe closes its pocket first), so once a plan is in hand, kPlannedGoals such goals end
-    // the choice. A room seen through glass or a gap holds many small regions at once: Willow
-    // Garage's explorer once searched 54 of them in one choice, and 19.7 M of its 25.8 M nodes
-    // went to such searches before this limit, 6.7 M of 11.1 M with it.
-    int unreachable_tried = 0;
+    // The nearest candidates no margin reached (kPlannedGoals at most): the bare radius is tried
+    // on them below. A goal no path reaches costs a search of all the robot can reach (unless
+    // the reverse probe closes its pocket first), so once a plan is in hand, kPlannedGoals such
+    // goals also end the choice. A room seen through glass or a gap holds many small regions at
+    // once: Willow Garage's explorer once searched 54 of them in one choice, and 19.7 M of its
+    // 25.8 M nodes went to such searches before this limit, 6.7 M of 11.1 M with it.
+    std::vector<Eigen::Vector2d> unreachable;
     for (const auto& [distance, candidate] : choices) {
       if (planned >= kPlannedGoals || (best_plan && distance >= best_plan->length)) break;
-      if (best_plan && unreachable_tried >= kPlannedGoals) break;
+      if (best_plan && unreachable.size() >= kPlannedGoals) break;
       planning::PlanResult plan = planTo(from, candidate);
       if (plan.status == planning::PlanStatus::StartBlocked) return false;  // Stand; look again.
       if (!plan.ok()) {
         loop.spend(candidate);
         if (plan.status == planning::PlanStatus::Unreachable) {
           rememberNarrow(candidate);
-          ++unreachable_tried;
-        }
-        if (plan.status == planning::PlanStatus::Unreachable && unreachable.size() < kPlannedGoals) {
-          unreachable.push_back(candidate);
+          if (unreachable.size() < kPlannedGoals) unreachable.push_back(candidate);
         }
         continue;
       }
