@@ -128,6 +128,42 @@ TEST(UpdateAlongRay, MissesEqualCellByCellUpdatesQuadtree) { expectWalkEqualsCel
 TEST(UpdateAlongRay, RaisesEqualCellByCellUpdatesNineWay) { expectWalkEqualsCellByCellUpdates<9>(3, LogOddsDelta{700}, false); }
 TEST(UpdateAlongRay, RaisesEqualCellByCellUpdatesQuadtree) { expectWalkEqualsCellByCellUpdates<4>(4, LogOddsDelta{700}, false); }
 
+// On a map deep enough for AdaptiveGrid's lookup table (729 and 1024 cells a side), the walk's
+// splits and merges of the table's nodes keep point queries (which start from the table) equal
+// to the flat grid given the same updates, cell for cell.
+template <int N>
+void expectQueriesAfterWalksEqualTheFlatGrid(unsigned seed) {
+  GridConfig config;
+  const int cells = N == 9 ? 729 : 1024;
+  config.size = {cells * 0.1, cells * 0.1};
+  config.resolution = 0.1;
+  config.allow_growth = false;
+  AdaptiveGrid<N> tree(config);
+  UniformGrid flat(config);
+  const OccupancyRules& rules = tree.rules();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coord(-2.0, cells * 0.1 + 2.0);
+  std::uniform_real_distribution<double> near(-6.0, 6.0);
+  for (int i = 0; i < 1500; ++i) {
+    // Rays from a few places, so the cells they share clamp and blocks merge again.
+    const Eigen::Vector2d from(cells * 0.1 * (0.25 + 0.5 * (i % 3) / 2.0), cells * 0.1 * 0.5);
+    const Eigen::Vector2d to = i % 4 == 0 ? Eigen::Vector2d(coord(rng), coord(rng))
+                                          : from + Eigen::Vector2d(near(rng), near(rng));
+    const LogOddsDelta delta{static_cast<std::int16_t>(i % 5 == 0 ? 900 : -400)};
+    const RayParam ray(tree.lattice(), from, to);
+    for (const CellKey key : flatWalk(flat, ray)) flat.set(key, rules.apply(flat.logOdds(key), delta));
+    updateAlongRay(tree, ray, [&](LogOdds value) { return rules.apply(value, delta) != value; },
+                   [&](CellKey, LogOdds old) { return rules.apply(old, delta); });
+  }
+  std::size_t differing = 0;
+  flat.forEachCell([&](CellKey key, LogOdds value) { differing += tree.logOdds(key) != value; });
+  EXPECT_EQ(differing, 0u);
+  EXPECT_GT(tree.mergeCount(), 0u);
+}
+
+TEST(UpdateAlongRay, PointQueriesAfterWalksEqualTheFlatGridNineWay) { expectQueriesAfterWalksEqualTheFlatGrid<9>(11); }
+TEST(UpdateAlongRay, PointQueriesAfterWalksEqualTheFlatGridQuadtree) { expectQueriesAfterWalksEqualTheFlatGrid<4>(12); }
+
 TEST(UpdateAlongRay, ANodeBudgetSpentMidRayLeavesTheTreeMergedAndTrue) {
   Scene<9> scene(5, 3000);
   const OccupancyRules& rules = scene.tree.rules();

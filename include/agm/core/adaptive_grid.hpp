@@ -20,15 +20,18 @@
 #include "agm/core/leaf_info.hpp"
 #include "agm/core/log_odds.hpp"
 #include "agm/core/node.hpp"
+#include "agm/core/unsigned_divider.hpp"
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace agm {
 
@@ -71,6 +74,7 @@ class AdaptiveGrid {
                config_.max_extent * (1.0 + 1e-12)) {
       --growth_depth_;
     }
+    rebuildLookup();
   }
 
   // ---- Geometry -------------------------------------------------------------------------
@@ -151,6 +155,7 @@ class AdaptiveGrid {
     leaves_.clear();
     root_ = Node();
     ++epoch_;
+    rebuildLookup();
   }
 
   // ---- Queries ------------------------------------------------------------------------
@@ -215,7 +220,7 @@ class AdaptiveGrid {
   [[nodiscard]] std::size_t freeBlocks() const { return inners_.freeBlocks() + leaves_.freeBlocks(); }
   // The true bytes of the map: the object itself plus its arenas' heap capacity.
   [[nodiscard]] std::size_t memoryBytes() const {
-    return sizeof(*this) + inners_.heapBytes() + leaves_.heapBytes();
+    return sizeof(*this) + inners_.heapBytes() + leaves_.heapBytes() + lookup_.capacity() * sizeof(Node);
   }
 
   // Rewrites the arena in depth-first order with no free blocks and no spare capacity:
@@ -229,6 +234,7 @@ class AdaptiveGrid {
     inners_.swap(inners);
     leaves_.swap(leaves);
     ++epoch_;
+    rebuildLookup();
   }
 
   // Compacts the arenas (see compact()) when their free blocks exceed 1/16 of those in use,
@@ -276,15 +282,18 @@ class AdaptiveGrid {
   // Splits the leaf that is child 'i' of the inner node 'parent' at 'level' (so the leaf is at
   // level + 1, above the finest cells) into N children holding its value; returns the new
   // inner node. Throws agm::Error, changing nothing, when the node budget is spent.
-  Node splitChild(Node parent, int level, int i) {
+  // 'child_min' is the child's minimum finest cell (for the lookup table).
+  Node splitChild(Node parent, int level, int i, CellKey child_min) {
     const Node leaf = inners_.at(parent.block(), i);
     const Node inner = Node::inner(splitBlock(leaf, level + 1), summaryOf(leaf));
     inners_.at(parent.block(), i) = inner;
+    noteLookup(level + 1, local(child_min), inner);
     return inner;
   }
   // The same for a root that is a leaf (depth >= 1).
   Node splitRoot() {
     root_ = Node::inner(splitBlock(root_, 0), summaryOf(root_));
+    rebuildLookup();
     return root_;
   }
   // The N finest cells under 'parent', an inner node at depth() - 1, for writing in place.
@@ -292,10 +301,11 @@ class AdaptiveGrid {
   [[nodiscard]] LogOdds* finestCells(Node parent) { return leaves_.blockData(parent.block()); }
   // Re-derives child 'i' of 'parent' (an inner node at 'level') from its children: their common
   // leaf when they are N equal leaves, else a fresh summary. Returns whether it changed.
-  bool settleChild(Node parent, int level, int i) {
+  bool settleChild(Node parent, int level, int i, CellKey child_min) {
     const Node before = inners_.at(parent.block(), i);
     const Node after = collapse(before.block(), level + 1);
     inners_.at(parent.block(), i) = after;
+    noteLookup(level + 1, local(child_min), after);
     if (after.isLeaf()) ++merges_;
     return after != before;
   }
@@ -303,7 +313,10 @@ class AdaptiveGrid {
   void settleRoot() {
     if (root_.isLeaf()) return;
     root_ = collapse(root_.block(), 0);
-    if (root_.isLeaf()) ++merges_;
+    if (root_.isLeaf()) {
+      ++merges_;
+      rebuildLookup();
+    }
   }
 
 
@@ -331,6 +344,7 @@ class AdaptiveGrid {
     grid.setDepth(depth);
     grid.root_min_ = root_min;
     grid.root_ = grid.buildFrom(source, 0);
+    grid.rebuildLookup();
     return grid;
   }
 
@@ -453,7 +467,17 @@ class AdaptiveGrid {
     const CellKey l = local(key);
     std::int64_t x = l.x, y = l.y;
     Node node = root_;
-    for (int level = 0; node.isInner(); ++level) {
+    int level = 0;
+    if (lookup_level_ > 0) {
+      const std::uint64_t qx = lookup_divider_.divide(static_cast<std::uint32_t>(x));
+      const std::uint64_t qy = lookup_divider_.divide(static_cast<std::uint32_t>(y));
+      node = lookup_[qy * lookup_side_ + qx];
+      const std::int64_t cells = level_cells_[static_cast<std::size_t>(lookup_level_)];
+      x -= static_cast<std::int64_t>(qx) * cells;
+      y -= static_cast<std::int64_t>(qy) * cells;
+      level = lookup_level_;
+    }
+    for (; node.isInner(); ++level) {
       const std::int64_t cells = level_cells_[static_cast<std::size_t>(level + 1)];
       const int col = childIndex(x, cells), row = childIndex(y, cells);
       x -= col * cells;
@@ -463,6 +487,69 @@ class AdaptiveGrid {
       node = inners_.at(node.block(), digit);
     }
     return node.value();
+  }
+  // ---- The lookup table --------------------------------------------------------------
+  // A point query (valueAt) is a chain of dependent loads, one a level. It starts instead from
+  // a dense table of the nodes at one level (below), so it skips the levels above: three
+  // fewer on a 50 m office at 5 cm, for 4 bytes per node of that level (2.9 kB there). An
+  // entry is the node of its square, or the leaf above it that holds the square. A leaf above
+  // that level splits into leaves of its own value and equal leaves merge into one of theirs,
+  // so an entry changes only when its own node is split or merged (noteLookup, from every
+  // split and settle of a node at that level), and the table is rebuilt when the blocks or the
+  // depth change (compact(), growth, clear(), loading). Its entries' summaries may be stale:
+  // only the inner bit, the block and a leaf's value are read from it. The table's squares have at least k^kLookupLevels finest cells a side (81 for k = 3, 64
+  // for k = 2), and the table at most k^kLookupLevels entries a side (26 kB and 16 kB), so a
+  // map whose root is far larger than what it holds (a wide max_extent, a hostile file) does
+  // not pay for a table in proportion to its root: it skips fewer levels instead.
+  static constexpr int kLookupLevels = [] {
+    int levels = 1;
+    for (std::int64_t side = kSide; side < 64; side *= kSide) ++levels;
+    return levels;
+  }();
+
+  void rebuildLookup() {
+    const int level = std::min(depth_ - kLookupLevels, kLookupLevels);
+    lookup_level_ = root_.isLeaf() ? 0 : std::max(level, 0);
+    if (lookup_level_ == 0) {  // A map of one leaf has no table: it costs nothing until used.
+      lookup_.clear();
+      lookup_.shrink_to_fit();
+      lookup_side_ = 0;
+      return;
+    }
+    lookup_side_ = static_cast<std::uint64_t>(power(kSide, level));
+    lookup_divider_ = UnsignedDivider(static_cast<std::uint32_t>(level_cells_[static_cast<std::size_t>(level)]));
+    lookup_.assign(static_cast<std::size_t>(lookup_side_ * lookup_side_), root_);
+    lookup_.shrink_to_fit();
+    fillLookup(root_, 0, 0, 0);
+  }
+  // Writes the entries under the inner node 'node' at 'level' (< lookup_level_), whose
+  // square's first entry is (qx, qy).
+  void fillLookup(Node node, int level, std::uint64_t qx, std::uint64_t qy) {
+    const auto span = static_cast<std::uint64_t>(power(kSide, lookup_level_ - level - 1));
+    for (int i = 0; i < N; ++i) {
+      const Node child = inners_.at(node.block(), i);  // level + 1 <= lookup_level_ < depth_.
+      const std::uint64_t cx = qx + static_cast<std::uint64_t>(i % kSide) * span;
+      const std::uint64_t cy = qy + static_cast<std::uint64_t>(i / kSide) * span;
+      if (child.isInner() && level + 1 < lookup_level_) {
+        fillLookup(child, level + 1, cx, cy);
+        continue;
+      }
+      for (std::uint64_t y = cy; y < cy + span; ++y) {
+        std::fill_n(lookup_.begin() + static_cast<std::ptrdiff_t>(y * lookup_side_ + cx), span, child);
+      }
+    }
+  }
+  // The node at 'level' whose square starts at the local cell 'min' is now 'node'. The root
+  // turning from a leaf into an inner node or back makes or drops the table.
+  void noteLookup(int level, CellKey min, Node node) {
+    if (level == 0) {
+      if (node.isInner() == (lookup_level_ == 0)) rebuildLookup();
+      return;
+    }
+    if (level != lookup_level_) return;
+    const auto qx = lookup_divider_.divide(static_cast<std::uint32_t>(min.x));
+    const auto qy = lookup_divider_.divide(static_cast<std::uint32_t>(min.y));
+    lookup_[static_cast<std::size_t>(qy * lookup_side_ + qx)] = node;
   }
 
   // Both arenas share the node budget.
@@ -571,6 +658,7 @@ class AdaptiveGrid {
     setDepth(depth_ + 1);
     root_ = collapse(block, 0);
     ++epoch_;
+    rebuildLookup();
   }
 
   // Applies 'change' (LogOdds -> LogOdds) to the finest cell 'key', splitting leaves on the way
@@ -608,6 +696,7 @@ class AdaptiveGrid {
         node = Node::inner(block, summaryOf(node));
         // splitBlock may have moved the arena: write through a fresh reference.
         nodeAt(path.pos[static_cast<std::size_t>(level)]) = node;
+        noteLookup(level, path.min[static_cast<std::size_t>(level)], node);
       }
       descend(path, node, l);
     }
@@ -636,6 +725,7 @@ class AdaptiveGrid {
       const Node before = nodeAt(pos);
       const Node after = collapse(before.block(), level);
       nodeAt(pos) = after;
+      noteLookup(level, path.min[static_cast<std::size_t>(level)], after);
       if (after.isLeaf()) {
         ++merges_;
         path.level = level;
@@ -780,6 +870,12 @@ class AdaptiveGrid {
   std::size_t max_blocks_ = Node::kMaxBlocks;
   std::uint64_t splits_ = 0;
   std::uint64_t merges_ = 0;
+  // The lookup table (see rebuildLookup): the nodes at lookup_level_, row by row; empty, and
+  // lookup_level_ 0, when the tree is too shallow for one.
+  std::vector<Node> lookup_;
+  int lookup_level_ = 0;
+  std::uint64_t lookup_side_ = 0;
+  UnsignedDivider lookup_divider_;  // By the side of a lookup square, in finest cells.
 };
 
 }  // namespace agm

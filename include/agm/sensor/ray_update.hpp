@@ -140,7 +140,7 @@ std::size_t TreeRayUpdater<N>::update(const RayParam& ray, Affects&& affects, Up
       return;
     }
     Frame& parent = stack[static_cast<std::size_t>(at - 1)];
-    if (grid.settleChild(parent.node, at - 1, parent.cy * k + parent.cx)) parent.edited = true;
+    if (grid.settleChild(parent.node, at - 1, parent.cy * k + parent.cx, frame.min)) parent.edited = true;
   };
   auto settleAll = [&] {
     for (; level >= 0; --level) settle(level);
@@ -219,7 +219,7 @@ std::size_t TreeRayUpdater<N>::update(const RayParam& ray, Affects&& affects, Up
         }
         // Split and walked into; settled when the walk leaves it, merging it back if nothing
         // in it changed after all (the ray's cells there were updated earlier in the scan).
-        child = grid.splitChild(frame.node, level, i);
+        child = grid.splitChild(frame.node, level, i, min);
         split = true;
       }
       const std::int64_t g = c / k;
