@@ -130,35 +130,57 @@ TEST(UpdateAlongRay, RaisesEqualCellByCellUpdatesQuadtree) { expectWalkEqualsCel
 
 // On a map deep enough for AdaptiveGrid's lookup table (729 and 1024 cells a side), the walk's
 // splits and merges of the table's nodes keep point queries (which start from the table) equal
-// to the flat grid given the same updates, cell for cell.
+// to the flat grid given the same updates, cell for cell: after random rays (splits), after
+// sweeps of misses along every row until all is free at the clamp (the table's squares merge,
+// and at last the root: the table is dropped), and after random rays again (the root splits:
+// the table is made anew).
 template <int N>
 void expectQueriesAfterWalksEqualTheFlatGrid(unsigned seed) {
   GridConfig config;
   const int cells = N == 9 ? 729 : 1024;
-  config.size = {cells * 0.1, cells * 0.1};
+  const double side = cells * 0.1;
+  config.size = {side, side};
   config.resolution = 0.1;
   config.allow_growth = false;
   AdaptiveGrid<N> tree(config);
   UniformGrid flat(config);
   const OccupancyRules& rules = tree.rules();
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> coord(-2.0, cells * 0.1 + 2.0);
-  std::uniform_real_distribution<double> near(-6.0, 6.0);
-  for (int i = 0; i < 1500; ++i) {
-    // Rays from a few places, so the cells they share clamp and blocks merge again.
-    const Eigen::Vector2d from(cells * 0.1 * (0.25 + 0.5 * (i % 3) / 2.0), cells * 0.1 * 0.5);
-    const Eigen::Vector2d to = i % 4 == 0 ? Eigen::Vector2d(coord(rng), coord(rng))
-                                          : from + Eigen::Vector2d(near(rng), near(rng));
-    const LogOddsDelta delta{static_cast<std::int16_t>(i % 5 == 0 ? 900 : -400)};
+  auto walk = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, LogOddsDelta delta) {
     const RayParam ray(tree.lattice(), from, to);
     for (const CellKey key : flatWalk(flat, ray)) flat.set(key, rules.apply(flat.logOdds(key), delta));
     updateAlongRay(tree, ray, [&](LogOdds value) { return rules.apply(value, delta) != value; },
                    [&](CellKey, LogOdds old) { return rules.apply(old, delta); });
+  };
+  auto expectEqual = [&](const char* stage) {
+    std::size_t differing = 0;
+    flat.forEachCell([&](CellKey key, LogOdds value) { differing += tree.logOdds(key) != value; });
+    EXPECT_EQ(differing, 0u) << stage;
+  };
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coord(-2.0, side + 2.0);
+  std::uniform_real_distribution<double> near(-6.0, 6.0);
+  auto randomRays = [&](int count) {
+    for (int i = 0; i < count; ++i) {
+      const Eigen::Vector2d from(coord(rng), coord(rng));
+      const Eigen::Vector2d to = i % 4 == 0 ? Eigen::Vector2d(coord(rng), coord(rng)) : from + Eigen::Vector2d(near(rng), near(rng));
+      walk(from, to, LogOddsDelta{static_cast<std::int16_t>(i % 5 == 0 ? 900 : -400)});
+    }
+  };
+  randomRays(1000);
+  expectEqual("after random rays");
+  const std::size_t merges = tree.mergeCount();
+  for (int pass = 0; pass < 40 && tree.leafCount() > 1; ++pass) {
+    for (int row = 0; row < cells; ++row) {
+      const double y = (row + 0.5) * 0.1;
+      walk(Eigen::Vector2d(-1.0, y), Eigen::Vector2d(side + 1.0, y), LogOddsDelta{-400});
+    }
+    expectEqual("after a sweep");
   }
-  std::size_t differing = 0;
-  flat.forEachCell([&](CellKey key, LogOdds value) { differing += tree.logOdds(key) != value; });
-  EXPECT_EQ(differing, 0u);
-  EXPECT_GT(tree.mergeCount(), 0u);
+  ASSERT_EQ(tree.leafCount(), 1u);  // Everything free at the clamp: the root is one leaf.
+  EXPECT_GT(tree.mergeCount(), merges);
+  expectEqual("all free");
+  randomRays(300);
+  expectEqual("after random rays on the merged map");
 }
 
 TEST(UpdateAlongRay, PointQueriesAfterWalksEqualTheFlatGridNineWay) { expectQueriesAfterWalksEqualTheFlatGrid<9>(11); }

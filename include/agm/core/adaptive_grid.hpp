@@ -29,6 +29,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <new>
 #include <optional>
 #include <string>
 #include <vector>
@@ -490,52 +491,67 @@ class AdaptiveGrid {
   }
   // ---- The lookup table --------------------------------------------------------------
   // A point query (valueAt) is a chain of dependent loads, one a level. It starts instead from
-  // a dense table of the nodes at one level (below), so it skips the levels above: three
-  // fewer on a 50 m office at 5 cm, for 4 bytes per node of that level (2.9 kB there). An
-  // entry is the node of its square, or the leaf above it that holds the square. A leaf above
-  // that level splits into leaves of its own value and equal leaves merge into one of theirs,
-  // so an entry changes only when its own node is split or merged (noteLookup, from every
-  // split and settle of a node at that level), and the table is rebuilt when the blocks or the
-  // depth change (compact(), growth, clear(), loading). Its entries' summaries may be stale:
-  // only the inner bit, the block and a leaf's value are read from it. The table's squares have at least k^kLookupLevels finest cells a side (81 for k = 3, 64
-  // for k = 2), and the table at most k^kLookupLevels entries a side (26 kB and 16 kB), so a
-  // map whose root is far larger than what it holds (a wide max_extent, a hostile file) does
-  // not pay for a table in proportion to its root: it skips fewer levels instead.
+  // a dense table of the nodes at one level, so it skips the levels above: three fewer on a
+  // 50 m office at 5 cm, for 4 bytes per node of that level (2.9 kB there). The table's
+  // squares have at least k^kLookupLevels finest cells a side (81 for k = 3, 64 for k = 2),
+  // and the table at most k^kLookupLevels entries a side (26 kB and 16 kB), so a map whose
+  // root is far larger than what it holds (a wide max_extent, a hostile file) does not pay for
+  // a table in proportion to its root: it skips fewer levels instead.
+  //
+  // An entry is the node of its square, or the leaf above it that holds the square. A leaf
+  // above that level splits into leaves of its own value and equal leaves merge into one of
+  // theirs, so an entry changes only when its own node is split or merged (noteLookup, from
+  // every split and settle of a node at that level); the table is rebuilt when the blocks or
+  // the depth change (compact(), growth, clear(), loading) and when the root turns from a leaf
+  // into an inner node or back. Its entries' summaries may be stale: only the inner bit, the
+  // block and a leaf's value are read from it.
   static constexpr int kLookupLevels = [] {
     int levels = 1;
     for (std::int64_t side = kSide; side < 64; side *= kSide) ++levels;
     return levels;
   }();
 
-  void rebuildLookup() {
-    const int level = std::min(depth_ - kLookupLevels, kLookupLevels);
-    lookup_level_ = root_.isLeaf() ? 0 : std::max(level, 0);
-    if (lookup_level_ == 0) {  // A map of one leaf has no table: it costs nothing until used.
-      lookup_.clear();
-      lookup_.shrink_to_fit();
-      lookup_side_ = 0;
-      return;
-    }
-    lookup_side_ = static_cast<std::uint64_t>(power(kSide, level));
-    lookup_divider_ = UnsignedDivider(static_cast<std::uint32_t>(level_cells_[static_cast<std::size_t>(level)]));
-    lookup_.assign(static_cast<std::size_t>(lookup_side_ * lookup_side_), root_);
-    lookup_.shrink_to_fit();
-    fillLookup(root_, 0, 0, 0);
+  // The level the table holds for the current depth; 0: too shallow for one.
+  [[nodiscard]] int lookupLevelForDepth() const {
+    return std::max(0, std::min(depth_ - kLookupLevels, kLookupLevels));
   }
-  // Writes the entries under the inner node 'node' at 'level' (< lookup_level_), whose
-  // square's first entry is (qx, qy).
-  void fillLookup(Node node, int level, std::uint64_t qx, std::uint64_t qy) {
-    const auto span = static_cast<std::uint64_t>(power(kSide, lookup_level_ - level - 1));
+  // Never throws: a table that cannot be allocated is left out (the queries then descend from
+  // the root), so no edit fails half done for its sake.
+  void rebuildLookup() noexcept {
+    const int level = root_.isLeaf() ? 0 : lookupLevelForDepth();
+    std::vector<Node> table;
+    std::uint64_t side = 0;
+    if (level > 0) {
+      side = static_cast<std::uint64_t>(power(kSide, level));
+      try {
+        table.assign(static_cast<std::size_t>(side * side), root_);
+      } catch (const std::bad_alloc&) {
+        table.clear();
+      }
+      if (!table.empty()) fillLookup(table, side, level, root_, 0, 0, 0);
+    }
+    lookup_.swap(table);
+    lookup_level_ = lookup_.empty() ? 0 : level;
+    lookup_side_ = lookup_.empty() ? 0 : side;
+    if (lookup_level_ > 0) {
+      lookup_divider_ = UnsignedDivider(static_cast<std::uint32_t>(level_cells_[static_cast<std::size_t>(level)]));
+    }
+  }
+  // Writes the entries of 'table' (side 'side', of the nodes at 'table_level') under the inner
+  // node 'node' at 'level' (< table_level), whose square's first entry is (qx, qy).
+  void fillLookup(std::vector<Node>& table, std::uint64_t side, int table_level, Node node, int level,
+                  std::uint64_t qx, std::uint64_t qy) const noexcept {
+    const auto span = static_cast<std::uint64_t>(power(kSide, table_level - level - 1));
     for (int i = 0; i < N; ++i) {
-      const Node child = inners_.at(node.block(), i);  // level + 1 <= lookup_level_ < depth_.
+      const Node child = inners_.at(node.block(), i);  // level + 1 <= table_level < depth_.
       const std::uint64_t cx = qx + static_cast<std::uint64_t>(i % kSide) * span;
       const std::uint64_t cy = qy + static_cast<std::uint64_t>(i / kSide) * span;
-      if (child.isInner() && level + 1 < lookup_level_) {
-        fillLookup(child, level + 1, cx, cy);
+      if (child.isInner() && level + 1 < table_level) {
+        fillLookup(table, side, table_level, child, level + 1, cx, cy);
         continue;
       }
       for (std::uint64_t y = cy; y < cy + span; ++y) {
-        std::fill_n(lookup_.begin() + static_cast<std::ptrdiff_t>(y * lookup_side_ + cx), span, child);
+        std::fill_n(table.begin() + static_cast<std::ptrdiff_t>(y * side + cx), span, child);
       }
     }
   }
@@ -543,7 +559,7 @@ class AdaptiveGrid {
   // turning from a leaf into an inner node or back makes or drops the table.
   void noteLookup(int level, CellKey min, Node node) {
     if (level == 0) {
-      if (node.isInner() == (lookup_level_ == 0)) rebuildLookup();
+      if (node.isInner() == (lookup_level_ == 0) && lookupLevelForDepth() > 0) rebuildLookup();
       return;
     }
     if (level != lookup_level_) return;
