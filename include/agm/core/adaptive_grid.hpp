@@ -555,17 +555,23 @@ class AdaptiveGrid {
       }
     }
   }
-  // The node at 'level' whose square starts at the local cell 'min' is now 'node'. The root
-  // turning from a leaf into an inner node or back makes or drops the table.
+  // The node at 'level' (>= 1) whose square starts at the local cell 'min' is now 'node'. One
+  // comparison when the level is not the table's (lookup_level_ is 0 without a table): the
+  // walk settles a node per level it leaves.
   void noteLookup(int level, CellKey min, Node node) {
-    if (level == 0) {
-      if (node.isInner() == (lookup_level_ == 0) && lookupLevelForDepth() > 0) rebuildLookup();
-      return;
-    }
     if (level != lookup_level_) return;
     const auto qx = lookup_divider_.divide(static_cast<std::uint32_t>(min.x));
     const auto qy = lookup_divider_.divide(static_cast<std::uint32_t>(min.y));
     lookup_[static_cast<std::size_t>(qy * lookup_side_ + qx)] = node;
+  }
+  // The same for a node on 'path' (the root too: its turning from a leaf into an inner node or
+  // back makes or drops the table).
+  void noteLookupOnPath(const Path& path, int level, Node node) {
+    if (level == 0) {
+      if (node.isInner() == (lookup_level_ == 0) && lookupLevelForDepth() > 0) rebuildLookup();
+      return;
+    }
+    noteLookup(level, path.min[static_cast<std::size_t>(level)], node);
   }
 
   // Both arenas share the node budget.
@@ -712,7 +718,7 @@ class AdaptiveGrid {
         node = Node::inner(block, summaryOf(node));
         // splitBlock may have moved the arena: write through a fresh reference.
         nodeAt(path.pos[static_cast<std::size_t>(level)]) = node;
-        noteLookup(level, path.min[static_cast<std::size_t>(level)], node);
+        noteLookupOnPath(path, level, node);
       }
       descend(path, node, l);
     }
@@ -741,7 +747,7 @@ class AdaptiveGrid {
       const Node before = nodeAt(pos);
       const Node after = collapse(before.block(), level);
       nodeAt(pos) = after;
-      noteLookup(level, path.min[static_cast<std::size_t>(level)], after);
+      noteLookupOnPath(path, level, after);
       if (after.isLeaf()) {
         ++merges_;
         path.level = level;
