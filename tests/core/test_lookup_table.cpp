@@ -6,6 +6,7 @@
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/uniform_grid.hpp"
 #include "agm/core/unsigned_divider.hpp"
+#include "tree_checks.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,15 +30,7 @@ GridConfig deepConfig(bool growth) {
 template <int N>
 void expectTableAgreesWithDescent(const AdaptiveGrid<N>& grid, const char* stage) {
   auto accessor = grid.accessor();
-  const CellKey min = grid.rootMinKey();
-  std::size_t differing = 0;
-  for (std::int64_t y = 0; y < grid.rootCells(); ++y) {
-    for (std::int64_t x = 0; x < grid.rootCells(); ++x) {
-      const CellKey key{static_cast<std::int32_t>(min.x + x), static_cast<std::int32_t>(min.y + y)};
-      differing += grid.logOdds(key) != accessor.logOdds(key);
-    }
-  }
-  EXPECT_EQ(differing, 0u) << stage;
+  EXPECT_EQ(test::cellsDiffering(grid, [&](CellKey key) { return accessor.logOdds(key); }), 0u) << stage;
 }
 
 template <int N>

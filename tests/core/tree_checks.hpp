@@ -4,6 +4,7 @@
 #include "agm/core/adaptive_grid.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace agm::test {
@@ -18,6 +19,20 @@ std::vector<PreorderNode> preorderOf(const AdaptiveGrid<N>& grid) {
   std::vector<PreorderNode> nodes;
   grid.visitPreorder([&](bool inner, LogOdds value) { nodes.push_back({inner, value}); });
   return nodes;
+}
+
+// How many finest cells of the root 'grid' answers differently (logOdds) from expected(key).
+template <int N, class Expected>
+std::size_t cellsDiffering(const AdaptiveGrid<N>& grid, Expected&& expected) {
+  const CellKey min = grid.rootMinKey();
+  std::size_t differing = 0;
+  for (std::int64_t y = 0; y < grid.rootCells(); ++y) {
+    for (std::int64_t x = 0; x < grid.rootCells(); ++x) {
+      const CellKey key{static_cast<std::int32_t>(min.x + x), static_cast<std::int32_t>(min.y + y)};
+      differing += grid.logOdds(key) != expected(key);
+    }
+  }
+  return differing;
 }
 
 // True when no inner node has N leaf children of equal value. 'at' walks the stream.

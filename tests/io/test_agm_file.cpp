@@ -4,6 +4,7 @@
 
 #include "crc32.hpp"  // Private to agm_io: used to re-checksum deliberately damaged files.
 #include "io_test_util.hpp"
+#include "../core/tree_checks.hpp"
 
 #include <gtest/gtest.h>
 
@@ -243,15 +244,7 @@ void expectLosslessRoundTrip(unsigned seed) {
   EXPECT_EQ(back.nodeCount(), grid.nodeCount());
   EXPECT_TRUE(leavesOf(back) == leavesOf(grid)) << "N = " << N << ", seed " << seed;
   // Every finest cell, read through the public query, as an independent check.
-  const CellKey min = grid.rootMinKey();
-  std::size_t differing = 0;
-  for (std::int64_t y = 0; y < grid.rootCells(); ++y) {
-    for (std::int64_t x = 0; x < grid.rootCells(); ++x) {
-      const CellKey key{static_cast<std::int32_t>(min.x + x), static_cast<std::int32_t>(min.y + y)};
-      differing += back.logOdds(key) != grid.logOdds(key);
-    }
-  }
-  EXPECT_EQ(differing, 0u);
+  EXPECT_EQ(agm::test::cellsDiffering(back, [&](CellKey key) { return grid.logOdds(key); }), 0u);
   // Saving the loaded map gives the same bytes.
   EXPECT_EQ(encodeMap(back), encodeMap(grid));
 }
