@@ -433,5 +433,43 @@ TEST(AdaptiveGridAccessor, MatchesDirectQueriesAlongAScan) {
   }
 }
 
+// A walk of short steps and jumps over a map of leaves of every size: each answer, and the leaf
+// the accessor says it found, equal the direct query's and leafAt's, whichever of its
+// shortcuts (the last block of finest cells, the square two levels up, the climb) it took.
+template <int N>
+void expectAccessorAgreesOnAWalk(unsigned seed) {
+  const int cells = N == 9 ? 243 : 256;
+  AdaptiveGrid<N> grid(config(cells * 0.1, 0.1));
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> cell(0, cells - 1);
+  for (int i = 0; i < 4000; ++i) grid.update(CellKey{cell(rng), cell(rng)}, i % 5 ? kMiss : kHit);
+  for (int i = 0; i < 40; ++i) {  // Squares of one value: leaves above the finest level.
+    const int side = N == 9 ? 9 : 8, x0 = cell(rng) / side * side, y0 = cell(rng) / side * side;
+    for (int y = y0; y < y0 + side; ++y) {
+      for (int x = x0; x < x0 + side; ++x) grid.set(CellKey{x, y}, grid.rules().clampMin());
+    }
+  }
+  auto accessor = grid.accessor();
+  std::uniform_int_distribution<int> step(-4, 4);
+  CellKey key{cells / 2, cells / 2};
+  for (int i = 0; i < 20000; ++i) {
+    if (i % 97 == 0) {
+      key = CellKey{cell(rng), cell(rng)};
+    } else {
+      key.x = std::clamp(key.x + step(rng) / 2, -2, cells + 1);
+      key.y = std::clamp(key.y + step(rng) / 3, -2, cells + 1);
+    }
+    ASSERT_EQ(accessor.logOdds(key), grid.logOdds(key)) << i;
+    const auto leaf = grid.leafAt(key);
+    if (!leaf) continue;
+    ASSERT_EQ(accessor.leafDepth(), leaf->depth()) << i;
+    ASSERT_EQ(accessor.leafMinKey(), leaf->min_key) << i;
+    ASSERT_EQ(accessor.leafCells(), leaf->cells) << i;
+  }
+}
+
+TEST(AdaptiveGridAccessor, AgreesWithDirectQueriesAndLeavesOnAWalkNineWay) { expectAccessorAgreesOnAWalk<9>(21); }
+TEST(AdaptiveGridAccessor, AgreesWithDirectQueriesAndLeavesOnAWalkQuadtree) { expectAccessorAgreesOnAWalk<4>(22); }
+
 }  // namespace
 }  // namespace agm

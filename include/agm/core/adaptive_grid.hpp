@@ -448,6 +448,28 @@ class AdaptiveGrid {
         path.min[static_cast<std::size_t>(depth_)] = l;
         return leaves_.at(pos.block, pos.child);
       }
+      // Or in a neighbouring block under the same node two levels up (a k^2 square): one node
+      // and one cell to load, without the general climb and descent.
+      if (depth_ >= 2) {
+        const std::size_t up = static_cast<std::size_t>(depth_ - 2);
+        const CellKey square = path.min[up];
+        const std::int64_t ox = std::int64_t{l.x} - square.x, oy = std::int64_t{l.y} - square.y;
+        if (static_cast<std::uint64_t>(ox) < kSide * kSide && static_cast<std::uint64_t>(oy) < kSide * kSide) {
+          const int col = childIndex(ox, kSide), row = childIndex(oy, kSide);
+          Pos& parent = path.pos[up + 1];
+          parent.child = row * kSide + col;
+          path.min[up + 1] = CellKey{square.x + col * kSide, square.y + row * kSide};
+          const Node node = inners_.at(parent.block, parent.child);
+          if (node.isLeaf()) {
+            path.level = depth_ - 1;
+            return node.value();
+          }
+          Pos& pos = path.pos[static_cast<std::size_t>(depth_)];
+          pos = Pos{node.block(), static_cast<int>(oy - row * kSide) * kSide + static_cast<int>(ox - col * kSide)};
+          path.min[static_cast<std::size_t>(depth_)] = l;
+          return leaves_.at(pos.block, pos.child);
+        }
+      }
     }
     climb(path, l);
     for (;;) {
