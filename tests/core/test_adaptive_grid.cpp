@@ -232,9 +232,10 @@ TEST(AdaptiveGrid, MemoryBytesMatchesAnIndependentCount) {
   const std::size_t finest_blocks = finest_leaves / 9;
   EXPECT_EQ(grid.finestBlocks(), finest_blocks);
   EXPECT_EQ(grid.upperBlocks(), inner - finest_blocks);
-  // And the point queries' lookup table: at depth 5, the 3 x 3 nodes of level 1 (whose squares
-  // of 81 cells are the first at least 64 a side), 4 bytes each.
-  const std::size_t tree_bytes = finest_blocks * 9 * 2 + (inner - finest_blocks) * 9 * 4 + 3 * 3 * 4;
+  // And the point queries' lookup table: at depth 5, the 9 x 9 nodes of level 2 (squares of 27
+  // cells: a shallow tree's table goes one level below the first squares of 64 cells or more,
+  // while it has at most 27 x 27 entries), 4 bytes each.
+  const std::size_t tree_bytes = finest_blocks * 9 * 2 + (inner - finest_blocks) * 9 * 4 + 9 * 9 * 4;
   EXPECT_EQ(grid.depth(), 5);
   EXPECT_GE(grid.memoryBytes(), sizeof(grid) + tree_bytes);
   // After compaction there is neither spare capacity nor a free block.

@@ -2,7 +2,8 @@
 // finest cells, kept up to date by every split and merge at that level. The reference is the
 // accessor's descent from the root (it never reads the table) and a flat grid given the same
 // values; the maps are deep enough for a table (729 and 1024 cells a side: the table's nodes
-// at levels 2 and 4), and the edits split and merge nodes at the table's level and above.
+// at level 3, squares of 27 cells, and at level 4, squares of 64), and the edits split and merge
+// nodes at the table's level and above.
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/uniform_grid.hpp"
 #include "agm/core/unsigned_divider.hpp"
@@ -56,7 +57,7 @@ void editAndCheck(unsigned seed) {
     grid.set(key, value);
     flat.set(key, value);
   };
-  const std::int32_t table_side = N == 9 ? 81 : 64;  // A table node's square.
+  const std::int32_t table_side = N == 9 ? 27 : 64;  // A table node's square.
   for (int round = 0; round < 6; ++round) {
     for (const std::int32_t side : {table_side, table_side * (N == 9 ? 3 : 2), table_side / (N == 9 ? 3 : 2)}) {
       std::uniform_int_distribution<std::int32_t> corner(0, cells / side - 1);

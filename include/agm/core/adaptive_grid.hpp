@@ -515,10 +515,11 @@ class AdaptiveGrid {
   // A point query (valueAt) is a chain of dependent loads, one a level. It starts instead from
   // a dense table of the nodes at one level, so it skips the levels above: three fewer on a
   // 50 m office at 5 cm, for 4 bytes per node of that level (2.9 kB there). The table's
-  // squares have at least k^kLookupLevels finest cells a side (81 for k = 3, 64 for k = 2),
-  // and the table at most k^kLookupLevels entries a side (26 kB and 16 kB), so a map whose
-  // root is far larger than what it holds (a wide max_extent, a hostile file) does not pay for
-  // a table in proportion to its root: it skips fewer levels instead.
+  // squares have at least k^kLookupLevels finest cells a side (81 for k = 3, 64 for k = 2;
+  // 27 and 32 in a tree shallow enough, lookupLevelForDepth), and the table at most
+  // k^kLookupLevels entries a side (26 kB and 16 kB), so a map whose root is far larger than
+  // what it holds (a wide max_extent, a hostile file) does not pay for a table in proportion to
+  // its root: it skips fewer levels instead.
   //
   // An entry is the node of its square, or the leaf above it that holds the square. A leaf
   // above that level splits into leaves of its own value and equal leaves merge into one of
@@ -532,9 +533,16 @@ class AdaptiveGrid {
     for (std::int64_t side = kSide; side < 64; side *= kSide) ++levels;
     return levels;
   }();
+  // The deepest level a shallow tree's finer table may take: 27 x 27 entries for k = 3, 16 x 16
+  // for k = 2 (2.9 kB and 1 kB).
+  static constexpr int kLookupFinerLevels = kLookupLevels - 1 - (kSide == 2 ? 1 : 0);
 
   // The level the table holds for the current depth; 0: too shallow for one.
   [[nodiscard]] int lookupLevelForDepth() const {
+    // A shallow tree's table may go one level deeper, to squares of 27 (32) cells, while it
+    // stays within kLookupFinerLevels: small maps skip two levels instead of one.
+    const int finer = depth_ - kLookupLevels + 1;
+    if (finer <= kLookupFinerLevels) return std::max(0, finer);
     return std::max(0, std::min(depth_ - kLookupLevels, kLookupLevels));
   }
   // Never throws: a table that cannot be allocated is left out (the queries then descend from
