@@ -283,7 +283,9 @@ class AdaptiveGrid {
   // Splits the leaf that is child 'i' of the inner node 'parent' at 'level' (so the leaf is at
   // level + 1, above the finest cells) into N children holding its value; returns the new
   // inner node. Throws agm::Error, changing nothing, when the node budget is spent.
-  // 'child_min' is the child's minimum finest cell (for the lookup table).
+  // 'child_min' is the child's minimum finest cell, for the lookup table: the walk settles the
+  // node later (settleChild writes the table again), but a query during the walk (its update
+  // callback may ask for a cell it wrote) must already descend into the split node.
   Node splitChild(Node parent, int level, int i, CellKey child_min) {
     const Node leaf = inners_.at(parent.block(), i);
     const Node inner = Node::inner(splitBlock(leaf, level + 1), summaryOf(leaf));
@@ -533,9 +535,13 @@ class AdaptiveGrid {
     for (std::int64_t side = kSide; side < 64; side *= kSide) ++levels;
     return levels;
   }();
-  // The deepest level a shallow tree's finer table may take: 27 x 27 entries for k = 3, 16 x 16
-  // for k = 2 (2.9 kB and 1 kB).
-  static constexpr int kLookupFinerLevels = kLookupLevels - 1 - (kSide == 2 ? 1 : 0);
+  // The deepest level a shallow tree's finer table may take: at most 27 entries a side (27 x 27
+  // for k = 3, 16 x 16 for k = 2: 2.9 kB and 1 kB).
+  static constexpr int kLookupFinerLevels = [] {
+    int levels = 0;
+    for (std::int64_t side = kSide; side <= 27; side *= kSide) ++levels;
+    return levels;
+  }();
 
   // The level the table holds for the current depth; 0: too shallow for one.
   [[nodiscard]] int lookupLevelForDepth() const {

@@ -75,8 +75,8 @@ struct ExploreOptions {
   // planning radius: roomWithin) is not chosen either, looked at or not: what is unknown there
   // lies inside furniture or behind gaps the robot does not pass, and reaching it adds none of
   // the space the robot can reach. After its map was complete Willow Garage's explorer planned
-  // 317 m more to short borders with 0.06 to 0.4 m^2 of unknown space near them; with this rule
-  // it stops at 3208 s instead of 3815 s.
+  // 317 m more to short borders with 0.06 to 0.4 m^2 of unknown space near them; this rule,
+  // when it was added (17af1e9), made it stop at 3208 s instead of 3815 s.
   bool remnant_without_room = true;
   // When no frontier is reachable with the margin, nor the nearest four with the bare radius,
   // plan with the bare radius to the goals no margin reached earlier in the run, and replan to
