@@ -121,6 +121,7 @@ CommandRunner addExploreCommand(CLI::App& app) {
     double turn_in_place = explore::ExploreOptions{}.follow_turn_in_place;
     double speed_gain = explore::ExploreOptions{}.follow_speed_gain;
     double turn_gain = explore::ExploreOptions{}.follow_turn_gain;
+    double corner_cut = explore::ExploreOptions{}.follow_corner_cut;
     std::uint64_t seed = 0;
     bool seed_given = false;
   };
@@ -165,6 +166,17 @@ CommandRunner addExploreCommand(CLI::App& app) {
                       "The follower turns at this many times its heading error a second (2.5 on the tours)")
       ->check(gain)
       ->capture_default_str();
+  command->add_option("--corner-cut", state->corner_cut,
+                      "The follower keeps moving through the path's corners on arcs that cut at most this far (metres, at most 1) "
+                      "inside them; 0 stops on every corner")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            double value = 0.0;
+            if (parseFiniteNumber(text, value) && value >= 0.0 && value <= sim::limits::kMaxCornerCut) return {};
+            return "expected a distance in [0, " + shortestNumber(sim::limits::kMaxCornerCut) + "] m, got '" + text + "'";
+          },
+          "METRES"))
+      ->capture_default_str();
   addSeedOption(*command, state->seed, state->seed_given);
   return [state](const Streams& streams) {
     std::error_code error;
@@ -182,6 +194,7 @@ CommandRunner addExploreCommand(CLI::App& app) {
     options.follow_turn_in_place = state->turn_in_place;
     options.follow_speed_gain = state->speed_gain;
     options.follow_turn_gain = state->turn_gain;
+    options.follow_corner_cut = state->corner_cut;
     if (state->tree == "4") {
       runExplore<4>(world, state->world, state->out_dir, state->resolution, options, streams.out);
     } else {

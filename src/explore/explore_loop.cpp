@@ -23,6 +23,10 @@ sim::World withFollowing(sim::World world, const ExploreOptions& options) {
     throw Error("ExploreOptions::follow_turn_in_place: expected an angle in (0, pi] radians, got " +
                 shortestNumber(options.follow_turn_in_place));
   }
+  if (!(options.follow_corner_cut >= 0.0 && options.follow_corner_cut <= sim::limits::kMaxCornerCut)) {
+    throw Error("ExploreOptions::follow_corner_cut: expected a distance in [0, " +
+                shortestNumber(sim::limits::kMaxCornerCut) + "] m, got " + shortestNumber(options.follow_corner_cut));
+  }
   for (const auto& [name, gain] : {std::pair{"follow_speed_gain", options.follow_speed_gain},
                                    std::pair{"follow_turn_gain", options.follow_turn_gain}}) {
     if (!sim::limits::isFollowerGain(gain)) {
@@ -34,6 +38,7 @@ sim::World withFollowing(sim::World world, const ExploreOptions& options) {
   world.trajectory.turn_in_place = options.follow_turn_in_place;
   world.trajectory.speed_gain = options.follow_speed_gain;
   world.trajectory.turn_gain = options.follow_turn_gain;
+  world.trajectory.corner_cut = options.follow_corner_cut;
   return world;
 }
 

@@ -164,7 +164,7 @@ void bindPlanning(py::module_& m) {
   m.def(
       "explore",
       [](const sim::World& world, G& g, double max_time, double min_frontier, double lookahead, double turn_in_place,
-         double speed_gain, double turn_gain, double remnant_length, double remnant_unknown_area,
+         double speed_gain, double turn_gain, double corner_cut, double remnant_length, double remnant_unknown_area,
          double remnant_reach, bool remnant_without_room, bool retry_narrow_goals) {
         explore::ExploreOptions options;
         options.retry_narrow_goals = retry_narrow_goals;
@@ -187,6 +187,11 @@ void bindPlanning(py::module_& m) {
         }
         options.follow_speed_gain = speed_gain;
         options.follow_turn_gain = turn_gain;
+        if (!(corner_cut >= 0.0 && corner_cut <= sim::limits::kMaxCornerCut)) {
+          throw ValueError("corner_cut: expected a distance in [0, " + shortestNumber(sim::limits::kMaxCornerCut) +
+                           "] m, got " + shortestNumber(corner_cut));
+        }
+        options.follow_corner_cut = corner_cut;
         options.remnant_length = remnant_length;
         options.remnant_unknown_area = remnant_unknown_area;
         options.remnant_reach = remnant_reach;
@@ -221,6 +226,7 @@ void bindPlanning(py::module_& m) {
       py::arg("turn_in_place") = explore::ExploreOptions{}.follow_turn_in_place,
       py::arg("speed_gain") = explore::ExploreOptions{}.follow_speed_gain,
       py::arg("turn_gain") = explore::ExploreOptions{}.follow_turn_gain,
+      py::arg("corner_cut") = explore::ExploreOptions{}.follow_corner_cut,
       py::arg("remnant_length") = explore::ExploreOptions{}.remnant_length,
       py::arg("remnant_unknown_area") = explore::ExploreOptions{}.remnant_unknown_area,
       py::arg("remnant_reach") = explore::ExploreOptions{}.remnant_reach,
@@ -231,6 +237,7 @@ void bindPlanning(py::module_& m) {
       "turn_in_place: it turns on the spot while its heading is more than this (radians, at most pi) off.\n"
       "speed_gain, turn_gain: it drives at speed_gain x distance to the waypoint and turns at turn_gain x\n"
       "heading error (1/s), within the robot's limits.\n"
+      "corner_cut: it keeps moving through the path's corners on arcs at most this far (m) inside them (0: stops).\n"
       "remnant_length, remnant_unknown_area, remnant_reach: a border shorter than remnant_length (m) with less\n"
       "than remnant_unknown_area (m^2) unknown within remnant_reach (m), once the robot looked for a goal from\n"
       "within remnant_reach of it, is not chosen again (remnant_length=0: off).\n"

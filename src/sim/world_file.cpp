@@ -265,6 +265,9 @@ Trajectory parseTrajectory(const YamlValue& value, std::vector<YamlValue>& waypo
   if (auto v = fields.optional("turn_gain")) {
     trajectory.turn_gain = within(*v, v->positive(), 0.0, limits::kMaxFollowerGain, "a gain", "1/s", /*open_low=*/true);
   }
+  if (auto v = fields.optional("corner_cut")) {
+    trajectory.corner_cut = within(*v, v->nonNegative(), 0.0, limits::kMaxCornerCut, "a distance", "m");
+  }
   if (auto v = fields.optional("on_blocked")) {
     const std::string mode = v->isScalar() ? v->string() : std::string();
     if (mode == "skip") {

@@ -57,6 +57,8 @@ std::vector<BadCase> badCases() {
        "--turn-in-place: expected an angle in (0, pi] radians, got '4'"},
       {"explore_zero_speed_gain", {"explore", "{world}", "-o", "{out}/run", "--speed-gain", "0"}, 2,
        "--speed-gain: expected a gain in (0, 10000] 1/s, got '0'"},
+      {"explore_corner_cut_past_a_metre", {"explore", "{world}", "-o", "{out}/run", "--corner-cut", "1.5"}, 2,
+       "--corner-cut: expected a distance in [0, 1] m, got '1.5'"},
       {"explore_turn_gain_not_a_number", {"explore", "{world}", "-o", "{out}/run", "--turn-gain", "fast"}, 2,
        "--turn-gain: expected a gain in (0, 10000] 1/s, got 'fast'"},
       {"map_robot_size_and_resolution",

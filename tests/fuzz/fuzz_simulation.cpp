@@ -86,6 +86,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (in.ConsumeBool()) text += "  turn_in_place: " + num(pick(in)) + "\n";
   if (in.ConsumeBool()) text += "  speed_gain: " + num(pick(in)) + "\n";
   if (in.ConsumeBool()) text += "  turn_gain: " + num(pick(in)) + "\n";
+  if (in.ConsumeBool()) text += "  corner_cut: " + num(pick(in)) + "\n";
   if (in.ConsumeBool()) text += "physics_rate: " + num(pick(in)) + "\n";
 
   agm::sim::World world;

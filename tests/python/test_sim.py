@@ -107,11 +107,15 @@ def test_the_robot_explores_the_small_room():
     without = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
                           max_time=300.0, retry_narrow_goals=False)
     assert without["sim_time"] == result["sim_time"] and without["goals"] == result["goals"]
-    # The room has a border whose unknown cells no disc of the robot fits (48.9 s
-    # with such borders chosen, 44.0 s without), so the rule changes the run.
+    # The room has a border whose unknown cells no disc of the robot fits; with the follower
+    # stopping on every corner (corner_cut=0) the rule changes the run (48.9 s with such
+    # borders chosen, 44.0 s without; with the default corner cut the route never chooses that
+    # border, and both take 44.3 s).
+    stopping = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
+                           max_time=300.0, corner_cut=0.0)
     roomless = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
-                           max_time=300.0, remnant_without_room=False)
-    assert roomless["finished"] and roomless["sim_time"] > result["sim_time"]
+                           max_time=300.0, corner_cut=0.0, remnant_without_room=False)
+    assert stopping["finished"] and roomless["finished"] and roomless["sim_time"] > stopping["sim_time"]
     with pytest.raises(ValueError, match="lookahead"):
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), lookahead=-0.1)
     with pytest.raises(ValueError, match=r"turn_in_place: expected an angle in \(0, pi\] radians, got 0"):
@@ -120,6 +124,8 @@ def test_the_robot_explores_the_small_room():
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), speed_gain=-1.0)
     with pytest.raises(ValueError, match=r"turn_gain: expected a gain in \(0, 10000\] 1/s, got 0"):
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), turn_gain=0.0)
+    with pytest.raises(ValueError, match=r"corner_cut: expected a distance in \[0, 1\] m, got 2"):
+        agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), corner_cut=2.0)
     with pytest.raises(ValueError, match=r"remnant_unknown_area: expected a finite number >= 0, got -1"):
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
                     remnant_unknown_area=-1.0)

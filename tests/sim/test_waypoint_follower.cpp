@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <utility>
+#include <vector>
 
 namespace agm::sim {
 namespace {
@@ -127,39 +129,69 @@ TEST(WaypointFollower, TurnsInPlaceUntilItsHeadingIsWithinTurnInPlace) {
             << wide_offset << " / " << tight_offset << " m\n";
 }
 
-// The time to drive the 2 m square of VisitsASquareInOrderWithinTheLimits with the given gains,
-// on a robot that reaches a command only within its acceleration limits (as DiffDriveRobot
-// does), and the farthest it ever comes past a corner: its distance from the corner along the
-// leg it arrived on, once it has reached it.
-std::pair<double, double> squareWithGains(double speed_gain, double turn_gain) {
-  Trajectory trajectory;
-  trajectory.waypoints = {{2, 0}, {2, 2}, {0, 2}, {0, 0}};
-  trajectory.speed_gain = speed_gain;
-  trajectory.turn_gain = turn_gain;
+// Distance from 'p' to the polyline 'points'.
+double distanceToPolyline(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& points) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const Eigen::Vector2d along = points[i] - points[i - 1];
+    const double u = std::clamp((p - points[i - 1]).dot(along) / along.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (p - (points[i - 1] + u * along)).norm());
+  }
+  return best;
+}
+
+// How a robot that reaches a command only within its acceleration limits (as DiffDriveRobot
+// does) drives 'trajectory' from (0, 0) facing +x.
+struct Drive {
+  double time = 0.0;
+  double past = 0.0;  // The farthest past a waypoint along the leg it arrived on, once reached.
+  double slowest = std::numeric_limits<double>::infinity();  // Least speed from 1 m in to 1 m short of the end.
+  double off_line = 0.0;  // The largest distance from the polyline (0, 0), waypoints...
+};
+
+Drive driveWithLimits(const Trajectory& trajectory) {
   const RobotConfig robot;
   WaypointFollower follower(trajectory, robot);
   const auto approach = [](double v, double target, double step) {
     return v + std::clamp(target - v, -step, step);
   };
+  std::vector<Eigen::Vector2d> line{{0, 0}};
+  line.insert(line.end(), trajectory.waypoints.begin(), trajectory.waypoints.end());
   const double dt = 0.01;
   Pose2D pose{0, 0, 0};
   VelocityCommand velocity;
-  double t = 0.0, past = 0.0;
+  Drive drive;
+  double& t = drive.time;
   for (; t < 100.0 && !follower.finished(); t += dt) {
     const VelocityCommand c = follower.update(pose, t);
     velocity.linear = approach(velocity.linear, c.linear, robot.max_accel * dt);
     velocity.angular = approach(velocity.angular, c.angular, robot.max_turn_accel * dt);
     pose = integrate(pose, velocity, dt);
+    drive.off_line = std::max(drive.off_line, distanceToPolyline(pose.position(), line));
+    if (pose.position().norm() > 1.0 && (pose.position() - line.back()).norm() > 1.0) {
+      drive.slowest = std::min(drive.slowest, velocity.linear);
+    }
     if (follower.current() > 0) {
       const std::size_t corner = follower.current() - 1;
-      const Eigen::Vector2d from = corner == 0 ? Eigen::Vector2d(0, 0) : trajectory.waypoints[corner - 1];
-      const Eigen::Vector2d leg = (trajectory.waypoints[corner] - from).normalized();
-      past = std::max(past, (pose.position() - trajectory.waypoints[corner]).dot(leg));
+      const Eigen::Vector2d leg = (line[corner + 1] - line[corner]).normalized();
+      drive.past = std::max(drive.past, (pose.position() - line[corner + 1]).dot(leg));
     }
   }
   EXPECT_TRUE(follower.finished());
-  EXPECT_EQ(follower.events().size(), 4u);
-  return {t, past};
+  EXPECT_EQ(follower.events().size(), trajectory.waypoints.size());
+  for (const WaypointEvent& e : follower.events()) EXPECT_EQ(e.kind, WaypointEvent::Kind::Reached);
+  return drive;
+}
+
+// The time to drive the 2 m square of VisitsASquareInOrderWithinTheLimits with the given gains,
+// and the farthest the robot ever comes past a corner.
+std::pair<double, double> squareWithGains(double speed_gain, double turn_gain) {
+  Trajectory trajectory;
+  trajectory.waypoints = {{2, 0}, {2, 2}, {0, 2}, {0, 0}};
+  trajectory.speed_gain = speed_gain;
+  trajectory.turn_gain = turn_gain;
+  const Drive drive = driveWithLimits(trajectory);
+  return {drive.time, drive.past};
 }
 
 TEST(WaypointFollower, BriskerGainsReachTheCornersSoonerAndStillBrakeInTime) {
@@ -178,6 +210,36 @@ TEST(WaypointFollower, BriskerGainsReachTheCornersSoonerAndStillBrakeInTime) {
   EXPECT_GT(too_brisk_past, 0.03) << too_brisk_past;
   std::cout << "square in " << gentle << " / " << brisk << " / " << too_brisk << " s, past a corner by "
             << gentle_past << " / " << brisk_past << " / " << too_brisk_past << " m\n";
+}
+
+// A planned path's bends, driven with the explorer's follower settings and the given corner cut.
+Drive bends(double corner_cut) {
+  Trajectory trajectory;
+  // Bends of 28 degrees, then a right angle.
+  trajectory.waypoints = {{2, 0}, {4, 0.5}, {6, 0}, {8, 0.5}, {8, 2.5}};
+  trajectory.lookahead = 0.25;
+  trajectory.turn_in_place = 0.1;
+  trajectory.speed_gain = 3.0;
+  trajectory.turn_gain = 5.0;
+  trajectory.corner_cut = corner_cut;
+  return driveWithLimits(trajectory);
+}
+
+TEST(WaypointFollower, ACornerCutKeepsTheRobotMovingThroughBendsAndWithinTheCut) {
+  // Stopping on every waypoint, the robot stands still at each bend and turns there. With a
+  // 3 cm cut (the explorer's) it takes each 28-degree bend on an arc of 0.98 m radius
+  // (r (1 / cos 14 deg - 1) = the cut) at full speed, and the right angle on one of 7.2 cm at
+  // 8.1 cm/s (3/4 of 1.5 rad/s on it): it never stops between the ends, is sooner, and strays
+  // from the line by little more than the cut (stopping, 3.2 cm: it sets off from each bend
+  // within turn_in_place of the next line and swings across it).
+  const Drive stopping = bends(0.0);
+  const Drive cutting = bends(0.03);
+  EXPECT_LT(stopping.slowest, 0.01) << stopping.slowest;
+  EXPECT_GT(cutting.slowest, 0.04) << cutting.slowest;
+  EXPECT_LT(cutting.time, stopping.time - 1.5) << cutting.time << " s against " << stopping.time << " s";
+  EXPECT_LT(cutting.off_line, 0.04) << cutting.off_line;
+  std::cout << "bends in " << stopping.time << " / " << cutting.time << " s, slowest " << stopping.slowest << " / "
+            << cutting.slowest << " m/s, off the line " << stopping.off_line << " / " << cutting.off_line << " m\n";
 }
 
 TEST(WaypointFollower, BlockedWaypointIsReportedAndSkipped) {

@@ -318,6 +318,17 @@ TEST(WorldFile, LookaheadIsADistance) {
                                 ": field 'trajectory.lookahead': expected a distance in [0, 10000] m, got '1e30'");
 }
 
+TEST(WorldFile, CornerCutIsADistanceUpToAMetre) {
+  std::vector<std::string> lines = baseLines();
+  EXPECT_EQ(parseWorld(join(lines), "t.yaml").trajectory.corner_cut, 0.0);
+  lines.push_back("  corner_cut: 0.02");
+  EXPECT_EQ(parseWorld(join(lines), "t.yaml").trajectory.corner_cut, 0.02);
+  lines.back() = "  corner_cut: -0.01";
+  EXPECT_CONTAINS(errorOf(lines), ": field 'trajectory.corner_cut': expected ");
+  lines.back() = "  corner_cut: 2";
+  EXPECT_EQ(errorOf(lines), at(lines, 10, "2") + ": field 'trajectory.corner_cut': expected a distance in [0, 1] m, got '2'");
+}
+
 TEST(WorldFile, TurnInPlaceIsAnAngleUpToPi) {
   std::vector<std::string> lines = baseLines();
   EXPECT_EQ(parseWorld(join(lines), "t.yaml").trajectory.turn_in_place, 0.3);

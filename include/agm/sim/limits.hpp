@@ -40,6 +40,7 @@ inline constexpr double kMaxStepRotation = 1.5707963267948966;  // b2_maxRotatio
 inline constexpr double kMaxBlockedTimeout = 3600.0;           // Seconds.
 inline constexpr double kMaxLookahead = kMaxCoordinate;        // trajectory.lookahead, metres.
 inline constexpr double kMaxTurnInPlace = kPi;                 // trajectory.turn_in_place, radians.
+inline constexpr double kMaxCornerCut = 1.0;                   // trajectory.corner_cut, metres.
 // trajectory.speed_gain and turn_gain, 1/s: a gain past the physics rate (10,000 Hz at most)
 // only clips at the robot's limits, so more is no different.
 inline constexpr double kMaxFollowerGain = kMaxPhysicsRate;

@@ -32,7 +32,9 @@ struct WaypointEvent {
 class WaypointFollower {
  public:
   // The controller: turn rate = Trajectory::turn_gain * heading error, and speed =
-  // Trajectory::speed_gain * distance, both clipped to the robot's limits.
+  // Trajectory::speed_gain * distance, both clipped to the robot's limits (with
+  // Trajectory::corner_cut, the speed kept through the waypoint plus speed_gain * the distance
+  // to where its turn begins).
   // Progress smaller than this does not reset the blocked timer.
   static constexpr double kProgress = 0.02;
 
@@ -52,6 +54,17 @@ class WaypointFollower {
   void advance(WaypointEvent::Kind kind, const Pose2D& pose, double time);
   // The point steered for: the current waypoint, or with a lookahead the point on its segment.
   [[nodiscard]] Eigen::Vector2d steeringTarget(const Eigen::Vector2d& position);
+  // Where the segment to the current waypoint starts: the previous waypoint, or where the
+  // robot stood at its first update.
+  [[nodiscard]] Eigen::Vector2d segmentStart(const Eigen::Vector2d& position);
+  // With Trajectory::corner_cut, how the current waypoint is passed: the speed kept through it
+  // and the distance short of it where the turn onto the next segment begins (both 0 at the
+  // last waypoint, or without corner_cut).
+  struct Corner {
+    double speed = 0.0;
+    double turn_from = 0.0;
+  };
+  [[nodiscard]] Corner corner(const Eigen::Vector2d& position);
 
   Trajectory trajectory_;
   double max_speed_;
@@ -60,6 +73,7 @@ class WaypointFollower {
   double best_distance_;      // Closest the robot came to the current waypoint...
   double best_time_ = 0.0;    // ...and when, for the blocked timer.
   std::optional<Eigen::Vector2d> segment_start_;  // Where the first segment starts: set on the first update.
+  double carried_speed_ = 0.0;  // The speed kept through the corner just passed, until the robot heads on.
   std::vector<WaypointEvent> events_;
 };
 

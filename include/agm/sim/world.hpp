@@ -179,6 +179,11 @@ struct Trajectory {
   // ExploreOptions::follow_speed_gain and follow_turn_gain).
   double speed_gain = 1.0;
   double turn_gain = 2.5;
+  // 0: the robot stops on every waypoint (the tours). Above 0 (metres): it keeps moving through
+  // a waypoint that is not the last, on an arc that cuts inside the corner by at most this
+  // much, at the speed with which max_turn_rate turns it round that arc (full speed through a
+  // slight bend, slowly round a sharp one; the explorer's ExploreOptions::follow_corner_cut).
+  double corner_cut = 0.0;
 };
 
 struct World {
