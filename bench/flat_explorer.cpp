@@ -299,7 +299,10 @@ explore::ExploreResult exploreNearestFrontier(const sim::World& world, double re
     const Eigen::Vector2d goal = *loop.goal();
     const std::size_t next = loop.nextPoint();
     bool clear = cells.cellOf(goal) && map.occupancy(goal) == Occupancy::Free;
-    if (clear && next < path.size() && bare.segmentClear(at, at, false)) clear = bare.segmentClear(at, path[next], false);
+    if (clear && next < path.size() && bare.segmentClear(at, at, false)) {
+      const std::vector<Eigen::Vector2d> way = loop.wayAhead(at);
+      for (std::size_t i = 1; clear && i < way.size(); ++i) clear = bare.segmentClear(way[i - 1], way[i], false);
+    }
     for (std::size_t i = next + 1; clear && i < path.size(); ++i) clear = bare.segmentClear(path[i - 1], path[i], false);
     if (clear) return;
     ++result.replans;

@@ -44,6 +44,23 @@ sim::World withFollowing(sim::World world, const ExploreOptions& options) {
 
 }  // namespace
 
+std::vector<Eigen::Vector2d> wayAhead(const std::vector<Eigen::Vector2d>& path, std::size_t next,
+                                      const Eigen::Vector2d& at) {
+  if (next >= path.size()) return {};
+  std::vector<Eigen::Vector2d> way{at};
+  if (next >= 1) {
+    const Eigen::Vector2d& from = path[next - 1];
+    const Eigen::Vector2d leg = path[next] - from;
+    const double squared = leg.squaredNorm();
+    if (squared > 0.0) {
+      const Eigen::Vector2d foot = from + std::clamp((at - from).dot(leg) / squared, 0.0, 1.0) * leg;
+      if (foot != at && foot != path[next]) way.push_back(foot);
+    }
+  }
+  way.push_back(path[next]);
+  return way;
+}
+
 ExploreLoop::ExploreLoop(const sim::World& world, const ExploreOptions& options)
     : world_(world), options_(options), simulator_(withFollowing(world, options)) {
   simulator_.keepRunning(true);

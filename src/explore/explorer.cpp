@@ -411,6 +411,13 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     return true;
   };
 
+  // Whether 'way' (a polyline) is clear for the bare radius.
+  auto wayClear = [&](const std::vector<Eigen::Vector2d>& way) {
+    for (std::size_t i = 1; i < way.size(); ++i) {
+      if (!bare.segmentClear(way[i - 1], way[i])) return false;
+    }
+    return true;
+  };
   // Replan when the map now blocks the rest of the path, or the goal stopped being free.
   auto check = [&](const Eigen::Vector2d& at) {
     const std::vector<Eigen::Vector2d>& path = loop.path();
@@ -419,7 +426,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     // The leg being driven is checked from the robot only when the robot itself is clear (it
     // may have drifted close to a wall, or be backing out of one); the legs after it always.
     bool clear = map.occupancy(goal) == Occupancy::Free;
-    if (clear && next < path.size() && bare.pointClear(at)) clear = bare.segmentClear(at, path[next]);
+    if (clear && next < path.size() && bare.pointClear(at)) clear = wayClear(loop.wayAhead(at));
     for (std::size_t i = next + 1; clear && i < path.size(); ++i) clear = bare.segmentClear(path[i - 1], path[i]);
     if (clear) return;
     ++result.replans;
@@ -439,7 +446,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
       loop.nextGoal(at, true);
     }
   };
-  // The way just ahead (the next 0.6 m of the leg being driven), checked every scan: an
+  // The way just ahead (its next 0.6 m: ExploreLoop::wayAhead), checked every scan: an
   // obstacle the map takes late (a small one, seen only from close up) is then avoided while
   // there is still room to brake and turn. When the scan's returns reach into that way but the
   // map does not block it yet (one return in a cell clamped free leaves it free; it takes about
@@ -447,20 +454,29 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   // is checked again, at most twice a goal.
   auto guard = [&](const ScanRecord& record) {
     const Eigen::Vector2d at = record.true_pose.position();
-    const std::vector<Eigen::Vector2d>& path = loop.path();
-    const std::size_t next = loop.nextPoint();
-    if (next >= path.size()) return false;
-    if (!bare.pointClear(at)) return false;
-    const Eigen::Vector2d to = path[next] - at;
-    const double length = to.norm();
-    const Eigen::Vector2d ahead = length > 0.6 ? Eigen::Vector2d(at + to * (0.6 / length)) : path[next];
-    if (!bare.segmentClear(at, ahead)) return true;
+    std::vector<Eigen::Vector2d> ahead = loop.wayAhead(at);
+    if (ahead.empty() || !bare.pointClear(at)) return false;
+    double left = 0.6;
+    for (std::size_t i = 1; i < ahead.size(); ++i) {
+      const Eigen::Vector2d to = ahead[i] - ahead[i - 1];
+      const double length = to.norm();
+      if (length >= left) {
+        ahead[i] = ahead[i - 1] + to * (left / length);
+        ahead.resize(i + 1);
+        break;
+      }
+      left -= length;
+    }
+    if (!wayClear(ahead)) return true;
     if (goal_pauses < 2) {
       for (const Eigen::Vector2d& p : scanPoints(record.scan)) {
-        if (planning::pointSegmentDistance(record.true_pose.transform(p), at, ahead) < radius + 0.01) {
-          ++goal_pauses;
-          loop.pause(0.4);
-          return false;
+        const Eigen::Vector2d point = record.true_pose.transform(p);
+        for (std::size_t i = 1; i < ahead.size(); ++i) {
+          if (planning::pointSegmentDistance(point, ahead[i - 1], ahead[i]) < radius + 0.01) {
+            ++goal_pauses;
+            loop.pause(0.4);
+            return false;
+          }
         }
       }
     }

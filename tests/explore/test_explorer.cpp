@@ -20,6 +20,26 @@
 namespace agm::explore {
 namespace {
 
+// A left turn at (2, 0) onto the leg to (2, 2), the robot on its way to (2, 2) (next = 2).
+TEST(ExploreLoop, TheWayAheadGoesAsTheFollowerDrivesNotStraightAcrossTheCorner) {
+  const std::vector<Eigen::Vector2d> path{{0, 0}, {2, 0}, {2, 2}};
+  // On the arc, 0.2 m short of the corner and 5 cm into the turn: onto the leg, then along it
+  // (straight to (2, 2) would pass 0.2 m inside the corner, where the follower does not go).
+  const std::vector<Eigen::Vector2d> on_arc = wayAhead(path, 2, {1.8, 0.05});
+  ASSERT_EQ(on_arc.size(), 3u);
+  EXPECT_TRUE(on_arc[1].isApprox(Eigen::Vector2d(2.0, 0.05)));
+  EXPECT_TRUE(on_arc[2].isApprox(Eigen::Vector2d(2.0, 2.0)));
+  // Short of the corner itself: through it.
+  const std::vector<Eigen::Vector2d> before = wayAhead(path, 2, {1.8, -0.02});
+  ASSERT_EQ(before.size(), 3u);
+  EXPECT_TRUE(before[1].isApprox(Eigen::Vector2d(2.0, 0.0)));
+  // On the leg: straight on.
+  const std::vector<Eigen::Vector2d> on_leg = wayAhead(path, 2, {2.0, 1.0});
+  ASSERT_EQ(on_leg.size(), 2u);
+  EXPECT_TRUE(on_leg[1].isApprox(Eigen::Vector2d(2.0, 2.0)));
+  EXPECT_TRUE(wayAhead(path, 3, {2.0, 2.0}).empty()) << "the path is done";
+}
+
 TEST(ReachableSpace, IsTheRoomInsideTheWallsLessTheFurniture) {
   const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/worlds/small_room.yaml");
   const ReachableSpace space(world, 0.05, 0.21);

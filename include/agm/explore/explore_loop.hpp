@@ -17,6 +17,16 @@
 
 namespace agm::explore {
 
+// The way from the robot at 'at' to path[next], the point the follower drives to, as the
+// follower drives it: 'at', the nearest point to it of the leg from path[next - 1] (its end
+// nearer, off the leg), then along the leg to path[next]. With a corner cut the follower
+// turns onto a leg where its corner's arc begins, short of the corner, and the straight line
+// from there to the leg's end cuts the corner by more than the arc does: checked as the way
+// ahead, it made the explorer replan far more often (Willow Garage 1,100 times against 734).
+// Empty when next is past the path's end.
+[[nodiscard]] std::vector<Eigen::Vector2d> wayAhead(const std::vector<Eigen::Vector2d>& path, std::size_t next,
+                                                    const Eigen::Vector2d& at);
+
 class ExploreLoop {
  public:
   struct Hooks {
@@ -51,6 +61,10 @@ class ExploreLoop {
   // The path being driven, start first; the index of the point the robot drives to next.
   [[nodiscard]] const std::vector<Eigen::Vector2d>& path() const { return path_; }
   [[nodiscard]] std::size_t nextPoint() const { return simulator_.currentWaypoint() + 1; }
+  // explore::wayAhead of the path being driven, from the robot at 'at'.
+  [[nodiscard]] std::vector<Eigen::Vector2d> wayAhead(const Eigen::Vector2d& at) const {
+    return explore::wayAhead(path_, nextPoint(), at);
+  }
   // Goals reached or given up (a goal within 0.5 m of one is not chosen again).
   [[nodiscard]] bool isSpent(const Eigen::Vector2d& p, double within = 0.5) const;
   void spend(const Eigen::Vector2d& p) { spent_.push_back(p); }
