@@ -4,11 +4,14 @@
 // world's hand-written tour mapped the same way (its coverage is what the tour's time buys).
 //
 //   agm_explore_compare [--resolution 0.05] [--max-time 6000] [--lookahead 0.25] [--turn-in-place 0.1]
-//                       [--speed-gain 3] [--turn-gain 5] [--explorer tree|flat|tour|both|all] WORLD.yaml...
-// (--lookahead, --turn-in-place, --speed-gain, --turn-gain: the follower's,
-// ExploreOptions::follow_lookahead, follow_turn_in_place, follow_speed_gain and follow_turn_gain;
-// a lookahead of 0 heads straight for each waypoint; gains 1 and 2.5 are the tours'. --explorer:
-// both is the two explorers, all (the default) those and the tour's row.)
+//                       [--speed-gain 3] [--turn-gain 5] [--corner-cut 0.03] [--seed N]
+//                       [--explorer tree|flat|tour|both|all] WORLD.yaml...
+// (--lookahead, --turn-in-place, --speed-gain, --turn-gain, --corner-cut: the follower's,
+// ExploreOptions::follow_lookahead, follow_turn_in_place, follow_speed_gain, follow_turn_gain
+// and follow_corner_cut; a lookahead of 0 heads straight for each waypoint; gains 1 and 2.5 and
+// a cut of 0 are the tours'. --seed: the simulator's noise drawn from N instead of each world's
+// seed:, as agm explore --seed. --explorer: both is the two explorers, all (the default) those
+// and the tour's row.)
 #include "program_main.hpp"
 #include "flat_explorer.hpp"
 
@@ -20,9 +23,11 @@
 #include "agm/sim/world_file.hpp"
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +54,15 @@ std::function<void(const agm::explore::ExploreProgress&)> both(FirstCover& a, Fi
     first(p);
     second(p);
   };
+}
+
+// The run's last coverage, which ExploreLoop::run records after its last progress call (when
+// the robot stops), fed to both covers: a map that first covers their share then (the maze's
+// 100%, which its tour's map has too) reached it there.
+void finishCovers(const agm::explore::ExploreResult& result, FirstCover& a, FirstCover& b) {
+  const agm::explore::ExploreProgress last{result.sim_time_s, result.coverage, result.goals, agm::Pose2D(), &result.trail};
+  a.watch()(last);
+  b.watch()(last);
 }
 
 // A cover's "time, path", or "not reached".
@@ -115,6 +129,7 @@ int run(int argc, char** argv) {
   options.max_time = 6000.0;
   std::vector<std::string> worlds;
   std::string explorer = "all";
+  std::optional<std::uint64_t> seed;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> double {
@@ -127,8 +142,10 @@ int run(int argc, char** argv) {
     else if (arg == "--turn-in-place") options.follow_turn_in_place = value();
     else if (arg == "--speed-gain") options.follow_speed_gain = value();
     else if (arg == "--turn-gain") options.follow_turn_gain = value();
+    else if (arg == "--corner-cut") options.follow_corner_cut = value();
+    else if (arg == "--seed" && i + 1 < argc) seed = std::stoull(argv[++i]);
     else if (arg == "--explorer" && i + 1 < argc) explorer = argv[++i];
-    else if (!arg.empty() && arg[0] == '-') throw agm::Error("unknown option '" + arg + "' (expected --resolution, --max-time, --lookahead, --turn-in-place, --speed-gain, --turn-gain, --explorer)");
+    else if (!arg.empty() && arg[0] == '-') throw agm::Error("unknown option '" + arg + "' (expected --resolution, --max-time, --lookahead, --turn-in-place, --speed-gain, --turn-gain, --corner-cut, --seed, --explorer)");
     else worlds.push_back(arg);
   }
   if (worlds.empty()) throw agm::Error("expected one or more world files");
@@ -140,7 +157,8 @@ int run(int argc, char** argv) {
               "the tour's coverage at | goals | replans | searches | mean expanded a search | wall time |\n");
   std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const std::string& file : worlds) {
-    const agm::sim::World world = agm::sim::loadWorld(file);
+    agm::sim::World world = agm::sim::loadWorld(file);
+    if (seed) world.seed = *seed;
     agm::GridConfig config;
     config.origin = world.map.origin;
     config.size = world.map.size;
@@ -160,12 +178,14 @@ int run(int argc, char** argv) {
       FirstCover cover;
       FirstCover as_toured{tour_cover.share};
       const auto result = agm::explore::explore(world, tree, options, both(cover, as_toured));
+      finishCovers(result, cover, as_toured);
       printRow(world.name, "tree N=9 (agm::explore)", result, cover, toured ? &as_toured : nullptr);
     }
     if (runs("flat")) {
       FirstCover cover;
       FirstCover as_toured{tour_cover.share};
       const auto result = agm::bench::exploreNearestFrontier(world, resolution, options, both(cover, as_toured));
+      finishCovers(result, cover, as_toured);
       printRow(world.name, "flat nearest frontier", result, cover, toured ? &as_toured : nullptr);
     }
   }

@@ -65,10 +65,11 @@ struct ExploreOptions {
   // on it and turning on the spot (a planned path has a corner every few metres, and stopping
   // and turning there took 1,302 of Willow Garage's 3,134 s). 3 cm stays within the planning
   // margin's 5 cm (the follower strays 3.5 cm from the line through a right angle, in its
-  // test). On three noise draws of each of the six worlds it took the explorer's simulated time
-  // from 20,275 s to 19,080 s in all (office50 -14%, the warehouse -20%, Willow Garage +4%:
-  // there the route changes from draw to draw by more than the driving saves); 2 cm gave
-  // 18,950 s, 4 cm 17,446 s but 4.5 cm off the line. 0 stops on every corner, as the explorer
+  // test). On three noise draws of each of the six worlds, with the way ahead checked as the
+  // follower drives it (ExploreLoop::wayAhead), it took the explorer's simulated time from
+  // 20,275 s to 17,162 s in all (office50 -10%, the warehouse -16%, the house -14%, Willow
+  // Garage -20%, small_room +2%); the cut with the old check 19,080 s (2 cm: 18,950 s, 4 cm:
+  // 17,447 s but 4.5 cm off the line in the test). 0 stops on every corner, as the explorer
   // did before.
   double follow_corner_cut = 0.03;
   // Frontier remnants (isRemnant): a region shorter than remnant_length (metres) with less than
