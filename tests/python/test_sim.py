@@ -7,6 +7,7 @@ import agm
 from conftest import SOURCE_DIR
 
 SMALL_ROOM = SOURCE_DIR / "worlds" / "small_room.yaml"
+TURTLEBOT3_WORLD = SOURCE_DIR / "docs" / "explore" / "turtlebot3_world.yaml"
 
 
 def test_a_world_runs_the_same_twice_and_maps():
@@ -107,15 +108,18 @@ def test_the_robot_explores_the_small_room():
     without = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
                           max_time=300.0, retry_narrow_goals=False)
     assert without["sim_time"] == result["sim_time"] and without["goals"] == result["goals"]
-    # The room has a border whose unknown cells no disc of the robot fits; with the follower
-    # stopping on every corner (corner_cut=0) the rule changes the run (48.9 s with such
-    # borders chosen, 44.0 s without; with the default corner cut the route never chooses that
-    # border, and both take 44.3 s).
+    # TurtleBot3's world has a border whose unknown cells no disc of the robot fits, so the
+    # rule that passes such borders over changes the run there (36.6 s with it, 38.6 s
+    # without; in the small room it no longer does since the corner cut).
+    tb3 = agm.load_world(TURTLEBOT3_WORLD)
+    kept = agm.explore(tb3, agm.AdaptiveGrid9(origin=tb3.origin, size=tb3.size, resolution=0.05), max_time=300.0)
+    roomless = agm.explore(tb3, agm.AdaptiveGrid9(origin=tb3.origin, size=tb3.size, resolution=0.05),
+                           max_time=300.0, remnant_without_room=False)
+    assert kept["finished"] and roomless["finished"] and roomless["sim_time"] > kept["sim_time"]
+    # The corner cut reaches the follower: stopping on every corner takes longer here.
     stopping = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
                            max_time=300.0, corner_cut=0.0)
-    roomless = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
-                           max_time=300.0, corner_cut=0.0, remnant_without_room=False)
-    assert stopping["finished"] and roomless["finished"] and roomless["sim_time"] > stopping["sim_time"]
+    assert stopping["finished"] and stopping["sim_time"] > result["sim_time"]
     with pytest.raises(ValueError, match="lookahead"):
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), lookahead=-0.1)
     with pytest.raises(ValueError, match=r"turn_in_place: expected an angle in \(0, pi\] radians, got 0"):
