@@ -22,6 +22,7 @@
 #include "agm/sim/simulator.hpp"
 #include "agm/sim/world_file.hpp"
 
+#include <charconv>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -143,7 +144,15 @@ int run(int argc, char** argv) {
     else if (arg == "--speed-gain") options.follow_speed_gain = value();
     else if (arg == "--turn-gain") options.follow_turn_gain = value();
     else if (arg == "--corner-cut") options.follow_corner_cut = value();
-    else if (arg == "--seed" && i + 1 < argc) seed = std::stoull(argv[++i]);
+    else if (arg == "--seed" && i + 1 < argc) {
+      const std::string text = argv[++i];
+      std::uint64_t parsed = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), parsed);
+      if (error != std::errc() || end != text.data() + text.size()) {
+        throw agm::Error("--seed: expected a whole number from 0 to 18446744073709551615, got '" + text + "'");
+      }
+      seed = parsed;
+    }
     else if (arg == "--explorer" && i + 1 < argc) explorer = argv[++i];
     else if (!arg.empty() && arg[0] == '-') throw agm::Error("unknown option '" + arg + "' (expected --resolution, --max-time, --lookahead, --turn-in-place, --speed-gain, --turn-gain, --corner-cut, --seed, --explorer)");
     else worlds.push_back(arg);

@@ -122,8 +122,12 @@ ExploreResult ExploreLoop::run(const Hooks& hooks, const std::function<void(cons
     if (paused_until_ >= 0.0) {
       if (record->time < paused_until_) continue;
       paused_until_ = -1.0;
-      std::vector<Eigen::Vector2d> rest{at};
-      rest.insert(rest.end(), path_.begin() + static_cast<std::ptrdiff_t>(paused_next_), path_.end());
+      // On by the way ahead, so a corner the follower had turned for early is not dropped.
+      std::vector<Eigen::Vector2d> rest = explore::wayAhead(path_, paused_next_, at);
+      if (rest.empty()) rest.push_back(at);
+      if (paused_next_ < path_.size()) {
+        rest.insert(rest.end(), path_.begin() + static_cast<std::ptrdiff_t>(paused_next_ + 1), path_.end());
+      }
       drive(std::move(rest));
       next_check_ = record->time + 0.5;  // The check runs now, not after drive()'s set-off second.
       hooks.check(at);

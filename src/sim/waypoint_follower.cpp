@@ -14,6 +14,7 @@ WaypointFollower::WaypointFollower(const Trajectory& trajectory, const RobotConf
 
 void WaypointFollower::advance(WaypointEvent::Kind kind, const Pose2D& pose, double time) {
   events_.push_back({current_, kind, time, pose});
+  carried_speed_ = 0.0;  // A corner passed (Reached) sets it again.
   const bool stop = kind == WaypointEvent::Kind::Blocked && trajectory_.on_blocked == OnBlocked::Stop;
   current_ = stop ? trajectory_.waypoints.size() : current_ + 1;
   best_distance_ = std::numeric_limits<double>::infinity();
@@ -25,11 +26,11 @@ Eigen::Vector2d WaypointFollower::segmentStart(const Eigen::Vector2d& position) 
   return current_ == 0 ? *segment_start_ : trajectory_.waypoints[current_ - 1];
 }
 
-WaypointFollower::Corner WaypointFollower::corner(const Eigen::Vector2d& position) {
-  if (trajectory_.corner_cut <= 0.0 || current_ + 1 >= trajectory_.waypoints.size()) return {};
-  const Eigen::Vector2d& at = trajectory_.waypoints[current_];
-  const Eigen::Vector2d in = at - segmentStart(position);
-  const Eigen::Vector2d out = trajectory_.waypoints[current_ + 1] - at;
+WaypointFollower::Corner WaypointFollower::cornerAt(std::size_t index, const Eigen::Vector2d& from) const {
+  if (trajectory_.corner_cut <= 0.0 || index + 1 >= trajectory_.waypoints.size()) return {};
+  const Eigen::Vector2d& at = trajectory_.waypoints[index];
+  const Eigen::Vector2d in = at - from;
+  const Eigen::Vector2d out = trajectory_.waypoints[index + 1] - at;
   const double in_length = in.norm(), out_length = out.norm();
   if (in_length < 1e-9 || out_length < 1e-9) return {};
   const double turn = std::acos(std::clamp(in.dot(out) / (in_length * out_length), -1.0, 1.0));
@@ -44,6 +45,21 @@ WaypointFollower::Corner WaypointFollower::corner(const Eigen::Vector2d& positio
   const double widest = trajectory_.corner_cut / (1.0 / std::cos(half) - 1.0);
   const double radius = std::min(widest, 0.5 * std::min(in_length, out_length) / std::tan(half));
   return {std::min(max_speed_, kTurnRateShare * max_turn_rate_ * radius), radius * std::tan(half)};
+}
+
+WaypointFollower::Corner WaypointFollower::corner(const Eigen::Vector2d& position) {
+  if (trajectory_.corner_cut <= 0.0) return {};
+  Corner pass = cornerAt(current_, segmentStart(position));
+  if (pass.speed > 0.0) {
+    // No faster than the approach to the next waypoint allows where the next leg begins, so a
+    // slight bend before a short leg to a sharp corner is not taken at full speed (it swung
+    // 7.6 cm wide of the sharp corner 0.1 m on).
+    const Corner next = cornerAt(current_ + 1, trajectory_.waypoints[current_]);
+    const double leg = (trajectory_.waypoints[current_ + 1] - trajectory_.waypoints[current_]).norm();
+    const double run_up = std::max(0.0, leg - pass.turn_from - next.turn_from);
+    pass.speed = std::min(pass.speed, next.speed + trajectory_.speed_gain * run_up);
+  }
+  return pass;
 }
 
 Eigen::Vector2d WaypointFollower::steeringTarget(const Eigen::Vector2d& position) {

@@ -212,11 +212,10 @@ TEST(WaypointFollower, BriskerGainsReachTheCornersSoonerAndStillBrakeInTime) {
             << gentle_past << " / " << brisk_past << " / " << too_brisk_past << " m\n";
 }
 
-// A planned path's bends, driven with the explorer's follower settings and the given corner cut.
-Drive bends(double corner_cut) {
+// 'waypoints' driven with the explorer's follower settings and the given corner cut.
+Drive withCut(std::vector<Eigen::Vector2d> waypoints, double corner_cut) {
   Trajectory trajectory;
-  // Bends of 28 degrees, then a right angle.
-  trajectory.waypoints = {{2, 0}, {4, 0.5}, {6, 0}, {8, 0.5}, {8, 2.5}};
+  trajectory.waypoints = std::move(waypoints);
   trajectory.lookahead = 0.25;
   trajectory.turn_in_place = 0.1;
   trajectory.speed_gain = 3.0;
@@ -226,20 +225,35 @@ Drive bends(double corner_cut) {
 }
 
 TEST(WaypointFollower, ACornerCutKeepsTheRobotMovingThroughBendsAndWithinTheCut) {
-  // Stopping on every waypoint, the robot stands still at each bend and turns there. With a
-  // 3 cm cut (the explorer's) it takes each 28-degree bend on an arc of 0.98 m radius
-  // (r (1 / cos 14 deg - 1) = the cut) at full speed, and the right angle on one of 7.2 cm at
+  // Bends of 14, 28 and 14 degrees, then a right angle. Stopping on every waypoint, the robot
+  // stands still at each and turns there. With a 3 cm cut (the explorer's) it takes a
+  // 28-degree bend on an arc of 0.98 m radius (r (1 / cos 14 deg - 1) = the cut) and a
+  // 14-degree one on 3.97 m, both at full speed, and the right angle on one of 7.2 cm at
   // 8.1 cm/s (3/4 of 1.5 rad/s on it): it never stops between the ends, is sooner, and strays
-  // from the line by little more than the cut (stopping, 3.2 cm: it sets off from each bend
-  // within turn_in_place of the next line and swings across it).
-  const Drive stopping = bends(0.0);
-  const Drive cutting = bends(0.03);
+  // from the line by little more than the cut (stopping, it strays too: it sets off from each
+  // waypoint within turn_in_place of the next line and swings across it).
+  const std::vector<Eigen::Vector2d> bends{{2, 0}, {4, 0.5}, {6, 0}, {8, 0}, {8, 2}};
+  const Drive stopping = withCut(bends, 0.0);
+  const Drive cutting = withCut(bends, 0.03);
   EXPECT_LT(stopping.slowest, 0.01) << stopping.slowest;
-  EXPECT_GT(cutting.slowest, 0.04) << cutting.slowest;
+  EXPECT_GT(cutting.slowest, 0.05) << cutting.slowest;
   EXPECT_LT(cutting.time, stopping.time - 1.5) << cutting.time << " s against " << stopping.time << " s";
   EXPECT_LT(cutting.off_line, 0.04) << cutting.off_line;
   std::cout << "bends in " << stopping.time << " / " << cutting.time << " s, slowest " << stopping.slowest << " / "
             << cutting.slowest << " m/s, off the line " << stopping.off_line << " / " << cutting.off_line << " m\n";
+}
+
+TEST(WaypointFollower, ACornerCutSlowsForASharpCornerJustPastASlightBend) {
+  // A 14-degree bend, then 0.1 m on, a corner of 76 degrees. Taken at the bend's own full
+  // speed the robot would reach the sharp corner far too fast for its arc (7.6 cm off the line
+  // there, past the planning margin); the bend's speed is held to what the approach to the
+  // next corner allows, so it stays within the cut there too (1.0 cm).
+  const std::vector<Eigen::Vector2d> hook{{2, 0}, {2.1, 0.025}, {2.1, 1.5}};
+  const Drive stopping = withCut(hook, 0.0);
+  const Drive cutting = withCut(hook, 0.03);
+  EXPECT_LT(cutting.off_line, 0.04) << cutting.off_line;
+  std::cout << "hook off the line " << stopping.off_line << " / " << cutting.off_line << " m, in " << stopping.time
+            << " / " << cutting.time << " s\n";
 }
 
 TEST(WaypointFollower, BlockedWaypointIsReportedAndSkipped) {

@@ -64,8 +64,7 @@ struct ExploreOptions {
   // keeps moving through a corner on an arc at most this far inside it, instead of stopping
   // on it and turning on the spot (a planned path has a corner every few metres, and stopping
   // and turning there took 1,302 of Willow Garage's 3,134 s). 3 cm stays within the planning
-  // margin's 5 cm (the follower strays 3.5 cm from the line through a right angle, in its
-  // test). On three noise draws of each of the six worlds, with the way ahead checked as the
+  // margin's 5 cm (the follower strays at most 3.5 cm from the line in its tests). On three noise draws of each of the six worlds, with the way ahead checked as the
   // follower drives it (ExploreLoop::wayAhead), it took the explorer's simulated time from
   // 20,275 s to 17,162 s in all (office50 -10%, the warehouse -16%, the house -14%, Willow
   // Garage -20%, small_room +2%); the cut with the old check 19,080 s (2 cm: 18,950 s, 4 cm:

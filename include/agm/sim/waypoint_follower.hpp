@@ -65,6 +65,8 @@ class WaypointFollower {
     double turn_from = 0.0;
   };
   [[nodiscard]] Corner corner(const Eigen::Vector2d& position);
+  // The same for waypoint 'index' reached from 'from', by its own arc alone.
+  [[nodiscard]] Corner cornerAt(std::size_t index, const Eigen::Vector2d& from) const;
 
   Trajectory trajectory_;
   double max_speed_;
