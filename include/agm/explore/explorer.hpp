@@ -64,12 +64,12 @@ struct ExploreOptions {
   // keeps moving through a corner on an arc at most this far inside it, instead of stopping
   // on it and turning on the spot (a planned path has a corner every few metres, and stopping
   // and turning there took 1,302 of Willow Garage's 3,134 s). 3 cm stays within the planning
-  // margin's 5 cm (the follower strays at most 3.5 cm from the line in its tests). On three noise draws of each of the six worlds, with the way ahead checked as the
-  // follower drives it (ExploreLoop::wayAhead), it took the explorer's simulated time from
-  // 20,275 s to 17,162 s in all (office50 -10%, the warehouse -16%, the house -14%, Willow
-  // Garage -20%, small_room +2%); the cut with the old check 19,080 s (2 cm: 18,950 s, 4 cm:
-  // 17,447 s but 4.5 cm off the line in the test). 0 stops on every corner, as the explorer
-  // did before.
+  // margin's 5 cm (the follower strays at most 3.5 cm from the line in its tests). On three
+  // noise draws of each of the six worlds, with the way ahead checked as the follower drives
+  // it (ExploreLoop::wayAhead), it took the explorer's simulated time from 20,275 s to 17,815 s
+  // in all (office50 -15%, the warehouse -21%, the house -14%, small_room -9%, Willow Garage
+  // -9%, the maze -6%); the cut with the old check 19,080 s (2 cm: 18,950 s, 4 cm: 17,447 s but
+  // 4.5 cm off the line in the test). 0 stops on every corner, as the explorer did before.
   double follow_corner_cut = 0.03;
   // Frontier remnants (isRemnant): a region shorter than remnant_length (metres) with less than
   // remnant_unknown_area (m^2) of unknown space within remnant_reach (metres) of its centroid,
