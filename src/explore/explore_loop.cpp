@@ -1,6 +1,7 @@
 #include "agm/explore/explore_loop.hpp"
 
 #include "agm/core/error.hpp"
+#include "agm/planning/clearance.hpp"
 #include "agm/sim/limits.hpp"
 
 #include <algorithm>
@@ -49,13 +50,8 @@ std::vector<Eigen::Vector2d> wayAhead(const std::vector<Eigen::Vector2d>& path, 
   if (next >= path.size()) return {};
   std::vector<Eigen::Vector2d> way{at};
   if (next >= 1) {
-    const Eigen::Vector2d& from = path[next - 1];
-    const Eigen::Vector2d leg = path[next] - from;
-    const double squared = leg.squaredNorm();
-    if (squared > 0.0) {
-      const Eigen::Vector2d foot = from + std::clamp((at - from).dot(leg) / squared, 0.0, 1.0) * leg;
-      if (foot != at && foot != path[next]) way.push_back(foot);
-    }
+    const Eigen::Vector2d foot = planning::nearestOnSegment(at, path[next - 1], path[next]);
+    if (foot != at && foot != path[next]) way.push_back(foot);
   }
   way.push_back(path[next]);
   return way;
@@ -124,8 +120,9 @@ ExploreResult ExploreLoop::run(const Hooks& hooks, const std::function<void(cons
       paused_until_ = -1.0;
       // On by the way ahead, so a corner the follower had turned for early is not dropped.
       std::vector<Eigen::Vector2d> rest = explore::wayAhead(path_, paused_next_, at);
-      if (rest.empty()) rest.push_back(at);
-      if (paused_next_ < path_.size()) {
+      if (rest.empty()) {
+        rest.push_back(at);  // The path was done.
+      } else {
         rest.insert(rest.end(), path_.begin() + static_cast<std::ptrdiff_t>(paused_next_ + 1), path_.end());
       }
       drive(std::move(rest));

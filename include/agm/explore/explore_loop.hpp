@@ -22,8 +22,8 @@ namespace agm::explore {
 // nearer, off the leg), then along the leg to path[next]. With a corner cut the follower
 // turns onto a leg where its corner's arc begins, short of the corner, and the straight line
 // from there to the leg's end cuts the corner by more than the arc does: checked as the way
-// ahead, it made the explorer replan far more often (Willow Garage 1,100 times; 413 with this
-// way, 734 without the cut). Empty when next is past the path's end.
+// ahead, it made the explorer replan far more often (Willow Garage's own draw 1,100 times;
+// 413 with this way at 5c9a0a3, 734 before the cut). Empty when next is past the path's end.
 [[nodiscard]] std::vector<Eigen::Vector2d> wayAhead(const std::vector<Eigen::Vector2d>& path, std::size_t next,
                                                     const Eigen::Vector2d& at);
 

@@ -26,13 +26,19 @@ namespace agm::planning {
   return std::hypot(dx, dy);
 }
 
-// The distance from the point 'p' to the segment 'a'-'b'.
-[[nodiscard]] inline double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                                                 const Eigen::Vector2d& b) {
+// The point of the segment 'a'-'b' nearest to the point 'p' ('a' when the segment is a point).
+[[nodiscard]] inline Eigen::Vector2d nearestOnSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                                      const Eigen::Vector2d& b) {
   const Eigen::Vector2d d = b - a;
   const double length2 = d.squaredNorm();
   const double t = length2 > 0.0 ? std::clamp((p - a).dot(d) / length2, 0.0, 1.0) : 0.0;
-  return (a + t * d - p).norm();
+  return a + t * d;
+}
+
+// The distance from the point 'p' to the segment 'a'-'b'.
+[[nodiscard]] inline double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                                 const Eigen::Vector2d& b) {
+  return (nearestOnSegment(p, a, b) - p).norm();
 }
 
 // Whether the segment 'a'-'b' meets the closed box (Liang-Barsky clipping).
