@@ -89,6 +89,18 @@ void bindWorld(py::module_& m) {
       .def_property_readonly("distance", &sim::Simulator::distance);
 }
 
+py::dict planDict(const planning::PlanResult& plan) {
+  py::dict d;
+  d["status"] = planning::toString(plan.status);
+  d["ok"] = plan.ok();
+  d["message"] = plan.message;
+  d["waypoints"] = pointsArray(plan.waypoints);
+  d["raw"] = pointsArray(plan.raw);
+  d["length"] = plan.length;
+  d["expanded"] = plan.expanded;
+  return d;
+}
+
 template <int N>
 void bindPlanning(py::module_& m) {
   using G = Grid<AdaptiveGrid<N>>;
@@ -110,15 +122,7 @@ void bindPlanning(py::module_& m) {
           const auto lock = g.reading();
           plan = planning::planPath(g.map, start, goal, options);
         }
-        py::dict d;
-        d["status"] = planning::toString(plan.status);
-        d["ok"] = plan.ok();
-        d["message"] = plan.message;
-        d["waypoints"] = pointsArray(plan.waypoints);
-        d["raw"] = pointsArray(plan.raw);
-        d["length"] = plan.length;
-        d["expanded"] = plan.expanded;
-        return d;
+        return planDict(plan);
       },
       py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("radius") = planning::PlanOptions{}.radius,
       py::arg("unknown_blocks") = false, py::arg("smooth") = true,
@@ -128,6 +132,38 @@ void bindPlanning(py::module_& m) {
       "blocked', 'goal blocked', 'unreachable', 'outside the map'), ok, message, waypoints (N x 2),\n"
       "raw, length and expanded. reverse_probe > 0 first searches from the goal's side for at\n"
       "most that many nodes, so a goal in a small enclosed pocket is unreachable at once.");
+  cls.def(
+      "plan_path_to_nearest",
+      [](const G& g, const py::object& start_object, const py::object& goals_object, double radius,
+         bool unknown_blocks, bool smooth, std::size_t max_expansions) {
+        const Eigen::Vector2d start = pointArg(start_object, "start");
+        const auto points = pointsArg(goals_object, "goals");
+        std::vector<Eigen::Vector2d> goals(static_cast<std::size_t>(points.shape(0)));
+        for (std::size_t i = 0; i < goals.size(); ++i) {
+          goals[i] = {points.data()[2 * i], points.data()[2 * i + 1]};
+          if (!goals[i].allFinite()) throw ValueError("goals: row " + std::to_string(i) + " is not finite");
+        }
+        planning::PlanOptions options;
+        options.radius = radius;
+        options.unknown_blocks = unknown_blocks;
+        options.smooth = smooth;
+        options.max_expansions = max_expansions;
+        planning::PlanResult plan;
+        {
+          py::gil_scoped_release release;
+          const auto lock = g.reading();
+          plan = planning::planPathToNearest(g.map, start, goals, options);
+        }
+        py::dict d = planDict(plan);
+        d["goal"] = plan.ok() ? py::object(py::int_(plan.goal)) : py::object(py::none());
+        return d;
+      },
+      py::arg("start"), py::arg("goals"), py::kw_only(), py::arg("radius") = planning::PlanOptions{}.radius,
+      py::arg("unknown_blocks") = false, py::arg("smooth") = true,
+      py::arg("max_expansions") = planning::PlanOptions{}.max_expansions,
+      "One search to whichever of 'goals' (N x 2) is nearest by path: plan_path's dict plus goal,\n"
+      "the row reached (None when no path reaches any). Goals outside the map or blocked are\n"
+      "passed over; the status names why only when all of them are.");
   cls.def(
       "find_frontiers",
       [](const G& g, double radius, double min_length, const py::object& from, int goal_tries) {

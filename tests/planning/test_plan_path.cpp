@@ -9,7 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <optional>
 #include <random>
+#include <unordered_set>
 #include <vector>
 
 namespace agm::planning {
@@ -209,6 +213,173 @@ TEST(PlanPath, AReverseProbeClosesAnEnclosedGoalAtThePocketsCost) {
   PlanOptions capped = probed;
   capped.max_expansions = 50;
   EXPECT_LE(planPath(maps.tree9, outside, Eigen::Vector2d(17.0, 17.0), capped).expanded, 50u + 50u);
+}
+
+// planPathToNearest against one planPath a goal: it reaches a goal whenever one of them is
+// reachable, the nearest by the search's own measure (the searched path before smoothing: within
+// 3% of the shortest such path of the single plans, the slack Lazy Theta*'s dependence on the
+// order nodes are reached in needs), on a path that never collides and is no longer than that,
+// at a cost below that of planning to every goal. (By the smoothed lengths another goal can be
+// nearer: on these maps by up to 11% on a path of a metre.)
+TEST(PlanPathToNearest, ReachesTheNearestGoalOfThoseOnePlanAGoalReaches) {
+  std::size_t nearest_expanded = 0, each_expanded = 0;
+  int found = 0, none = 0;
+  for (unsigned seed = 1; seed <= (test::kSanitizedBuild ? 2u : 6u); ++seed) {
+    const test::PlanningMaps maps = test::generatedMap(seed);
+    const bench::FlatPlanner flat(maps.flat, kRadius, false);
+    PlanOptions options;
+    options.radius = kRadius;
+    std::mt19937 rng(seed * 104729u);
+    std::uniform_real_distribution<double> u(0.3, 19.7);
+    std::uniform_int_distribution<int> count(2, 8);
+    const auto check = [&](const auto& tree, int query) {
+      const Eigen::Vector2d start(u(rng), u(rng));
+      if (planPath(tree, start, start, options).status == PlanStatus::StartBlocked) return;
+      std::vector<Eigen::Vector2d> goals(static_cast<std::size_t>(count(rng)));
+      for (Eigen::Vector2d& goal : goals) goal = Eigen::Vector2d(u(rng), u(rng));
+      double shortest = std::numeric_limits<double>::infinity();  // Of the searched paths.
+      for (const Eigen::Vector2d& goal : goals) {
+        const PlanResult one = planPath(tree, start, goal, options);
+        if (one.ok()) shortest = std::min(shortest, pathLength(one.raw));
+        each_expanded += one.expanded;
+      }
+      const PlanResult got = planPathToNearest(tree, start, goals, options);
+      nearest_expanded += got.expanded;
+      if (!std::isfinite(shortest)) {
+        EXPECT_NE(got.status, PlanStatus::Found) << "seed " << seed << " query " << query;
+        ++none;
+        return;
+      }
+      ASSERT_TRUE(got.ok()) << "seed " << seed << " query " << query << ": " << got.message;
+      ++found;
+      ASSERT_LT(got.goal, goals.size());
+      EXPECT_EQ(got.waypoints.front(), start);
+      EXPECT_EQ(got.waypoints.back(), goals[got.goal]);
+      for (std::size_t i = 1; i < got.waypoints.size(); ++i) {
+        EXPECT_TRUE(flat.segmentClear(got.waypoints[i - 1], got.waypoints[i])) << "segment " << i;
+      }
+      EXPECT_LE(pathLength(got.raw), shortest * 1.03 + 1e-9) << "seed " << seed << " query " << query;
+      EXPECT_LE(got.length, pathLength(got.raw) + 1e-9);
+    };
+    for (int query = 0; query < 10; ++query) {
+      check(maps.tree9, query);
+      check(maps.tree4, query);
+    }
+  }
+  EXPECT_GT(found, 40);
+  EXPECT_GT(none, 0);  // Some queries have no reachable goal at all.
+  EXPECT_LT(2 * nearest_expanded, each_expanded) << nearest_expanded << " against " << each_expanded;
+}
+
+TEST(PlanPathToNearest, PassesOverGoalsNoPathReachesAndSaysWhyWhenNoneIs) {
+  test::PlanningMaps maps = mapWithAClosedRoom();
+  maps.commit();
+  PlanOptions options;
+  options.radius = kRadius;
+  const Eigen::Vector2d inside(3.0, 3.0), also_inside(3.4, 2.6), outside(6.5, 6.5), far(17.0, 17.0);
+  const Eigen::Vector2d off_map(-30.0, 5.0), by_a_wall(2.35, 3.0);
+  // The room is nearer in a straight line, but only the far goal is reachable.
+  const PlanResult got = planPathToNearest(maps.tree9, outside, {inside, off_map, by_a_wall, far, also_inside}, options);
+  ASSERT_TRUE(got.ok()) << got.message;
+  EXPECT_EQ(got.goal, 3u);
+  EXPECT_EQ(got.waypoints.back(), far);
+  // The same path as planning to it alone, up to the order the search reached nodes in (the
+  // goals in the room pull the search their way first).
+  const PlanResult alone = planPath(maps.tree9, outside, far, options);
+  EXPECT_NEAR(got.length, alone.length, 0.03 * alone.length);
+
+  const PlanResult shut = planPathToNearest(maps.tree9, outside, {inside, also_inside}, options);
+  EXPECT_EQ(shut.status, PlanStatus::Unreachable);
+  EXPECT_NE(shut.message.find("any of 2 goals"), std::string::npos) << shut.message;
+  const PlanResult blocked = planPathToNearest(maps.tree9, outside, {off_map, by_a_wall}, options);
+  EXPECT_EQ(blocked.status, PlanStatus::GoalBlocked);
+  EXPECT_NE(blocked.message.find("(2.35, 3)"), std::string::npos) << blocked.message;
+  EXPECT_EQ(planPathToNearest(maps.tree9, outside, {off_map, off_map}, options).status, PlanStatus::OutsideMap);
+  EXPECT_EQ(planPathToNearest(maps.tree9, off_map, {far, outside}, options).status, PlanStatus::OutsideMap);
+  EXPECT_EQ(planPathToNearest(maps.tree9, by_a_wall, {far, outside}, options).status, PlanStatus::StartBlocked);
+  const PlanResult nothing = planPathToNearest(maps.tree9, outside, {}, options);
+  EXPECT_EQ(nothing.status, PlanStatus::Unreachable);
+  EXPECT_FALSE(nothing.message.empty());
+  // A goal where the start stands: reached at once, whichever comes first in the list.
+  const PlanResult here = planPathToNearest(maps.tree4, outside, {far, outside}, options);
+  ASSERT_TRUE(here.ok());
+  EXPECT_EQ(here.goal, 1u);
+  EXPECT_DOUBLE_EQ(here.length, 0.0);
+}
+
+TEST(PlanPathToNearest, WithOneGoalIsPlanPath) {
+  test::PlanningMaps maps = mapWithAClosedRoom();
+  maps.commit();
+  PlanOptions options;
+  options.radius = kRadius;
+  options.reverse_probe = 1000;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.2, 19.8);
+  for (int i = 0; i < 30; ++i) {
+    const Eigen::Vector2d a(u(rng), u(rng)), b(u(rng), u(rng));
+    const PlanResult one = planPath(maps.tree9, a, b, options);
+    const PlanResult nearest = planPathToNearest(maps.tree9, a, {b}, options);
+    ASSERT_EQ(nearest.status, one.status) << i;
+    EXPECT_EQ(nearest.waypoints, one.waypoints) << i;
+    EXPECT_EQ(nearest.expanded, one.expanded) << i;
+    EXPECT_EQ(nearest.message, one.message) << i;
+  }
+}
+
+// PlanOptions::keep_reached and clearNodeAt: a failed search keeps the start's whole part of
+// the graph, and a goal in a wholly clear square is reachable exactly when its square is in
+// it, against a search to each of 150 random goals from both sides of a closed room's wall.
+template <int N>
+void checkReachedAgainstSearches(const AdaptiveGrid<N>& tree, const Eigen::Vector2d& start,
+                                 const Eigen::Vector2d& unreachable_goal, int& inside, int& outside) {
+  PlanOptions options;
+  options.radius = kRadius;
+  options.keep_reached = true;
+  const PlanResult failed = planPath(tree, start, unreachable_goal, options);
+  ASSERT_EQ(failed.status, PlanStatus::Unreachable);
+  ASSERT_FALSE(failed.reached.empty());
+  const std::unordered_set<Square, SquareHash> reached(failed.reached.begin(), failed.reached.end());
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0.2, 19.8);
+  PlanOptions plain;
+  plain.radius = kRadius;
+  for (int i = 0; i < 150; ++i) {
+    const Eigen::Vector2d goal = i % 3 == 0 ? Eigen::Vector2d(2.3 + 1.4 * u(rng) / 20.0, 2.3 + 1.4 * u(rng) / 20.0)
+                                            : Eigen::Vector2d(u(rng), u(rng));
+    const std::optional<Square> node = clearNodeAt(tree, goal, plain);
+    if (!node) continue;
+    const PlanResult direct = planPath(tree, start, goal, plain);
+    if (reached.count(*node) != 0) {
+      EXPECT_TRUE(direct.ok()) << goal.transpose() << ": " << direct.message;
+      ++inside;
+    } else {
+      EXPECT_EQ(direct.status, PlanStatus::Unreachable) << goal.transpose();
+      ++outside;
+    }
+  }
+  // A found path keeps nothing, nor a search that ran out of its budget.
+  EXPECT_TRUE(planPath(tree, start, start, options).reached.empty());
+  options.max_expansions = 5;
+  EXPECT_TRUE(planPath(tree, start, unreachable_goal, options).reached.empty());
+}
+
+TEST(PlanPath, AFailedSearchKeepsAllTheStartReachesAndRulesOutGoalsOutsideIt) {
+  test::PlanningMaps maps = mapWithAClosedRoom();
+  maps.commit();
+  const Eigen::Vector2d room(3.0, 3.0), floor(6.5, 6.5);
+  int inside = 0, outside = 0;
+  checkReachedAgainstSearches(maps.tree9, room, floor, inside, outside);
+  checkReachedAgainstSearches(maps.tree9, floor, room, inside, outside);
+  checkReachedAgainstSearches(maps.tree4, room, floor, inside, outside);
+  checkReachedAgainstSearches(maps.tree4, floor, room, inside, outside);
+  EXPECT_GT(inside, 100);
+  EXPECT_GT(outside, 100);
+  // The node of a point that is not free, or not clear of a wall, is none.
+  PlanOptions plain;
+  plain.radius = kRadius;
+  EXPECT_FALSE(clearNodeAt(maps.tree9, Eigen::Vector2d(2.05, 3.0), plain));
+  EXPECT_FALSE(clearNodeAt(maps.tree9, Eigen::Vector2d(2.35, 3.0), plain));
+  EXPECT_FALSE(clearNodeAt(maps.tree9, Eigen::Vector2d(-30.0, 3.0), plain));
 }
 
 }  // namespace

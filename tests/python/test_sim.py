@@ -61,6 +61,27 @@ def test_plan_path_goes_round_the_wall(Map):
     assert not blocked["ok"] and blocked["status"] == "start blocked" and blocked["message"]
 
 
+@pytest.mark.parametrize("Map", [agm.AdaptiveGrid9, agm.AdaptiveGrid4])
+def test_plan_path_to_nearest_takes_the_goal_nearest_by_path(Map):
+    g = walled_floor(Map)
+    # From (5, 5) the goal over the wall at (15, 5) is nearest in a straight line (10 m), but
+    # the way round the wall's end is longer than the straight 12 m to (5, 17).
+    goals = [(15.0, 5.0), (5.0, 17.0), (-50.0, 0.0), (10.1, 5.0)]
+    plan = g.plan_path_to_nearest((5.0, 5.0), goals, radius=0.21)
+    assert plan["ok"] and plan["goal"] == 1
+    np.testing.assert_allclose(plan["waypoints"][-1], [5.0, 17.0])
+    each = [g.plan_path((5.0, 5.0), goal, radius=0.21) for goal in goals]
+    assert [p["status"] for p in each] == ["found", "found", "outside the map", "goal blocked"]
+    assert plan["length"] == pytest.approx(each[1]["length"], rel=0.03)
+    assert each[0]["length"] > plan["length"]
+    none = g.plan_path_to_nearest((5.0, 5.0), goals[2:], radius=0.21)
+    assert not none["ok"] and none["goal"] is None and none["status"] == "goal blocked"
+    with pytest.raises(ValueError, match="goals"):
+        g.plan_path_to_nearest((5.0, 5.0), [(1.0, float("nan"))])
+    with pytest.raises(ValueError, match="goals"):
+        g.plan_path_to_nearest((5.0, 5.0), [1.0, 2.0, 3.0])
+
+
 def test_plan_path_reverse_probe_closes_an_enclosed_goal():
     g = walled_floor(agm.AdaptiveGrid9)
     # A closed 1.5 m room round (3, 13): the goal inside it cannot be reached from (5, 5).

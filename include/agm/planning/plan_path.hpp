@@ -13,6 +13,12 @@
 // on to the other's centre, costs that length, and needs no collision test between two wholly
 // clear squares (each half lies inside one of them). Other edges are tested with
 // Clearance::segmentClear. The start and goal take the place of their nodes' centres.
+//
+// planPathToNearest searches towards several goals at once (A* with the distance to the nearest
+// goal as its heuristic, which stays admissible and consistent) and stops at the first goal it
+// takes from the open list: one search for "the nearest frontier by path", where one search a
+// goal would pay for every goal tried, and a search exhausting all the start reaches for each
+// one that no path reaches.
 
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/error.hpp"
@@ -26,6 +32,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <string>
 #include <unordered_map>
@@ -46,35 +53,6 @@ enum class PlanStatus : std::uint8_t { Found, StartBlocked, GoalBlocked, Unreach
   }
 }
 
-struct PlanOptions {
-  double radius = 0.2;               // The robot's radius, metres: the clearance kept.
-  bool unknown_blocks = false;       // Keep the radius from unknown cells too.
-  bool smooth = true;                // Smooth the path by line of sight.
-  std::size_t max_expansions = 5'000'000;  // Give up (Unreachable) after this many.
-  // When > 0, a search from the goal towards the start runs first, for at most this many
-  // expansions; if it runs out of nodes the goal lies in a pocket the start is not in, and the
-  // answer is Unreachable at the pocket's cost, not at the cost of searching everything the
-  // start reaches (an explorer's frontier goals seen through gaps too narrow for the robot).
-  // Otherwise the search from the start runs as usual and both searches' nodes are counted.
-  // Off by default: the graph's positions depend on the direction a square is entered from,
-  // so in a rare tie the two directions could disagree on a path that squeezes past a corner
-  // (on the tests' 200 random pairs of generated maps they never do, and agm explore's
-  // figures are the same with it to the digit). The probe never runs past max_expansions.
-  std::size_t reverse_probe = 0;
-};
-
-struct PlanResult {
-  PlanStatus status = PlanStatus::Unreachable;
-  std::string message;                    // Why, when status is not Found.
-  std::vector<Eigen::Vector2d> waypoints; // Start to goal (smoothed when asked).
-  std::vector<Eigen::Vector2d> raw;       // The searched path: centres and border midpoints.
-  double length = 0.0;                    // Of 'waypoints', metres.
-  std::size_t expanded = 0;               // Nodes taken from the open list.
-  std::size_t generated = 0;              // Nodes ever put on it.
-
-  [[nodiscard]] bool ok() const { return status == PlanStatus::Found; }
-};
-
 // A square of finest cells of a map: its minimum cell and its side in cells.
 struct Square {
   CellKey min;
@@ -91,6 +69,42 @@ struct SquareHash {
   }
 };
 
+struct PlanOptions {
+  double radius = 0.2;               // The robot's radius, metres: the clearance kept.
+  bool unknown_blocks = false;       // Keep the radius from unknown cells too.
+  bool smooth = true;                // Smooth the path by line of sight.
+  std::size_t max_expansions = 5'000'000;  // Give up (Unreachable) after this many.
+  // When > 0, a search from the goal towards the start runs first, for at most this many
+  // expansions; if it runs out of nodes the goal lies in a pocket the start is not in, and the
+  // answer is Unreachable at the pocket's cost, not at the cost of searching everything the
+  // start reaches (an explorer's frontier goals seen through gaps too narrow for the robot).
+  // Otherwise the search from the start runs as usual and both searches' nodes are counted.
+  // Off by default: the graph's positions depend on the direction a square is entered from,
+  // so in a rare tie the two directions could disagree on a path that squeezes past a corner
+  // (on the tests' 200 random pairs of generated maps they never do, and agm explore's
+  // figures are the same with it to the digit). The probe never runs past max_expansions.
+  std::size_t reverse_probe = 0;
+  // Keep, when the search from the start runs out of nodes (the goal is unreachable), every node
+  // it reached in PlanResult::reached: the start's whole part of the search graph, so a caller
+  // with more goals from the same start can rule out those outside it without a search each
+  // (clearNodeAt).
+  bool keep_reached = false;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::Unreachable;
+  std::string message;                    // Why, when status is not Found.
+  std::vector<Eigen::Vector2d> waypoints; // Start to goal (smoothed when asked).
+  std::vector<Eigen::Vector2d> raw;       // The searched path: centres and border midpoints.
+  double length = 0.0;                    // Of 'waypoints', metres.
+  std::size_t expanded = 0;               // Nodes taken from the open list.
+  std::size_t generated = 0;              // Nodes ever put on it.
+  std::size_t goal = 0;                   // Which goal of planPathToNearest's it reaches.
+  std::vector<Square> reached;            // With PlanOptions::keep_reached (see there).
+
+  [[nodiscard]] bool ok() const { return status == PlanStatus::Found; }
+};
+
 namespace detail {
 
 template <int N>
@@ -105,52 +119,121 @@ class TreePlanner {
   // the plain radius refuses by a rounding error.
   static constexpr double kMargin = 1e-6;
 
-  PlanResult run(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+  // The node holding 'p' when it is a wholly clear square (a goal there is connected exactly as
+  // the square is, wherever in it the goal lies), else nothing.
+  std::optional<Square> clearNodeAt(const Eigen::Vector2d& p) {
+    if (!map_.contains(p) || map_.occupancy(p) != Occupancy::Free) return std::nullopt;
+    const Square s = squareAt(p);
+    if (!squareClear(s)) return std::nullopt;
+    return s;
+  }
+
+  // A path to the goal of 'goals' the search reaches first. Goals outside the map or blocked
+  // are passed over; when all are, the first one's reason is the answer (a start outside the
+  // map comes first, then no goal inside it, then a blocked start, then no goal clear).
+  PlanResult run(const Eigen::Vector2d& start, const std::vector<Eigen::Vector2d>& goals) {
     PlanResult result;
-    if (!map_.contains(start) || !map_.contains(goal)) {
+    const auto outside = [&](const std::string& what, const Eigen::Vector2d& p) {
       result.status = PlanStatus::OutsideMap;
-      result.message = std::string(map_.contains(start) ? "goal " + Lattice::toString(goal)
-                                                        : "start " + Lattice::toString(start)) +
-                       " is outside the map " + Lattice::toString(map_.bounds().min()) + " .. " +
-                       Lattice::toString(map_.bounds().max());
+      result.message = what + " " + Lattice::toString(p) + " is outside the map " +
+                       Lattice::toString(map_.bounds().min()) + " .. " + Lattice::toString(map_.bounds().max());
       return result;
-    }
+    };
+    if (!map_.contains(start)) return outside("start", start);
+    const auto inside = std::find_if(goals.begin(), goals.end(), [&](const Eigen::Vector2d& g) { return map_.contains(g); });
+    if (inside == goals.end()) return outside("goal", goals.empty() ? start : goals.front());
     if (const std::string why = blockedWhy(start); !why.empty()) {
       result.status = PlanStatus::StartBlocked;
       result.message = "start " + Lattice::toString(start) + " " + why;
       return result;
     }
-    if (const std::string why = blockedWhy(goal); !why.empty()) {
+    std::string first_blocked;
+    std::vector<std::size_t> usable;
+    for (std::size_t i = 0; i < goals.size(); ++i) {
+      if (!map_.contains(goals[i])) continue;
+      const std::string why = blockedWhy(goals[i]);
+      if (why.empty()) {
+        usable.push_back(i);
+      } else if (first_blocked.empty()) {
+        first_blocked = "goal " + Lattice::toString(goals[i]) + " " + why;
+      }
+    }
+    if (usable.empty()) {
       result.status = PlanStatus::GoalBlocked;
-      result.message = "goal " + Lattice::toString(goal) + " " + why;
+      result.message = first_blocked;
       return result;
     }
     start_ = start;
-    goal_ = goal;
     const Square start_square = squareAt(start);
-    const Square goal_square = squareAt(goal);
-    start_sq_ = start_square;
-    goal_sq_ = goal_square;
-    if (start_sq_ == goal_sq_) {
-      if (clearance_.segmentClear(start, goal)) {
-        result.status = PlanStatus::Found;
-        result.raw = {start, goal};
-        result.waypoints = result.raw;
-        result.length = pathLength(result.waypoints);
-        return result;
+    for (const std::size_t i : usable) {
+      const Square square = squareAt(goals[i]);
+      // Goals in one node: the one nearest the start in a straight line stands for them all (a
+      // node has one position; in the start's own node, that is the nearest by any path).
+      const auto [it, inserted] = goal_of_square_.try_emplace(square, static_cast<int>(goals_.size()));
+      if (inserted) {
+        goals_.push_back(Goal{square, goals[i], i});
+      } else if ((goals[i] - start).norm() < (goals_[static_cast<std::size_t>(it->second)].point - start).norm()) {
+        goals_[static_cast<std::size_t>(it->second)] = Goal{square, goals[i], i};
       }
     }
+    start_sq_ = start_square;
+    // A goal in the start's own node is reached in a straight line; it is the answer unless
+    // another goal is nearer in a straight line, which the search then has to rule out.
+    std::optional<Goal> here;
+    if (const auto same = goal_of_square_.find(start_sq_); same != goal_of_square_.end()) {
+      const Goal goal = goals_[static_cast<std::size_t>(same->second)];
+      if (clearance_.segmentClear(start, goal.point)) {
+        const double d = (goal.point - start).norm();
+        here = goal;
+        result.status = PlanStatus::Found;
+        result.raw = {start, goal.point};
+        result.waypoints = result.raw;
+        result.length = d;
+        result.goal = goal.index;
+        const bool nearest = std::all_of(goals_.begin(), goals_.end(), [&](const Goal& other) {
+          return !((other.point - start).norm() < d);
+        });
+        if (nearest) return result;
+        goals_.erase(goals_.begin() + same->second);
+        goal_of_square_.clear();
+        for (std::size_t i = 0; i < goals_.size(); ++i) goal_of_square_.emplace(goals_[i].square, static_cast<int>(i));
+      }
+    }
+    if (here) {
+      PlanResult other;
+      search(other);
+      if (other.ok() && pathLength(other.raw) < result.length) {
+        other.expanded += result.expanded;
+        return other;
+      }
+      result.expanded = other.expanded;
+      result.generated = other.generated;
+      return result;
+    }
     search(result);
+    if (result.status == PlanStatus::Unreachable && result.expanded < options_.max_expansions) {
+      result.message = "no collision-free path from " + Lattice::toString(start_) + " to " +
+                       (goals.size() == 1 ? Lattice::toString(goals.front())
+                                          : "any of " + std::to_string(goals.size()) + " goals") +
+                       " through free space";
+    }
     return result;
   }
 
  private:
+  struct Goal {
+    Square square;
+    Eigen::Vector2d point;
+    std::size_t index = 0;  // In the caller's list.
+  };
+
   struct Record {
     Square square;
     Eigen::Vector2d position = Eigen::Vector2d::Zero();
     Eigen::Vector2d via = Eigen::Vector2d::Zero();  // The border point on the way from the parent.
     double g = 0.0;
     int parent = -1;
+    int goal = -1;        // Index in goals_ when the square is a goal's.
     bool clear = false;   // The whole square is a clear position.
     bool closed = false;
     bool lazy = false;    // The parent is not a neighbour: the straight segment is unchecked.
@@ -193,7 +276,7 @@ class TreePlanner {
       return;
     }
     if (q.cells == 1) {
-      if (q == start_sq_ || q == goal_sq_ || centreClear(q)) emit(q, false);
+      if (q == start_sq_ || goal_of_square_.count(q) != 0 || centreClear(q)) emit(q, false);
       return;
     }
     const std::int64_t child = q.cells / AdaptiveGrid<N>::kSide;
@@ -235,7 +318,9 @@ class TreePlanner {
     if (inserted) {
       Record r;
       r.square = s;
-      r.position = s == start_sq_ ? start_ : s == goal_sq_ ? goal_ : centreOf(s);
+      const auto goal = goal_of_square_.find(s);
+      r.goal = goal == goal_of_square_.end() ? -1 : goal->second;
+      r.position = s == start_sq_ ? start_ : r.goal >= 0 ? goals_[static_cast<std::size_t>(r.goal)].point : centreOf(s);
       r.g = std::numeric_limits<double>::infinity();
       r.clear = clear;
       records_.push_back(r);
@@ -283,6 +368,13 @@ class TreePlanner {
     return e;
   }
 
+  // The heuristic: the straight distance from 'p' to the nearest goal.
+  [[nodiscard]] double toNearestGoal(const Eigen::Vector2d& p) const {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Goal& goal : goals_) nearest = std::min(nearest, (p - goal.point).norm());
+    return nearest;
+  }
+
   // A* with lazy line-of-sight parents (Lazy Theta*, Nash, Koenig and Tovey 2010): a node
   // reached from 'current' takes current's parent as its own when that is shorter, and the
   // straight segment from that parent is checked only when the node is expanded; if it is
@@ -292,7 +384,7 @@ class TreePlanner {
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
     const int s = recordOf(start_sq_, squareClear(start_sq_));
     records_[static_cast<std::size_t>(s)].g = 0.0;
-    open.emplace((start_ - goal_).norm(), s);
+    open.emplace(toNearestGoal(start_), s);
     result.generated = 1;
     std::vector<std::pair<Square, bool>> neighbours;
     std::vector<int> neighbour_index;
@@ -322,7 +414,7 @@ class TreePlanner {
             if (!n.closed || !(n.g < current->g)) continue;
             Edge e;
             Eigen::Vector2d position = current->position;
-            if (current->clear && current->square != goal_sq_) {
+            if (current->clear && current->goal < 0) {
               position = e.via = sharedPoint(n.square, current->square);
               e.length = (position - n.position).norm();
               e.clear = n.clear || clearance_.segmentClear(n.position, position);
@@ -344,7 +436,8 @@ class TreePlanner {
           }
         }
       }
-      if (current->square == goal_sq_) {
+      if (current->goal >= 0) {
+        result.goal = goals_[static_cast<std::size_t>(current->goal)].index;
         finish(result, index);
         return;
       }
@@ -356,7 +449,7 @@ class TreePlanner {
         const Eigen::Vector2d shared = sharedPoint(current->square, next.square);
         // A wholly clear square is entered where the path crosses into it: its position is
         // that border point, so a path across a large square costs its true straight length.
-        const bool entered = next.clear && next.square != goal_sq_;
+        const bool entered = next.clear && next.goal < 0;
         const Eigen::Vector2d position = entered ? shared : next.position;
         const double straight = (position - current->position).norm();
         if (!(current->g + straight < next.g)) continue;  // Not even the best case improves it.
@@ -387,15 +480,17 @@ class TreePlanner {
         next.via = e.via;
         next.lazy = lazy;
         next.position = position;
-        open.emplace(g + (position - goal_).norm(), ni);
+        open.emplace(g + toNearestGoal(position), ni);
         ++result.generated;
       }
     }
     result.status = PlanStatus::Unreachable;
-    result.message = result.expanded >= options_.max_expansions
-                         ? "no path found within " + std::to_string(options_.max_expansions) + " expansions"
-                         : "no collision-free path from " + Lattice::toString(start_) + " to " +
-                               Lattice::toString(goal_) + " through free space";
+    result.message = "no path found within " + std::to_string(options_.max_expansions) + " expansions";
+    if (options_.keep_reached && result.expanded < options_.max_expansions) {
+      for (const Record& r : records_) {
+        if (r.closed) result.reached.push_back(r.square);
+      }
+    }
   }
 
   void finish(PlanResult& result, int goal_index) {
@@ -419,8 +514,10 @@ class TreePlanner {
   const Lattice& lattice_;
   Clearance<N> clearance_;
   PlanOptions options_;
-  Eigen::Vector2d start_ = Eigen::Vector2d::Zero(), goal_ = Eigen::Vector2d::Zero();
-  Square start_sq_{CellKey{0, 0}, 0}, goal_sq_{CellKey{0, 0}, 0};
+  Eigen::Vector2d start_ = Eigen::Vector2d::Zero();
+  Square start_sq_{CellKey{0, 0}, 0};
+  std::vector<Goal> goals_;
+  std::unordered_map<Square, int, SquareHash> goal_of_square_;
   std::unordered_map<Square, bool, SquareHash> square_clear_, centre_clear_;
   std::unordered_map<Square, int, SquareHash> index_;
   std::vector<Record> records_;
@@ -441,8 +538,9 @@ template <int N>
     PlanOptions probe = options;
     probe.max_expansions = std::min(options.reverse_probe, options.max_expansions);
     probe.smooth = false;
+    probe.keep_reached = false;  // The pocket found is the goal's side, not the start's.
     detail::TreePlanner<N> reverse(map, probe);
-    PlanResult back = reverse.run(goal, start);
+    PlanResult back = reverse.run(goal, {start});
     probed = back.expanded;
     probe_generated = back.generated;
     if (back.status == PlanStatus::Unreachable && back.expanded < probe.max_expansions) {
@@ -453,10 +551,42 @@ template <int N>
     }
   }
   detail::TreePlanner<N> planner(map, options);
-  PlanResult result = planner.run(start, goal);
+  PlanResult result = planner.run(start, {goal});
   result.expanded += probed;
   result.generated += probe_generated;
   return result;
+}
+
+// The node of planPath's search graph (for 'options'' radius and unknown_blocks) that holds 'p',
+// when that node is a wholly clear square, else nothing. A goal at 'p' is then reachable exactly
+// when this square is among the PlanResult::reached of a failed search from the same start with
+// the same options (PlanOptions::keep_reached), up to the rare ties of PlanOptions::reverse_probe.
+template <int N>
+[[nodiscard]] std::optional<Square> clearNodeAt(const AdaptiveGrid<N>& map, const Eigen::Vector2d& p,
+                                                const PlanOptions& options) {
+  return detail::TreePlanner<N>(map, options).clearNodeAt(p);
+}
+
+// The path from 'start' to whichever of 'goals' is nearest by the search's path cost (before
+// smoothing), in one search; PlanResult::goal says which. Goals outside the map or blocked are
+// passed over (the answer is OutsideMap or GoalBlocked only when every goal is); of goals in one
+// node of the search, the one nearest the start in a straight line is the one reached (within a
+// wholly clear square, so at most the square's size off). Unreachable when no path reaches any
+// (or there is no goal).
+// With one goal this is planPath (its reverse_probe included); with more, reverse_probe is not
+// used: a probe from each goal would cost more than the search it might save.
+template <int N>
+[[nodiscard]] PlanResult planPathToNearest(const AdaptiveGrid<N>& map, const Eigen::Vector2d& start,
+                                           const std::vector<Eigen::Vector2d>& goals,
+                                           const PlanOptions& options = PlanOptions()) {
+  if (goals.size() == 1) return planPath(map, start, goals.front(), options);
+  if (goals.empty()) {
+    PlanResult none;
+    none.message = "no goal to plan to";
+    return none;
+  }
+  detail::TreePlanner<N> planner(map, options);
+  return planner.run(start, goals);
 }
 
 }  // namespace agm::planning
