@@ -53,6 +53,7 @@ std::string exploreJson(const std::string& world, const std::string& tree, doubl
   field("scans", std::to_string(r.scans));
   field("searches", std::to_string(r.plans));
   field("expanded", std::to_string(r.expanded));
+  field("searches_ruled_out", std::to_string(r.plans_ruled_out));
   field("bare_radius_goals", std::to_string(r.bare_radius_goals));
   field("wall_time_s", number(r.wall_time_s));
   std::string samples = "[";

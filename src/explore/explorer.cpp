@@ -16,7 +16,9 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <utility>
+#include <vector>
 
 namespace agm::explore {
 
@@ -171,11 +173,41 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   // which a search from the goal's side closes at the pocket's cost (PlanOptions::reverse_probe;
   // with 3000 the unreachable goals cost 2.3 M nodes, and a search 2,990 in all against 13,819;
   // 1000 left 11 M on pockets it did not close, and a larger budget costs reachable goals more).
+  //
+  // Within one choice of goal (the map does not change during it) a search from the robot that
+  // found its goal unreachable has searched all the robot reaches with those options; its nodes
+  // are kept, and every later goal of the choice whose node is a wholly clear square outside them
+  // is unreachable without a search. Willow Garage's choices had run 1,035 failed searches of
+  // 18 k nodes each against 353 found paths of 3.9 k; with this, 268 of them are ruled out and
+  // its nodes go from 23.7 M to 10.1 M, every decision the same (the answers are the searches'
+  // own, up to reverse_probe's rare ties, and no figure of the run moved).
+  struct Reached {
+    Eigen::Vector2d from;
+    planning::PlanOptions options;
+    std::unordered_set<planning::Square, planning::SquareHash> squares;
+  };
+  std::vector<Reached> reached;  // This choice's; cleared when it ends.
+  bool choosing = false;
   auto search = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, planning::PlanOptions plan) {
     plan.reverse_probe = 3000;
+    plan.keep_reached = choosing;
+    for (const Reached& r : reached) {
+      if (r.from != from || r.options.radius != plan.radius || r.options.unknown_blocks != plan.unknown_blocks) continue;
+      const std::optional<planning::Square> node = planning::clearNodeAt(map, to, plan);
+      if (!node || r.squares.count(*node) != 0) break;
+      planning::PlanResult outside;
+      outside.status = planning::PlanStatus::Unreachable;
+      outside.message = "no collision-free path: the goal lies outside all the start reaches";
+      ++result.plans_ruled_out;
+      return outside;
+    }
     planning::PlanResult found = planning::planPath(map, from, to, plan);
     ++result.plans;
     result.expanded += found.expanded;
+    if (!found.reached.empty()) {
+      reached.push_back(Reached{from, plan, {found.reached.begin(), found.reached.end()}});
+      found.reached.clear();
+    }
     return found;
   };
   // Plans from 'from' to 'to' with the full margin; a goal beyond a doorway too narrow for it
@@ -277,6 +309,15 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   // shorter); the shortest path wins. Frontier remnants (isRemnant) are passed over.
   auto chooseGoal = [&](const Eigen::Vector2d& from) {
     constexpr int kPlannedGoals = 4;
+    choosing = true;
+    struct ChoiceEnds {
+      bool& choosing;
+      std::vector<Reached>& reached;
+      ~ChoiceEnds() {
+        choosing = false;
+        reached.clear();
+      }
+    } choice_ends{choosing, reached};
     if (chosen_from.empty() || (chosen_from.back() - from).norm() >= 0.05) chosen_from.push_back(from);
     planning::FrontierOptions frontier;
     frontier.radius = plan_radius;

@@ -253,6 +253,7 @@ void bindPlanning(py::module_& m) {
         d["trail"] = pointsArray(result.trail);
         d["searches"] = result.plans;
         d["expanded"] = result.expanded;
+        d["searches_ruled_out"] = result.plans_ruled_out;
         d["bare_radius_goals"] = result.bare_radius_goals;
         return d;
       },

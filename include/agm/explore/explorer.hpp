@@ -114,6 +114,9 @@ struct ExploreResult {
   std::size_t replans = 0;      // Plans made again on the way to a goal.
   std::size_t plans = 0;        // Searches run (goal choices, replans, escapes).
   std::size_t expanded = 0;     // Nodes those searches took from their open lists.
+  // Goals of a choice found unreachable without a search: outside all that an earlier failed
+  // search of the same choice reached (not counted in 'plans').
+  std::size_t plans_ruled_out = 0;
   // Goals planned to with the bare radius because no frontier was reachable with the margin.
   std::size_t bare_radius_goals = 0;
   double wall_time_s = 0.0;
