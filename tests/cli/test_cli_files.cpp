@@ -22,6 +22,7 @@ TEST(CliExplore, WritesTheMapItsPicturesTheFiguresAndAVideoOfAFrameASample) {
   EXPECT_EQ(figures["collisions"].number, 0.0);
   EXPECT_GE(figures["searches"].number, figures["goals"].number) << "a search at least for each goal";
   EXPECT_GT(figures["expanded"].number, figures["searches"].number);
+  EXPECT_EQ(figures["searches_ruled_out"].number, 0.0) << "every goal of the room is reachable";
   EXPECT_EQ(figures["bare_radius_goals"].number, 0.0);
   // A frame at every coverage sample: the samples but the last, then the finished map.
   const std::size_t samples = figures["coverage_over_time"].items.size();

@@ -124,6 +124,7 @@ def test_the_robot_explores_the_small_room():
     steps = np.linalg.norm(np.diff(trail, axis=0), axis=1)
     assert (steps[:-1] >= 0.1).all() and steps.sum() <= result["path_length"] + 1e-9
     assert result["searches"] > 0 and result["expanded"] > 0
+    assert result["searches_ruled_out"] == 0  # Every goal of the room is reachable.
     assert result["bare_radius_goals"] == 0  # The room has no doorway the planning margin misses.
     # Nor a goal behind one, so the retry of such goals changes nothing here.
     without = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
