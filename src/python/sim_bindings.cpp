@@ -89,6 +89,23 @@ void bindWorld(py::module_& m) {
       .def_property_readonly("distance", &sim::Simulator::distance);
 }
 
+planning::PlanOptions planOptions(double radius, bool unknown_blocks, bool smooth, std::size_t max_expansions) {
+  planning::PlanOptions options;
+  options.radius = radius;
+  options.unknown_blocks = unknown_blocks;
+  options.smooth = smooth;
+  options.max_expansions = max_expansions;
+  return options;
+}
+
+// Runs 'plan' under the grid's read lock with the GIL released.
+template <class G, class Plan>
+planning::PlanResult planReading(const G& g, const Plan& plan) {
+  py::gil_scoped_release release;
+  const auto lock = g.reading();
+  return plan();
+}
+
 py::dict planDict(const planning::PlanResult& plan) {
   py::dict d;
   d["status"] = planning::toString(plan.status);
@@ -110,19 +127,9 @@ void bindPlanning(py::module_& m) {
       [](const G& g, const py::object& start_object, const py::object& goal_object, double radius,
          bool unknown_blocks, bool smooth, std::size_t max_expansions, std::size_t reverse_probe) {
         const Eigen::Vector2d start = pointArg(start_object, "start"), goal = pointArg(goal_object, "goal");
-        planning::PlanOptions options;
-        options.radius = radius;
-        options.unknown_blocks = unknown_blocks;
-        options.smooth = smooth;
-        options.max_expansions = max_expansions;
+        planning::PlanOptions options = planOptions(radius, unknown_blocks, smooth, max_expansions);
         options.reverse_probe = reverse_probe;
-        planning::PlanResult plan;
-        {
-          py::gil_scoped_release release;
-          const auto lock = g.reading();
-          plan = planning::planPath(g.map, start, goal, options);
-        }
-        return planDict(plan);
+        return planDict(planReading(g, [&] { return planning::planPath(g.map, start, goal, options); }));
       },
       py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("radius") = planning::PlanOptions{}.radius,
       py::arg("unknown_blocks") = false, py::arg("smooth") = true,
@@ -143,17 +150,9 @@ void bindPlanning(py::module_& m) {
           goals[i] = {points.data()[2 * i], points.data()[2 * i + 1]};
           if (!goals[i].allFinite()) throw ValueError("goals: row " + std::to_string(i) + " is not finite");
         }
-        planning::PlanOptions options;
-        options.radius = radius;
-        options.unknown_blocks = unknown_blocks;
-        options.smooth = smooth;
-        options.max_expansions = max_expansions;
-        planning::PlanResult plan;
-        {
-          py::gil_scoped_release release;
-          const auto lock = g.reading();
-          plan = planning::planPathToNearest(g.map, start, goals, options);
-        }
+        const planning::PlanOptions options = planOptions(radius, unknown_blocks, smooth, max_expansions);
+        const planning::PlanResult plan =
+            planReading(g, [&] { return planning::planPathToNearest(g.map, start, goals, options); });
         py::dict d = planDict(plan);
         d["goal"] = plan.ok() ? py::object(py::int_(plan.goal)) : py::object(py::none());
         return d;

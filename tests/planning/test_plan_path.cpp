@@ -300,7 +300,7 @@ TEST(PlanPathToNearest, PassesOverGoalsNoPathReachesAndSaysWhyWhenNoneIs) {
   const PlanResult nothing = planPathToNearest(maps.tree9, outside, {}, options);
   EXPECT_EQ(nothing.status, PlanStatus::Unreachable);
   EXPECT_FALSE(nothing.message.empty());
-  // A goal where the start stands: reached at once, whichever comes first in the list.
+  // A goal where the start stands: reached at once, wherever it comes in the list.
   const PlanResult here = planPathToNearest(maps.tree4, outside, {far, outside}, options);
   ASSERT_TRUE(here.ok());
   EXPECT_EQ(here.goal, 1u);
