@@ -2,7 +2,8 @@
 // (flat_astar.hpp), the same queries, the same clearance (the robot's radius) and smoothing.
 // Counters per query: path length, expanded nodes, found paths; time per query is the
 // benchmark's time divided by 'queries'. The flat planner's map-wide clearance precomputation
-// is reported apart ('setup_s'), not in its query time.
+// is reported apart ('setup_s'), not in its query time. nearest*: the nearest of several goals
+// (planPathToNearest against one planPath a goal).
 #include "flat_astar.hpp"
 #include "map_runs.hpp"
 
@@ -129,13 +130,57 @@ void planFlat(benchmark::State& state, const std::string& name, double resolutio
   state.counters["setup_s"] = setup.seconds;
 }
 
+// The nearest of several goals, as an explorer asks for it: from each query's start, the 8
+// queries' goals, by one planPathToNearest ('one_search') or by one planPath a goal keeping the
+// shortest. Counters as above, per start; 'length_m' is the path to the goal each picks.
+template <int N>
+void nearestTree(benchmark::State& state, const std::string& name, double resolution, bool one_search) {
+  const AdaptiveGrid<N>& map = builtTree<N>(name, resolution);
+  const auto& pairs = queries(name, resolution);
+  const FlatPlanner& check = *flatPlanner(name, resolution).planner;
+  std::vector<Eigen::Vector2d> goals;
+  for (const auto& pair : pairs) goals.push_back(pair.second);
+  planning::PlanOptions options;
+  options.radius = radiusOf(dataset(name));
+  Totals totals;
+  for (auto _ : state) {
+    totals = Totals();
+    for (const auto& pair : pairs) {
+      const Eigen::Vector2d& start = pair.first;
+      planning::PlanResult best;
+      if (one_search) {
+        best = planning::planPathToNearest(map, start, goals, options);
+        totals.expanded += static_cast<double>(best.expanded);
+      } else {
+        for (const Eigen::Vector2d& goal : goals) {
+          planning::PlanResult result = planning::planPath(map, start, goal, options);
+          totals.expanded += static_cast<double>(result.expanded);
+          if (result.ok() && (!best.ok() || result.length < best.length)) best = std::move(result);
+        }
+      }
+      if (!best.ok()) continue;
+      ++totals.found;
+      totals.length += best.length;
+      for (std::size_t i = 1; i < best.waypoints.size(); ++i) {
+        totals.collisions += !check.segmentClear(best.waypoints[i - 1], best.waypoints[i]);
+      }
+    }
+  }
+  report(state, totals, pairs.size());
+}
+
+void nearestOneSearch9(benchmark::State& s, const std::string& n, double r) { nearestTree<9>(s, n, r, true); }
+void nearestEachGoal9(benchmark::State& s, const std::string& n, double r) { nearestTree<9>(s, n, r, false); }
+
 void planTree9(benchmark::State& s, const std::string& n, double r) { planTree<9>(s, n, r); }
 void planTree4(benchmark::State& s, const std::string& n, double r) { planTree<4>(s, n, r); }
 
 #define AGM_PLANNING_BENCHMARKS(NAME, RES_NAME, RES)                                       \
   BENCHMARK_CAPTURE(planFlat, NAME##_##RES_NAME, #NAME, RES)->Unit(benchmark::kMillisecond);  \
   BENCHMARK_CAPTURE(planTree9, NAME##_##RES_NAME, #NAME, RES)->Unit(benchmark::kMillisecond); \
-  BENCHMARK_CAPTURE(planTree4, NAME##_##RES_NAME, #NAME, RES)->Unit(benchmark::kMillisecond)
+  BENCHMARK_CAPTURE(planTree4, NAME##_##RES_NAME, #NAME, RES)->Unit(benchmark::kMillisecond); \
+  BENCHMARK_CAPTURE(nearestEachGoal9, NAME##_##RES_NAME, #NAME, RES)->Unit(benchmark::kMillisecond); \
+  BENCHMARK_CAPTURE(nearestOneSearch9, NAME##_##RES_NAME, #NAME, RES)->Unit(benchmark::kMillisecond)
 
 AGM_PLANNING_BENCHMARKS(small_room, 5cm, 0.05);
 AGM_PLANNING_BENCHMARKS(office50, 5cm, 0.05);

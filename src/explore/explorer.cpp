@@ -190,7 +190,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   bool choosing = false;
   auto search = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, planning::PlanOptions plan) {
     plan.reverse_probe = 3000;
-    plan.keep_reached = choosing;
+    plan.keep_reached = choosing && options.rule_out_unreached_goals;
     for (const Reached& r : reached) {
       if (r.from != from || r.options.radius != plan.radius || r.options.unknown_blocks != plan.unknown_blocks) continue;
       const std::optional<planning::Square> node = planning::clearNodeAt(map, to, plan);
@@ -204,10 +204,12 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     planning::PlanResult found = planning::planPath(map, from, to, plan);
     ++result.plans;
     result.expanded += found.expanded;
-    if (!found.reached.empty()) {
+    if (!found.reached.empty() && std::none_of(reached.begin(), reached.end(), [&](const Reached& r) {
+          return r.from == from && r.options.radius == plan.radius && r.options.unknown_blocks == plan.unknown_blocks;
+        })) {
       reached.push_back(Reached{from, plan, {found.reached.begin(), found.reached.end()}});
-      found.reached.clear();
     }
+    found.reached.clear();
     return found;
   };
   // Plans from 'from' to 'to' with the full margin; a goal beyond a doorway too narrow for it

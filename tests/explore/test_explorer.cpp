@@ -318,6 +318,31 @@ TEST(Explore, GoesBackToGoalsBehindDoorsOnlyItsBareRadiusClears) {
   EXPECT_GE(result.bare_radius_goals, 1u);
 }
 
+// ExploreOptions::rule_out_unreached_goals: the goals a choice rules out without a search get the
+// answer their searches would have given, so the run is the same to the last figure, on fewer
+// nodes (on the TurtleBot3 house, whose rooms the robot sees through doors before it has mapped
+// the way in, four goals are ruled out).
+TEST(Explore, RulingOutGoalsOutsideWhatAFailedSearchReachedChangesNoDecision) {
+  const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/worlds/turtlebot3_house.yaml");
+  ExploreOptions options;
+  options.max_time = 600.0;
+  ExploreOptions searching = options;
+  searching.rule_out_unreached_goals = false;
+  AdaptiveGrid<9> ruled(mapConfigOf(world)), searched(mapConfigOf(world));
+  const ExploreResult with = explore(world, ruled, options);
+  const ExploreResult without = explore(world, searched, searching);
+  EXPECT_GT(with.plans_ruled_out, 0u);
+  EXPECT_EQ(without.plans_ruled_out, 0u);
+  EXPECT_EQ(with.plans + with.plans_ruled_out, without.plans) << "one search saved for each goal ruled out";
+  EXPECT_LT(with.expanded, without.expanded);
+  EXPECT_EQ(with.sim_time_s, without.sim_time_s);
+  EXPECT_EQ(with.path_length_m, without.path_length_m);
+  EXPECT_EQ(with.goals, without.goals);
+  EXPECT_EQ(with.replans, without.replans);
+  EXPECT_EQ(with.coverage, without.coverage);
+  EXPECT_EQ(with.trail, without.trail);
+}
+
 TEST(Explore, MapsTheSmallRoomByItselfWithoutCollisions) {
   const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/worlds/small_room.yaml");
   const GridConfig config = mapConfigOf(world);

@@ -3,6 +3,8 @@
 // reference's own clearance test) and are at most 3% longer, and the search expands fewer nodes.
 #include "agm/planning/plan_path.hpp"
 
+#include "agm/core/angle.hpp"
+
 #include "flat_astar.hpp"
 #include "planning_maps.hpp"
 #include "sanitized_build.hpp"
@@ -13,6 +15,7 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <set>
 #include <unordered_set>
 #include <vector>
 
@@ -307,23 +310,100 @@ TEST(PlanPathToNearest, PassesOverGoalsNoPathReachesAndSaysWhyWhenNoneIs) {
   EXPECT_DOUBLE_EQ(here.length, 0.0);
 }
 
-TEST(PlanPathToNearest, WithOneGoalIsPlanPath) {
+// With one goal twice, planPathToNearest runs its search for several goals, which collapse to one
+// node: the very search of planPath (nodes, waypoints), on 60 random pairs of both trees.
+TEST(PlanPathToNearest, WithOneGoalTwiceIsPlanPath) {
   test::PlanningMaps maps = mapWithAClosedRoom();
   maps.commit();
   PlanOptions options;
   options.radius = kRadius;
-  options.reverse_probe = 1000;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.2, 19.8);
-  for (int i = 0; i < 30; ++i) {
+  int found = 0;
+  for (int i = 0; i < 60; ++i) {
     const Eigen::Vector2d a(u(rng), u(rng)), b(u(rng), u(rng));
-    const PlanResult one = planPath(maps.tree9, a, b, options);
-    const PlanResult nearest = planPathToNearest(maps.tree9, a, {b}, options);
-    ASSERT_EQ(nearest.status, one.status) << i;
-    EXPECT_EQ(nearest.waypoints, one.waypoints) << i;
-    EXPECT_EQ(nearest.expanded, one.expanded) << i;
-    EXPECT_EQ(nearest.message, one.message) << i;
+    const PlanResult one = i % 2 ? planPath(maps.tree9, a, b, options) : planPath(maps.tree4, a, b, options);
+    const PlanResult twice =
+        i % 2 ? planPathToNearest(maps.tree9, a, {b, b}, options) : planPathToNearest(maps.tree4, a, {b, b}, options);
+    ASSERT_EQ(twice.status, one.status) << i;
+    EXPECT_EQ(twice.waypoints, one.waypoints) << i;
+    EXPECT_EQ(twice.expanded, one.expanded) << i;
+    EXPECT_EQ(twice.goal, 0u) << i;
+    found += one.ok();
   }
+  EXPECT_GT(found, 20);
+}
+
+// A goal in the start's own node (a wholly clear square) is reached in a straight line unless
+// the search (bounded by that line's length) reaches another goal, nearer in a straight line,
+// by a shorter path. From starts on the tests' generated maps, the goal in the start's square at
+// its far corner and three goals nearer in a straight line.
+TEST(PlanPathToNearest, AGoalInTheStartsOwnSquareLosesOnlyToAShorterPath) {
+  int own = 0, other = 0;
+  double worst = 1.0;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const test::PlanningMaps maps = test::generatedMap(seed);
+    const bench::FlatPlanner flat(maps.flat, kRadius, false);
+    PlanOptions options;
+    options.radius = kRadius;
+    std::mt19937 rng(seed * 31u);
+    std::uniform_real_distribution<double> u(0.3, 19.7), unit(0.0, 1.0);
+    for (int query = 0; query < 400 && own + other < 60 * static_cast<int>(seed); ++query) {
+      const Eigen::Vector2d start(u(rng), u(rng));
+      const std::optional<Square> node = clearNodeAt(maps.tree9, start, options);
+      if (!node || node->cells < 9) continue;
+      const Eigen::AlignedBox2d box = maps.tree9.lattice().boxOf(node->min, node->cells);
+      Eigen::Vector2d far_corner;
+      for (int axis = 0; axis < 2; ++axis) {
+        far_corner[axis] = start[axis] - box.min()[axis] > box.max()[axis] - start[axis] ? box.min()[axis] + 1e-3
+                                                                                           : box.max()[axis] - 1e-3;
+      }
+      const double d = (far_corner - start).norm();
+      std::vector<Eigen::Vector2d> goals{far_corner};
+      for (int k = 0; k < 3; ++k) {
+        const double a = 2.0 * kPi * unit(rng), r = (0.3 + 0.65 * unit(rng)) * d;
+        goals.push_back(start + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+      }
+      // Goals sharing a node are reached as the one nearest in a straight line (documented):
+      // not what this compares.
+      std::set<std::pair<std::int64_t, std::int64_t>> nodes;
+      bool shared = false;
+      for (const Eigen::Vector2d& goal : goals) {
+        const std::optional<Square> clear = clearNodeAt(maps.tree9, goal, options);
+        const Square square = clear ? *clear : Square{maps.tree9.lattice().keyAt(goal), 1};
+        shared |= !nodes.emplace(square.min.x * 1000003LL + square.min.y, square.cells).second;
+      }
+      if (shared) continue;
+      double shortest = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector2d& goal : goals) {
+        const PlanResult one = planPath(maps.tree9, start, goal, options);
+        if (one.ok()) shortest = std::min(shortest, pathLength(one.raw));
+      }
+      const PlanResult got = planPathToNearest(maps.tree9, start, goals, options);
+      ASSERT_TRUE(got.ok()) << got.message;
+      EXPECT_EQ(got.waypoints.back(), goals[got.goal]);
+      // Never longer than the straight line to the goal in the start's square; against the
+      // nearest by one search a goal, Lazy Theta*'s order shows on these short paths (it knows
+      // an any-angle cost only once it takes the node, and a clear square's position is where
+      // it was entered): printed, not bounded.
+      EXPECT_LE(got.length, d + 1e-9) << "seed " << seed << " query " << query;
+      worst = std::max(worst, pathLength(got.raw) / shortest);
+      for (std::size_t i = 1; i < got.waypoints.size(); ++i) {
+        EXPECT_TRUE(flat.segmentClear(got.waypoints[i - 1], got.waypoints[i]));
+      }
+      if (got.goal == 0) {
+        ++own;
+        EXPECT_DOUBLE_EQ(got.length, d);
+      } else {
+        ++other;
+        EXPECT_LT(pathLength(got.raw), d) << "only a path shorter than the straight line wins";
+      }
+    }
+  }
+  EXPECT_GT(own, 5);    // Nearer goals behind walls or outside the map lost to the straight line.
+  EXPECT_GT(other, 5);  // Nearer goals with shorter paths won.
+  std::cout << own << " queries to the goal in the start's square, " << other
+            << " to another; the longest against the nearest of one search a goal: " << worst << "x\n";
 }
 
 // PlanOptions::keep_reached and clearNodeAt: a failed search keeps the start's whole part of
@@ -380,6 +460,15 @@ TEST(PlanPath, AFailedSearchKeepsAllTheStartReachesAndRulesOutGoalsOutsideIt) {
   EXPECT_FALSE(clearNodeAt(maps.tree9, Eigen::Vector2d(2.05, 3.0), plain));
   EXPECT_FALSE(clearNodeAt(maps.tree9, Eigen::Vector2d(2.35, 3.0), plain));
   EXPECT_FALSE(clearNodeAt(maps.tree9, Eigen::Vector2d(-30.0, 3.0), plain));
+  // A reverse probe that closes the goal's pocket answers with the pocket, the goal's side: it
+  // keeps nothing (a caller taking it for the start's side would rule out reachable goals).
+  PlanOptions probed = plain;
+  probed.reverse_probe = 1000;
+  probed.keep_reached = true;
+  const PlanResult closed = planPath(maps.tree9, floor, room, probed);
+  ASSERT_EQ(closed.status, PlanStatus::Unreachable);
+  EXPECT_NE(closed.message.find("goal's side closes"), std::string::npos) << closed.message;
+  EXPECT_TRUE(closed.reached.empty());
 }
 
 }  // namespace

@@ -94,6 +94,10 @@ struct ExploreOptions {
   // such a goal with it too. Doors a few centimetres wider than the robot need it
   // (docs/explore/apartment_doors_058.yaml); false is the explorer as it was before.
   bool retry_narrow_goals = true;
+  // Within one choice of goal, answer "unreachable" without a search for the goals outside what
+  // a failed search from the robot reached (PlanOptions::keep_reached): the same answers, far
+  // fewer nodes (Willow Garage 23.7 M -> 10.1 M). false searches for every goal.
+  bool rule_out_unreached_goals = true;
 };
 
 struct ExploreProgress {

@@ -86,8 +86,10 @@ struct PlanOptions {
   std::size_t reverse_probe = 0;
   // Keep, when the search from the start runs out of nodes (the goal is unreachable), every node
   // it reached in PlanResult::reached: the start's whole part of the search graph, so a caller
-  // with more goals from the same start can rule out those outside it without a search each
-  // (clearNodeAt).
+  // with more goals from the same start, on the same map and with the same radius and
+  // unknown_blocks, can rule out those outside it without a search each (clearNodeAt). An empty
+  // 'reached' says nothing: the goal was found, or blocked, or the reverse probe answered (its
+  // pocket is the goal's side), or max_expansions ran out.
   bool keep_reached = false;
 };
 
@@ -177,40 +179,40 @@ class TreePlanner {
       }
     }
     start_sq_ = start_square;
-    // A goal in the start's own node is reached in a straight line; it is the answer unless
-    // another goal is nearer in a straight line, which the search then has to rule out.
-    std::optional<Goal> here;
+    // A goal in the start's own node is reached in a straight line when that is clear: it is
+    // the answer unless another goal is nearer in a straight line, which a search bounded by its
+    // distance then has to rule out. Either way that goal leaves the search (the start's record
+    // is no goal): when the straight line is not clear (a finest cell whose corner it grazes),
+    // a search could only "reach" it by standing still.
+    std::optional<PlanResult> here;
     if (const auto same = goal_of_square_.find(start_sq_); same != goal_of_square_.end()) {
       const Goal goal = goals_[static_cast<std::size_t>(same->second)];
+      const double d = (goal.point - start).norm();
       if (clearance_.segmentClear(start, goal.point)) {
-        const double d = (goal.point - start).norm();
-        here = goal;
-        result.status = PlanStatus::Found;
-        result.raw = {start, goal.point};
-        result.waypoints = result.raw;
-        result.length = d;
-        result.goal = goal.index;
+        here.emplace();
+        here->status = PlanStatus::Found;
+        here->raw = {start, goal.point};
+        here->waypoints = here->raw;
+        here->length = d;
+        here->goal = goal.index;
         const bool nearest = std::all_of(goals_.begin(), goals_.end(), [&](const Goal& other) {
           return !((other.point - start).norm() < d);
         });
-        if (nearest) return result;
-        goals_.erase(goals_.begin() + same->second);
-        goal_of_square_.clear();
-        for (std::size_t i = 0; i < goals_.size(); ++i) goal_of_square_.emplace(goals_[i].square, static_cast<int>(i));
+        if (nearest) return *here;
       }
+      goals_.erase(goals_.begin() + same->second);
+      goal_of_square_.clear();
+      for (std::size_t i = 0; i < goals_.size(); ++i) goal_of_square_.emplace(goals_[i].square, static_cast<int>(i));
     }
     if (here) {
-      PlanResult other;
-      search(other);
-      if (other.ok() && pathLength(other.raw) < result.length) {
-        other.expanded += result.expanded;
-        return other;
-      }
-      result.expanded = other.expanded;
-      result.generated = other.generated;
-      return result;
+      bound_ = here->length;
+      search(result);
+      if (result.ok() && pathLength(result.raw) < here->length) return result;
+      here->expanded = result.expanded;
+      here->generated = result.generated;
+      return *here;
     }
-    search(result);
+    if (!goals_.empty()) search(result);
     if (result.status == PlanStatus::Unreachable && result.expanded < options_.max_expansions) {
       result.message = "no collision-free path from " + Lattice::toString(start_) + " to " +
                        (goals.size() == 1 ? Lattice::toString(goals.front())
@@ -303,7 +305,8 @@ class TreePlanner {
   }
 
   // The node square holding 'p' (a free point), or its finest cell when no node holds it.
-  // Called before the start and goal squares are set (no cell is special yet).
+  // Called before the start's square is set; the squares of goals placed before are special by
+  // then, which makes more finest cells nodes but never changes the node that holds 'p'.
   Square squareAt(const Eigen::Vector2d& p) {
     const CellKey key = lattice_.keyAt(p);
     Square found{key, 1};
@@ -391,6 +394,7 @@ class TreePlanner {
     while (!open.empty()) {
       const auto [f, index] = open.top();
       open.pop();
+      if (!(f < bound_)) break;  // No goal nearer than the bound is left (the heuristic is consistent).
       if (records_[static_cast<std::size_t>(index)].closed) continue;
       records_[static_cast<std::size_t>(index)].closed = true;
       ++result.expanded;
@@ -432,6 +436,16 @@ class TreePlanner {
           if (current->parent < 0) {  // Not reachable this way after all.
             current->closed = false;
             --result.expanded;
+            continue;
+          }
+          // A goal whose assumed line of sight was blocked now costs more than it was queued
+          // at: with several goals it goes back on the open list, so that a goal nearer by the
+          // corrected cost comes first. (With one, the search finishes on it as Lazy Theta* does:
+          // planPath's paths are as they always were.)
+          if (current->goal >= 0 && goals_.size() > 1) {
+            current->closed = false;
+            --result.expanded;
+            open.emplace(current->g, index);
             continue;
           }
         }
@@ -518,6 +532,7 @@ class TreePlanner {
   Square start_sq_{CellKey{0, 0}, 0};
   std::vector<Goal> goals_;
   std::unordered_map<Square, int, SquareHash> goal_of_square_;
+  double bound_ = std::numeric_limits<double>::infinity();  // Only goals nearer by the search's cost.
   std::unordered_map<Square, bool, SquareHash> square_clear_, centre_clear_;
   std::unordered_map<Square, int, SquareHash> index_;
   std::vector<Record> records_;
@@ -558,9 +573,10 @@ template <int N>
 }
 
 // The node of planPath's search graph (for 'options'' radius and unknown_blocks) that holds 'p',
-// when that node is a wholly clear square, else nothing. A goal at 'p' is then reachable exactly
-// when this square is among the PlanResult::reached of a failed search from the same start with
-// the same options (PlanOptions::keep_reached), up to the rare ties of PlanOptions::reverse_probe.
+// when that node is a wholly clear square, else nothing (then only a search can tell). A goal at
+// 'p' is reachable exactly when this square is among the PlanResult::reached of a failed search
+// from the same start on the same map with the same radius and unknown_blocks
+// (PlanOptions::keep_reached).
 template <int N>
 [[nodiscard]] std::optional<Square> clearNodeAt(const AdaptiveGrid<N>& map, const Eigen::Vector2d& p,
                                                 const PlanOptions& options) {
@@ -571,7 +587,9 @@ template <int N>
 // smoothing), in one search; PlanResult::goal says which. Goals outside the map or blocked are
 // passed over (the answer is OutsideMap or GoalBlocked only when every goal is); of goals in one
 // node of the search, the one nearest the start in a straight line is the one reached (within a
-// wholly clear square, so at most the square's size off). Unreachable when no path reaches any
+// wholly clear square, so at most the square's size off; a goal's node is a dead end of fixed
+// position, so a path that would cross another goal's large square goes round it, again at most
+// that square's size longer). Unreachable when no path reaches any
 // (or there is no goal).
 // With one goal this is planPath (its reverse_probe included); with more, reverse_probe is not
 // used: a probe from each goal would cost more than the search it might save.
