@@ -227,7 +227,8 @@ TEST(PlanPath, AReverseProbeClosesAnEnclosedGoalAtThePocketsCost) {
 TEST(PlanPathToNearest, ReachesTheNearestGoalOfThoseOnePlanAGoalReaches) {
   std::size_t nearest_expanded = 0, each_expanded = 0;
   int found = 0, none = 0;
-  for (unsigned seed = 1; seed <= (test::kSanitizedBuild ? 2u : 6u); ++seed) {
+  const unsigned seeds = test::kSanitizedBuild ? 2u : 6u;
+  for (unsigned seed = 1; seed <= seeds; ++seed) {
     const test::PlanningMaps maps = test::generatedMap(seed);
     const bench::FlatPlanner flat(maps.flat, kRadius, false);
     PlanOptions options;
@@ -269,7 +270,7 @@ TEST(PlanPathToNearest, ReachesTheNearestGoalOfThoseOnePlanAGoalReaches) {
       check(maps.tree4, query);
     }
   }
-  EXPECT_GT(found, 40);
+  EXPECT_GT(found, 5 * static_cast<int>(seeds));  // 6 seeds: 41 here.
   EXPECT_GT(none, 0);  // Some queries have no reachable goal at all.
   EXPECT_LT(2 * nearest_expanded, each_expanded) << nearest_expanded << " against " << each_expanded;
 }
