@@ -172,15 +172,21 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   // reaches; such a goal mostly lies in a pocket seen through a gap too narrow for the robot,
   // which a search from the goal's side closes at the pocket's cost (PlanOptions::reverse_probe;
   // with 3000 the unreachable goals cost 2.3 M nodes, and a search 2,990 in all against 13,819;
-  // 1000 left 11 M on pockets it did not close, and a larger budget costs reachable goals more).
+  // 1000 left 11 M on pockets it did not close). A larger budget costs reachable goals more (the
+  // probe then runs until it meets the robot) and closes larger pockets, such as a wing seen
+  // through a door too narrow for the margin: with the choices' ruling out below, Willow
+  // Garage's own draw took 10.1 M nodes with 3000, 7.4 M with 10,000, 6.4 M with 30,000 and
+  // 6.6 M with 100,000; office50's 0.85 M became 1.11 M with 30,000, against the nearest-frontier
+  // baseline's 85.7 M. Every simulated figure of all the worlds' runs was the same with each.
   //
   // Within one choice of goal (the map does not change during it) a search from the robot that
   // found its goal unreachable has searched all the robot reaches with those options; its nodes
   // are kept, and every later goal of the choice whose node is a wholly clear square outside them
   // is unreachable without a search. Willow Garage's choices had run 1,035 failed searches of
-  // 18 k nodes each against 353 found paths of 3.9 k; with this, 268 of them are ruled out and
-  // its nodes go from 23.7 M to 10.1 M, every decision the same (the answers are the searches'
-  // own, up to reverse_probe's rare ties, and no figure of the run moved).
+  // 18 k nodes each against 353 found paths of 3.9 k; with this, 268 of them were ruled out and
+  // its nodes went from 23.7 M to 10.1 M (with a probe of 3000), every decision the same (the
+  // answers are the searches' own, up to reverse_probe's rare ties, and no figure of the run
+  // moved). With the larger probe few goals are left to rule out (aws_bookstore 13 -> 0).
   struct Reached {
     Eigen::Vector2d from;
     planning::PlanOptions options;
@@ -189,7 +195,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   std::vector<Reached> reached;  // This choice's; cleared when it ends.
   bool choosing = false;
   auto search = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, planning::PlanOptions plan) {
-    plan.reverse_probe = 3000;
+    plan.reverse_probe = options.reverse_probe;
     plan.keep_reached = choosing && options.rule_out_unreached_goals;
     for (const Reached& r : reached) {
       if (r.from != from || r.options.radius != plan.radius || r.options.unknown_blocks != plan.unknown_blocks) continue;

@@ -320,12 +320,14 @@ TEST(Explore, GoesBackToGoalsBehindDoorsOnlyItsBareRadiusClears) {
 
 // ExploreOptions::rule_out_unreached_goals: the goals a choice rules out without a search get the
 // answer their searches would have given, so the run is the same to the last figure, on fewer
-// nodes (on the TurtleBot3 house, whose rooms the robot sees through doors before it has mapped
-// the way in, four goals are ruled out).
+// nodes. On the TurtleBot3 house, whose rooms the robot sees through doors before it has mapped
+// the way in, four goals are ruled out with a reverse probe of 3000 nodes (the default's larger
+// probe closes those pockets itself).
 TEST(Explore, RulingOutGoalsOutsideWhatAFailedSearchReachedChangesNoDecision) {
   const sim::World world = sim::loadWorld(AGM_SOURCE_DIR "/worlds/turtlebot3_house.yaml");
   ExploreOptions options;
   options.max_time = 600.0;
+  options.reverse_probe = 3000;
   ExploreOptions searching = options;
   searching.rule_out_unreached_goals = false;
   AdaptiveGrid<9> ruled(mapConfigOf(world)), searched(mapConfigOf(world));

@@ -98,6 +98,9 @@ struct ExploreOptions {
   // a failed search from the robot reached (PlanOptions::keep_reached): the same answers, far
   // fewer nodes (Willow Garage 23.7 M -> 10.1 M). false searches for every goal.
   bool rule_out_unreached_goals = true;
+  // planning::PlanOptions::reverse_probe for every search the explorer runs (explorer.cpp says
+  // how 30,000 was chosen on Willow Garage: 6.4 M nodes against 10.1 M with 3000, the same run).
+  std::size_t reverse_probe = 30'000;
 };
 
 struct ExploreProgress {
