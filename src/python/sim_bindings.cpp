@@ -200,9 +200,12 @@ void bindPlanning(py::module_& m) {
       "explore",
       [](const sim::World& world, G& g, double max_time, double min_frontier, double lookahead, double turn_in_place,
          double speed_gain, double turn_gain, double corner_cut, double remnant_length, double remnant_unknown_area,
-         double remnant_reach, bool remnant_without_room, bool retry_narrow_goals) {
+         double remnant_reach, bool remnant_without_room, bool retry_narrow_goals, std::size_t reverse_probe,
+         bool rule_out_unreached_goals) {
         explore::ExploreOptions options;
         options.retry_narrow_goals = retry_narrow_goals;
+        options.reverse_probe = reverse_probe;
+        options.rule_out_unreached_goals = rule_out_unreached_goals;
         options.remnant_without_room = remnant_without_room;
         options.max_time = max_time;
         options.min_frontier = min_frontier;
@@ -268,6 +271,8 @@ void bindPlanning(py::module_& m) {
       py::arg("remnant_reach") = explore::ExploreOptions{}.remnant_reach,
       py::arg("remnant_without_room") = explore::ExploreOptions{}.remnant_without_room,
       py::arg("retry_narrow_goals") = explore::ExploreOptions{}.retry_narrow_goals,
+      py::arg("reverse_probe") = explore::ExploreOptions{}.reverse_probe,
+      py::arg("rule_out_unreached_goals") = explore::ExploreOptions{}.rule_out_unreached_goals,
       "Lets the robot map 'world' by itself into 'grid' (frontier goals planned and driven on the tree).\n"
       "lookahead: the follower steers for the point this far (m) ahead on the path's segment (0: for each waypoint).\n"
       "turn_in_place: it turns on the spot while its heading is more than this (radians, at most pi) off.\n"
@@ -281,9 +286,13 @@ void bindPlanning(py::module_& m) {
       "has room for the robot (clear of every known obstacle by its planning radius).\n"
       "retry_narrow_goals: when nothing else is reachable, plan with the bare radius to the goals no margin\n"
       "reached earlier (doors a few cm wider than the robot).\n"
+      "reverse_probe: each search first searches this many nodes from the goal's side (0: off), so a goal\n"
+      "in a pocket the robot cannot reach costs the pocket. rule_out_unreached_goals: within one choice of\n"
+      "goal, goals outside what a failed search reached are unreachable without a search (same answers).\n"
       "Returns a dict: finished, coverage, collisions, path_length, sim_time, goals, replans, scans,\n"
       "coverage_over_time, trail (N x 2, the true path: a point every 0.1 m), searches, expanded,\n"
-      "bare_radius_goals (goals planned to with the bare radius, none being reachable with the margin).");
+      "searches_ruled_out, bare_radius_goals (goals planned to with the bare radius, none being reachable\n"
+      "with the margin).");
 }
 
 }  // namespace

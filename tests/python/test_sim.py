@@ -125,6 +125,11 @@ def test_the_robot_explores_the_small_room():
     assert (steps[:-1] >= 0.1).all() and steps.sum() <= result["path_length"] + 1e-9
     assert result["searches"] > 0 and result["expanded"] > 0
     assert result["searches_ruled_out"] == 0  # Every goal of the room is reachable.
+    # The probe and the ruling out change no answer, only how many nodes the searches take.
+    plain = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
+                        max_time=300.0, reverse_probe=0, rule_out_unreached_goals=False)
+    assert plain["sim_time"] == result["sim_time"] and plain["goals"] == result["goals"]
+    np.testing.assert_array_equal(plain["trail"], result["trail"])
     assert result["bare_radius_goals"] == 0  # The room has no doorway the planning margin misses.
     # Nor a goal behind one, so the retry of such goals changes nothing here.
     without = agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
