@@ -95,8 +95,9 @@ struct ExploreOptions {
   // (docs/explore/apartment_doors_058.yaml); false is the explorer as it was before.
   bool retry_narrow_goals = true;
   // Within one choice of goal, answer "unreachable" without a search for the goals outside what
-  // a failed search from the robot reached (PlanOptions::keep_reached): the same answers, far
-  // fewer nodes (Willow Garage 23.7 M -> 10.1 M). false searches for every goal.
+  // a failed search from the robot reached (PlanOptions::keep_reached): the same answers, fewer
+  // nodes (Willow Garage 23.7 M -> 10.1 M with a reverse_probe of 3000; with 30,000 the probe
+  // closes most such goals itself). false searches for every goal.
   bool rule_out_unreached_goals = true;
   // planning::PlanOptions::reverse_probe for every search the explorer runs (explorer.cpp says
   // how 30,000 was chosen on Willow Garage: 6.4 M nodes against 10.1 M with 3000, the same run).
