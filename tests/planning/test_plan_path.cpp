@@ -386,7 +386,7 @@ TEST(PlanPathToNearest, AGoalInTheStartsOwnSquareLosesOnlyToAShorterPath) {
       // Never longer than the straight line to the goal in the start's square; against the
       // nearest by one search a goal, Lazy Theta*'s order shows on these short paths (it knows
       // an any-angle cost only once it takes the node, and a clear square's position is where
-      // it was entered): printed, not bounded.
+      // it was entered): 1.08x at worst here (1.67x before edges into a goal went straight).
       EXPECT_LE(got.length, d + 1e-9) << "seed " << seed << " query " << query;
       worst = std::max(worst, pathLength(got.raw) / shortest);
       for (std::size_t i = 1; i < got.waypoints.size(); ++i) {
@@ -403,6 +403,7 @@ TEST(PlanPathToNearest, AGoalInTheStartsOwnSquareLosesOnlyToAShorterPath) {
   }
   EXPECT_GT(own, 5);    // Nearer goals behind walls or outside the map lost to the straight line.
   EXPECT_GT(other, 5);  // Nearer goals with shorter paths won.
+  EXPECT_LT(worst, 1.15);
   std::cout << own << " queries to the goal in the start's square, " << other
             << " to another; the longest against the nearest of one search a goal: " << worst << "x\n";
 }

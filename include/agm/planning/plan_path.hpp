@@ -355,7 +355,11 @@ class TreePlanner {
   Edge edge(const Record& a, const Record& b) {
     Edge e;
     e.via = sharedPoint(a.square, b.square);
-    if (a.clear && b.clear) {  // Each half lies inside one wholly clear square.
+    // Into a goal, with several goals, the straight segment when it is clear: which goal is
+    // nearest is decided on these costs, and the border's midpoint can add much to a short one
+    // (the tests' short paths: up to 1.67x the nearest without this, 1.08x with it).
+    const bool straight_first = (a.goal >= 0 || b.goal >= 0) && goals_.size() > 1;
+    if (a.clear && b.clear && !straight_first) {  // Each half lies inside one wholly clear square.
       e.clear = true;
       e.length = (e.via - a.position).norm() + (b.position - e.via).norm();
       return e;
