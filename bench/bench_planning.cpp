@@ -77,6 +77,15 @@ struct Totals {
   int collisions = 0;
 };
 
+// Counts a found path: its length, and its segments the flat grid's own clearance refuses.
+void addFound(Totals& totals, const planning::PlanResult& path, const FlatPlanner& check) {
+  ++totals.found;
+  totals.length += path.length;
+  for (std::size_t i = 1; i < path.waypoints.size(); ++i) {
+    totals.collisions += !check.segmentClear(path.waypoints[i - 1], path.waypoints[i]);
+  }
+}
+
 void report(benchmark::State& state, const Totals& totals, std::size_t count) {
   const double found = std::max(1, totals.found);
   state.counters["queries"] = static_cast<double>(count);
@@ -101,12 +110,7 @@ void planTree(benchmark::State& state, const std::string& name, double resolutio
     for (const auto& [start, goal] : pairs) {
       const planning::PlanResult result = planning::planPath(map, start, goal, options);
       totals.expanded += static_cast<double>(result.expanded);
-      if (!result.ok()) continue;
-      ++totals.found;
-      totals.length += result.length;
-      for (std::size_t i = 1; i < result.waypoints.size(); ++i) {
-        totals.collisions += !check.segmentClear(result.waypoints[i - 1], result.waypoints[i]);
-      }
+      if (result.ok()) addFound(totals, result, check);
     }
   }
   report(state, totals, pairs.size());
@@ -158,12 +162,7 @@ void nearestTree(benchmark::State& state, const std::string& name, double resolu
           if (result.ok() && (!best.ok() || result.length < best.length)) best = std::move(result);
         }
       }
-      if (!best.ok()) continue;
-      ++totals.found;
-      totals.length += best.length;
-      for (std::size_t i = 1; i < best.waypoints.size(); ++i) {
-        totals.collisions += !check.segmentClear(best.waypoints[i - 1], best.waypoints[i]);
-      }
+      if (best.ok()) addFound(totals, best, check);
     }
   }
   report(state, totals, pairs.size());

@@ -144,21 +144,12 @@ CommandRunner addExploreCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--turn-in-place", state->turn_in_place,
                       "The follower turns on the spot while its heading is more than this (radians, at most pi) off the path")
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            double value = 0.0;
-            if (parseFiniteNumber(text, value) && value > 0.0 && value <= sim::limits::kMaxTurnInPlace) return {};
-            return "expected an angle in (0, pi] radians, got '" + text + "'";
-          },
-          "RADIANS"))
+      ->check(finiteNumberWhere([](double value) { return value > 0.0 && value <= sim::limits::kMaxTurnInPlace; },
+                                "an angle in (0, pi] radians", "RADIANS"))
       ->capture_default_str();
-  const CLI::Validator gain(
-      [](std::string& text) -> std::string {
-        double value = 0.0;
-        if (parseFiniteNumber(text, value) && sim::limits::isFollowerGain(value)) return {};
-        return "expected a gain in (0, " + shortestNumber(sim::limits::kMaxFollowerGain) + "] 1/s, got '" + text + "'";
-      },
-      "1/S");
+  const CLI::Validator gain = finiteNumberWhere(
+      [](double value) { return sim::limits::isFollowerGain(value); },
+      "a gain in (0, " + shortestNumber(sim::limits::kMaxFollowerGain) + "] 1/s", "1/S");
   command->add_option("--speed-gain", state->speed_gain,
                       "The follower drives at this many times its distance to the waypoint a second (1 on the tours)")
       ->check(gain)
@@ -170,13 +161,8 @@ CommandRunner addExploreCommand(CLI::App& app) {
   command->add_option("--corner-cut", state->corner_cut,
                       "The follower keeps moving through the path's corners on arcs that cut at most this far (metres, at most 1) "
                       "inside them; 0 stops on every corner")
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            double value = 0.0;
-            if (parseFiniteNumber(text, value) && value >= 0.0 && value <= sim::limits::kMaxCornerCut) return {};
-            return "expected a distance in [0, " + shortestNumber(sim::limits::kMaxCornerCut) + "] m, got '" + text + "'";
-          },
-          "METRES"))
+      ->check(finiteNumberWhere([](double value) { return value >= 0.0 && value <= sim::limits::kMaxCornerCut; },
+                                "a distance in [0, " + shortestNumber(sim::limits::kMaxCornerCut) + "] m", "METRES"))
       ->capture_default_str();
   addSeedOption(*command, state->seed, state->seed_given);
   return [state](const Streams& streams) {

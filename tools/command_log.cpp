@@ -41,21 +41,11 @@ CommandRunner addLogCommand(CLI::App& app) {
   state->options.addTo(*command);
   // Checked here, in the degrees the user gave, before they become radians.
   command->add_option("--fov", state->fov_degrees, "FLASER field of view, degrees (default 180)")
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            double value = 0.0;
-            if (parseFiniteNumber(text, value) && value > 0.0 && value <= 360.0) return {};
-            return "expected a field of view in (0, 360] degrees, got '" + text + "'";
-          },
-          "DEGREES"));
+      ->check(finiteNumberWhere([](double value) { return value > 0.0 && value <= 360.0; },
+                                "a field of view in (0, 360] degrees", "DEGREES"));
   command->add_option("--angle-min", state->angle_min_degrees, "FLASER first beam's bearing, degrees (default -90)")
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            double value = 0.0;
-            if (parseFiniteNumber(text, value) && std::abs(value) <= 360.0) return {};
-            return "expected a bearing in [-360, 360] degrees, got '" + text + "'";
-          },
-          "DEGREES"));
+      ->check(finiteNumberWhere([](double value) { return std::abs(value) <= 360.0; },
+                                "a bearing in [-360, 360] degrees", "DEGREES"));
   command->add_option("--max-range", state->max_range, "No-return ceiling, metres (default: detected per log)")
       ->check(finiteNumber(false));
   command->add_option("--margin", state->margin, "Map margin around the poses, metres")

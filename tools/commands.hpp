@@ -29,17 +29,25 @@ inline bool parseFiniteNumber(const std::string& text, double& value) {
   return !text.empty() && end == text.c_str() + text.size() && std::isfinite(value);
 }
 
+// A CLI11 check for a finite number that 'accepts' takes; otherwise the message is "expected
+// 'expected', got 'TEXT'". 'form' names the value in the help.
+template <class Accepts>
+CLI::Validator finiteNumberWhere(Accepts accepts, const std::string& expected, const std::string& form) {
+  return CLI::Validator(
+      [accepts, expected](std::string& text) -> std::string {
+        double value = 0.0;
+        if (parseFiniteNumber(text, value) && accepts(value)) return {};
+        return "expected " + expected + ", got '" + text + "'";
+      },
+      form);
+}
+
 // A CLI11 check for a finite number above 0 (or, with 'allow_zero', at least 0). Its message
 // says what was expected, where CLI::PositiveNumber prints a range up to DBL_MAX in full.
 inline CLI::Validator finiteNumber(bool allow_zero) {
-  return CLI::Validator(
-      [allow_zero](std::string& text) -> std::string {
-        double value = 0.0;
-        if (parseFiniteNumber(text, value) && (allow_zero ? value >= 0.0 : value > 0.0)) return {};
-        return std::string("expected a ") + (allow_zero ? "non-negative" : "positive") + " number, got '" +
-               text + "'";
-      },
-      allow_zero ? "NON-NEGATIVE" : "POSITIVE");
+  return finiteNumberWhere([allow_zero](double value) { return allow_zero ? value >= 0.0 : value > 0.0; },
+                           allow_zero ? "a non-negative number" : "a positive number",
+                           allow_zero ? "NON-NEGATIVE" : "POSITIVE");
 }
 
 // A CLI11 check for a seed: a whole number from 0 to 2^64 - 1, digits only (CLI11's own

@@ -189,31 +189,37 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   // moved). With the larger probe few goals are left to rule out (aws_bookstore 13 -> 0).
   struct Reached {
     Eigen::Vector2d from;
-    planning::PlanOptions options;
+    double radius = 0.0;
+    bool unknown_blocks = false;
     std::unordered_set<planning::Square, planning::SquareHash> squares;
   };
-  std::vector<Reached> reached;  // This choice's; cleared when it ends.
+  std::vector<Reached> reached;  // This choice's, one a start and clearance; cleared when it ends.
   bool choosing = false;
+  auto reachedBy = [&](const Eigen::Vector2d& from, const planning::PlanOptions& plan) -> const Reached* {
+    for (const Reached& r : reached) {
+      if (r.from == from && r.radius == plan.radius && r.unknown_blocks == plan.unknown_blocks) return &r;
+    }
+    return nullptr;
+  };
   auto search = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, planning::PlanOptions plan) {
     plan.reverse_probe = options.reverse_probe;
     plan.keep_reached = choosing && options.rule_out_unreached_goals;
-    for (const Reached& r : reached) {
-      if (r.from != from || r.options.radius != plan.radius || r.options.unknown_blocks != plan.unknown_blocks) continue;
+    const Reached* known = reachedBy(from, plan);
+    if (known) {
       const std::optional<planning::Square> node = planning::clearNodeAt(map, to, plan);
-      if (!node || r.squares.count(*node) != 0) break;
-      planning::PlanResult outside;
-      outside.status = planning::PlanStatus::Unreachable;
-      outside.message = "no collision-free path: the goal lies outside all the start reaches";
-      ++result.plans_ruled_out;
-      return outside;
+      if (node && known->squares.count(*node) == 0) {
+        planning::PlanResult outside;
+        outside.status = planning::PlanStatus::Unreachable;
+        outside.message = "no collision-free path: the goal lies outside all the start reaches";
+        ++result.plans_ruled_out;
+        return outside;
+      }
     }
     planning::PlanResult found = planning::planPath(map, from, to, plan);
     ++result.plans;
     result.expanded += found.expanded;
-    if (!found.reached.empty() && std::none_of(reached.begin(), reached.end(), [&](const Reached& r) {
-          return r.from == from && r.options.radius == plan.radius && r.options.unknown_blocks == plan.unknown_blocks;
-        })) {
-      reached.push_back(Reached{from, plan, {found.reached.begin(), found.reached.end()}});
+    if (!found.reached.empty() && !known) {
+      reached.push_back(Reached{from, plan.radius, plan.unknown_blocks, {found.reached.begin(), found.reached.end()}});
     }
     found.reached.clear();
     return found;

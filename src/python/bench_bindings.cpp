@@ -40,9 +40,7 @@ void bindFor(py::module_& m) {
   m.def(
       "_bench_occupancy",
       [](const G& g, const py::object& points_object) {
-        const auto points = pointsArg(points_object, "points");
-        std::vector<Eigen::Vector2d> copy(static_cast<std::size_t>(points.shape(0)));
-        for (std::size_t i = 0; i < copy.size(); ++i) copy[i] = {points.data()[2 * i], points.data()[2 * i + 1]};
+        const std::vector<Eigen::Vector2d> copy = pointListArg(points_object, "points");
         py::gil_scoped_release release;
         const auto lock = g.reading();
         std::vector<std::uint8_t> out(copy.size());

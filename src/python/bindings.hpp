@@ -25,6 +25,7 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace agm::python {
 
@@ -110,6 +111,8 @@ std::string shapeString(const py::array& array);
 // float64). Throws TypeError/ValueError: "points: expected an N x 2 float64 array, got shape
 // (3, 3)".
 py::array_t<double, py::array::c_style | py::array::forcecast> pointsArg(const py::object& object, const char* name);
+// pointsArg's rows as points. Throws as pointsArg.
+std::vector<Eigen::Vector2d> pointListArg(const py::object& object, const char* name);
 // 'object' as a C-contiguous 1-D float32 array (float64 is converted). Throws as pointsArg.
 py::array_t<float, py::array::c_style | py::array::forcecast> rangesArg(const py::object& object, const char* name);
 // A pose (x, y, theta) from any sequence of three numbers; throws ValueError naming 'name'

@@ -56,6 +56,13 @@ py::array_t<double, py::array::c_style | py::array::forcecast> pointsArg(const p
   return converted;
 }
 
+std::vector<Eigen::Vector2d> pointListArg(const py::object& object, const char* name) {
+  const auto points = pointsArg(object, name);
+  std::vector<Eigen::Vector2d> list(static_cast<std::size_t>(points.shape(0)));
+  for (std::size_t i = 0; i < list.size(); ++i) list[i] = {points.data()[2 * i], points.data()[2 * i + 1]};
+  return list;
+}
+
 py::array_t<float, py::array::c_style | py::array::forcecast> rangesArg(const py::object& object, const char* name) {
   const char* expected = "a 1-D float32 array";
   const py::array array = asArray(object, name, expected, py::dtype::of<float>());

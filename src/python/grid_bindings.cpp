@@ -164,9 +164,7 @@ void bindGrid(py::module_& m, const char* doc) {
       [](G& g, const py::object& origin_object, const py::object& points_object, double hit_probability,
          double miss_probability) {
         const Eigen::Vector2d origin = pointArg(origin_object, "origin");
-        const auto points = pointsArg(points_object, "points");
-        std::vector<Eigen::Vector2d> cloud(static_cast<std::size_t>(points.shape(0)));
-        for (std::size_t i = 0; i < cloud.size(); ++i) cloud[i] = {points.data()[2 * i], points.data()[2 * i + 1]};
+        const std::vector<Eigen::Vector2d> cloud = pointListArg(points_object, "points");
         py::gil_scoped_release release;
         return withInserter(g, hit_probability, miss_probability, g.inserter.options().no_return_free_length,
                             [&](ScanInserter<BeamModel>& inserter) { return inserter.insertPointCloud(g.map, origin, cloud); });

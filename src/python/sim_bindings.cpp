@@ -144,10 +144,8 @@ void bindPlanning(py::module_& m) {
       [](const G& g, const py::object& start_object, const py::object& goals_object, double radius,
          bool unknown_blocks, bool smooth, std::size_t max_expansions) {
         const Eigen::Vector2d start = pointArg(start_object, "start");
-        const auto points = pointsArg(goals_object, "goals");
-        std::vector<Eigen::Vector2d> goals(static_cast<std::size_t>(points.shape(0)));
+        const std::vector<Eigen::Vector2d> goals = pointListArg(goals_object, "goals");
         for (std::size_t i = 0; i < goals.size(); ++i) {
-          goals[i] = {points.data()[2 * i], points.data()[2 * i + 1]};
           if (!goals[i].allFinite()) throw ValueError("goals: row " + std::to_string(i) + " is not finite");
         }
         const planning::PlanOptions options = planOptions(radius, unknown_blocks, smooth, max_expansions);

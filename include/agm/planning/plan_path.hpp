@@ -213,7 +213,7 @@ class TreePlanner {
       return *here;
     }
     if (!goals_.empty()) search(result);
-    if (result.status == PlanStatus::Unreachable && result.expanded < options_.max_expansions) {
+    if (result.status == PlanStatus::Unreachable && result.message.empty()) {
       result.message = "no collision-free path from " + Lattice::toString(start_) + " to " +
                        (goals.size() == 1 ? Lattice::toString(goals.front())
                                           : "any of " + std::to_string(goals.size()) + " goals") +
@@ -358,7 +358,7 @@ class TreePlanner {
     // Into a goal, with several goals, the straight segment when it is clear: which goal is
     // nearest is decided on these costs, and the border's midpoint can add much to a short one
     // (the tests' short paths: up to 1.67x the nearest without this, 1.08x with it).
-    const bool straight_first = (a.goal >= 0 || b.goal >= 0) && goals_.size() > 1;
+    const bool straight_first = (a.goal >= 0 || b.goal >= 0) && severalGoals();
     if (a.clear && b.clear && !straight_first) {  // Each half lies inside one wholly clear square.
       e.clear = true;
       e.length = (e.via - a.position).norm() + (b.position - e.via).norm();
@@ -374,6 +374,12 @@ class TreePlanner {
     e.length = (e.via - a.position).norm() + (b.position - e.via).norm();
     return e;
   }
+
+  // Whether the search chooses among goal nodes. Two refinements of Lazy Theta* apply only then
+  // (edges into a goal straight where clear, and a goal requeued when its line of sight fails):
+  // with one goal node the search is planPath's as it always was, and agm explore's figures
+  // with it.
+  [[nodiscard]] bool severalGoals() const { return goals_.size() > 1; }
 
   // The heuristic: the straight distance from 'p' to the nearest goal.
   [[nodiscard]] double toNearestGoal(const Eigen::Vector2d& p) const {
@@ -444,9 +450,8 @@ class TreePlanner {
           }
           // A goal whose assumed line of sight was blocked now costs more than it was queued
           // at: with several goals it goes back on the open list, so that a goal nearer by the
-          // corrected cost comes first. (With one, the search finishes on it as Lazy Theta* does:
-          // planPath's paths are as they always were.)
-          if (current->goal >= 0 && goals_.size() > 1) {
+          // corrected cost comes first (with one, the search finishes on it: severalGoals).
+          if (current->goal >= 0 && severalGoals()) {
             current->closed = false;
             --result.expanded;
             open.emplace(current->g, index);
@@ -503,8 +508,9 @@ class TreePlanner {
       }
     }
     result.status = PlanStatus::Unreachable;
-    result.message = "no path found within " + std::to_string(options_.max_expansions) + " expansions";
-    if (options_.keep_reached && result.expanded < options_.max_expansions) {
+    if (result.expanded >= options_.max_expansions) {
+      result.message = "no path found within " + std::to_string(options_.max_expansions) + " expansions";
+    } else if (options_.keep_reached && open.empty()) {  // All the start's side (not a bound's stop).
       for (const Record& r : records_) {
         if (r.closed) result.reached.push_back(r.square);
       }
