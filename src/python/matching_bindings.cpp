@@ -112,16 +112,22 @@ void bindMatching(py::module_& m) {
   py::class_<PoseTracker> tracker(m, "PoseTracker", "Positioning while mapping (agm::PoseTracker).");
   tracker.def(py::init([](double linear_window, double angular_window, double translation_penalty,
                           double rotation_penalty, std::size_t max_points, bool refine, const std::string& score,
-                          double min_information, const py::object& map_update) {
+                          double min_information, const py::object& map_update, double steady_margin) {
+                if (!std::isfinite(steady_margin) || steady_margin < 0.0) {
+                  throw ValueError("steady_margin: expected a finite score margin >= 0, got " + shortestNumber(steady_margin));
+                }
                 return PoseTracker(matchOptions(linear_window, angular_window, translation_penalty,
                                                 rotation_penalty, max_points, refine, score, min_information),
-                                   mapUpdateArg(map_update));
+                                   mapUpdateArg(map_update), steady_margin);
               }),
               py::kw_only(), AGM_MATCH_ARGS, py::arg("map_update") = py::none(),
+              py::arg("steady_margin") = kSteadyPredictionMargin,
               "map_update: None (every scan goes into the map tracked against) or (metres, degrees):\n"
               "map_update_due then says which scans to insert into the map passed to track().\n"
               "Track against a map of your own inserted with miss_probability=agm.TRACKING_MISS_PROBABILITY\n"
-              "(0.49): with the default 0.4 the walls a lidar grazes erode and the pose lags along aisles.");
+              "(0.49): with the default 0.4 the walls a lidar grazes erode and the pose lags along aisles.\n"
+              "steady_margin: how much better the match from the constant-velocity prediction must score than\n"
+              "the odometry's to be taken (agm.STEADY_PREDICTION_MARGIN, 0.1).");
   addTrack<AdaptiveGrid<9>>(tracker);
   addTrack<AdaptiveGrid<4>>(tracker);
   addTrack<UniformGrid>(tracker);
@@ -131,6 +137,7 @@ void bindMatching(py::module_& m) {
   tracker.def_property_readonly("map_update_due", &PoseTracker::mapUpdateDue);
   tracker.def_property_readonly("last_match", [](const PoseTracker& t) { return resultDict(t.lastMatch()); });
   m.attr("TRACKING_MISS_PROBABILITY") = kTrackingMissProbability;
+  m.attr("STEADY_PREDICTION_MARGIN") = kSteadyPredictionMargin;
 }
 
 }  // namespace agm::python

@@ -119,5 +119,40 @@ TEST(PoseTracker, SurvivesOdometryThatStallsAndThenJumps) {
   EXPECT_LT(worst, 2.0 * 3.14159265358979323846 / 180.0);
 }
 
+// Along a corridor whose ends the lidar does not see, the degeneracy check leaves the pose to
+// the prediction. The map is the whole corridor, mapped beforehand from dense scans (so its
+// walls are whole: a 400-beam scan's own hits along a far wall are a metre apart, and a map of
+// such scans holds the pattern of its own hits, which the next scan fits). One odometry slip
+// of 0.2 m backwards (the odometry is exact otherwise) goes into the tracked pose and so into
+// the last increment; the constant-velocity prediction repeats it, and where both predictions
+// fit about as well, taking the better score carries the pose back scan after scan. With the
+// margin the slip stays what it was.
+TEST(PoseTracker, ACorrectionIsNotRepeatedAsAVelocityAlongAnAisle) {
+  test::Room corridor;
+  corridor.walls = Eigen::AlignedBox2d(Eigen::Vector2d(0.0, 0.5), Eigen::Vector2d(40.0, 2.5));
+  GridConfig config;
+  config.size = {40.0, 3.0};
+  config.resolution = 0.05;
+  AdaptiveGrid<9> map(config);
+  ScanInserter<BeamModel> inserter(BeamModel(), InsertOptions{8.0});
+  for (double x = 0.5; x < 40.0; x += 0.25) (void)inserter.insertScan(map, {x, 1.5, 0.0}, corridor.scan({x, 1.5, 0.0}, 4000, 8.0));
+  const auto run = [&](PoseTracker tracker) {
+    double worst = 0.0;
+    for (int i = 0; i < 200; ++i) {
+      const Pose2D truth{10.0 + 0.05 * i, 1.5, 0.0};
+      const Pose2D odometry{truth.x - (i >= 40 ? 0.2 : 0.0), truth.y, truth.theta};  // The slip.
+      const Pose2D pose = tracker.track(map, corridor.scan(truth, 400, 8.0), odometry);
+      if (i >= 40) worst = std::max(worst, std::hypot(pose.x - truth.x, pose.y - truth.y));
+    }
+    return worst;
+  };
+  EXPECT_LT(run(PoseTracker()), 0.25);
+  // The trap is real: with no margin the same run is carried back 0.15 m a scan for at least
+  // two more scans (0.6 m in all, when written).
+  EXPECT_GT(run(PoseTracker(MatchOptions(), MapUpdateRule(), 0.0)), 0.45);
+  EXPECT_THROW(PoseTracker(MatchOptions(), MapUpdateRule(), -0.1), Error);
+  EXPECT_THROW(PoseTracker(MatchOptions(), MapUpdateRule(), std::nan("")), Error);
+}
+
 }  // namespace
 }  // namespace agm

@@ -182,3 +182,8 @@ def test_map_world_refuses_a_bad_tracking_option_by_name():
         agm.PoseTracker(score="p")
     with pytest.raises(ValueError, match="min_information: expected a number >= 0, got -1"):
         agm.PoseTracker(min_information=-1.0)
+    with pytest.raises(ValueError, match="steady_margin: expected a finite score margin >= 0, got -0.1"):
+        agm.PoseTracker(steady_margin=-0.1)
+    with pytest.raises(ValueError, match="steady_margin: expected a finite score margin >= 0, got nan"):
+        agm.PoseTracker(steady_margin=float("nan"))
+    assert agm.STEADY_PREDICTION_MARGIN == 0.1

@@ -7,10 +7,11 @@
 // default. Hector SLAM instead updates the map it matches against only once the robot has moved
 // or turned far enough: a scan inserted at a slightly wrong pose moves the walls the next scan
 // is matched to, so fewer insertions mean fewer such steps (worlds/maze.yaml with the paper's Q:
-// 0.138 m RMS with every scan, 0.087 m with 0.4 m / 15 degrees). It is not the default because
+// 0.137 m RMS with every scan, 0.087 m with 0.4 m / 15 degrees). It is not the default because
 // it does not always help: office50's start, where the lidar sees only a hall's pillars, is lost
 // while the map holds one scan, and the MIT CSAIL log scores worse (README.md has the figures).
 
+#include "agm/core/error.hpp"
 #include "agm/matching/scan_matcher.hpp"
 #include "agm/sensor/laser_scan.hpp"
 #include "agm/sensor/pose2d.hpp"
@@ -40,10 +41,30 @@ struct MapUpdateRule {
   [[nodiscard]] bool everyScan() const { return !(distance > 0.0) && !(angle > 0.0); }
 };
 
+// How much better (in the match's score, a mean in [0, 1]) the match from the constant-velocity
+// prediction must score than the match from the odometry's before it is taken (PoseTracker).
+// Where the odometry stalls or catches up, its prediction is far off and its match scores far
+// worse. Where both predictions fit about as well (an aisle, whose direction the degeneracy
+// check leaves to the prediction), the last increment is no evidence: it may hold a match's
+// own correction, and taken again it is repeated scan after scan (in an experiment with another
+// matching change, office50 with perfect odometry ran 1.9 m along an aisle in 13 scans, 0.15 m a
+// scan, the first correction's size). With no margin, office50 with the paper's Q scored 0.41 m
+// RMS and the warehouse 0.18 m; with 0.1, 0.29 m and 0.13 m, the MIT CSAIL log 0.073 m instead
+// of 0.083 m, and the Intel log thinned to a scan every 0.67 m 0.65 m instead of 7.05 m
+// (README.md has every world's and log's figures).
+inline constexpr double kSteadyPredictionMargin = 0.1;
+
 class PoseTracker {
  public:
-  explicit PoseTracker(MatchOptions options = MatchOptions(), MapUpdateRule map_update = MapUpdateRule())
-      : options_(options), map_update_(map_update) {}
+  // Throws agm::Error for a steady margin that is negative or not finite.
+  explicit PoseTracker(MatchOptions options = MatchOptions(), MapUpdateRule map_update = MapUpdateRule(),
+                       double steady_margin = kSteadyPredictionMargin)
+      : options_(options), map_update_(map_update), steady_margin_(steady_margin) {
+    if (!std::isfinite(steady_margin) || steady_margin < 0.0) {
+      throw Error("PoseTracker: the steady prediction's margin must be a finite score >= 0, got " +
+                  shortestNumber(steady_margin));
+    }
+  }
 
   // The pose to insert 'scan' at, given the robot's odometry pose when it was taken. The first
   // scan is placed at its odometry pose (the map frame is the odometry's); each later one at
@@ -53,7 +74,8 @@ class PoseTracker {
   // Logged odometry can stall and then catch up (mit-csail.clf repeats one pose for four scans
   // of a turn, then jumps 54 degrees), so when the odometry's prediction and a constant-velocity
   // one (the last tracked increment again) are more than half a window apart, both are matched
-  // and the better score wins.
+  // and the constant-velocity one wins only when it scores better by 'steady_margin'
+  // (kSteadyPredictionMargin says why).
   template <class Map>
   Pose2D track(const Map& map, const LaserScan& scan, const Pose2D& odometry) {
     Pose2D guess = odometry;
@@ -66,7 +88,7 @@ class PoseTracker {
       if (std::hypot(apart.x, apart.y) > 0.5 * options_.linear_window ||
           std::abs(apart.theta) > 0.5 * options_.angular_window) {
         const MatchResult other = matchScan(map, scan, steady, options_);
-        if (other.found && (!last_.found || other.score > last_.score)) {
+        if (other.found && (!last_.found || other.score > last_.score + steady_margin_)) {
           last_ = other;
           chosen_guess = steady;
         }
@@ -100,6 +122,7 @@ class PoseTracker {
  private:
   MatchOptions options_;
   MapUpdateRule map_update_;
+  double steady_margin_;
   std::optional<Pose2D> previous_odometry_;
   Pose2D pose_;
   Pose2D increment_;  // The last tracked motion, for the constant-velocity prediction.
