@@ -135,7 +135,9 @@ TEST(PoseTracker, ACorrectionIsNotRepeatedAsAVelocityAlongAnAisle) {
   config.resolution = 0.05;
   AdaptiveGrid<9> map(config);
   ScanInserter<BeamModel> inserter(BeamModel(), InsertOptions{8.0});
-  for (double x = 0.5; x < 40.0; x += 0.25) (void)inserter.insertScan(map, {x, 1.5, 0.0}, corridor.scan({x, 1.5, 0.0}, 4000, 8.0));
+  for (double x = 0.5; x < 40.0; x += 0.25) {
+    (void)inserter.insertScan(map, {x, 1.5, 0.0}, corridor.scan({x, 1.5, 0.0}, 4000, 8.0));
+  }
   const auto run = [&](PoseTracker tracker) {
     double worst = 0.0;
     for (int i = 0; i < 200; ++i) {
