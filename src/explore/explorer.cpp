@@ -203,8 +203,10 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   };
   auto search = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, planning::PlanOptions plan) {
     plan.reverse_probe = options.reverse_probe;
-    plan.keep_reached = choosing && options.rule_out_unreached_goals;
     const Reached* known = reachedBy(from, plan);
+    // Only the first failed search from a start and clearance hands its nodes back: a later one
+    // would reach the same part of the graph.
+    plan.keep_reached = choosing && options.rule_out_unreached_goals && !known;
     if (known) {
       const std::optional<planning::Square> node = planning::clearNodeAt(map, to, plan);
       if (node && known->squares.count(*node) == 0) {
@@ -218,7 +220,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     planning::PlanResult found = planning::planPath(map, from, to, plan);
     ++result.plans;
     result.expanded += found.expanded;
-    if (!found.reached.empty() && !known) {
+    if (!found.reached.empty()) {
       reached.push_back(Reached{from, plan.radius, plan.unknown_blocks, {found.reached.begin(), found.reached.end()}});
     }
     found.reached.clear();
