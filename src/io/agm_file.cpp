@@ -315,7 +315,10 @@ AdaptiveGrid<N> decodeTree(std::string_view bytes, const MapFileHeader& h, const
       return false;
     }
     ++values_read;
-    value = LogOdds::fromStepsUnchecked(values.i16("value"));
+    // Any int16: unknown, or steps saturated at +-kMaxSteps (files before 2026-12-24 could hold
+    // a wider range), as every map's updates are.
+    const std::int16_t steps = values.i16("value");
+    value = steps == LogOdds::kUnknownSteps ? LogOdds::unknown() : LogOdds::fromSteps(steps);
     return true;
   };
   auto source = [&]() -> std::pair<bool, LogOdds> {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -121,7 +122,9 @@ UniformGrid loadUniformGrid(const std::string& path) {
       const float cell = r.f32("cell");
       if (std::isnan(cell)) continue;
       const double steps = static_cast<double>(cell) / LogOdds::kQuantum;
-      if (!(std::abs(steps) <= LogOdds::kMaxSteps) || steps != std::floor(steps)) {
+      // Files of any version hold int16 steps; values past +-kMaxSteps (a wider range before
+      // 2026-12-24) saturate there, as every map's updates do.
+      if (!(std::abs(steps) <= std::numeric_limits<std::int16_t>::max()) || steps != std::floor(steps)) {
         throw Error(path + ": inconsistent: cell (" + std::to_string(x) + ", " +
                     std::to_string(y) + ") holds " + std::to_string(cell) +
                     ", not a whole number of 1/1024 log-odds steps within +-32");

@@ -98,13 +98,12 @@ void bindTreeFiles(py::module_& m) {
 
 py::object loadAny(const py::object& path) {
   const std::string file = pathArg(path);
-  std::optional<io::AnyAdaptiveGrid> grid;
-  {
+  io::AnyAdaptiveGrid grid = [&] {
     py::gil_scoped_release release;
-    grid.emplace(io::loadMap(file));
-  }
-  if (auto* g9 = std::get_if<AdaptiveGrid<9>>(&*grid)) return py::cast(new Grid9(std::move(*g9)), py::return_value_policy::take_ownership);
-  if (auto* g4 = std::get_if<AdaptiveGrid<4>>(&*grid)) return py::cast(new Grid4(std::move(*g4)), py::return_value_policy::take_ownership);
+    return io::loadMap(file);
+  }();
+  if (auto* g9 = std::get_if<AdaptiveGrid<9>>(&grid)) return py::cast(new Grid9(std::move(*g9)), py::return_value_policy::take_ownership);
+  if (auto* g4 = std::get_if<AdaptiveGrid<4>>(&grid)) return py::cast(new Grid4(std::move(*g4)), py::return_value_policy::take_ownership);
   throw Error(file + ": an N = 16 map, which the Python module does not bind (only N = 9 and N = 4)");
 }
 

@@ -197,20 +197,36 @@ TEST(AdaptiveGrid, SummariesAgreeWithTheCellsOnEverySideOfTheThresholds) {
   }
 }
 
-// The arena grows by an eighth in whole blocks: at no size does it hold more spare capacity
-// than that (a capacity between two blocks once let the vector's resize double it: a tree at
-// 1.94x its compacted size while a scan was mapped).
-TEST(BlockArena, GrowsByAnEighthInWholeBlocks) {
+// The arena grows by a 32nd in whole blocks: at no size does it hold more spare capacity than
+// that (a capacity between two blocks once let a vector's resize double it: a tree at 1.94x its
+// compacted size while a scan was mapped). Its blocks keep their cells as it grows, and a copy
+// holds the same cells.
+TEST(BlockArena, GrowsByA32ndInWholeBlocks) {
   BlockArena<9, LogOdds> finest;
   BlockArena<9, Node> inner;
+  // Block b holds b's steps in every cell (b mod 8191), so a block moved or lost shows.
+  auto steps = [](std::size_t block) { return LogOdds::fromSteps(static_cast<int>(block % 8191)); };
   for (std::size_t blocks = 1; blocks <= 20000; ++blocks) {
-    (void)finest.allocate(LogOdds());
+    ASSERT_EQ(finest.allocate(steps(blocks - 1)), blocks - 1);
     (void)inner.allocate(Node());
-    const std::size_t bound = blocks + std::max<std::size_t>(blocks / 8, 16) + 1;
+    const std::size_t bound = blocks + std::max<std::size_t>(blocks / 32, 16);
     ASSERT_LE(finest.heapBytes(), bound * 9 * sizeof(LogOdds)) << blocks << " blocks";
     ASSERT_LE(inner.heapBytes(), bound * 9 * sizeof(Node)) << blocks << " blocks";
     ASSERT_EQ(finest.heapBytes() % (9 * sizeof(LogOdds)), 0u) << blocks << " blocks";
   }
+  finest.release(7);
+  const BlockArena<9, LogOdds> copy = finest;
+  EXPECT_EQ(copy.blocksInUse(), 19999u);
+  EXPECT_EQ(copy.heapBytes(), finest.heapBytes());
+  for (std::uint32_t block = 0; block < 20000; ++block) {
+    if (block == 7) continue;
+    for (int i = 0; i < 9; ++i) ASSERT_EQ(copy.at(block, i), steps(block)) << "block " << block;
+  }
+  BlockArena<9, LogOdds> moved = std::move(finest);
+  EXPECT_EQ(moved.allocate(LogOdds()), 7u);  // The freed block comes back first, in the copy too.
+  BlockArena<9, LogOdds> again = copy;
+  EXPECT_EQ(again.allocate(LogOdds()), 7u);
+  EXPECT_EQ(again.allocate(LogOdds()), 20000u);
 }
 
 TEST(AdaptiveGrid, MemoryBytesMatchesAnIndependentCount) {
@@ -224,8 +240,9 @@ TEST(AdaptiveGrid, MemoryBytesMatchesAnIndependentCount) {
   EXPECT_EQ(grid.nodeCount(), inner + leaves);
   EXPECT_EQ(grid.leafCount(), leaves);
   EXPECT_EQ(leaves, 1 + 8 * inner);
-  // Blocks of finest cells hold 2-byte values, blocks of upper levels 4-byte nodes; count the
-  // finest blocks as the inner nodes one level above the finest (from the leaves' depths).
+  // Blocks of finest cells take 16 bytes (nine 14-bit values), blocks of upper levels nine
+  // 4-byte nodes; count the finest blocks as the inner nodes one level above the finest (from
+  // the leaves' depths).
   std::size_t finest_leaves = 0;
   grid.forEachLeaf([&](const LeafInfo<9>& leaf) { finest_leaves += leaf.depth() == grid.depth(); });
   ASSERT_EQ(finest_leaves % 9, 0u);
@@ -235,7 +252,7 @@ TEST(AdaptiveGrid, MemoryBytesMatchesAnIndependentCount) {
   // And the point queries' lookup table: at depth 5, the 9 x 9 nodes of level 2 (squares of 27
   // cells: a shallow tree's table goes one level below the first squares of 64 cells or more,
   // while it has at most 27 x 27 entries), 4 bytes each.
-  const std::size_t tree_bytes = finest_blocks * 9 * 2 + (inner - finest_blocks) * 9 * 4 + 9 * 9 * 4;
+  const std::size_t tree_bytes = finest_blocks * 16 + (inner - finest_blocks) * 9 * 4 + 9 * 9 * 4;
   EXPECT_EQ(grid.depth(), 5);
   EXPECT_GE(grid.memoryBytes(), sizeof(grid) + tree_bytes);
   // After compaction there is neither spare capacity nor a free block.

@@ -72,17 +72,17 @@ TEST(OccupancyRules, ClassifiesByThresholds) {
 
 // Item 9 of issue 14: every double and every int must give a defined, saturated result.
 TEST(LogOddsDelta, SaturatesHugeAndInfiniteValuesAndTakesNanAsNoEvidence) {
-  // 2 * 32767 steps moves any cell across the whole range, so that is the largest delta.
-  EXPECT_EQ(LogOddsDelta::kMaxSteps, 65534);
-  EXPECT_EQ(LogOddsDelta::fromValue(1e300).steps, 65534);
-  EXPECT_EQ(LogOddsDelta::fromValue(-1e300).steps, -65534);
-  EXPECT_EQ(LogOddsDelta::fromValue(std::numeric_limits<double>::infinity()).steps, 65534);
-  EXPECT_EQ(LogOddsDelta::fromValue(-std::numeric_limits<double>::infinity()).steps, -65534);
+  // 2 * 8191 steps moves any cell across the whole range, so that is the largest delta.
+  EXPECT_EQ(LogOddsDelta::kMaxSteps, 16382);
+  EXPECT_EQ(LogOddsDelta::fromValue(1e300).steps, 16382);
+  EXPECT_EQ(LogOddsDelta::fromValue(-1e300).steps, -16382);
+  EXPECT_EQ(LogOddsDelta::fromValue(std::numeric_limits<double>::infinity()).steps, 16382);
+  EXPECT_EQ(LogOddsDelta::fromValue(-std::numeric_limits<double>::infinity()).steps, -16382);
   EXPECT_EQ(LogOddsDelta::fromValue(std::numeric_limits<double>::quiet_NaN()).steps, 0);
-  // Just inside the limit still rounds: 60 log-odds = 61440 steps.
-  EXPECT_EQ(LogOddsDelta::fromValue(60.0).steps, 61440);
-  EXPECT_EQ(LogOddsDelta::fromProbability(0.0).steps, -65534);
-  EXPECT_EQ(LogOddsDelta::fromProbability(1.0).steps, 65534);
+  // Just inside the limit still rounds: 15 log-odds = 15360 steps.
+  EXPECT_EQ(LogOddsDelta::fromValue(15.0).steps, 15360);
+  EXPECT_EQ(LogOddsDelta::fromProbability(0.0).steps, -16382);
+  EXPECT_EQ(LogOddsDelta::fromProbability(1.0).steps, 16382);
   EXPECT_EQ(LogOddsDelta::fromProbability(std::numeric_limits<double>::quiet_NaN()).steps, 0);
 }
 

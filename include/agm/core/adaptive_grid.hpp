@@ -7,14 +7,16 @@
 // resolution, which the paper sets to half the robot's size (GridConfig::robot_size).
 //
 // Storage: inner levels' blocks hold 4-byte Nodes (node.hpp); the blocks of finest cells,
-// which are always leaves, hold bare 2-byte LogOdds in an arena of their own. On a mapped floor
-// three quarters of all nodes are finest cells, so this halves most of the tree.
+// which are always leaves, hold bare LogOdds in an arena of their own (finest_block.hpp: 14 bits
+// a cell for N = 9, 2 bytes otherwise). On a mapped floor three quarters of all nodes are finest
+// cells, so this makes most of the tree a half or less of 4-byte nodes.
 
 #include "agm/core/block_arena.hpp"
 #include "agm/core/branching.hpp"
 #include "agm/core/cell_code.hpp"
 #include "agm/core/cell_key.hpp"
 #include "agm/core/error.hpp"
+#include "agm/core/finest_block.hpp"
 #include "agm/core/grid_config.hpp"
 #include "agm/core/lattice.hpp"
 #include "agm/core/leaf_info.hpp"
@@ -215,7 +217,7 @@ class AdaptiveGrid {
   [[nodiscard]] std::size_t innerCount() const { return inners_.blocksInUse() + leaves_.blocksInUse(); }
   [[nodiscard]] std::size_t nodeCount() const { return 1 + N * innerCount(); }
   [[nodiscard]] std::size_t leafCount() const { return nodeCount() - innerCount(); }
-  // Blocks of finest cells (2 bytes a cell) and of inner levels (4 bytes a node) in use.
+  // Blocks of finest cells (finest_block.hpp) and of inner levels (4 bytes a node) in use.
   [[nodiscard]] std::size_t finestBlocks() const { return leaves_.blocksInUse(); }
   [[nodiscard]] std::size_t upperBlocks() const { return inners_.blocksInUse(); }
   [[nodiscard]] std::size_t freeBlocks() const { return inners_.freeBlocks() + leaves_.freeBlocks(); }
@@ -228,7 +230,7 @@ class AdaptiveGrid {
   // queries get cache locality and memoryBytes() drops to the tree's true size.
   void compact() {
     BlockArena<N, Node> inners;
-    BlockArena<N, LogOdds> leaves;
+    FinestArena leaves;
     inners.reserveBlocks(inners_.blocksInUse());
     leaves.reserveBlocks(leaves_.blocksInUse());
     root_ = copyInto(inners, leaves, root_, 0);
@@ -257,7 +259,7 @@ class AdaptiveGrid {
   [[nodiscard]] Node rootNode() const { return root_; }
   // Child 'i' (a digit) of the inner node 'node' at 'level'; a finest cell comes back as a leaf.
   [[nodiscard]] Node childOf(Node node, int level, int i) const {
-    return level + 1 == depth_ ? Node::leaf(leaves_.at(node.block(), i)) : inners_.at(node.block(), i);
+    return level + 1 == depth_ ? Node::leaf(finest(node.block(), i)) : inners_.at(node.block(), i);
   }
   // The side of a node at 'level' in finest cells: k^(depth - level).
   [[nodiscard]] std::int64_t levelCells(int level) const { return level_cells_[static_cast<std::size_t>(level)]; }
@@ -301,7 +303,7 @@ class AdaptiveGrid {
   }
   // The N finest cells under 'parent', an inner node at depth() - 1, for writing in place.
   // Valid until the next split or growth.
-  [[nodiscard]] LogOdds* finestCells(Node parent) { return leaves_.blockData(parent.block()); }
+  [[nodiscard]] FinestBlock<N>& finestCells(Node parent) { return leaves_.at(parent.block(), 0); }
   // Re-derives child 'i' of 'parent' (an inner node at 'level') from its children: their common
   // leaf when they are N equal leaves, else a fresh summary. Returns whether it changed.
   bool settleChild(Node parent, int level, int i, CellKey child_min) {
@@ -363,6 +365,9 @@ class AdaptiveGrid {
     int child;
   };
   static constexpr Pos kRootPos{kRootBlock, 0};
+  // One FinestBlock a block: its N cells are read and written through it.
+  using FinestArena = BlockArena<1, FinestBlock<N>>;
+  [[nodiscard]] LogOdds finest(std::uint32_t block, int i) const { return leaves_.at(block, 0).get(i); }
 
   static std::size_t maxBlocksFor(std::size_t max_nodes) {
     return max_nodes <= 1 ? 0 : (max_nodes - 1) / N;
@@ -448,7 +453,7 @@ class AdaptiveGrid {
         Pos& pos = path.pos[static_cast<std::size_t>(depth_)];
         pos.child = static_cast<int>(dy) * kSide + static_cast<int>(dx);
         path.min[static_cast<std::size_t>(depth_)] = l;
-        return leaves_.at(pos.block, pos.child);
+        return finest(pos.block, pos.child);
       }
       // Or in a neighbouring block under the same node two levels up (a k^2 square): one node
       // and one cell to load, without the general climb and descent.
@@ -469,7 +474,7 @@ class AdaptiveGrid {
           Pos& pos = path.pos[static_cast<std::size_t>(depth_)];
           pos = Pos{node.block(), static_cast<int>(oy - row * kSide) * kSide + static_cast<int>(ox - col * kSide)};
           path.min[static_cast<std::size_t>(depth_)] = l;
-          return leaves_.at(pos.block, pos.child);
+          return finest(pos.block, pos.child);
         }
       }
     }
@@ -478,7 +483,7 @@ class AdaptiveGrid {
       if (path.level == depth_) {
         if (depth_ == 0) return root_.value();
         const Pos pos = path.pos[static_cast<std::size_t>(depth_)];
-        return leaves_.at(pos.block, pos.child);
+        return finest(pos.block, pos.child);
       }
       const Node node = nodeAt(path.pos[static_cast<std::size_t>(path.level)]);
       if (node.isLeaf()) return node.value();
@@ -508,7 +513,7 @@ class AdaptiveGrid {
       x -= col * cells;
       y -= row * cells;
       const int digit = row * kSide + col;
-      if (level + 1 == depth_) return leaves_.at(node.block(), digit);
+      if (level + 1 == depth_) return finest(node.block(), digit);
       node = inners_.at(node.block(), digit);
     }
     return node.value();
@@ -622,31 +627,27 @@ class AdaptiveGrid {
   [[nodiscard]] std::uint32_t splitBlock(Node leaf, int level) {
     requireBudget();
     ++splits_;
-    return level + 1 == depth_ ? leaves_.allocate(leaf.value()) : inners_.allocate(leaf);
+    return level + 1 == depth_ ? leaves_.allocate(FinestBlock<N>(leaf.value())) : inners_.allocate(leaf);
   }
 
   // What an inner node at 'level' whose children are 'block' should be: their common leaf if
   // they are N equal leaves (releasing the block), else itself with a fresh summary.
   Node collapse(std::uint32_t block, int level) {
     std::uint8_t summary = 0;
-    bool equal = true;
     if (level + 1 == depth_) {
-      // Without a branch a cell (classify() and Summary::of() have none): settling finest blocks
-      // was a tenth of an insert.
-      const LogOdds* cells = leaves_.blockData(block);
-      for (int i = 0; i < N; ++i) {
-        equal &= cells[i] == cells[0];
-        summary |= Summary::of(rules_.classify(cells[i]));
-      }
-      if (equal) {
-        const LogOdds value = cells[0];
+      // Equality on the block's bits, then the summary without a branch a cell (classify() and
+      // Summary::of() have none): settling finest blocks was a tenth of an insert.
+      const FinestBlock<N>& cells = leaves_.at(block, 0);
+      if (cells.allEqual()) {
+        const LogOdds value = cells.get(0);
         leaves_.release(block);
         ++epoch_;
         return Node::leaf(value);
       }
+      for (int i = 0; i < N; ++i) summary |= Summary::of(rules_.classify(cells.get(i)));
     } else {
       const Node* children = inners_.blockData(block);
-      equal = children[0].isLeaf();
+      bool equal = children[0].isLeaf();
       for (int i = 0; i < N; ++i) {
         equal = equal && children[i] == children[0];
         summary |= summaryOf(children[i]);
@@ -706,8 +707,8 @@ class AdaptiveGrid {
     requireBudget();
     std::uint32_t block;
     if (depth_ == 0) {  // The old root was one finest cell: the new root's children are finest.
-      block = leaves_.allocate(LogOdds::unknown());
-      leaves_.at(block, row * kSide + col) = old_root.value();
+      block = leaves_.allocate(FinestBlock<N>(LogOdds::unknown()));
+      leaves_.at(block, 0).set(row * kSide + col, old_root.value());
     } else {
       block = inners_.allocate(Node());
       inners_.at(block, row * kSide + col) = old_root;
@@ -759,17 +760,16 @@ class AdaptiveGrid {
       descend(path, node, l);
     }
     const Pos pos = path.pos[static_cast<std::size_t>(depth_)];
-    LogOdds& cell = leaves_.at(pos.block, pos.child);
-    const LogOdds old = cell;
+    FinestBlock<N>& cells = leaves_.at(pos.block, 0);
+    const LogOdds old = cells.get(pos.child);
     const LogOdds next = change(old);
     if (next == old) return false;
-    cell = next;
+    cells.set(pos.child, next);
     // The common case: the cell keeps its class (so no summary above changes) and differs
     // from a sibling (so nothing merges). Then there is nothing to settle.
     if (rules_.classify(next) == rules_.classify(old)) {
-      const LogOdds* siblings = leaves_.blockData(pos.block);
       for (int i = 0; i < N; ++i) {
-        if (siblings[i] != next) return true;
+        if (cells.get(i) != next) return true;
       }
     }
     settleUp(path, depth_ - 1);
@@ -823,7 +823,7 @@ class AdaptiveGrid {
       const CellKey child_min = childMin(min, i, child_cells);
       if (level + 1 == depth_) {
         if (box != nullptr && !lattice_.boxOf(child_min, 1).intersects(*box)) continue;
-        visitor(makeLeaf(code.child(i), child_min, 1, leaves_.at(node.block(), i)));
+        visitor(makeLeaf(code.child(i), child_min, 1, finest(node.block(), i)));
       } else {
         visitLeaves(inners_.at(node.block(), i), level + 1, code.child(i), child_min, child_cells, box, visitor);
       }
@@ -840,7 +840,7 @@ class AdaptiveGrid {
     for (int i = 0; i < N; ++i) {
       const CellKey child_min = childMin(min, i, child_cells);
       if (level + 1 == depth_) {
-        if ((Summary::of(rules_.classify(leaves_.at(node.block(), i))) & bit) != 0 &&
+        if ((Summary::of(rules_.classify(finest(node.block(), i))) & bit) != 0 &&
             lattice_.boxOf(child_min, 1).intersects(box)) {
           return true;
         }
@@ -860,18 +860,17 @@ class AdaptiveGrid {
     visitor(true, LogOdds::unknown());
     for (int i = 0; i < N; ++i) {
       if (level + 1 == depth_) {
-        visitor(false, leaves_.at(node.block(), i));
+        visitor(false, finest(node.block(), i));
       } else {
         preorder(inners_.at(node.block(), i), level + 1, visitor);
       }
     }
   }
 
-  Node copyInto(BlockArena<N, Node>& inners, BlockArena<N, LogOdds>& leaves, Node node, int level) const {
+  Node copyInto(BlockArena<N, Node>& inners, FinestArena& leaves, Node node, int level) const {
     if (node.isLeaf()) return node;
     if (level + 1 == depth_) {
-      const std::uint32_t block = leaves.allocate(LogOdds());
-      for (int i = 0; i < N; ++i) leaves.at(block, i) = leaves_.at(node.block(), i);
+      const std::uint32_t block = leaves.allocate(leaves_.at(node.block(), 0));
       return Node::inner(block, node.summary());
     }
     const std::uint32_t block = inners.allocate(Node());
@@ -892,14 +891,14 @@ class AdaptiveGrid {
     }
     requireBudget();
     if (level + 1 == depth_) {
-      const std::uint32_t block = leaves_.allocate(LogOdds());
+      const std::uint32_t block = leaves_.allocate(FinestBlock<N>());
       for (int i = 0; i < N; ++i) {
         const auto [child_inner, child_value] = source();
         if (child_inner) {
           throw Error("AdaptiveGrid: an inner node at depth " + std::to_string(depth_) +
                       ", but the finest cells are at depth " + std::to_string(depth_));
         }
-        leaves_.at(block, i) = child_value;
+        leaves_.at(block, 0).set(i, child_value);
       }
       return collapse(block, level);
     }
@@ -915,7 +914,7 @@ class AdaptiveGrid {
   Lattice lattice_;
   OccupancyRules rules_;
   BlockArena<N, Node> inners_;     // Children of nodes above the finest cells' parents.
-  BlockArena<N, LogOdds> leaves_;  // Finest cells: always leaves, so bare values.
+  FinestArena leaves_;  // Finest cells: always leaves, so bare values.
   Node root_;
   CellKey root_min_{0, 0};
   int depth_ = 0;

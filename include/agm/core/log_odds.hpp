@@ -56,7 +56,10 @@ class LogOdds {
   using Steps = std::int16_t;
   static constexpr double kQuantum = 1.0 / 1024.0;  // Log-odds per step.
   static constexpr Steps kUnknownSteps = std::numeric_limits<Steps>::min();
-  static constexpr Steps kMaxSteps = std::numeric_limits<Steps>::max();  // About +-32 log-odds.
+  // About +-8 log-odds (p from 0.00034 to 0.99966), far past any clamp a sensor model needs
+  // (OctoMap's 0.971 is 3.5): the range a 9-ary tree's finest cells hold in 14 bits
+  // (finest_block.hpp). Every map type saturates here, so their values stay the same.
+  static constexpr Steps kMaxSteps = 8191;
 
   // The default value is unknown.
   constexpr LogOdds() = default;
@@ -79,7 +82,8 @@ class LogOdds {
     return fromValue(detail::logit(probability));
   }
   [[nodiscard]] static constexpr LogOdds unknown() { return LogOdds(); }
-  // Any int16 including kUnknownSteps: for decoding stored values.
+  // kUnknownSteps or a value within +-kMaxSteps, unchecked: for decoding stored values (a file's
+  // loader saturates wider ones with fromSteps first).
   [[nodiscard]] static constexpr LogOdds fromStepsUnchecked(Steps steps) { return LogOdds(steps); }
 
   [[nodiscard]] constexpr bool isUnknown() const { return steps_ == kUnknownSteps; }

@@ -163,17 +163,18 @@ std::size_t TreeRayUpdater<N>::update(const RayParam& ray, Affects&& affects, Up
       if (level + 1 == depth) {
         // The finest cells of one block, stepped through with their next lines as doubles
         // (CellStepper's arithmetic, so the times are bit-identical to every other walk).
-        LogOdds* cells = grid.finestCells(frame.node);
+        FinestBlock<N>& cells = grid.finestCells(frame.node);
         double line_x = static_cast<double>(ray.nextLine(0, std::int64_t{frame.min.x} + frame.cx));
         double line_y = static_cast<double>(ray.nextLine(1, std::int64_t{frame.min.y} + frame.cy));
         int dx, dy;
         for (;;) {
           ++steps;
-          LogOdds& cell = cells[frame.cy * k + frame.cx];
+          const int i = frame.cy * k + frame.cx;
+          const LogOdds cell = cells.get(i);
           if (affects(cell)) {
             const LogOdds next = update(CellKey{frame.min.x + frame.cx, frame.min.y + frame.cy}, cell);
             if (next != cell) {
-              cell = next;
+              cells.set(i, next);
               frame.edited = true;
             }
           }
