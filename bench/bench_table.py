@@ -87,13 +87,35 @@ def query_table(by):
     return "\n".join(rows)
 
 
+def file_table(by):
+    """Each map's file bytes: the flat grid's raw floats and its PGM picture, the trees' lossless
+    .agm and max-likelihood .agm, OctoMap's .bt where it ran; the ratio is the raw flat file's."""
+    cases = cases_of(by, "insertTextbook")
+    rows = ["| data, cell | flat: raw floats / PGM | N=9: lossless / max-likelihood | N=4: lossless / max-likelihood "
+            "| OctoMap .bt | raw flat / N=9 lossless, ML |",
+            "| --- | --- | --- | --- | --- | --- |"]
+    for case in cases:
+        uniform = by.get(("insertUniform", case))
+        n9, n4, octo = by.get(("insertTree9", case)), by.get(("insertTree4", case)), by.get(("insertOctomap", case))
+
+        def pair(run, a, b):
+            return f"{kb(run[a])} / {kb(run[b])}" if run else "-"
+
+        ratio = (f"{uniform['file_raw_bytes'] / n9['file_lossless_bytes']:.1f}x, "
+                 f"{uniform['file_raw_bytes'] / n9['file_ml_bytes']:.0f}x" if uniform and n9 else "-")
+        rows.append(f"| {case} | {pair(uniform, 'file_raw_bytes', 'file_pgm_bytes')} "
+                    f"| {pair(n9, 'file_lossless_bytes', 'file_ml_bytes')} | {pair(n4, 'file_lossless_bytes', 'file_ml_bytes')} "
+                    f"| {kb(octo['file_bt_bytes']) if octo else '-'} | {ratio} |")
+    return "\n".join(rows)
+
+
 BEGIN = "<!-- bench-tables:begin -->\n"
 END = "<!-- bench-tables:end -->"
 
 
 def main():
     by = load(sys.argv[1])
-    tables = insert_table(by) + "\n\n" + query_table(by) + "\n"
+    tables = insert_table(by) + "\n\n" + file_table(by) + "\n\n" + query_table(by) + "\n"
     if len(sys.argv) == 2:
         print(tables, end="")
         return 0
