@@ -199,7 +199,7 @@ void bindGrid(py::module_& m, const char* doc) {
       g.map.set(g.map.lattice().keyAt(point), value);
     }
   }, py::arg("points"), py::arg("values"),
-     "Sets the finest cell of each point to a log-odds value (rounded to agm's 1/1024 steps; NaN: unknown).");
+     "Sets the finest cell of each point to a log-odds value (rounded to agm's 1/1024 steps, saturated at +-8191 of them; NaN: unknown).");
   if constexpr (kIsTree<Map>) {
     cls.def_property_readonly("depth", [](const G& g) {
       const auto lock = g.reading();

@@ -332,3 +332,13 @@ def test_a_call_waiting_for_a_busy_map_lets_other_threads_run():
     longest_gap = max(b - a for a, b in zip(inside[:-1], inside[1:]))
     assert end - start > 0.05 and longest_gap < 0.8 * (end - start), (end - start, longest_gap)
     assert len(answers) == 1
+
+
+@pytest.mark.parametrize("Map", MAP_TYPES)
+def test_values_saturate_at_8191_steps_in_every_map(Map):
+    # A cell holds +-8191 steps of 1/1024 log-odds (the 9-ary tree's finest cells are 14 bits);
+    # every map type saturates there, so they hold the same values.
+    g = Map(size=(3.0, 3.0), resolution=0.1)
+    points = np.array([[0.55, 0.55], [1.05, 0.55], [1.55, 0.55], [2.05, 0.55]])
+    g.set(points, np.array([100.0, -100.0, 8191 / 1024, -3.0]))
+    assert g.log_odds(points).tolist() == [8191 / 1024, -8191 / 1024, 8191 / 1024, -3.0]
