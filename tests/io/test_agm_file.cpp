@@ -521,6 +521,32 @@ TEST(AgmFile, ValueContradictingItsCodeIsInconsistent) {
                  {"u.agm", "inconsistent", "never-observed"});
 }
 
+// Files written before 2026-12-24 could hold values past +-8191 steps (a clamp past p = 0.99966):
+// they load, saturated there as an update would, and the unknown code stays unknown.
+TEST(AgmFile, ValuesPastTheRangeLoadSaturated) {
+  TempDir dir;
+  std::string bytes = tinyLosslessBytes();
+  bytes[142] = static_cast<char>(0xE0);  // The free leaf's -2048 becomes -20000 (0xB1E0).
+  bytes[143] = static_cast<char>(0xB1);
+  bytes[144] = static_cast<char>(0x20);  // The occupied leaf's 2048 becomes 20000 (0x4E20).
+  bytes[145] = static_cast<char>(0x4E);
+  const auto grid = std::get<AdaptiveGrid<4>>(loadMap(dir.write("wide.agm", recrc(bytes))));
+  const AdaptiveGrid<4> expected = tinyMap();
+  int free = 0, occupied = 0;
+  grid.forEachLeaf([&](const LeafInfo<4>& leaf) {
+    if (leaf.occupancy == Occupancy::Free) {
+      ++free;
+      EXPECT_EQ(leaf.value.steps(), -LogOdds::kMaxSteps);
+    } else if (leaf.occupancy == Occupancy::Occupied) {
+      ++occupied;
+      EXPECT_EQ(leaf.value.steps(), LogOdds::kMaxSteps);
+    }
+  });
+  EXPECT_EQ(free, 1);
+  EXPECT_EQ(occupied, 1);
+  EXPECT_EQ(grid.leafCount(), expected.leafCount());
+}
+
 TEST(AgmFile, TrailingDataIsNamed) {
   TempDir dir;
   const std::string path = dir.write("t.agm", tinyLosslessBytes() + "extra");
