@@ -204,15 +204,21 @@ TEST(AdaptiveGrid, SummariesAgreeWithTheCellsOnEverySideOfTheThresholds) {
 TEST(BlockArena, GrowsByA32ndInWholeBlocks) {
   BlockArena<9, LogOdds> finest;
   BlockArena<9, Node> inner;
+  BlockArena<1, FinestBlock<9>> packed;  // The 9-ary tree's finest arena: 16 bytes a block.
   // Block b holds b's steps in every cell (b mod 8191), so a block moved or lost shows.
   auto steps = [](std::size_t block) { return LogOdds::fromSteps(static_cast<int>(block % 8191)); };
   for (std::size_t blocks = 1; blocks <= 20000; ++blocks) {
     ASSERT_EQ(finest.allocate(steps(blocks - 1)), blocks - 1);
     (void)inner.allocate(Node());
+    ASSERT_EQ(packed.allocate(FinestBlock<9>(steps(blocks - 1))), blocks - 1);
     const std::size_t bound = blocks + std::max<std::size_t>(blocks / 32, 16);
+    ASSERT_LE(packed.heapBytes(), bound * 16) << blocks << " blocks";
     ASSERT_LE(finest.heapBytes(), bound * 9 * sizeof(LogOdds)) << blocks << " blocks";
     ASSERT_LE(inner.heapBytes(), bound * 9 * sizeof(Node)) << blocks << " blocks";
     ASSERT_EQ(finest.heapBytes() % (9 * sizeof(LogOdds)), 0u) << blocks << " blocks";
+  }
+  for (std::uint32_t block = 0; block < 20000; ++block) {
+    for (int i = 0; i < 9; ++i) ASSERT_EQ(packed.at(block, 0).get(i), steps(block)) << "block " << block;
   }
   finest.release(7);
   const BlockArena<9, LogOdds> copy = finest;

@@ -43,9 +43,24 @@ TEST(FinestBlock, AFillSetsEveryCell) {
     const FinestBlock<9> block(fill);
     for (int i = 0; i < 9; ++i) EXPECT_EQ(block.get(i), fill) << "cell " << i;
   }
-  // A value-initialised block is all zero bits: every cell holds 0 steps.
-  const FinestBlock<9> zero{};
-  for (int i = 0; i < 9; ++i) EXPECT_EQ(zero.get(i), LogOdds::fromSteps(0));
+  // A default block is all unknown, in both layouts.
+  const FinestBlock<9> nine;
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(nine.get(i), LogOdds::unknown());
+  const FinestBlock<4> four;
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(four.get(i), LogOdds::unknown());
+}
+
+// A value past +-kMaxSteps (only fromStepsUnchecked makes one) saturates instead of wrapping
+// into another value or into unknown (8192 steps would be the unknown code in 14 bits).
+TEST(FinestBlock, AWideValueSaturates) {
+  FinestBlock<9> block(LogOdds::fromSteps(5));
+  for (const int steps : {8192, 8193, 20000, 32767}) {
+    block.set(4, LogOdds::fromStepsUnchecked(static_cast<LogOdds::Steps>(steps)));
+    EXPECT_EQ(block.get(4), LogOdds::fromSteps(LogOdds::kMaxSteps)) << steps;
+    block.set(8, LogOdds::fromStepsUnchecked(static_cast<LogOdds::Steps>(-steps)));
+    EXPECT_EQ(block.get(8), LogOdds::fromSteps(-LogOdds::kMaxSteps)) << -steps;
+  }
+  for (const int i : {0, 1, 2, 3, 5, 6, 7}) EXPECT_EQ(block.get(i), LogOdds::fromSteps(5)) << "cell " << i;
 }
 
 }  // namespace

@@ -128,6 +128,26 @@ TEST(OccupancyParams, RejectsBadValuesByName) {
   params = OccupancyParams{};
   params.free_threshold = 0.7;
   EXPECT_THROW(params.validate(), Error);
+  // Thresholds no cell could reach (log-odds saturate at 8191 / 1024 = 7.999: p = 0.999664):
+  // refused by name; ones just inside, and clamps past it (they saturate), are not.
+  for (const double occupied : {0.99967, 0.9999}) {
+    params = OccupancyParams{};
+    params.occupied_threshold = occupied;
+    try {
+      params.validate();
+      FAIL() << "expected an error for " << occupied;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("occupied_threshold: expected at most 0.99966"), std::string::npos) << e.what();
+    }
+  }
+  params = OccupancyParams{};
+  params.free_threshold = 0.00033;
+  EXPECT_THROW(params.validate(), Error);
+  params = OccupancyParams{0.00001, 0.99999, 0.00034, 0.99966};
+  EXPECT_NO_THROW(params.validate());
+  const OccupancyRules rules(params);
+  EXPECT_EQ(rules.classify(rules.clampMax()), Occupancy::Occupied);
+  EXPECT_EQ(rules.classify(rules.clampMin()), Occupancy::Free);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ namespace agm {
 template <int N>
 class FinestBlock {
  public:
-  FinestBlock() = default;
+  FinestBlock() : FinestBlock(LogOdds::unknown()) {}  // Every cell unknown.
   explicit FinestBlock(LogOdds fill) { cells_.fill(fill); }
 
   [[nodiscard]] LogOdds get(int i) const { return cells_[static_cast<std::size_t>(i)]; }
@@ -38,14 +38,16 @@ class FinestBlock {
 template <>
 class FinestBlock<9> {
  public:
-  FinestBlock() = default;
+  FinestBlock() : FinestBlock(LogOdds::unknown()) {}  // Every cell unknown.
   explicit FinestBlock(LogOdds fill) {
     const Word code = encode(fill);
     for (int i = 0; i < 9; ++i) bits_ |= code << (kBits * i);
   }
 
   // A cell is read from the 8 bytes that hold it (at most 8 bytes in: 14 bits never cross
-  // the last 8), one load and a shift instead of a 128-bit shift.
+  // the last 8), one load and a shift instead of a 128-bit shift; this needs the word's low
+  // bits first in memory.
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "get() reads the word's bytes little-endian");
   [[nodiscard]] LogOdds get(int i) const {
     const int bit = kBits * i;
     const int byte = bit >> 3 < 8 ? bit >> 3 : 8;
@@ -73,16 +75,21 @@ class FinestBlock<9> {
   static_assert(LogOdds::kMaxSteps == (1 << (kBits - 1)) - 1, "14 bits hold +-kMaxSteps and the unknown code");
 
   // Two's complement in 14 bits; unknown (INT16_MIN) becomes -8192, the one code no value takes.
+  // A value past +-kMaxSteps (only LogOdds::fromStepsUnchecked makes one) saturates, as
+  // LogOdds::fromSteps would, rather than wrap into another value or into unknown.
   static Word encode(LogOdds value) {
-    const int steps = value.isUnknown() ? kUnknownCode : value.steps();
+    int steps = value.steps();
+    steps = steps > LogOdds::kMaxSteps ? LogOdds::kMaxSteps : steps < -LogOdds::kMaxSteps ? -LogOdds::kMaxSteps : steps;
+    if (value.isUnknown()) steps = kUnknownCode;
     return Word{static_cast<std::uint32_t>(steps) & kMask};
   }
   static LogOdds decode(std::uint32_t code) {
-    // Sign-extend the 14 bits (an arithmetic shift of the code moved to the top of 32).
-    const int steps = static_cast<std::int32_t>(code << (32 - kBits)) >> (32 - kBits);
+    // Sign-extend the 14 bits: flip the sign bit, then take it back off.
+    const int steps = static_cast<int>(code ^ kSignBit) - static_cast<int>(kSignBit);
     return LogOdds::fromStepsUnchecked(
         static_cast<LogOdds::Steps>(steps == kUnknownCode ? LogOdds::kUnknownSteps : steps));
   }
+  static constexpr std::uint32_t kSignBit = 1u << (kBits - 1);
 
   Word bits_ = 0;
 };

@@ -157,6 +157,17 @@ struct OccupancyParams {
       throw Error("OccupancyParams: expected clamp_min < clamp_max, got " +
                   shortestNumber(clamp_min) + " >= " + shortestNumber(clamp_max));
     }
+    // A cell's log-odds saturate at +-LogOdds::kMaxSteps steps (p from 0.00034 to 0.99966): a
+    // threshold past that could never be reached. Clamps past it simply saturate.
+    constexpr double kMaxLogOdds = LogOdds::kMaxSteps * LogOdds::kQuantum;
+    if (detail::logit(occupied_threshold) > kMaxLogOdds) {
+      throw Error("OccupancyParams.occupied_threshold: expected at most 0.99966 (a cell's log-odds saturate at " +
+                  shortestNumber(kMaxLogOdds) + "), got " + shortestNumber(occupied_threshold));
+    }
+    if (detail::logit(free_threshold) < -kMaxLogOdds) {
+      throw Error("OccupancyParams.free_threshold: expected at least 0.00034 (a cell's log-odds saturate at -" +
+                  shortestNumber(kMaxLogOdds) + "), got " + shortestNumber(free_threshold));
+    }
     if (!(free_threshold < occupied_threshold)) {
       throw Error("OccupancyParams: expected free_threshold < occupied_threshold, got " +
                   shortestNumber(free_threshold) + " >= " + shortestNumber(occupied_threshold));
