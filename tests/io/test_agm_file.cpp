@@ -643,5 +643,23 @@ TEST(UniformGridFile, DamageIsReported) {
                  {"cell", "inconsistent", "cell (0, 0)"});
 }
 
+// Whole steps past +-8191 (files before 2026-12-24 could hold them) load saturated; past the
+// int16 range they are damage.
+TEST(UniformGridFile, WideValuesLoadSaturated) {
+  GridConfig c;
+  c.size = {2.0, 2.0};
+  c.resolution = 0.5;
+  TempDir dir;
+  saveUniformGrid(UniformGrid(c), dir / "u.agmu");
+  std::string wide = readBytes(dir / "u.agmu");
+  const float kWide = 20000.0f / 1024.0f, kPastInt16 = 40000.0f / 1024.0f;
+  wide.replace(86, 4, reinterpret_cast<const char*>(&kWide), 4);
+  const UniformGrid back = loadUniformGrid(dir.write("wide", recrc(wide)));
+  EXPECT_EQ(back.logOdds(CellKey{0, 0}).steps(), LogOdds::kMaxSteps);
+  wide.replace(86, 4, reinterpret_cast<const char*>(&kPastInt16), 4);
+  expectContains(errorOf([&] { (void)loadUniformGrid(dir.write("past", recrc(wide))); }),
+                 {"past", "inconsistent", "cell (0, 0)"});
+}
+
 }  // namespace
 }  // namespace agm::io
