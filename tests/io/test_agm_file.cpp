@@ -624,13 +624,18 @@ TEST(UniformGridFile, RoundTripsEveryCellAndHasTheDocumentedSize) {
   EXPECT_EQ(back.config().origin, c.origin);
 }
 
-TEST(UniformGridFile, DamageIsReported) {
+// The file of an empty 2 x 2 m grid at 0.5 m: 86 header bytes, 16 cells of 4, a CRC.
+std::string emptyUniformFileBytes(TempDir& dir) {
   GridConfig c;
   c.size = {2.0, 2.0};
   c.resolution = 0.5;
-  TempDir dir;
   saveUniformGrid(UniformGrid(c), dir / "u.agmu");
-  const std::string bytes = readBytes(dir / "u.agmu");
+  return readBytes(dir / "u.agmu");
+}
+
+TEST(UniformGridFile, DamageIsReported) {
+  TempDir dir;
+  const std::string bytes = emptyUniformFileBytes(dir);
   expectContains(errorOf([&] { (void)loadUniformGrid(dir.write("cut", bytes.substr(0, bytes.size() - 9))); }),
                  {"cut", "truncated"});
   std::string flipped = bytes;
@@ -646,12 +651,8 @@ TEST(UniformGridFile, DamageIsReported) {
 // Whole steps past +-8191 (files before 2026-12-24 could hold them) load saturated; past the
 // int16 range they are damage.
 TEST(UniformGridFile, WideValuesLoadSaturated) {
-  GridConfig c;
-  c.size = {2.0, 2.0};
-  c.resolution = 0.5;
   TempDir dir;
-  saveUniformGrid(UniformGrid(c), dir / "u.agmu");
-  std::string wide = readBytes(dir / "u.agmu");
+  std::string wide = emptyUniformFileBytes(dir);
   const float kWide = 20000.0f / 1024.0f, kPastInt16 = 40000.0f / 1024.0f;
   wide.replace(86, 4, reinterpret_cast<const char*>(&kWide), 4);
   const UniformGrid back = loadUniformGrid(dir.write("wide", recrc(wide)));
