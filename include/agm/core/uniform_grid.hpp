@@ -116,7 +116,7 @@ class UniformGrid {
 
   // updateContained() in float arithmetic, for loops over many cells (the scan inserter's
   // misses): the cells, a cell's index, and a cell's value after 'delta'. A cell holds a whole
-  // number of LogOdds steps (2^-10 each, fewer than 2^15 of them), so float addition and
+  // number of LogOdds steps (2^-10 each, at most 8191 of them), so float addition and
   // clamping give exactly what LogOdds arithmetic gives; write only what applied() returns.
   [[nodiscard]] float* cellData() { return cells_.data(); }
   [[nodiscard]] std::size_t cellIndex(CellKey key) const { return index(key); }

@@ -297,38 +297,49 @@ class ScanInserter {
       // Each cell read and written once, in float arithmetic (UniformGrid::applied).
       float* cells = map.cellData();
       const float floor = UniformGrid::cellValue(rules.clampMin());
+      // The counts and the marks in locals: kept in registers, not stored and loaded again
+      // around each cell's writes, which could alias them.
+      ScanMarks::Window marks = marks_.window();
+      std::uint64_t steps = 0, updates = 0, changed = 0;
       for (const PlacedBeam& placed : placed_) {
         const LogOddsDelta miss = model_.freeCell(placed.beam, centre_unused);
         walkGridCells(map, RayParam(lattice, placed.beam.origin, placed.beam.end), [&](CellKey key, double, double, bool) {
-          ++stats.ray_steps;
+          ++steps;
           float& cell = cells[map.cellIndex(key)];
           // A miss cannot lower a cell clamped at the minimum, which no cell this scan hit is.
-          if (cell != floor && marks_.mark(key)) {
-            ++stats.cell_updates;
+          if (cell != floor && marks.mark(key)) {
+            ++updates;
             const float next = map.applied(cell, miss);
             // NaN (unknown) differs from every value, so an unknown cell counts as changed.
-            if (!(next == cell)) ++stats.cells_updated;
+            if (!(next == cell)) ++changed;
             cell = next;
           }
           return true;
         });
       }
+      stats.ray_steps += steps;
+      stats.cell_updates += updates;
+      stats.cells_updated += changed;
     } else {
       applyHits(map, stats, map.cursor());
       // The tree is edited as each ray is walked (ray_update.hpp).
       TreeRayUpdater<Map::kBranching> updater(map);
+      ScanMarks::Window marks = marks_.window();  // As above: locals, not reloaded each cell.
+      std::uint64_t updates = 0, changed = 0;
       for (const PlacedBeam& placed : placed_) {
         const LogOddsDelta miss = model_.freeCell(placed.beam, centre_unused);
         auto affects = [&](LogOdds value) { return rules.changes(value, miss); };
         auto update = [&](CellKey key, LogOdds old) {
-          if (!marks_.mark(key)) return old;
-          ++stats.cell_updates;
+          if (!marks.mark(key)) return old;
+          ++updates;
           const LogOdds next = rules.apply(old, miss);
-          if (next != old) ++stats.cells_updated;
+          if (next != old) ++changed;
           return next;
         };
         stats.ray_steps += updater.update(RayParam(lattice, placed.beam.origin, placed.beam.end), affects, update);
       }
+      stats.cell_updates += updates;
+      stats.cells_updated += changed;
     }
   }
   // The scan's hits, each cell once, through 'writer' (a flat grid's or a tree's cursor).

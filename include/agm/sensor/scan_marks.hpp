@@ -36,20 +36,38 @@ class ScanMarks {
     return true;
   }
 
-  // Marks 'key'. Returns true when it was not marked yet in this scan.
-  // Precondition: 'key' is inside the window given to reset() (checked: a key outside is a
-  // bug in the caller, reported as std::logic_error).
-  bool mark(CellKey key) {
-    const auto x = static_cast<std::uint64_t>(std::int64_t{key.x} - min_.x);
-    const auto y = static_cast<std::uint64_t>(std::int64_t{key.y} - min_.y);
-    if (x >= width_ || y >= height_) outside();
-    const std::uint64_t index = y * width_ + x;
-    std::uint64_t& word = bits_[static_cast<std::size_t>(index >> 6)];
-    const std::uint64_t bit = std::uint64_t{1} << (index & 63);
-    if ((word & bit) != 0) return false;
-    word |= bit;
-    return true;
-  }
+  // The marks as a loop holds them: the window's bounds copied out, so that writing a mark
+  // (a 64-bit store) does not make the compiler load them again for the next cell, as it must
+  // for the members of this object, which such a store might alias. Valid until reset().
+  class Window {
+   public:
+    // Marks 'key'. Returns true when it was not marked yet in this scan.
+    // Precondition: 'key' is inside the window given to reset() (checked: a key outside is a
+    // bug in the caller, reported as std::logic_error).
+    bool mark(CellKey key) {
+      const auto x = static_cast<std::uint64_t>(std::int64_t{key.x} - min_.x);
+      const auto y = static_cast<std::uint64_t>(std::int64_t{key.y} - min_.y);
+      if (x >= width_ || y >= height_) outside();
+      const std::uint64_t index = y * width_ + x;
+      std::uint64_t& word = bits_[static_cast<std::size_t>(index >> 6)];
+      const std::uint64_t bit = std::uint64_t{1} << (index & 63);
+      if ((word & bit) != 0) return false;
+      word |= bit;
+      return true;
+    }
+
+   private:
+    friend class ScanMarks;
+    Window(std::uint64_t* bits, CellKey min, std::uint64_t width, std::uint64_t height)
+        : bits_(bits), min_(min), width_(width), height_(height) {}
+    std::uint64_t* bits_;
+    CellKey min_;
+    std::uint64_t width_, height_;
+  };
+  [[nodiscard]] Window window() { return Window(bits_.data(), min_, width_, height_); }
+
+  // Marks 'key' (Window::mark).
+  bool mark(CellKey key) { return window().mark(key); }
 
   // The heap bytes the marks hold (their largest window so far).
   [[nodiscard]] std::size_t heapBytes() const { return bits_.capacity() * sizeof(std::uint64_t); }
