@@ -303,7 +303,7 @@ class AdaptiveGrid {
   }
   // The N finest cells under 'parent', an inner node at depth() - 1, for writing in place.
   // Valid until the next split or growth.
-  [[nodiscard]] FinestBlock<N>& finestCells(Node parent) { return leaves_.at(parent.block(), 0); }
+  [[nodiscard]] FinestBlock<N>& finestCells(Node parent) { return finestBlock(parent.block()); }
   // Re-derives child 'i' of 'parent' (an inner node at 'level') from its children: their common
   // leaf when they are N equal leaves, else a fresh summary. Returns whether it changed.
   bool settleChild(Node parent, int level, int i, CellKey child_min) {
@@ -367,7 +367,9 @@ class AdaptiveGrid {
   static constexpr Pos kRootPos{kRootBlock, 0};
   // One FinestBlock a block: its N cells are read and written through it.
   using FinestArena = BlockArena<1, FinestBlock<N>>;
-  [[nodiscard]] LogOdds finest(std::uint32_t block, int i) const { return leaves_.at(block, 0).get(i); }
+  [[nodiscard]] FinestBlock<N>& finestBlock(std::uint32_t block) { return leaves_.at(block, 0); }
+  [[nodiscard]] const FinestBlock<N>& finestBlock(std::uint32_t block) const { return leaves_.at(block, 0); }
+  [[nodiscard]] LogOdds finest(std::uint32_t block, int i) const { return finestBlock(block).get(i); }
 
   static std::size_t maxBlocksFor(std::size_t max_nodes) {
     return max_nodes <= 1 ? 0 : (max_nodes - 1) / N;
@@ -637,7 +639,7 @@ class AdaptiveGrid {
     if (level + 1 == depth_) {
       // Equality on the block's bits, then the summary without a branch a cell (classify() and
       // Summary::of() have none): settling finest blocks was a tenth of an insert.
-      const FinestBlock<N>& cells = leaves_.at(block, 0);
+      const FinestBlock<N>& cells = finestBlock(block);
       if (cells.allEqual()) {
         const LogOdds value = cells.get(0);
         leaves_.release(block);
@@ -708,7 +710,7 @@ class AdaptiveGrid {
     std::uint32_t block;
     if (depth_ == 0) {  // The old root was one finest cell: the new root's children are finest.
       block = leaves_.allocate(FinestBlock<N>(LogOdds::unknown()));
-      leaves_.at(block, 0).set(row * kSide + col, old_root.value());
+      finestBlock(block).set(row * kSide + col, old_root.value());
     } else {
       block = inners_.allocate(Node());
       inners_.at(block, row * kSide + col) = old_root;
@@ -760,18 +762,14 @@ class AdaptiveGrid {
       descend(path, node, l);
     }
     const Pos pos = path.pos[static_cast<std::size_t>(depth_)];
-    FinestBlock<N>& cells = leaves_.at(pos.block, 0);
+    FinestBlock<N>& cells = finestBlock(pos.block);
     const LogOdds old = cells.get(pos.child);
     const LogOdds next = change(old);
     if (next == old) return false;
     cells.set(pos.child, next);
     // The common case: the cell keeps its class (so no summary above changes) and differs
     // from a sibling (so nothing merges). Then there is nothing to settle.
-    if (rules_.classify(next) == rules_.classify(old)) {
-      for (int i = 0; i < N; ++i) {
-        if (cells.get(i) != next) return true;
-      }
-    }
+    if (rules_.classify(next) == rules_.classify(old) && !cells.allEqual()) return true;
     settleUp(path, depth_ - 1);
     return true;
   }
@@ -870,7 +868,7 @@ class AdaptiveGrid {
   Node copyInto(BlockArena<N, Node>& inners, FinestArena& leaves, Node node, int level) const {
     if (node.isLeaf()) return node;
     if (level + 1 == depth_) {
-      const std::uint32_t block = leaves.allocate(leaves_.at(node.block(), 0));
+      const std::uint32_t block = leaves.allocate(finestBlock(node.block()));
       return Node::inner(block, node.summary());
     }
     const std::uint32_t block = inners.allocate(Node());
@@ -898,7 +896,7 @@ class AdaptiveGrid {
           throw Error("AdaptiveGrid: an inner node at depth " + std::to_string(depth_) +
                       ", but the finest cells are at depth " + std::to_string(depth_));
         }
-        leaves_.at(block, 0).set(i, child_value);
+        finestBlock(block).set(i, child_value);
       }
       return collapse(block, level);
     }
