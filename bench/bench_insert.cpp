@@ -18,8 +18,9 @@ void setCommonCounters(benchmark::State& state, const Dataset& data) {
 // counts them (the same cells), so ns_per_cell_step compares like with like.
 void insertTextbook(benchmark::State& state, const std::string& name, double resolution) {
   const Dataset& data = dataset(name);
+  const TextbookShape shape = textbookShape(data, resolution);
   for (auto _ : state) {
-    TextbookGrid map = makeTextbook(data, resolution);
+    TextbookGrid map(shape);
     insertAll(map, data);
     benchmark::DoNotOptimize(map.logOdds(0, 0));
   }

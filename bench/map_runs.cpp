@@ -16,10 +16,9 @@ void insertAll(TextbookGrid& map, const Dataset& data) {
   }
 }
 
-TextbookGrid makeTextbook(const Dataset& data, double resolution) {
+TextbookShape textbookShape(const Dataset& data, double resolution) {
   const UniformGrid like(data.config(resolution));
-  return TextbookGrid(like.config().origin.x(), like.config().origin.y(), like.width(), like.height(),
-                      like.resolution());
+  return {like.config().origin.x(), like.config().origin.y(), like.width(), like.height(), like.resolution()};
 }
 
 namespace {

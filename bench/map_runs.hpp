@@ -22,8 +22,10 @@ InsertStats insertAll(Map& map, const Dataset& data) {
 }
 void insertAll(OctomapSlice& map, const Dataset& data);
 void insertAll(TextbookGrid& map, const Dataset& data);
-// The textbook flat grid over the same cells as UniformGrid(data.config(resolution)).
-[[nodiscard]] TextbookGrid makeTextbook(const Dataset& data, double resolution);
+// The cells of UniformGrid(data.config(resolution)), for a textbook grid over the same ones.
+// Worked out once, outside the timed loop: making the UniformGrid to read them allocates and
+// fills a whole grid, which the baseline's own time must not include.
+[[nodiscard]] TextbookShape textbookShape(const Dataset& data, double resolution);
 
 // Maps of 'data' at 'resolution' (0: the paper's rule with k = 3), built once and cached, for
 // the query benchmarks and the agreement figures.

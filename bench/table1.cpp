@@ -85,11 +85,12 @@ int run(int argc, char** argv) {
   std::vector<agm::mapping::MapFigures> rows;
   agm::mapping::MapFigures textbook_row;
   textbook_row.label = "textbook flat grid";
+  const agm::bench::TextbookShape textbook_shape = agm::bench::textbookShape(data, resolution);
   textbook_row.build_seconds = medianSeconds(repeats, [&] {
-    agm::bench::TextbookGrid map = agm::bench::makeTextbook(data, resolution);
+    agm::bench::TextbookGrid map(textbook_shape);
     agm::bench::insertAll(map, data);
   });
-  textbook_row.memory_bytes = agm::bench::makeTextbook(data, resolution).cellBytes();
+  textbook_row.memory_bytes = agm::bench::TextbookGrid(textbook_shape).cellBytes();
   agm::mapping::MapFigures uniform_row;
   uniform_row.label = "UniformGrid";
   uniform_row.build_seconds = medianSeconds(repeats, [&] {

@@ -17,12 +17,20 @@
 
 namespace agm::bench {
 
+// The cells a grid covers: 'width' x 'height' of side 'resolution' from 'origin' (the minimum
+// corner).
+struct TextbookShape {
+  double origin_x = 0.0, origin_y = 0.0;
+  int width = 0, height = 0;
+  double resolution = 0.0;
+};
+
 class TextbookGrid {
  public:
-  // A grid of 'width' x 'height' cells of side 'resolution' from 'origin' (its minimum corner).
-  TextbookGrid(double origin_x, double origin_y, int width, int height, double resolution)
-      : origin_x_(origin_x), origin_y_(origin_y), resolution_(resolution), width_(width), height_(height),
-        cells_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
+  explicit TextbookGrid(const TextbookShape& shape)
+      : origin_x_(shape.origin_x), origin_y_(shape.origin_y), resolution_(shape.resolution),
+        width_(shape.width), height_(shape.height),
+        cells_(static_cast<std::size_t>(shape.width) * static_cast<std::size_t>(shape.height),
                std::numeric_limits<float>::quiet_NaN()),
         marks_(cells_.size(), 0) {}
 
