@@ -177,8 +177,11 @@ bool walkFinestInside(const RayParam& ray, const RaySpan& span, double t_end, Vi
 
 // Calls visit(CellKey, t_enter, t_exit, bool last) for each cell of 'grid' the segment touches,
 // in order ('last': the walk reached the segment's end there), without reading the cells.
+// Always inlined: as a call of its own (as g++ 12 compiled the scan inserter's), the visitor's
+// captures were loaded through the closure at every cell, and UniformGrid's insertion took
+// 1.05x to 1.14x its time (side by side, bench/README.md).
 template <class Visit>
-void walkGridCells(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
+AGM_ALWAYS_INLINE void walkGridCells(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
   if (!ray.valid()) return;
   const auto clipped = ray.clip(grid.bounds());
   if (!clipped) return;
