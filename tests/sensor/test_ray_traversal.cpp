@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 #include <set>
 #include <vector>
@@ -229,6 +230,46 @@ TEST(WalkRay, AFreeLeafOfNineCellsCostsOneStep) {
     return true;
   });
   EXPECT_EQ(sizes, (std::vector<std::int64_t>{3, 3, 3}));  // Nine finest cells, three steps.
+}
+
+// walkGridCells works out how many cells it visited from its first and last cells and its
+// diagonal steps, not by counting: the count must still be the visits, wherever the ray starts,
+// ends or is stopped.
+TEST(WalkGridCells, ReturnsHowManyCellsItVisited) {
+  GridConfig config;
+  config.origin = {-1.0, -2.0};
+  config.size = {6.0, 5.0};
+  config.resolution = 0.25;
+  const UniformGrid grid(config);
+  auto expectCount = [&](Eigen::Vector2d from, Eigen::Vector2d to, std::size_t stop_after) {
+    std::size_t visits = 0;
+    const std::size_t count = walkGridCells(grid, RayParam(grid.lattice(), from, to), [&](CellKey, double, double, bool) {
+      return ++visits < stop_after;
+    });
+    EXPECT_EQ(count, visits) << Lattice::toString(from) << " -> " << Lattice::toString(to) << ", stopped after "
+                             << stop_after;
+    return visits;
+  };
+  const std::size_t all = std::numeric_limits<std::size_t>::max();
+  // Through lattice corners (every step diagonal), along a line, of no length, from outside.
+  EXPECT_EQ(expectCount({0.0, 0.0}, {2.0, 2.0}, all), 9u);
+  EXPECT_EQ(expectCount({0.0, 0.0}, {2.0, -1.0}, all), 9u);
+  EXPECT_EQ(expectCount({0.1, 0.5}, {3.1, 0.5}, all), 13u);
+  EXPECT_EQ(expectCount({0.3, 0.3}, {0.3, 0.3}, all), 1u);
+  EXPECT_EQ(expectCount({-3.0, -1.9}, {7.0, -1.9}, all), 24u);
+  EXPECT_EQ(expectCount({-3.0, 9.0}, {-2.0, 9.0}, all), 0u);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coord(-3.0, 7.0);
+  std::uniform_int_distribution<int> corner(-8, 24);
+  for (int i = 0; i < 2000; ++i) {
+    Eigen::Vector2d from(coord(rng), coord(rng)), to(coord(rng), coord(rng));
+    if (i % 3 == 0) {  // On lattice corners, so that some steps cross a corner exactly.
+      from = Eigen::Vector2d(corner(rng), corner(rng)) * 0.25 + config.origin;
+      to = Eigen::Vector2d(corner(rng), corner(rng)) * 0.25 + config.origin;
+    }
+    const std::size_t visits = expectCount(from, to, all);
+    if (visits > 1) expectCount(from, to, visits / 2);
+  }
 }
 
 TEST(WalkRay, ClipsRaysStartingAndEndingOutsideTheMap) {

@@ -21,7 +21,9 @@
 #include "agm/sensor/ray_param.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 
 namespace agm {
 
@@ -87,11 +89,14 @@ class CellStepper {
       line_x_ += line_step_x_;
     }
     if (ty <= t) {
+      if (tx <= t) ++diagonals_;  // Rare: a corner crossed exactly.
       key_.y += step_y_;
       line_y_ += line_step_y_;
     }
     return t;
   }
+  // The steps so far that moved along both axes at once.
+  [[nodiscard]] std::size_t diagonals() const { return diagonals_; }
 
  private:
   const RayParam* ray_;
@@ -99,6 +104,7 @@ class CellStepper {
   double line_x_, line_y_;
   int step_x_, step_y_;
   double line_step_x_, line_step_y_;
+  std::size_t diagonals_ = 0;
 };
 
 // Leaves the square [min, min + cells)^2 at the first line the ray crosses, moving 'key' (on
@@ -177,28 +183,47 @@ bool walkFinestInside(const RayParam& ray, const RaySpan& span, double t_end, Vi
 
 // Calls visit(CellKey, t_enter, t_exit, bool last) for each cell of 'grid' the segment touches,
 // in order ('last': the walk reached the segment's end there), without reading the cells.
+// Returns how many cells it visited.
+//
 // Always inlined: as a call of its own (as g++ 12 compiled the scan inserter's), the visitor's
 // captures were loaded through the closure at every cell, and UniformGrid's insertion took
-// 1.05x to 1.14x its time (side by side, bench/README.md).
+// 1.05x to 1.14x its time (side by side, bench/README.md). The count is worked out from the
+// first and last cells and the diagonal steps, not counted a cell at a time: a counter the
+// compiler keeps on the stack (as it did in agm_table1) is a store and a load in every step's
+// chain of dependencies.
 template <class Visit>
-AGM_ALWAYS_INLINE void walkGridCells(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
-  if (!ray.valid()) return;
+AGM_ALWAYS_INLINE std::size_t walkGridCells(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
+  if (!ray.valid()) return 0;
   const auto clipped = ray.clip(grid.bounds());
-  if (!clipped) return;
+  if (!clipped) return 0;
   const auto [t0, t1] = *clipped;
   detail::CellStepper stepper(ray, ray.keyAt(t0, ray.startKey()));
-  bool entered = false;
-  for (double t = t0;;) {
-    const CellKey key = stepper.key();
+  double t = t0;
+  CellKey key = stepper.key();
+  // Rounding may start the clipped walk just outside the grid.
+  while (!grid.contains(key)) {
     const double t_exit = stepper.step();
-    if (grid.contains(key)) {
-      entered = true;
-      if (!visit(key, t, std::min(t_exit, t1), t_exit > t1 && t1 >= 1.0)) return;
-    } else if (entered) {
-      return;  // Rounding took the walk out of the grid at its border.
-    }
-    if (t_exit > t1) return;
+    if (t_exit > t1) return 0;
     t = t_exit;
+    key = stepper.key();
+  }
+  const CellKey first = key;
+  const std::size_t first_diagonals = stepper.diagonals();
+  // The cells from 'first' to 'last', both included, when 'diagonals' steps had been diagonal
+  // by 'last': the walk moves monotonically, one cell along one axis a step or along both on a
+  // diagonal step.
+  auto cellsTo = [&](CellKey last, std::size_t diagonals) {
+    return static_cast<std::size_t>(std::abs(std::int64_t{last.x} - first.x) + std::abs(std::int64_t{last.y} - first.y)) +
+           1 - (diagonals - first_diagonals);
+  };
+  for (;;) {
+    const std::size_t diagonals = stepper.diagonals();
+    const double t_exit = stepper.step();
+    if (!visit(key, t, std::min(t_exit, t1), t_exit > t1 && t1 >= 1.0) || t_exit > t1) return cellsTo(key, diagonals);
+    t = t_exit;
+    const CellKey next = stepper.key();
+    if (!grid.contains(next)) return cellsTo(key, diagonals);  // Rounding took the walk out at the border.
+    key = next;
   }
 }
 

@@ -303,8 +303,7 @@ class ScanInserter {
       std::uint64_t steps = 0, updates = 0, changed = 0;
       for (const PlacedBeam& placed : placed_) {
         const LogOddsDelta miss = model_.freeCell(placed.beam, centre_unused);
-        walkGridCells(map, RayParam(lattice, placed.beam.origin, placed.beam.end), [&](CellKey key, double, double, bool) {
-          ++steps;
+        steps += walkGridCells(map, RayParam(lattice, placed.beam.origin, placed.beam.end), [&](CellKey key, double, double, bool) {
           float& cell = cells[map.cellIndex(key)];
           // A miss cannot lower a cell clamped at the minimum, which no cell this scan hit is.
           if (cell != floor && marks.mark(key)) {
