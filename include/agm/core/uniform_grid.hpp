@@ -117,13 +117,23 @@ class UniformGrid {
   // updateContained() in float arithmetic, for loops over many cells (the scan inserter's
   // misses): the cells, a cell's index, and a cell's value after 'delta'. A cell holds a whole
   // number of LogOdds steps (2^-10 each, at most 8191 of them), so float addition and
-  // clamping give exactly what LogOdds arithmetic gives; write only what applied() returns.
+  // clamping give exactly what LogOdds arithmetic gives; write only what applied() (or a
+  // CellUpdate) returns.
   [[nodiscard]] float* cellData() { return cells_.data(); }
   [[nodiscard]] std::size_t cellIndex(CellKey key) const { return index(key); }
-  [[nodiscard]] float applied(float cell, LogOddsDelta delta) const {
-    const float next = (std::isnan(cell) ? 0.0f : cell) + static_cast<float>(delta.steps) / kStepsPerUnit;
-    return std::min(std::max(next, encode(rules_.clampMin())), encode(rules_.clampMax()));
+  // One delta's update with its constants (the delta and the clamps as floats) worked out once,
+  // for a loop that applies it to many cells: worked out at every cell, they were conversions
+  // and multiplications in the loop.
+  struct CellUpdate {
+    float delta, lowest, highest;
+    [[nodiscard]] float operator()(float cell) const {
+      return std::min(std::max((std::isnan(cell) ? 0.0f : cell) + delta, lowest), highest);
+    }
+  };
+  [[nodiscard]] CellUpdate cellUpdate(LogOddsDelta delta) const {
+    return {static_cast<float>(delta.steps) / kStepsPerUnit, encode(rules_.clampMin()), encode(rules_.clampMax())};
   }
+  [[nodiscard]] float applied(float cell, LogOddsDelta delta) const { return cellUpdate(delta)(cell); }
   // A value as a cell holds it (NaN for unknown).
   [[nodiscard]] static float cellValue(LogOdds value) { return encode(value); }
 

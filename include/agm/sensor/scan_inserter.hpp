@@ -294,7 +294,7 @@ class ScanInserter {
     const Eigen::Vector2d centre_unused = Eigen::Vector2d::Zero();
     if constexpr (std::is_same_v<Map, UniformGrid>) {
       applyHits(map, stats, detail::UniformGridWriter{&map});
-      // Each cell read and written once, in float arithmetic (UniformGrid::applied).
+      // Each cell read and written once, in float arithmetic (UniformGrid::cellUpdate).
       float* cells = map.cellData();
       const float floor = UniformGrid::cellValue(rules.clampMin());
       // The counts and the marks in locals: kept in registers, not stored and loaded again
@@ -302,13 +302,13 @@ class ScanInserter {
       ScanMarks::Window marks = marks_.window();
       std::uint64_t steps = 0, updates = 0, changed = 0;
       for (const PlacedBeam& placed : placed_) {
-        const LogOddsDelta miss = model_.freeCell(placed.beam, centre_unused);
+        const UniformGrid::CellUpdate miss = map.cellUpdate(model_.freeCell(placed.beam, centre_unused));
         steps += walkGridCells(map, RayParam(lattice, placed.beam.origin, placed.beam.end), [&](CellKey key, double, double, bool) {
           float& cell = cells[map.cellIndex(key)];
           // A miss cannot lower a cell clamped at the minimum, which no cell this scan hit is.
           if (cell != floor && marks.mark(key)) {
             ++updates;
-            const float next = map.applied(cell, miss);
+            const float next = miss(cell);
             // NaN (unknown) differs from every value, so an unknown cell counts as changed.
             if (!(next == cell)) ++changed;
             cell = next;
