@@ -75,12 +75,10 @@ class FinestBlock<9> {
   static_assert(LogOdds::kMaxSteps == (1 << (kBits - 1)) - 1, "14 bits hold +-kMaxSteps and the unknown code");
 
   // Two's complement in 14 bits; unknown (INT16_MIN) becomes -8192, the one code no value takes.
-  // A value past +-kMaxSteps (only LogOdds::fromStepsUnchecked makes one) saturates, as
-  // LogOdds::fromSteps would, rather than wrap into another value or into unknown.
+  // A value past +-kMaxSteps (only LogOdds::fromStepsUnchecked makes one) saturates through
+  // LogOdds::fromSteps rather than wrap into another value or into unknown.
   static Word encode(LogOdds value) {
-    int steps = value.steps();
-    steps = steps > LogOdds::kMaxSteps ? LogOdds::kMaxSteps : steps < -LogOdds::kMaxSteps ? -LogOdds::kMaxSteps : steps;
-    if (value.isUnknown()) steps = kUnknownCode;
+    const int steps = value.isUnknown() ? kUnknownCode : LogOdds::fromSteps(value.steps()).steps();
     return Word{static_cast<std::uint32_t>(steps) & kMask};
   }
   static LogOdds decode(std::uint32_t code) {
