@@ -12,9 +12,8 @@
 namespace agm::io {
 namespace {
 
-// The largest side of a fitted frame: rooms and the robot's path stay clear. OpenCV's
-// Motion-JPEG writer makes about 90 kB of such a frame (its quality setting changes that by
-// little: 95 to 50 saves 12%), so office50's 294 frames take 27 MB.
+// The largest side of a fitted frame: rooms and the robot's path stay clear. FFmpeg's
+// Motion-JPEG encoder makes about 60 kB of such a frame, so office50's 195 frames take 12 MB.
 constexpr double kFittedSide = 640.0;
 
 }  // namespace
@@ -45,10 +44,15 @@ void MapVideo::addFrame(const AdaptiveGrid<N>& map, const std::vector<Eigen::Vec
 
 void MapVideo::write(cv::Mat& frame, const std::vector<Eigen::Vector2d>& trail, const Pose2D& robot, double radius) {
   if (!writer_) {
-    // OpenCV's own Motion-JPEG writer, chosen by name: the temporary's name has no .avi ending
-    // to choose it by.
-    writer_ = std::make_unique<cv::VideoWriter>(path_, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
-                                                fps_, frame.size(), true);
+    // FFmpeg's Motion-JPEG encoder through OpenCV's FFmpeg backend, which picks the AVI
+    // container by the name's ending (AtomicFileSet::addNamed keeps it). OpenCV's own encoder
+    // only when that backend is missing (an OpenCV built without FFmpeg): up to 4.8 it cuts
+    // short about one frame in 50 (opencv/opencv#24171; tests/io/test_map_video.cpp).
+    const int fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+    writer_ = std::make_unique<cv::VideoWriter>(path_, cv::CAP_FFMPEG, fourcc, fps_, frame.size(), true);
+    if (!writer_->isOpened()) {
+      writer_ = std::make_unique<cv::VideoWriter>(path_, cv::CAP_OPENCV_MJPEG, fourcc, fps_, frame.size(), true);
+    }
     if (!writer_->isOpened()) {
       writer_.reset();
       throw Error("video '" + path_ + "': OpenCV could not open it for Motion-JPEG frames of " +

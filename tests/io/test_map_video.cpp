@@ -7,7 +7,11 @@
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <random>
+#include <vector>
 
 namespace agm::io {
 namespace {
@@ -70,6 +74,61 @@ TEST(MapVideo, FramesReadBackWithTheMapTheTrailAndTheRobot) {
   EXPECT_TRUE(capture.read(frame));
   EXPECT_TRUE(capture.read(frame));
   EXPECT_FALSE(capture.read(frame));
+}
+
+// Debian 12's OpenCV (4.6) has a Motion-JPEG encoder of its own that drops the last four bytes
+// of a frame's coded data whenever they fill its last 32-bit word exactly (opencv/opencv#24171,
+// fixed in 4.9): about a frame in 50, by its content, ends short and its last blocks decode
+// wrong, and libjpeg says "Corrupt JPEG data: premature end of data segment" on stderr (4 of
+// the 300 frames of Willow Garage's explore.avi; 3 of these 200 with that encoder). Each frame
+// here is a map of random cells, changed a little from frame to frame; every frame must decode
+// without that complaint, and its last block (the bottom-right 16 x 16 pixels, the last coded)
+// must read back as the picture drew it, up to the JPEG's loss.
+TEST(MapVideo, EveryFrameDecodesWholeToItsLastBlock) {
+  GridConfig config;
+  config.size = {16.0, 12.0};
+  config.resolution = 0.1;
+  AdaptiveGrid<9> map(config);  // 160 x 120 cells, 320 x 240 pixels.
+  std::mt19937 random(7);
+  std::uniform_int_distribution<std::int32_t> cell_x(0, 159), cell_y(0, 119);
+  std::uniform_real_distribution<double> probability(0.02, 0.98);
+  auto scatter = [&](int cells) {
+    for (int i = 0; i < cells; ++i) {
+      map.update(CellKey{cell_x(random), cell_y(random)}, LogOddsDelta::fromProbability(probability(random)));
+    }
+  };
+  scatter(40'000);
+  const TempDir dir;
+  const std::string path = dir / "noise.avi";
+  const RenderOptions render{20.0, false, std::nullopt, nullptr};
+  std::vector<cv::Mat> pictures;
+  {
+    MapVideo video(path, config, 20.0, 10.0);
+    for (int frame = 0; frame < 200; ++frame) {
+      scatter(300);
+      pictures.push_back(renderMap(map, render));
+      video.addFrame(map, {}, Pose2D{0.5, 11.5, 0.0}, 0.2);  // The robot top left, far from the last block.
+    }
+    video.close();
+  }
+  std::vector<cv::Mat> frames;
+  ::testing::internal::CaptureStderr();  // GoogleTest's: fd 2 itself, where libjpeg writes.
+  {
+    cv::VideoCapture capture(path, cv::CAP_OPENCV_MJPEG);
+    for (cv::Mat frame; capture.read(frame);) frames.push_back(frame.clone());
+  }
+  std::fflush(stderr);
+  const std::string complaints = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(complaints.find("Corrupt JPEG data"), std::string::npos) << complaints;
+  ASSERT_EQ(frames.size(), pictures.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    ASSERT_EQ(frames[i].size(), pictures[i].size());
+    const cv::Rect last(frames[i].cols - 16, frames[i].rows - 16, 16, 16);
+    cv::Mat difference;
+    cv::absdiff(frames[i](last), pictures[i](last), difference);
+    const cv::Scalar mean = cv::mean(difference);
+    EXPECT_LT((mean[0] + mean[1] + mean[2]) / 3.0, 12.0) << "frame " << i << "'s last block";
+  }
 }
 
 TEST(MapVideo, FittedFramesKeepTheLongerSideWithin640Pixels) {

@@ -1,8 +1,9 @@
 #pragma once
 // A video of a map as it grows: each frame the map's picture (renderMap) with the robot's path
 // so far in red and the robot as a blue disc with a line for its heading, written by OpenCV's
-// VideoWriter as Motion-JPEG in an AVI container (OpenCV's own writer: no codec library is
-// needed, and every player reads it).
+// VideoWriter as Motion-JPEG in an AVI container (every player reads it), through OpenCV's FFmpeg
+// backend: Debian 12's OpenCV 4.6 has an encoder of its own too, but it cuts a frame in 50 short
+// (map_video.cpp).
 
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/sensor/pose2d.hpp"
