@@ -7,6 +7,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -68,8 +70,8 @@ void accessorLookups(benchmark::State& state, const AdaptiveGrid<N>& map,
                                                        benchmark::Counter::kIsIterationInvariantRate);
 }
 
-template <class Map>
-void castRays(benchmark::State& state, const Map& map, const Dataset& data) {
+// Rays from a sample of the data's poses in random directions, 8 m long.
+std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> castRaySample(const Dataset& data) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> angle(-kPi, kPi);
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> rays;
@@ -79,16 +81,95 @@ void castRays(benchmark::State& state, const Map& map, const Dataset& data) {
       rays.emplace_back(data.records[r].true_pose.position(), Eigen::Vector2d(std::cos(a), std::sin(a)));
     }
   }
+  return rays;
+}
+constexpr double kCastRange = 8.0;
+
+// 'cast(origin, direction)' is the distance to the first occupied cell, or nullopt.
+template <class Cast>
+void castRays(benchmark::State& state, const Dataset& data, Cast&& cast) {
+  const auto rays = castRaySample(data);
   for (auto _ : state) {
     double total = 0.0;
     for (const auto& [origin, direction] : rays) {
-      const auto hit = castRay(map, origin, direction, 8.0);
-      total += hit ? hit->distance : 8.0;
+      const std::optional<double> hit = cast(origin, direction);
+      total += hit ? *hit : kCastRange;
     }
     benchmark::DoNotOptimize(total);
   }
   state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays.size()),
                                                     benchmark::Counter::kIsIterationInvariantRate);
+}
+template <class Map>
+void castRays(benchmark::State& state, const Map& map, const Dataset& data) {
+  castRays(state, data, [&](const Eigen::Vector2d& origin, const Eigen::Vector2d& direction) {
+    const auto hit = castRay(map, origin, direction, kCastRange);
+    return hit ? std::optional<double>(hit->distance) : std::nullopt;
+  });
+}
+
+// The textbook grid's answers checked against agm's UniformGrid fed the same scans, outside the
+// timed loop: a baseline that answered something else would not be a baseline. The two grids
+// round a few cells differently (float log-odds against agm's quantised steps, and walks that
+// part at exact lattice corners), so 99% must agree; the share is the counter 'agreement'.
+void checkAgreement(benchmark::State& state, std::size_t agreeing, std::size_t total) {
+  const double share = total == 0 ? 1.0 : static_cast<double>(agreeing) / static_cast<double>(total);
+  state.counters["agreement"] = share;
+  if (share < 0.99) state.SkipWithError("the textbook grid disagrees with UniformGrid on more than 1% of the queries");
+}
+
+void pointTextbook(benchmark::State& state, const std::string& name, double resolution) {
+  const TextbookGrid& grid = builtTextbook(name, resolution);
+  const UniformGrid& reference = builtUniform(name, resolution);
+  std::vector<std::pair<int, int>> cells;
+  std::size_t agreeing = 0;
+  for (const Eigen::Vector2d& p : randomPoints(dataset(name))) {
+    int x = 0, y = 0;
+    if (!grid.cellOf(p.x(), p.y(), x, y)) continue;
+    cells.emplace_back(x, y);
+    agreeing += grid.classAt(x, y) == static_cast<int>(reference.occupancy(CellKey{x, y}));
+  }
+  checkAgreement(state, agreeing, cells.size());
+  for (auto _ : state) {
+    int occupied = 0;
+    for (const auto& [x, y] : cells) occupied += grid.classAt(x, y) == 2;
+    benchmark::DoNotOptimize(occupied);
+  }
+  state.counters["lookups_per_s"] = benchmark::Counter(static_cast<double>(cells.size()),
+                                                       benchmark::Counter::kIsIterationInvariantRate);
+}
+void scanTextbook(benchmark::State& state, const std::string& name, double resolution) {
+  const TextbookGrid& grid = builtTextbook(name, resolution);
+  std::vector<std::pair<int, int>> cells;
+  for (const Eigen::Vector2d& p : scanPoints(dataset(name))) {
+    int x = 0, y = 0;
+    if (grid.cellOf(p.x(), p.y(), x, y)) cells.emplace_back(x, y);
+  }
+  for (auto _ : state) {
+    int occupied = 0;
+    for (const auto& [x, y] : cells) occupied += grid.classAt(x, y) == 2;
+    benchmark::DoNotOptimize(occupied);
+  }
+  state.counters["lookups_per_s"] = benchmark::Counter(static_cast<double>(cells.size()),
+                                                       benchmark::Counter::kIsIterationInvariantRate);
+}
+void castTextbook(benchmark::State& state, const std::string& name, double resolution) {
+  const Dataset& data = dataset(name);
+  const TextbookGrid& grid = builtTextbook(name, resolution);
+  const UniformGrid& reference = builtUniform(name, resolution);
+  auto cast = [&](const Eigen::Vector2d& origin, const Eigen::Vector2d& direction) {
+    return grid.castRay(origin.x(), origin.y(), direction.x(), direction.y(), kCastRange);
+  };
+  const auto rays = castRaySample(data);
+  std::size_t agreeing = 0;
+  for (const auto& [origin, direction] : rays) {
+    const std::optional<double> mine = cast(origin, direction);
+    const auto theirs = castRay(reference, origin, direction, kCastRange);
+    agreeing += mine.has_value() == theirs.has_value() &&
+                (!mine || std::abs(*mine - theirs->distance) <= 1.5 * reference.resolution());
+  }
+  checkAgreement(state, agreeing, rays.size());
+  castRays(state, data, cast);
 }
 
 void pointUniform(benchmark::State& state, const std::string& name, double resolution) {
@@ -121,6 +202,9 @@ void castTree9(benchmark::State& s, const std::string& n, double r) { castTree<9
 void castTree4(benchmark::State& s, const std::string& n, double r) { castTree<4>(s, n, r); }
 
 #define AGM_QUERY_BENCHMARKS(NAME, RES_NAME, RES)                   \
+  BENCHMARK_CAPTURE(pointTextbook, NAME##_##RES_NAME, #NAME, RES);   \
+  BENCHMARK_CAPTURE(scanTextbook, NAME##_##RES_NAME, #NAME, RES);    \
+  BENCHMARK_CAPTURE(castTextbook, NAME##_##RES_NAME, #NAME, RES);    \
   BENCHMARK_CAPTURE(pointUniform, NAME##_##RES_NAME, #NAME, RES);    \
   BENCHMARK_CAPTURE(pointTree9, NAME##_##RES_NAME, #NAME, RES);    \
   BENCHMARK_CAPTURE(pointTree4, NAME##_##RES_NAME, #NAME, RES);    \

@@ -63,10 +63,12 @@ def insert_table(by):
 
 
 def query_table(by):
-    cases = cases_of(by, "pointUniform")
-    rows = ["| data, cell | random points: flat | N=9 | N=4 | scan points: flat | N=9 accessor | N=4 accessor "
-            "| castRay: flat | N=9 | N=4 |",
-            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    """Queries a second on the textbook flat grid, the baseline, and every other map's time per
+    query as a ratio to it (above 1 is slower)."""
+    cases = cases_of(by, "pointTextbook")
+    rows = ["| data, cell | random points: flat | UniformGrid | N=9 | N=4 | scan points: flat | UniformGrid "
+            "| N=9 accessor | N=4 accessor | castRay: flat | UniformGrid | N=9 | N=4 |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
 
     def rate(kind, case, counter):
         run = by.get((kind, case))
@@ -74,14 +76,14 @@ def query_table(by):
 
     for case in cases:
         cells = [case]
-        for flat, trees, counter in (("pointUniform", ("pointTree9", "pointTree4"), "lookups_per_s"),
-                                     ("scanUniform", ("scanTree9Accessor", "scanTree4Accessor"), "lookups_per_s"),
-                                     ("castUniform", ("castTree9", "castTree4"), "rays_per_s")):
+        for flat, others, counter in (
+                ("pointTextbook", ("pointUniform", "pointTree9", "pointTree4"), "lookups_per_s"),
+                ("scanTextbook", ("scanUniform", "scanTree9Accessor", "scanTree4Accessor"), "lookups_per_s"),
+                ("castTextbook", ("castUniform", "castTree9", "castTree4"), "rays_per_s")):
             f = rate(flat, case, counter)
             cells.append(f"{f / 1e6:.1f} M/s" if f else "-")
-            for tree in trees:
-                r = rate(tree, case, counter)
-                # Time per query relative to the flat grid's: above 1 is slower.
+            for other in others:
+                r = rate(other, case, counter)
                 cells.append(f"{f / r:.2f}x time" if f and r else "-")
         rows.append("| " + " | ".join(cells) + " |")
     return "\n".join(rows)

@@ -43,6 +43,14 @@ const UniformGrid& builtUniform(const std::string& name, double resolution) {
   });
 }
 
+const TextbookGrid& builtTextbook(const std::string& name, double resolution) {
+  return cached<TextbookGrid>(name, resolution, [&](const Dataset& data) {
+    auto map = std::make_unique<TextbookGrid>(textbookShape(data, resolution));
+    insertAll(*map, data);
+    return map;
+  });
+}
+
 template <int N>
 const AdaptiveGrid<N>& builtTree(const std::string& name, double resolution) {
   return cached<AdaptiveGrid<N>>(name, resolution, [&](const Dataset& data) {

@@ -30,6 +30,7 @@ void insertAll(TextbookGrid& map, const Dataset& data);
 // Maps of 'data' at 'resolution' (0: the paper's rule with k = 3), built once and cached, for
 // the query benchmarks and the agreement figures.
 const UniformGrid& builtUniform(const std::string& name, double resolution);
+const TextbookGrid& builtTextbook(const std::string& name, double resolution);
 template <int N>
 const AdaptiveGrid<N>& builtTree(const std::string& name, double resolution);  // N = 4, 9
 const OctomapSlice& builtOctomap(const std::string& name, double resolution);

@@ -4,7 +4,8 @@
 // Amanatides-Woo walk with incremental tMax / tDelta, one update per cell per scan through a
 // 1-byte mark array over the whole grid (Cartographer's update marker: hits first, so a hit
 // beats a miss), and OctoMap's hit / miss / clamp numbers. agm's own maps are timed against
-// this, never against agm's UniformGrid.
+// this, never against agm's UniformGrid. Its queries (a cell's class, castRay) are the
+// textbook's too: one load and two comparisons, and the same walk with a threshold test.
 
 #include "agm/sensor/laser_scan.hpp"
 #include "agm/sensor/pose2d.hpp"
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace agm::bench {
@@ -64,6 +66,48 @@ class TextbookGrid {
   }
 
   [[nodiscard]] float logOdds(int x, int y) const { return cells_[index(x, y)]; }
+
+  // The cell that holds a point, as (x, y); false when it lies outside the grid.
+  [[nodiscard]] bool cellOf(double px, double py, int& x, int& y) const {
+    x = cellX(px);
+    y = cellY(py);
+    return inside(x, y);
+  }
+  // A cell's class by agm's default thresholds (occupied at p >= 0.65, free at p <= 0.25);
+  // NaN (unknown) compares false with both. 0 unknown, 1 free, 2 occupied.
+  [[nodiscard]] int classAt(int x, int y) const {
+    const float cell = cells_[index(x, y)];
+    return cell >= occupied_at_least_ ? 2 : (cell <= free_at_most_ ? 1 : 0);
+  }
+
+  // The distance from (x0, y0) along the unit vector (dx, dy) to where the ray enters the first
+  // occupied cell within 'max_range', or nullopt (none, or the ray leaves the grid first). A ray
+  // starting in an occupied cell hits at 0; one starting outside the grid hits nothing.
+  [[nodiscard]] std::optional<double> castRay(double x0, double y0, double dx, double dy, double max_range) const {
+    int x = cellX(x0), y = cellY(y0);
+    if (!inside(x, y)) return std::nullopt;
+    const int step_x = dx > 0 ? 1 : (dx < 0 ? -1 : 0);
+    const int step_y = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
+    const double inf = std::numeric_limits<double>::infinity();
+    const double delta_x = step_x != 0 ? resolution_ / std::abs(dx) : inf;
+    const double delta_y = step_y != 0 ? resolution_ / std::abs(dy) : inf;
+    double t_max_x = step_x != 0 ? (origin_x_ + (x + (step_x > 0 ? 1 : 0)) * resolution_ - x0) / dx : inf;
+    double t_max_y = step_y != 0 ? (origin_y_ + (y + (step_y > 0 ? 1 : 0)) * resolution_ - y0) / dy : inf;
+    double t = 0.0;
+    for (;;) {
+      if (cells_[index(x, y)] >= occupied_at_least_) return t;
+      if (t_max_x < t_max_y) {
+        t = t_max_x;
+        x += step_x;
+        t_max_x += delta_x;
+      } else {
+        t = t_max_y;
+        y += step_y;
+        t_max_y += delta_y;
+      }
+      if (t > max_range || !inside(x, y)) return std::nullopt;
+    }
+  }
   [[nodiscard]] std::size_t memoryBytes() const {
     return cellBytes() + marks_.capacity();
   }
@@ -126,6 +170,8 @@ class TextbookGrid {
   const float miss_ = static_cast<float>(std::log(0.4 / 0.6));
   const float clamp_min_ = static_cast<float>(std::log(0.1192 / 0.8808));
   const float clamp_max_ = static_cast<float>(std::log(0.971 / 0.029));
+  const float occupied_at_least_ = static_cast<float>(std::log(0.65 / 0.35));
+  const float free_at_most_ = static_cast<float>(std::log(0.25 / 0.75));
   double origin_x_, origin_y_, resolution_;
   int width_, height_;
   std::vector<float> cells_;

@@ -90,5 +90,41 @@ TEST(UniformGrid, FloatUpdatesEqualLogOddsUpdates) {
   EXPECT_GT(checked, 9u * 3000u);
 }
 
+// A query classifies the cell as stored (a float) without decoding it: the same class as
+// rules().classify() of the decoded value, for every value a cell can hold (unknown, every step
+// of the saturated range, so both thresholds and their neighbours), with the default thresholds
+// and others, through a key and a point; a key or point outside is unknown.
+TEST(UniformGrid, QueriesClassifyAsTheRulesDo) {
+  for (const auto& [free_threshold, occupied_threshold] : {std::pair{0.25, 0.65}, std::pair{0.4, 0.5}, std::pair{0.01, 0.99}}) {
+    GridConfig config;
+    config.size = {1.0, 1.0};
+    config.resolution = 0.5;
+    config.occupancy.free_threshold = free_threshold;
+    config.occupancy.occupied_threshold = occupied_threshold;
+    config.occupancy.clamp_min = 0.0004;
+    config.occupancy.clamp_max = 0.9996;
+    UniformGrid grid(config);
+    const OccupancyRules& rules = grid.rules();
+    const CellKey key{1, 0};
+    const Eigen::Vector2d point = grid.lattice().centreOf(key);
+    std::size_t each[3] = {0, 0, 0};
+    for (int steps = -LogOdds::kMaxSteps - 1; steps <= LogOdds::kMaxSteps; ++steps) {
+      const LogOdds value = steps < -LogOdds::kMaxSteps ? LogOdds::unknown() : LogOdds::fromSteps(steps);
+      grid.set(key, value);
+      const Occupancy expected = rules.classify(value);
+      ASSERT_EQ(grid.occupancy(key), expected) << "steps " << steps;
+      ASSERT_EQ(grid.occupancy(point), expected) << "steps " << steps;
+      ASSERT_EQ(grid.cellOccupancy(UniformGrid::cellValue(value)), expected) << "steps " << steps;
+      ++each[static_cast<int>(expected)];
+    }
+    EXPECT_GT(each[0], 0u);
+    EXPECT_GT(each[1], 0u);
+    EXPECT_GT(each[2], 0u);
+    EXPECT_EQ(grid.occupancy(CellKey{2, 0}), Occupancy::Unknown);
+    EXPECT_EQ(grid.occupancy(CellKey{-1, 1}), Occupancy::Unknown);
+    EXPECT_EQ(grid.occupancy(Eigen::Vector2d(0.25, 1.25)), Occupancy::Unknown);
+  }
+}
+
 }  // namespace
 }  // namespace agm

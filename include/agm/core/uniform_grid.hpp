@@ -34,6 +34,8 @@ class UniformGrid {
     config_.resolution = config_.resolvedResolution(side_for_robot_rule);
     lattice_ = Lattice(config_.origin, config_.resolution);
     rules_ = OccupancyRules(config_.occupancy);
+    free_at_most_ = static_cast<float>(rules_.freeAtMostSteps()) / kStepsPerUnit;
+    occupied_at_least_ = static_cast<float>(rules_.occupiedAtLeastSteps()) / kStepsPerUnit;
     const double cols = std::ceil(config_.size.x() / config_.resolution * (1.0 - 1e-12));
     const double rows = std::ceil(config_.size.y() / config_.resolution * (1.0 - 1e-12));
     if (cols * rows > static_cast<double>(config_.max_nodes)) {
@@ -105,6 +107,23 @@ class UniformGrid {
   [[nodiscard]] double probability(const Where& where) const { return logOdds(where).probability(); }
   template <class Where>
   [[nodiscard]] Occupancy occupancy(const Where& where) const { return rules_.classify(logOdds(where)); }
+  // The same answers, the cell classified as it is stored (cellOccupancy), not decoded first: a
+  // query is then a bounds check, one load and two comparisons, as a textbook grid's is. Decoding
+  // to LogOdds and classifying the steps took 1.3x (ACES) to 4.7x (Freiburg 079) the time a
+  // random point query takes now, side by side (bench/README.md).
+  [[nodiscard]] Occupancy occupancy(CellKey key) const {
+    return contains(key) ? cellOccupancy(cells_[index(key)]) : Occupancy::Unknown;
+  }
+  [[nodiscard]] Occupancy occupancy(const Eigen::Vector2d& point) const {
+    const auto key = lattice_.tryKeyAt(point);
+    return key ? occupancy(*key) : Occupancy::Unknown;
+  }
+  // rules().classify() of a cell as the grid stores it (NaN for unknown): exact, because a cell
+  // holds a whole number of steps and so do the thresholds, both exact as floats.
+  [[nodiscard]] Occupancy cellOccupancy(float cell) const {
+    return cell >= occupied_at_least_ ? Occupancy::Occupied
+                                      : (cell <= free_at_most_ ? Occupancy::Free : Occupancy::Unknown);
+  }
 
   // Calls visitor(CellKey, LogOdds) for every cell, row by row from the minimum y.
   template <class Visitor>
@@ -173,6 +192,8 @@ class UniformGrid {
   GridConfig config_;
   Lattice lattice_;
   OccupancyRules rules_;
+  float free_at_most_ = 0.0f;       // rules_'s thresholds as cell values (cellOccupancy).
+  float occupied_at_least_ = 0.0f;
   std::int32_t width_ = 0;
   std::int32_t height_ = 0;
   std::vector<float> cells_;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <type_traits>
 
 namespace agm {
 
@@ -38,14 +39,28 @@ template <class Map>
   const Eigen::Vector2d end = origin + direction * (max_range / norm);
   const RayParam ray(map.lattice(), origin, end);
   std::optional<RayHit> hit;
+  auto stopsAt = [&](Occupancy kind) {
+    return kind == Occupancy::Occupied || (options.unknown_is_occupied && kind == Occupancy::Unknown);
+  };
+  if constexpr (std::is_same_v<Map, UniformGrid>) {
+    // The flat grid's cells classified as stored (UniformGrid::cellOccupancy) in the walk's own
+    // loop, with no span made and no value decoded a cell: 1.03x to 1.16x faster, side by side
+    // (bench/README.md). The walk itself is the rest of its gap to the textbook grid's.
+    const float* cells = map.cells().data();
+    walkGridCells(map, ray, [&](CellKey key, double t_enter, double, bool) {
+      if (!stopsAt(map.cellOccupancy(cells[map.cellIndex(key)]))) return true;
+      hit = RayHit{key, t_enter * max_range, ray.from() + t_enter * ray.delta()};
+      return false;
+    });
+    return hit;
+  }
   // A subtree that holds no cell the ray stops at is passed in one step, by its summary.
   const std::uint8_t stops = Summary::kOccupied | (options.unknown_is_occupied ? Summary::kUnknown : 0);
   walkRay(
       map, ray,
       [&](const RaySpan& span) {
         if (span.summary != 0) return true;  // A subtree not entered: nothing here stops the ray.
-        const Occupancy kind = map.rules().classify(span.value);
-        if (kind == Occupancy::Occupied || (options.unknown_is_occupied && kind == Occupancy::Unknown)) {
+        if (stopsAt(map.rules().classify(span.value))) {
           hit = RayHit{entryKey(ray, span), span.t_enter * max_range, ray.from() + span.t_enter * ray.delta()};
           return false;
         }
