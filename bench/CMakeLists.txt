@@ -40,6 +40,9 @@ if(AGM_BUILD_TESTS)
     set_tests_properties(bench_tables_${doc_name} PROPERTIES LABELS bench)
   endforeach()
   set_tests_properties(bench_smoke table1_smoke PROPERTIES LABELS bench)
+  # A benchmark that checks its answers (the textbook grid's queries against UniformGrid's)
+  # reports a mismatch with SkipWithError, which Google Benchmark prints but does not exit on.
+  set_tests_properties(bench_smoke PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
   set_tests_properties(table1_smoke PROPERTIES PASS_REGULAR_EXPRESSION "adaptive N=9")
   # Both explorers map the small room completely.
   add_test(NAME explore_compare_smoke COMMAND agm_explore_compare --max-time 600

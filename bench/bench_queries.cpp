@@ -118,12 +118,14 @@ void checkAgreement(benchmark::State& state, std::size_t agreeing, std::size_t t
   if (share < 0.99) state.SkipWithError("the textbook grid disagrees with UniformGrid on more than 1% of the queries");
 }
 
-void pointTextbook(benchmark::State& state, const std::string& name, double resolution) {
+// The textbook grid's look-ups of 'points' (those inside it), checked against UniformGrid's.
+void textbookLookups(benchmark::State& state, const std::string& name, double resolution,
+                     const std::vector<Eigen::Vector2d>& points) {
   const TextbookGrid& grid = builtTextbook(name, resolution);
   const UniformGrid& reference = builtUniform(name, resolution);
   std::vector<std::pair<int, int>> cells;
   std::size_t agreeing = 0;
-  for (const Eigen::Vector2d& p : randomPoints(dataset(name))) {
+  for (const Eigen::Vector2d& p : points) {
     int x = 0, y = 0;
     if (!grid.cellOf(p.x(), p.y(), x, y)) continue;
     cells.emplace_back(x, y);
@@ -138,20 +140,11 @@ void pointTextbook(benchmark::State& state, const std::string& name, double reso
   state.counters["lookups_per_s"] = benchmark::Counter(static_cast<double>(cells.size()),
                                                        benchmark::Counter::kIsIterationInvariantRate);
 }
+void pointTextbook(benchmark::State& state, const std::string& name, double resolution) {
+  textbookLookups(state, name, resolution, randomPoints(dataset(name)));
+}
 void scanTextbook(benchmark::State& state, const std::string& name, double resolution) {
-  const TextbookGrid& grid = builtTextbook(name, resolution);
-  std::vector<std::pair<int, int>> cells;
-  for (const Eigen::Vector2d& p : scanPoints(dataset(name))) {
-    int x = 0, y = 0;
-    if (grid.cellOf(p.x(), p.y(), x, y)) cells.emplace_back(x, y);
-  }
-  for (auto _ : state) {
-    int occupied = 0;
-    for (const auto& [x, y] : cells) occupied += grid.classAt(x, y) == 2;
-    benchmark::DoNotOptimize(occupied);
-  }
-  state.counters["lookups_per_s"] = benchmark::Counter(static_cast<double>(cells.size()),
-                                                       benchmark::Counter::kIsIterationInvariantRate);
+  textbookLookups(state, name, resolution, scanPoints(dataset(name)));
 }
 void castTextbook(benchmark::State& state, const std::string& name, double resolution) {
   const Dataset& data = dataset(name);
