@@ -122,7 +122,11 @@ class TextbookGrid {
 
   int cellX(double x) const { return static_cast<int>(std::floor((x - origin_x_) / resolution_)); }
   int cellY(double y) const { return static_cast<int>(std::floor((y - origin_y_) / resolution_)); }
-  bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
+  // One unsigned comparison an axis, as UniformGrid::contains does (a trick every flat grid may
+  // use, so the baseline has it too).
+  bool inside(int x, int y) const {
+    return static_cast<unsigned>(x) < static_cast<unsigned>(width_) && static_cast<unsigned>(y) < static_cast<unsigned>(height_);
+  }
   std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
   }

@@ -58,8 +58,10 @@ class UniformGrid {
     return {lattice_.origin(), lattice_.cornerOf(CellKey{width_, height_})};
   }
 
+  // One unsigned comparison an axis (a negative index wraps past the width): on every query.
   [[nodiscard]] bool contains(CellKey key) const {
-    return key.x >= 0 && key.y >= 0 && key.x < width_ && key.y < height_;
+    return static_cast<std::uint32_t>(key.x) < static_cast<std::uint32_t>(width_) &&
+           static_cast<std::uint32_t>(key.y) < static_cast<std::uint32_t>(height_);
   }
   [[nodiscard]] bool contains(const Eigen::Vector2d& point) const {
     const auto key = lattice_.tryKeyAt(point);
