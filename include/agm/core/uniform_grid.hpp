@@ -107,12 +107,10 @@ class UniformGrid {
   }
   template <class Where>
   [[nodiscard]] double probability(const Where& where) const { return logOdds(where).probability(); }
-  template <class Where>
-  [[nodiscard]] Occupancy occupancy(const Where& where) const { return rules_.classify(logOdds(where)); }
-  // The same answers, the cell classified as it is stored (cellOccupancy), not decoded first: a
-  // query is then a bounds check, one load and two comparisons, as a textbook grid's is. Decoding
-  // to LogOdds and classifying the steps took 1.3x (ACES) to 4.7x (Freiburg 079) the time a
-  // random point query takes now, side by side (bench/README.md).
+  // rules().classify(logOdds(...)), the cell classified as it is stored (cellOccupancy), not
+  // decoded first: a query is then a bounds check, one load and two comparisons, as a textbook
+  // grid's is. Decoding to LogOdds and classifying the steps took 1.3x (ACES) to 4.7x (Freiburg
+  // 079) the time a random point query takes now, side by side (bench/README.md).
   [[nodiscard]] Occupancy occupancy(CellKey key) const {
     return contains(key) ? cellOccupancy(cells_[index(key)]) : Occupancy::Unknown;
   }
