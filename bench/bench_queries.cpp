@@ -71,10 +71,11 @@ void accessorLookups(benchmark::State& state, const AdaptiveGrid<N>& map,
 }
 
 // Rays from a sample of the data's poses in random directions, 8 m long.
-std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> castRaySample(const Dataset& data) {
+using Rays = std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>;  // Origin, unit direction.
+Rays castRaySample(const Dataset& data) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> angle(-kPi, kPi);
-  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> rays;
+  Rays rays;
   for (std::size_t r = 0; r < data.records.size() && rays.size() < 4096; r += 1 + data.records.size() / 64) {
     for (int i = 0; i < 64; ++i) {
       const double a = angle(rng);
@@ -85,10 +86,9 @@ std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> castRaySample(const Dat
 }
 constexpr double kCastRange = 8.0;
 
-// 'cast(origin, direction)' is the distance to the first occupied cell, or nullopt.
+// Times 'cast(origin, direction)', the distance to the first occupied cell or nullopt, on 'rays'.
 template <class Cast>
-void castRays(benchmark::State& state, const Dataset& data, Cast&& cast) {
-  const auto rays = castRaySample(data);
+void timeCasts(benchmark::State& state, const Rays& rays, Cast&& cast) {
   for (auto _ : state) {
     double total = 0.0;
     for (const auto& [origin, direction] : rays) {
@@ -100,9 +100,10 @@ void castRays(benchmark::State& state, const Dataset& data, Cast&& cast) {
   state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays.size()),
                                                     benchmark::Counter::kIsIterationInvariantRate);
 }
+// castRay on an agm map.
 template <class Map>
 void castRays(benchmark::State& state, const Map& map, const Dataset& data) {
-  castRays(state, data, [&](const Eigen::Vector2d& origin, const Eigen::Vector2d& direction) {
+  timeCasts(state, castRaySample(data), [&](const Eigen::Vector2d& origin, const Eigen::Vector2d& direction) {
     const auto hit = castRay(map, origin, direction, kCastRange);
     return hit ? std::optional<double>(hit->distance) : std::nullopt;
   });
@@ -118,7 +119,8 @@ void checkAgreement(benchmark::State& state, std::size_t agreeing, std::size_t t
   if (share < 0.99) state.SkipWithError("the textbook grid disagrees with UniformGrid on more than 1% of the queries");
 }
 
-// The textbook grid's look-ups of 'points' (those inside it), checked against UniformGrid's.
+// The textbook grid's look-ups of 'points', as every map's are timed: each point's cell worked
+// out beforehand, the bounds test in the loop. Checked against UniformGrid's.
 void textbookLookups(benchmark::State& state, const std::string& name, double resolution,
                      const std::vector<Eigen::Vector2d>& points) {
   const TextbookGrid& grid = builtTextbook(name, resolution);
@@ -127,9 +129,9 @@ void textbookLookups(benchmark::State& state, const std::string& name, double re
   std::size_t agreeing = 0;
   for (const Eigen::Vector2d& p : points) {
     int x = 0, y = 0;
-    if (!grid.cellOf(p.x(), p.y(), x, y)) continue;
+    grid.cellOf(p.x(), p.y(), x, y);
     cells.emplace_back(x, y);
-    agreeing += grid.classAt(x, y) == static_cast<int>(reference.occupancy(CellKey{x, y}));
+    agreeing += grid.classAt(x, y) == static_cast<int>(reference.occupancy(reference.lattice().keyAt(p)));
   }
   checkAgreement(state, agreeing, cells.size());
   for (auto _ : state) {
@@ -147,13 +149,12 @@ void scanTextbook(benchmark::State& state, const std::string& name, double resol
   textbookLookups(state, name, resolution, scanPoints(dataset(name)));
 }
 void castTextbook(benchmark::State& state, const std::string& name, double resolution) {
-  const Dataset& data = dataset(name);
   const TextbookGrid& grid = builtTextbook(name, resolution);
   const UniformGrid& reference = builtUniform(name, resolution);
   auto cast = [&](const Eigen::Vector2d& origin, const Eigen::Vector2d& direction) {
     return grid.castRay(origin.x(), origin.y(), direction.x(), direction.y(), kCastRange);
   };
-  const auto rays = castRaySample(data);
+  const Rays rays = castRaySample(dataset(name));
   std::size_t agreeing = 0;
   for (const auto& [origin, direction] : rays) {
     const std::optional<double> mine = cast(origin, direction);
@@ -162,7 +163,7 @@ void castTextbook(benchmark::State& state, const std::string& name, double resol
                 (!mine || std::abs(*mine - theirs->distance) <= 1.5 * reference.resolution());
   }
   checkAgreement(state, agreeing, rays.size());
-  castRays(state, data, cast);
+  timeCasts(state, rays, cast);
 }
 
 void pointUniform(benchmark::State& state, const std::string& name, double resolution) {

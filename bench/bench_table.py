@@ -17,8 +17,8 @@ def load(path):
         runs = json.load(f)["benchmarks"]
     by = {}
     for run in runs:
-        if run.get("run_type", "iteration") != "iteration":
-            continue
+        if run.get("run_type", "iteration") != "iteration" or run.get("error_occurred"):
+            continue  # An errored run (SkipWithError) has no figures: its cell reads "-".
         kind, case = run["name"].split("/", 1)
         by[(kind, case)] = run
     return by

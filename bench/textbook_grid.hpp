@@ -67,15 +67,16 @@ class TextbookGrid {
 
   [[nodiscard]] float logOdds(int x, int y) const { return cells_[index(x, y)]; }
 
-  // The cell that holds a point, as (x, y); false when it lies outside the grid.
-  [[nodiscard]] bool cellOf(double px, double py, int& x, int& y) const {
+  // The cell that holds a point, as (x, y), inside the grid or not.
+  void cellOf(double px, double py, int& x, int& y) const {
     x = cellX(px);
     y = cellY(py);
-    return inside(x, y);
   }
   // A cell's class by agm's default thresholds (occupied at p >= 0.65, free at p <= 0.25);
-  // NaN (unknown) compares false with both. 0 unknown, 1 free, 2 occupied.
+  // NaN (unknown) compares false with both. 0 unknown (and outside the grid), 1 free,
+  // 2 occupied: the bounds test every map's query makes.
   [[nodiscard]] int classAt(int x, int y) const {
+    if (!inside(x, y)) return 0;
     const float cell = cells_[index(x, y)];
     return cell >= occupied_at_least_ ? 2 : (cell <= free_at_most_ ? 1 : 0);
   }

@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <opencv2/videoio/registry.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +22,10 @@ constexpr double kFittedSide = 640.0;
 MapVideo::MapVideo(std::string path, const GridConfig& config, double pixels_per_metre, double frames_per_second)
     : path_(std::move(path)), config_(config), pixels_per_metre_(pixels_per_metre), fps_(frames_per_second) {
   if (!(fps_ > 0.0) || !std::isfinite(fps_)) throw Error("video '" + path_ + "': frames per second must be positive");
+  // FFmpeg picks the container by the name's ending: .avi, or it would write another.
+  if (path_.size() < 4 || path_.compare(path_.size() - 4, 4, ".avi") != 0) {
+    throw Error("video '" + path_ + "': expected a name ending in .avi (a Motion-JPEG AVI)");
+  }
   if (pixels_per_metre_ == 0.0) {
     pixels_per_metre_ = std::min(1.0 / config.resolution, kFittedSide / std::max(config.size.x(), config.size.y()));
   }
@@ -43,22 +48,38 @@ void MapVideo::addFrame(const AdaptiveGrid<N>& map, const std::vector<Eigen::Vec
 }
 
 void MapVideo::write(cv::Mat& frame, const std::vector<Eigen::Vector2d>& trail, const Pose2D& robot, double radius) {
+  // The trail and the robot are drawn on the picture as renderMap made it; the padding below
+  // comes after, so the drawing's scale is the map's.
+  draw(frame, trail, robot, radius);
+  // FFmpeg's writer takes frames of even sides only and would drop an odd last row or column
+  // (a fitted Willow Garage is 640 x 519): pad with the unknown grey instead.
+  if (frame.cols % 2 != 0 || frame.rows % 2 != 0) {
+    cv::copyMakeBorder(frame, frame, 0, frame.rows % 2, 0, frame.cols % 2, cv::BORDER_CONSTANT,
+                       cv::Scalar(kUnknownGrey, kUnknownGrey, kUnknownGrey));
+  }
   if (!writer_) {
     // FFmpeg's Motion-JPEG encoder through OpenCV's FFmpeg backend, which picks the AVI
-    // container by the name's ending (AtomicFileSet::addNamed keeps it). OpenCV's own encoder
-    // only when that backend is missing (an OpenCV built without FFmpeg): up to 4.8 it cuts
-    // short about one frame in 50 (opencv/opencv#24171; tests/io/test_map_video.cpp).
+    // container by the name's ending (checked in the constructor; AtomicFileSet::addNamed keeps
+    // it). OpenCV's own encoder only when that backend is missing (an OpenCV built without
+    // FFmpeg): up to 4.8 it cuts short about one frame in 50 (opencv/opencv#24171;
+    // tests/io/test_map_video.cpp).
     const int fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
-    writer_ = std::make_unique<cv::VideoWriter>(path_, cv::CAP_FFMPEG, fourcc, fps_, frame.size(), true);
-    if (!writer_->isOpened()) {
-      writer_ = std::make_unique<cv::VideoWriter>(path_, cv::CAP_OPENCV_MJPEG, fourcc, fps_, frame.size(), true);
-    }
+    const bool ffmpeg = cv::videoio_registry::hasBackend(cv::CAP_FFMPEG);
+    writer_ = std::make_unique<cv::VideoWriter>(path_, ffmpeg ? cv::CAP_FFMPEG : cv::CAP_OPENCV_MJPEG, fourcc, fps_,
+                                                frame.size(), true);
     if (!writer_->isOpened()) {
       writer_.reset();
-      throw Error("video '" + path_ + "': OpenCV could not open it for Motion-JPEG frames of " +
-                  std::to_string(frame.cols) + " x " + std::to_string(frame.rows) + " pixels");
+      throw Error("video '" + path_ + "': OpenCV (" + (ffmpeg ? "FFmpeg" : "its own Motion-JPEG writer") +
+                  ") could not open it for Motion-JPEG frames of " + std::to_string(frame.cols) + " x " +
+                  std::to_string(frame.rows) + " pixels");
     }
   }
+  writer_->write(frame);
+  ++frames_;
+}
+
+void MapVideo::draw(cv::Mat& frame, const std::vector<Eigen::Vector2d>& trail, const Pose2D& robot,
+                    double radius) const {
   // North up, as renderMap draws: row 0 is the map's maximum y.
   const double sx = frame.cols / config_.size.x(), sy = frame.rows / config_.size.y();
   auto pixel = [&](const Eigen::Vector2d& p) {
@@ -74,8 +95,6 @@ void MapVideo::write(cv::Mat& frame, const std::vector<Eigen::Vector2d>& trail, 
   cv::circle(frame, at, r, cv::Scalar(200, 90, 20), cv::FILLED, cv::LINE_AA);
   const Eigen::Vector2d nose = robot.position() + 2.0 * radius * Eigen::Vector2d(std::cos(robot.theta), std::sin(robot.theta));
   cv::line(frame, at, pixel(nose), cv::Scalar(200, 90, 20), 1, cv::LINE_AA);
-  writer_->write(frame);
-  ++frames_;
 }
 
 void MapVideo::close() {

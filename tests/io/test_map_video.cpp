@@ -8,7 +8,6 @@
 #include <opencv2/videoio.hpp>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <random>
 #include <vector>
@@ -112,13 +111,17 @@ TEST(MapVideo, EveryFrameDecodesWholeToItsLastBlock) {
     video.close();
   }
   std::vector<cv::Mat> frames;
-  ::testing::internal::CaptureStderr();  // GoogleTest's: fd 2 itself, where libjpeg writes.
+  std::string complaints;
   {
+    // GoogleTest's capture of fd 2 itself, where libjpeg writes; ended however the block ends.
+    struct StderrCapture {
+      std::string& into;
+      explicit StderrCapture(std::string& text) : into(text) { ::testing::internal::CaptureStderr(); }
+      ~StderrCapture() { into = ::testing::internal::GetCapturedStderr(); }
+    } capture_stderr(complaints);
     cv::VideoCapture capture(path, cv::CAP_OPENCV_MJPEG);
     for (cv::Mat frame; capture.read(frame);) frames.push_back(frame.clone());
   }
-  std::fflush(stderr);
-  const std::string complaints = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(complaints.find("Corrupt JPEG data"), std::string::npos) << complaints;
   ASSERT_EQ(frames.size(), pictures.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -129,6 +132,53 @@ TEST(MapVideo, EveryFrameDecodesWholeToItsLastBlock) {
     const cv::Scalar mean = cv::mean(difference);
     EXPECT_LT((mean[0] + mean[1] + mean[2]) / 3.0, 12.0) << "frame " << i << "'s last block";
   }
+}
+
+// The FFmpeg writer takes even sides only (it would drop an odd last row or column): a picture
+// of 201 x 121 pixels is written as 202 x 122, the map whole in its top left corner and the
+// padding unknown grey.
+TEST(MapVideo, AnOddSidedPictureIsPaddedNotCut) {
+  GridConfig config;
+  config.size = {10.05, 6.05};
+  config.resolution = 0.05;
+  AdaptiveGrid<9> map(config);
+  // The last three columns and the bottom three rows occupied (a pixel a cell).
+  for (std::int32_t y = 0; y < 121; ++y) {
+    for (std::int32_t x = 0; x < 201; ++x) {
+      if (x >= 198 || y <= 2) map.update(CellKey{x, y}, LogOddsDelta::fromProbability(0.9));
+    }
+  }
+  const TempDir dir;
+  const std::string path = dir / "odd.avi";
+  {
+    MapVideo video(path, config, 20.0, 10.0);
+    video.addFrame(map, {}, Pose2D{1.0, 5.0, 0.0}, 0.2);
+    video.close();
+  }
+  const cv::Mat picture = renderMap(map, RenderOptions{20.0, false, std::nullopt, nullptr});
+  ASSERT_EQ(picture.size(), cv::Size(201, 121));
+  cv::VideoCapture capture(path, cv::CAP_OPENCV_MJPEG);
+  cv::Mat frame;
+  ASSERT_TRUE(capture.read(frame));
+  ASSERT_EQ(frame.size(), cv::Size(202, 122));
+  // The occupied last column and bottom row of the map are there, dark; beyond them, grey.
+  const cv::Vec3d last_column = patchMean(frame, {199, 60});
+  const cv::Vec3d bottom_row = patchMean(frame, {100, 119});
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_LT(last_column[c], 60.0) << "the map's last columns are kept";
+    EXPECT_LT(bottom_row[c], 60.0) << "the map's bottom rows are kept";
+  }
+  const cv::Vec3b pad = frame.at<cv::Vec3b>(121, 10);
+  EXPECT_NEAR(pad[0], kUnknownGrey, 40.0) << "the padding row is unknown grey";
+}
+
+TEST(MapVideo, ANameNotEndingInAviIsRefused) {
+  GridConfig config;
+  config.size = {4.0, 4.0};
+  config.resolution = 0.1;
+  const TempDir dir;
+  test::expectContains(test::errorOf([&] { MapVideo video(dir / "grow.mp4", config); }),
+                       {"grow.mp4", "expected a name ending in .avi"});
 }
 
 TEST(MapVideo, FittedFramesKeepTheLongerSideWithin640Pixels) {

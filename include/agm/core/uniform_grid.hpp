@@ -120,6 +120,8 @@ class UniformGrid {
   }
   // rules().classify() of a cell as the grid stores it (NaN for unknown): exact, because a cell
   // holds a whole number of steps and so do the thresholds, both exact as floats.
+  // Precondition: 'cell' is such a value (from cells(), cellValue() or applied()); a float
+  // between two steps may classify otherwise than its decoded value.
   [[nodiscard]] Occupancy cellOccupancy(float cell) const {
     return cell >= occupied_at_least_ ? Occupancy::Occupied
                                       : (cell <= free_at_most_ ? Occupancy::Free : Occupancy::Unknown);

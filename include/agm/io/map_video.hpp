@@ -23,9 +23,11 @@ namespace agm::io {
 
 class MapVideo {
  public:
-  // Frames of 'pixels_per_metre' (0: fitted so the longer side is at most 640 pixels) shown
-  // 'frames_per_second', written to 'path' (opened by name; with AtomicFileSet::addNamed, a
-  // temporary). Throws agm::Error naming 'path' when OpenCV cannot open it.
+  // Frames of 'pixels_per_metre' (0: fitted so the longer side is at most 640 pixels; a side
+  // of an odd number of pixels is padded by one, unknown grey, as the FFmpeg writer needs)
+  // shown 'frames_per_second', written to 'path', which must end in .avi (opened by name; with
+  // AtomicFileSet::addNamed, a temporary). Throws agm::Error naming 'path' for another ending,
+  // and when OpenCV cannot open it.
   MapVideo(std::string path, const GridConfig& config, double pixels_per_metre = 0.0, double frames_per_second = 10.0);
   ~MapVideo();
   MapVideo(const MapVideo&) = delete;
@@ -42,6 +44,7 @@ class MapVideo {
 
  private:
   void write(cv::Mat& frame, const std::vector<Eigen::Vector2d>& trail, const Pose2D& robot, double radius);
+  void draw(cv::Mat& frame, const std::vector<Eigen::Vector2d>& trail, const Pose2D& robot, double radius) const;
 
   std::string path_;
   GridConfig config_;

@@ -42,31 +42,29 @@ template <class Map>
   auto stopsAt = [&](Occupancy kind) {
     return kind == Occupancy::Occupied || (options.unknown_is_occupied && kind == Occupancy::Unknown);
   };
+  auto hitAt = [&](CellKey key, double t_enter) {
+    hit = RayHit{key, t_enter * max_range, ray.from() + t_enter * ray.delta()};
+    return false;  // The walk stops here.
+  };
   if constexpr (std::is_same_v<Map, UniformGrid>) {
     // The flat grid's cells classified as stored (UniformGrid::cellOccupancy) in the walk's own
     // loop, with no span made and no value decoded a cell: 1.03x to 1.16x faster, side by side
     // (bench/README.md). The walk itself is the rest of its gap to the textbook grid's.
     const float* cells = map.cells().data();
     walkGridCells(map, ray, [&](CellKey key, double t_enter, double, bool) {
-      if (!stopsAt(map.cellOccupancy(cells[map.cellIndex(key)]))) return true;
-      hit = RayHit{key, t_enter * max_range, ray.from() + t_enter * ray.delta()};
-      return false;
+      return !stopsAt(map.cellOccupancy(cells[map.cellIndex(key)])) || hitAt(key, t_enter);
     });
-    return hit;
+  } else {
+    // A subtree that holds no cell the ray stops at is passed in one step, by its summary.
+    const std::uint8_t stops = Summary::kOccupied | (options.unknown_is_occupied ? Summary::kUnknown : 0);
+    walkRay(
+        map, ray,
+        [&](const RaySpan& span) {
+          if (span.summary != 0) return true;  // A subtree not entered: nothing here stops the ray.
+          return !stopsAt(map.rules().classify(span.value)) || hitAt(entryKey(ray, span), span.t_enter);
+        },
+        [&](std::uint8_t summary) { return (summary & stops) != 0; });
   }
-  // A subtree that holds no cell the ray stops at is passed in one step, by its summary.
-  const std::uint8_t stops = Summary::kOccupied | (options.unknown_is_occupied ? Summary::kUnknown : 0);
-  walkRay(
-      map, ray,
-      [&](const RaySpan& span) {
-        if (span.summary != 0) return true;  // A subtree not entered: nothing here stops the ray.
-        if (stopsAt(map.rules().classify(span.value))) {
-          hit = RayHit{entryKey(ray, span), span.t_enter * max_range, ray.from() + span.t_enter * ray.delta()};
-          return false;
-        }
-        return true;
-      },
-      [&](std::uint8_t summary) { return (summary & stops) != 0; });
   return hit;
 }
 
