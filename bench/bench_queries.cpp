@@ -157,7 +157,9 @@ void castTextbook(benchmark::State& state, const std::string& name, double resol
   const Rays rays = castRaySample(dataset(name));
   std::size_t agreeing = 0;
   for (const auto& [origin, direction] : rays) {
-    const std::optional<double> mine = cast(origin, direction);
+    // Not through 'cast': called from two places, the compiler stopped inlining the grid's
+    // castRay into the timed loop (3.9 M rays a second on office50 at 5 cm instead of 4.8 M).
+    const std::optional<double> mine = grid.castRay(origin.x(), origin.y(), direction.x(), direction.y(), kCastRange);
     const auto theirs = castRay(reference, origin, direction, kCastRange);
     agreeing += mine.has_value() == theirs.has_value() &&
                 (!mine || std::abs(*mine - theirs->distance) <= 1.5 * reference.resolution());
