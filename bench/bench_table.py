@@ -65,7 +65,9 @@ def insert_table(by):
 def query_table(by):
     """Queries a second on the textbook flat grid, the baseline, and every other map's time per
     query as a ratio to it (above 1 is slower)."""
-    cases = cases_of(by, "pointTextbook")
+    # The rows from agm's own runs, which never error: a textbook run that failed its agreement
+    # check (and so is left out of 'by') reads "-" in its row instead of taking the row away.
+    cases = cases_of(by, "pointUniform")
     rows = ["| data, cell | random points: flat | UniformGrid | N=9 | N=4 | scan points: flat | UniformGrid "
             "| N=9 accessor | N=4 accessor | castRay: flat | UniformGrid | N=9 | N=4 |",
             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
