@@ -91,7 +91,8 @@ namespace {
 // 'centre', or, past 100 cells of reach, for every 'stride'-th one standing for stride^2 cells
 // (the count stays under 201^2 lookups), until it returns false; returns the stride.
 template <int N, typename Visit>
-std::int64_t visitCellsWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach, Visit&& visit) {
+std::int64_t visitCellsWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach,
+                              const std::optional<Eigen::AlignedBox2d>& bounds, Visit&& visit) {
   const Lattice& lattice = map.lattice();
   const std::int64_t steps = static_cast<std::int64_t>(std::ceil(reach / map.resolution()));
   const std::int64_t stride = std::max<std::int64_t>(1, (steps + 99) / 100);
@@ -100,7 +101,7 @@ std::int64_t visitCellsWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d&
     for (std::int64_t j = -steps; j <= steps; j += stride) {
       const CellKey key{static_cast<std::int32_t>(middle.x + i), static_cast<std::int32_t>(middle.y + j)};
       const Eigen::Vector2d p = lattice.centreOf(key);
-      if ((p - centre).norm() > reach || !map.contains(p)) continue;
+      if ((p - centre).norm() > reach || !map.contains(p) || (bounds && !bounds->contains(p))) continue;
       if (!visit(key, p)) return stride;
     }
   }
@@ -110,10 +111,11 @@ std::int64_t visitCellsWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d&
 }  // namespace
 
 template <int N>
-double unknownAreaWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach) {
+double unknownAreaWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach,
+                         const std::optional<Eigen::AlignedBox2d>& bounds) {
   auto accessor = map.accessor();
   std::size_t unknown = 0;
-  const std::int64_t stride = visitCellsWithin(map, centre, reach, [&](const CellKey& key, const Eigen::Vector2d&) {
+  const std::int64_t stride = visitCellsWithin(map, centre, reach, bounds, [&](const CellKey& key, const Eigen::Vector2d&) {
     unknown += accessor.occupancy(key) == Occupancy::Unknown;
     return true;
   });
@@ -123,10 +125,10 @@ double unknownAreaWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& cent
 
 template <int N>
 bool roomWithin(const AdaptiveGrid<N>& map, const planning::Clearance<N>& clearance, const Eigen::Vector2d& centre,
-                double reach) {
+                double reach, const std::optional<Eigen::AlignedBox2d>& bounds) {
   auto accessor = map.accessor();
   bool room = false;
-  visitCellsWithin(map, centre, reach, [&](const CellKey& key, const Eigen::Vector2d& p) {
+  visitCellsWithin(map, centre, reach, bounds, [&](const CellKey& key, const Eigen::Vector2d& p) {
     room = accessor.occupancy(key) == Occupancy::Unknown && clearance.pointClear(p);
     return !room;
   });
@@ -135,12 +137,13 @@ bool roomWithin(const AdaptiveGrid<N>& map, const planning::Clearance<N>& cleara
 
 template <int N>
 bool isRemnant(const AdaptiveGrid<N>& map, const planning::FrontierRegion& region,
-               const std::vector<Eigen::Vector2d>& chosen_from, const ExploreOptions& options) {
+               const std::vector<Eigen::Vector2d>& chosen_from, const ExploreOptions& options,
+               const std::optional<Eigen::AlignedBox2d>& bounds) {
   if (!(region.length_m < options.remnant_length)) return false;
   const bool looked = std::any_of(chosen_from.begin(), chosen_from.end(), [&](const Eigen::Vector2d& p) {
     return (p - region.centroid).norm() <= options.remnant_reach;
   });
-  return looked && unknownAreaWithin(map, region.centroid, options.remnant_reach) < options.remnant_unknown_area;
+  return looked && unknownAreaWithin(map, region.centroid, options.remnant_reach, bounds) < options.remnant_unknown_area;
 }
 
 template <int N>
@@ -152,6 +155,13 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   const double radius = world.robot.diameter / 2.0;
   const double plan_radius = radius + options.clearance_margin;
   const ReachableSpace reachable(world, map.resolution(), radius);
+  // The world's extent. The map reaches past it (its root is a power of the branching), and
+  // where no wall bounds the world the beams leave it, so the map's unknown space beyond the
+  // extent borders free space for ever. None of it is there to map (the reachable space ends
+  // at the extent, and the flat baseline's grid is the extent): the explorer's frontiers and
+  // its counts of unknown space stop there. Before they did, Willow Garage's explorer drove
+  // round the world's edge after such borders: 2988 s and 1131 m, against 2373 s and 876 m.
+  const std::optional<Eigen::AlignedBox2d> extent = Eigen::AlignedBox2d(world.map.origin, world.map.max());
   // The two clearances the explorer tests against: the robot's bare radius, and its planning
   // margin. Each reads the map as it is when asked.
   const planning::Clearance<N> bare(map, planning::ClearanceOptions{radius, false});
@@ -340,15 +350,16 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     frontier.min_length = options.min_frontier;
     const Eigen::Vector2d inset = Eigen::Vector2d::Constant(plan_radius);
     frontier.goal_bounds = Eigen::AlignedBox2d(world.map.origin + inset, world.map.max() - inset);
+    frontier.unknown_bounds = extent;
     const auto regions = planning::findFrontiers(map, frontier);
     // Beams leave the world's extent where no wall bounds it: what lies out there is not the
     // world to map, and the robot is not sent past its edge.
     auto usable = [&](const Eigen::Vector2d& p) { return world.map.contains(p, plan_radius) && !loop.isSpent(p); };
     std::vector<std::pair<double, Eigen::Vector2d>> choices;  // Straight-line distance, goal.
     for (const planning::FrontierRegion& region : regions) {
-      if (isRemnant(map, region, chosen_from, options)) continue;
+      if (isRemnant(map, region, chosen_from, options, extent)) continue;
       if (options.remnant_without_room && region.length_m < options.remnant_length &&
-          !roomWithin(map, margin, region.centroid, options.remnant_reach)) {
+          !roomWithin(map, margin, region.centroid, options.remnant_reach, extent)) {
         continue;
       }
       std::optional<Eigen::Vector2d> best;
@@ -433,7 +444,7 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
           return std::any_of(region.pieces.begin(), region.pieces.end(),
                              [&](const planning::FrontierPiece& piece) { return (piece.midpoint() - g).norm() < 1.0; });
         });
-        return bordered && unknownAreaWithin(map, g, options.remnant_reach) >= options.remnant_unknown_area;
+        return bordered && unknownAreaWithin(map, g, options.remnant_reach, extent) >= options.remnant_unknown_area;
       };
       std::vector<std::pair<double, Eigen::Vector2d>> narrow;  // Straight-line distance, goal.
       for (const Eigen::Vector2d& g : narrow_goals) {
@@ -548,14 +559,17 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
   return loop.run(hooks, progress);
 }
 
-template double unknownAreaWithin<9>(const AdaptiveGrid<9>&, const Eigen::Vector2d&, double);
-template double unknownAreaWithin<4>(const AdaptiveGrid<4>&, const Eigen::Vector2d&, double);
-template bool roomWithin<9>(const AdaptiveGrid<9>&, const planning::Clearance<9>&, const Eigen::Vector2d&, double);
-template bool roomWithin<4>(const AdaptiveGrid<4>&, const planning::Clearance<4>&, const Eigen::Vector2d&, double);
+using OptionalBox = std::optional<Eigen::AlignedBox2d>;
+template double unknownAreaWithin<9>(const AdaptiveGrid<9>&, const Eigen::Vector2d&, double, const OptionalBox&);
+template double unknownAreaWithin<4>(const AdaptiveGrid<4>&, const Eigen::Vector2d&, double, const OptionalBox&);
+template bool roomWithin<9>(const AdaptiveGrid<9>&, const planning::Clearance<9>&, const Eigen::Vector2d&, double,
+                            const OptionalBox&);
+template bool roomWithin<4>(const AdaptiveGrid<4>&, const planning::Clearance<4>&, const Eigen::Vector2d&, double,
+                            const OptionalBox&);
 template bool isRemnant<9>(const AdaptiveGrid<9>&, const planning::FrontierRegion&, const std::vector<Eigen::Vector2d>&,
-                           const ExploreOptions&);
+                           const ExploreOptions&, const OptionalBox&);
 template bool isRemnant<4>(const AdaptiveGrid<4>&, const planning::FrontierRegion&, const std::vector<Eigen::Vector2d>&,
-                           const ExploreOptions&);
+                           const ExploreOptions&, const OptionalBox&);
 template ExploreResult explore<9>(const sim::World&, AdaptiveGrid<9>&, const ExploreOptions&,
                                   const std::function<void(const ExploreProgress&)>&);
 template ExploreResult explore<4>(const sim::World&, AdaptiveGrid<4>&, const ExploreOptions&,

@@ -206,6 +206,13 @@ TEST(Explore, ARemnantIsAShortBorderWithLittleUnknownBehindItWhereTheRobotHasLoo
   EXPECT_FALSE(isRemnant(map, *sliver, far, options));
   EXPECT_TRUE(isRemnant(map, *sliver, near, options));
   EXPECT_FALSE(isRemnant(map, *doorway, near, options)) << "a doorway onto unknown space is no remnant";
+  // A world that ends at x = 6: the unknown space behind the doorway is beyond it, so none is
+  // counted, and the doorway is a remnant once looked at.
+  const Eigen::AlignedBox2d world(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(6.0, 4.0));
+  EXPECT_EQ(unknownAreaWithin(map, {6.0, 2.0}, 1.5, world), 0.0);
+  EXPECT_NEAR(unknownAreaWithin(map, {2.0, 2.0}, 1.5, world), 12 * 0.05 * 0.05, 1e-12) << "the sliver is inside";
+  EXPECT_TRUE(isRemnant(map, *doorway, near, options, world));
+  EXPECT_FALSE(isRemnant(map, *doorway, far, options, world)) << "not looked at from close by";
   ExploreOptions off;
   off.remnant_length = 0.0;
   EXPECT_FALSE(isRemnant(map, *sliver, near, off));
@@ -233,6 +240,13 @@ TEST(Explore, RoomWithinFindsUnknownCellsTheRobotsDiscFitsInto) {
   EXPECT_TRUE(roomWithin(map, margin, {2.0, 1.8}, 2.1)) << "the wide one, 2 m away, within reach";
   const planning::Clearance<9> thin(map, planning::ClearanceOptions{0.15, false});
   EXPECT_TRUE(roomWithin(map, thin, {2.0, 1.8}, 1.5)) << "a disc of 0.15 m fits the narrow one's middle";
+  // In a world that ends at x = 3.75, the wide cabinet's unknown cells with room for the margin
+  // (centres 0.26 m from its side at x = 3.5: from x = 3.775) are beyond it; a disc of 0.15 m
+  // still fits the cells left (x = 3.725).
+  const Eigen::AlignedBox2d world(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(3.75, 4.0));
+  EXPECT_FALSE(roomWithin(map, margin, {4.0, 1.8}, 1.5, world));
+  EXPECT_TRUE(roomWithin(map, thin, {4.0, 1.8}, 1.5, world));
+  EXPECT_TRUE(roomWithin(map, margin, {4.0, 1.8}, 1.5, Eigen::AlignedBox2d(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(3.8, 4.0))));
 }
 
 // Explores 'world' into 'map' for at most 600 s, expecting it to stop by itself with no

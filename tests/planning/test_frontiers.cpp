@@ -38,6 +38,27 @@ TEST(Frontiers, AFreeRectangleInUnknownSpaceIsOneRegionAroundIt) {
   EXPECT_FALSE(regions[0].reachable);  // Nothing asked to plan.
 }
 
+// A world's extent ends where the free rectangle's west, south and east sides do: the unknown
+// space beyond them is not there to map, so only its north side is a frontier.
+TEST(Frontiers, BordersWithUnknownSpaceBeyondTheBoundsAreNoFrontier) {
+  test::PlanningMaps maps = unknownMap();
+  maps.fill(50, 60, 89, 79, Occupancy::Free);  // [5, 9] x [6, 8] m.
+  maps.commit();
+  FrontierOptions options;
+  options.radius = 0.25;
+  options.unknown_bounds = Eigen::AlignedBox2d(Eigen::Vector2d(5.0, 6.0), Eigen::Vector2d(9.0, 20.0));
+  for (const auto& regions : {findFrontiers(maps.tree9, options), findFrontiers(maps.tree4, options)}) {
+    ASSERT_EQ(regions.size(), 1u);
+    EXPECT_NEAR(regions[0].length_m, 4.0, 1e-9);
+    EXPECT_NEAR(regions[0].centroid.x(), 7.0, 1e-9);
+    EXPECT_NEAR(regions[0].centroid.y(), 8.0, 1e-9);
+  }
+  // Bounds round the rectangle alone: no frontier at all.
+  options.unknown_bounds = Eigen::AlignedBox2d(Eigen::Vector2d(5.0, 6.0), Eigen::Vector2d(9.0, 8.0));
+  EXPECT_TRUE(findFrontiers(maps.tree9, options).empty());
+  EXPECT_TRUE(findFrontiers(maps.tree4, options).empty());
+}
+
 TEST(Frontiers, AnOpenSideOfAWalledRoomIsTheFrontierAndItsGoalIsReachable) {
   test::PlanningMaps maps = unknownMap();
   maps.fill(20, 20, 80, 80, Occupancy::Occupied);  // Walls round [2.1, 8] x [2.1, 8] m ...

@@ -27,6 +27,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -172,22 +173,26 @@ class ReachableSpace {
 
 // The unknown area (m^2) of 'map' within 'reach' of 'centre': its finest cells whose centres
 // lie in the disc (sampled every few cells past a reach of 100 cells, so it costs at most
-// 201^2 lookups).
+// 201^2 lookups), and in 'bounds' when given (a world's extent: beyond it is nothing to map).
 template <int N>
-[[nodiscard]] double unknownAreaWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach);
+[[nodiscard]] double unknownAreaWithin(const AdaptiveGrid<N>& map, const Eigen::Vector2d& centre, double reach,
+                                       const std::optional<Eigen::AlignedBox2d>& bounds = std::nullopt);
 
 // Whether some unknown finest cell of 'map' within 'reach' of 'centre' (sampled as
-// unknownAreaWithin samples) has room for the robot: its centre clear by 'clearance' of every
-// cell the map knows occupied.
+// unknownAreaWithin samples, in 'bounds' when given) has room for the robot: its centre clear
+// by 'clearance' of every cell the map knows occupied.
 template <int N>
 [[nodiscard]] bool roomWithin(const AdaptiveGrid<N>& map, const planning::Clearance<N>& clearance,
-                              const Eigen::Vector2d& centre, double reach);
+                              const Eigen::Vector2d& centre, double reach,
+                              const std::optional<Eigen::AlignedBox2d>& bounds = std::nullopt);
 
 // Whether 'region' is a frontier remnant by options.remnant_length, remnant_unknown_area and
-// remnant_reach (see ExploreOptions), given the places the robot has looked for goals from.
+// remnant_reach (see ExploreOptions), given the places the robot has looked for goals from;
+// the unknown space counted is in 'bounds' when given.
 template <int N>
 [[nodiscard]] bool isRemnant(const AdaptiveGrid<N>& map, const planning::FrontierRegion& region,
-                             const std::vector<Eigen::Vector2d>& chosen_from, const ExploreOptions& options);
+                             const std::vector<Eigen::Vector2d>& chosen_from, const ExploreOptions& options,
+                             const std::optional<Eigen::AlignedBox2d>& bounds = std::nullopt);
 
 // Explores 'world' (its trajectory is ignored) with a tree made from 'config', mapping the true
 // poses' scans with the beam model. 'progress', when set, is called at every coverage sample.

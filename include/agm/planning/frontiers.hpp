@@ -27,6 +27,7 @@
 #include <numeric>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace agm::planning {
@@ -58,6 +59,10 @@ struct FrontierOptions {
   std::optional<Eigen::Vector2d> from;  // Plan to each goal from here (sets 'reachable').
   int goal_tries = 4;            // Candidate goals planned to per region before giving up.
   std::optional<Eigen::AlignedBox2d> goal_bounds;  // Goals only inside this box, when set.
+  // Only border pieces whose unknown side lies inside this box, when set: a simulated world's
+  // extent, beyond which the map stays unknown for ever (nothing is there to map) wherever no
+  // wall bounds the world, so without the box its edge is a frontier that never closes.
+  std::optional<Eigen::AlignedBox2d> unknown_bounds;
 };
 
 struct FrontierStats {
@@ -71,7 +76,9 @@ namespace detail {
 template <int N>
 class FrontierFinder {
  public:
-  FrontierFinder(const AdaptiveGrid<N>& map, FrontierStats& stats) : map_(map), stats_(stats) {}
+  FrontierFinder(const AdaptiveGrid<N>& map, FrontierStats& stats,
+                 std::optional<Eigen::AlignedBox2d> unknown_bounds = std::nullopt)
+      : map_(map), stats_(stats), unknown_bounds_(std::move(unknown_bounds)) {}
 
   std::vector<FrontierPiece> pieces() {
     descend(map_.rootNode(), 0, map_.rootMinKey());
@@ -128,6 +135,7 @@ class FrontierFinder {
       piece.into_free = Eigen::Vector2d::Zero();
       piece.into_free[axis] = fmin[axis] >= umin[axis] + cells ? 1.0 : -1.0;
       piece.free_leaf = leaf.bounds;
+      if (unknown_bounds_ && !unknown_bounds_->contains(piece.midpoint() - 0.5 * res * piece.into_free)) return;
       ends_.push_back({lo[0], lo[1]});
       ends_.push_back({hi[0], hi[1]});
       pieces_.push_back(piece);
@@ -142,6 +150,7 @@ class FrontierFinder {
  private:
   const AdaptiveGrid<N>& map_;
   FrontierStats& stats_;
+  std::optional<Eigen::AlignedBox2d> unknown_bounds_;
   std::vector<FrontierPiece> pieces_;
 };
 
@@ -159,7 +168,7 @@ template <int N>
                                                         const FrontierOptions& options = FrontierOptions(),
                                                         FrontierStats* stats_out = nullptr) {
   FrontierStats stats;
-  detail::FrontierFinder<N> finder(map, stats);
+  detail::FrontierFinder<N> finder(map, stats, options.unknown_bounds);
   std::vector<FrontierPiece> pieces = finder.pieces();
   // Regions: pieces joined through shared end points.
   std::vector<std::size_t> parent(pieces.size());
