@@ -169,6 +169,10 @@ void MappingOptions::addTo(CLI::App& command) {
             "prediction (0: none; default " +
                 shortestNumber(MatchOptions().min_information) + ")",
             parseMatchInformation, "X");
+  addParsed("--point-refine", point_refine,
+            "With --pose matched|graph: after the grid match, fit the scan's points to the lines of the "
+            "points of the scans tracked before it (default on)",
+            parsePointRefine, "on|off");
 }
 
 double parseNoReturn(const std::string& text) {
@@ -211,6 +215,11 @@ double parseMatchInformation(const std::string& text) {
   return x;
 }
 
+bool parsePointRefine(const std::string& text) {
+  if (text == "on" || text == "off") return text == "on";
+  throw Error("--point-refine: expected 'on' or 'off', got '" + text + "'");
+}
+
 void MappingOptions::validate() const {
   if (!no_return.empty()) (void)parseNoReturn(no_return);
   if (!map_update.empty()) (void)parseMapUpdate(map_update);
@@ -218,6 +227,7 @@ void MappingOptions::validate() const {
   if (!tracking_miss.empty()) (void)parseTrackingMiss(tracking_miss);
   if (!match_score.empty()) (void)parseMatchScore(match_score);
   if (!match_information.empty()) (void)parseMatchInformation(match_information);
+  if (!point_refine.empty()) (void)parsePointRefine(point_refine);
   std::error_code error;
   if (fs::exists(out_dir, error) && !fs::is_directory(out_dir, error)) {
     throw Error("output folder '" + out_dir + "' is a file, expected a folder");
@@ -241,6 +251,7 @@ mapping::MapRequest MappingOptions::request() const {
   if (!tracking_miss.empty()) request.tracking_miss_probability = parseTrackingMiss(tracking_miss);
   if (!match_score.empty()) request.tracking_match.value = parseMatchScore(match_score);
   if (!match_information.empty()) request.tracking_match.min_information = parseMatchInformation(match_information);
+  if (!point_refine.empty()) request.tracking_match.points.enabled = parsePointRefine(point_refine);
   return request;
 }
 

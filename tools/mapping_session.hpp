@@ -32,6 +32,7 @@ struct MappingOptions {
   std::string tracking_miss;     // "P" or "map": the tracking map's miss probability, or none of its own; empty: the default.
   std::string match_score;       // "evidence" or "probability": MatchOptions::value; empty: its default.
   std::string match_information; // "X" >= 0: MatchOptions::min_information; empty: its default.
+  std::string point_refine;      // "on" or "off": MatchOptions::points.enabled; empty: its default.
 
   // Adds these flags to 'command'.
   void addTo(CLI::App& command);
@@ -62,6 +63,8 @@ struct MappingOptions {
 [[nodiscard]] MatchValue parseMatchScore(const std::string& text);
 // Parses --match-information: a finite number >= 0. Throws agm::Error otherwise.
 [[nodiscard]] double parseMatchInformation(const std::string& text);
+// Parses --point-refine: "on" or "off". Throws agm::Error otherwise.
+[[nodiscard]] bool parsePointRefine(const std::string& text);
 
 // Maps 'run' into OUT_DIR with the library's pipeline (mapping::mapToFolder: the set of files is
 // written all or nothing) and prints the summary to 'streams.out', the run's warnings to

@@ -18,6 +18,8 @@
 
 #include <cmath>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace agm {
 
@@ -56,10 +58,14 @@ inline constexpr double kSteadyPredictionMargin = 0.1;
 
 class PoseTracker {
  public:
-  // Throws agm::Error for a steady margin that is negative or not finite.
+  // Throws agm::Error for a steady margin that is negative or not finite, or MatchOptions::points
+  // out of range (pointRefineProblem).
   explicit PoseTracker(MatchOptions options = MatchOptions(), MapUpdateRule map_update = MapUpdateRule(),
                        double steady_margin = kSteadyPredictionMargin)
-      : options_(options), map_update_(map_update), steady_margin_(steady_margin) {
+      : options_(options), map_update_(map_update), steady_margin_(steady_margin), point_map_(options.points.voxel) {
+    if (const std::string problem = pointRefineProblem(options.points); !problem.empty()) {
+      throw Error("PoseTracker: MatchOptions::points." + problem);
+    }
     if (!std::isfinite(steady_margin) || steady_margin < 0.0) {
       throw Error("PoseTracker: the steady prediction's margin must be a finite score >= 0, got " +
                   shortestNumber(steady_margin));
@@ -96,6 +102,13 @@ class PoseTracker {
     }
     const Pose2D previous = pose_;
     pose_ = last_.found ? last_.pose : chosen_guess;
+    const bool with_points = options_.points.enabled;
+    std::vector<Eigen::Vector2d> points;
+    if (with_points) points = scanPoints(scan);
+    // Against less than a scan's worth of voxels (the first scan's map) the grid match stands.
+    if (with_points && last_.found && point_map_.voxels() > 50) {
+      pose_ = refineOnPoints(point_map_, points, pose_, options_.points).pose;
+    }
     increment_ = previous_odometry_ ? relativePose(previous, pose_) : Pose2D();
     previous_odometry_ = odometry;
     ++scans_;
@@ -105,6 +118,7 @@ class PoseTracker {
                       (map_update_.distance > 0.0 && std::hypot(moved.x, moved.y) >= map_update_.distance) ||
                       (map_update_.angle > 0.0 && std::abs(moved.theta) >= map_update_.angle);
     if (map_update_due_) last_update_ = pose_;
+    if (with_points && map_update_due_) point_map_.add(pose_, points);
     return pose_;
   }
 
@@ -131,6 +145,7 @@ class PoseTracker {
   bool map_update_due_ = false;
   std::size_t scans_ = 0;
   std::size_t matched_ = 0;
+  PointMap point_map_;  // The scans the map update rule took, at their tracked poses.
 };
 
 }  // namespace agm

@@ -37,6 +37,7 @@
 #include "agm/core/error.hpp"
 #include "agm/core/lattice.hpp"
 #include "agm/core/log_odds.hpp"
+#include "agm/matching/point_map.hpp"
 #include "agm/sensor/laser_scan.hpp"
 #include "agm/sensor/pose2d.hpp"
 
@@ -108,6 +109,9 @@ struct MatchOptions {
   // direction in rooms, 0.003 to 0.009 in a corridor whose ends the lidar did not see. 0 turns
   // it off (the refined pose is returned as it is).
   double min_information = 0.015;
+  // PoseTracker's second refinement, against the points of the scans it has tracked
+  // (point_map.hpp); matchScan itself has no such points and ignores this.
+  PointRefineOptions points;
 };
 
 struct MatchResult {

@@ -1,0 +1,192 @@
+#pragma once
+// The tracker's second refinement: the scan's points fitted to the lines of the points of the
+// scans before it (point-to-line Gauss-Newton, as ICP's point-to-plane variant), starting from
+// the grid match and held to it by a prior.
+//
+// Why: the grid match (scan_matcher.hpp) refines on the bilinearly interpolated cell value,
+// whose slope is that of a wall blurred over a cell or two, so a match's heading is good to
+// 0.05 to 0.09 degrees a scan, several times what 300 returns of 2 cm noise allow; the tracked
+// heading then wanders as a random walk between those steps (Willow Garage: up to 0.66 degrees
+// within 50 scans of straight driving). The points themselves are sharper: each voxel of
+// PointMap holds the mean of the returns that fell in it, and a scan point is scored by its
+// distance from the line through the voxel means around it. The prior keeps what the grid match
+// decided where the points do not: along an aisle whose ends the lidar does not see, the
+// points' lines constrain nothing along the aisle, and the pose stays at the grid match (which
+// the degeneracy check has already held to the odometry there).
+
+#include "agm/core/error.hpp"
+#include "agm/sensor/pose2d.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace agm {
+
+struct PointRefineOptions {
+  bool enabled = true;
+  double voxel = 0.05;  // Side of a PointMap voxel, metres.
+  // A scan point's line is fitted to the voxel means within this many voxels of its own on each
+  // side (1: a 3 x 3 neighbourhood, 15 cm; 2 blurred corners and clutter into the lines and
+  // scored worse on every simulated world, 3 worse still).
+  int reach = 1;
+  double point_sigma = 0.02;        // A return's noise across its line, metres (the lidar's R).
+  // The prior's standard deviations about the grid match. 7.5 mm and 0.02 rad: with 5 mm the
+  // prior overrode the points on office50 (0.30 m RMS against 0.23 m), with 1 cm Willow Garage
+  // drifted to 0.086 m against 0.062 m (the paper's Q, README.md); a tighter heading prior
+  // (0.005 rad) split the worlds both ways.
+  double prior_sigma_xy = 0.0075;
+  double prior_sigma_theta = 0.02;
+  int max_iterations = 10;
+  double max_residual = 0.15;  // Points farther from their line are not used, metres.
+  double huber = 0.04;         // Residuals past this are down-weighted (Huber), metres.
+  std::size_t min_points = 20;  // Fewer points on lines: the grid match is kept.
+};
+
+// The first option of 'options' out of range, as "voxel: expected a finite number > 0, got 0";
+// empty when all are valid. The reach is at most 5 voxels (a point's line reads (2 reach + 1)^2
+// voxels) and the iterations at most 100.
+inline std::string pointRefineProblem(const PointRefineOptions& options) {
+  const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+  const std::pair<const char*, double> lengths[] = {
+      {"voxel", options.voxel},
+      {"point_sigma", options.point_sigma},
+      {"prior_sigma_xy", options.prior_sigma_xy},
+      {"prior_sigma_theta", options.prior_sigma_theta},
+      {"max_residual", options.max_residual},
+      {"huber", options.huber}};
+  for (const auto& [name, value] : lengths) {
+    if (!positive(value)) return std::string(name) + ": expected a finite number > 0, got " + shortestNumber(value);
+  }
+  if (options.reach < 0 || options.reach > 5) return "reach: expected 0 to 5 voxels, got " + std::to_string(options.reach);
+  if (options.max_iterations < 0 || options.max_iterations > 100) {
+    return "max_iterations: expected 0 to 100, got " + std::to_string(options.max_iterations);
+  }
+  return {};
+}
+
+// The scans' returns as the mean of those in each voxel of a square lattice.
+class PointMap {
+ public:
+  explicit PointMap(double voxel = PointRefineOptions().voxel) : inverse_(1.0 / voxel) {}
+
+  // Adds 'points' (robot frame) as seen from 'pose'.
+  void add(const Pose2D& pose, const std::vector<Eigen::Vector2d>& points) {
+    for (const Eigen::Vector2d& p : points) {
+      const Eigen::Vector2d w = pose.transform(p);
+      if (!std::isfinite(w.x()) || !std::isfinite(w.y())) continue;
+      Voxel& v = voxels_[pack(cell(w.x()), cell(w.y()))];
+      v.sum += w;
+      ++v.count;
+    }
+  }
+  [[nodiscard]] std::size_t voxels() const { return voxels_.size(); }
+  void clear() { voxels_.clear(); }
+
+  // The line through the voxel means within 'reach' voxels of the one holding 'p': their mean
+  // and the unit normal of their principal direction. False when fewer than three voxels are
+  // there or they are no line (the smaller spread over 0.3 of the larger: a corner, clutter).
+  bool lineNear(const Eigen::Vector2d& p, int reach, Eigen::Vector2d& mean, Eigen::Vector2d& normal) const {
+    const std::int64_t cx = cell(p.x()), cy = cell(p.y());
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
+    int n = 0;
+    for (std::int64_t dy = -reach; dy <= reach; ++dy) {
+      for (std::int64_t dx = -reach; dx <= reach; ++dx) {
+        const auto it = voxels_.find(pack(cx + dx, cy + dy));
+        if (it == voxels_.end()) continue;
+        const Eigen::Vector2d q = it->second.sum / it->second.count;
+        sum += q;
+        outer += q * q.transpose();
+        ++n;
+      }
+    }
+    if (n < 3) return false;
+    mean = sum / n;
+    const Eigen::Matrix2d spread = outer / n - mean * mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(spread);
+    const double small = eigen.eigenvalues()(0), large = eigen.eigenvalues()(1);
+    if (!(large > 0.0) || small > 0.3 * large) return false;
+    normal = eigen.eigenvectors().col(0);
+    return true;
+  }
+
+ private:
+  struct Voxel {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int count = 0;
+  };
+  [[nodiscard]] std::int64_t cell(double v) const {
+    // Clamped so that a point far outside any map (a hostile log) still packs into a key.
+    const double c = std::floor(v * inverse_);
+    return static_cast<std::int64_t>(std::fmax(-2147483648.0, std::fmin(2147483647.0, c)));
+  }
+  [[nodiscard]] static std::uint64_t pack(std::int64_t x, std::int64_t y) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
+  }
+
+  double inverse_;
+  std::unordered_map<std::uint64_t, Voxel> voxels_;
+};
+
+struct PointRefineResult {
+  Pose2D pose;
+  bool refined = false;   // False: too few points on lines; 'pose' is the start.
+  std::size_t points = 0;  // Points on lines in the last iteration.
+  int iterations = 0;
+};
+
+// Refines 'start' by fitting 'points' (robot frame) to the lines of 'map', with the prior of
+// 'options' about 'start'.
+inline PointRefineResult refineOnPoints(const PointMap& map, const std::vector<Eigen::Vector2d>& points,
+                                        const Pose2D& start, const PointRefineOptions& options = PointRefineOptions()) {
+  PointRefineResult result;
+  result.pose = start;
+  Pose2D pose = start;
+  const double point_weight = 1.0 / (options.point_sigma * options.point_sigma);
+  const Eigen::Vector3d prior(1.0 / (options.prior_sigma_xy * options.prior_sigma_xy),
+                              1.0 / (options.prior_sigma_xy * options.prior_sigma_xy),
+                              1.0 / (options.prior_sigma_theta * options.prior_sigma_theta));
+  for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    std::size_t used = 0;
+    for (const Eigen::Vector2d& p : points) {
+      const Eigen::Vector2d w(pose.x + c * p.x() - s * p.y(), pose.y + s * p.x() + c * p.y());
+      Eigen::Vector2d mean, normal;
+      if (!map.lineNear(w, options.reach, mean, normal)) continue;
+      const double r = normal.dot(w - mean);
+      if (!(std::abs(r) <= options.max_residual)) continue;
+      const double weight = point_weight * (std::abs(r) <= options.huber ? 1.0 : options.huber / std::abs(r));
+      const Eigen::Vector2d turned(-s * p.x() - c * p.y(), c * p.x() - s * p.y());  // d w / d theta
+      const Eigen::Vector3d j(normal.x(), normal.y(), normal.dot(turned));
+      h += weight * j * j.transpose();
+      g += weight * r * j;
+      ++used;
+    }
+    result.points = used;
+    if (used < options.min_points) return result;
+    const Eigen::Vector3d offset(pose.x - start.x, pose.y - start.y, Pose2D::normalizeAngle(pose.theta - start.theta));
+    h += prior.asDiagonal();
+    g += prior.cwiseProduct(offset);
+    const Eigen::Vector3d step = -h.ldlt().solve(g);
+    if (!step.allFinite()) return result;
+    pose = Pose2D{pose.x + step.x(), pose.y + step.y(), Pose2D::normalizeAngle(pose.theta + step.z())};
+    result.iterations = iteration + 1;
+    if (step.head<2>().norm() < 1e-5 && std::abs(step.z()) < 1e-6) break;
+  }
+  result.pose = pose;
+  result.refined = true;
+  return result;
+}
+
+}  // namespace agm

@@ -1,0 +1,150 @@
+// The point map and the point-to-line refinement, on walls sampled by hand: the refined pose
+// against the pose the scan was made at, and the prior where the walls constrain nothing.
+#include "agm/matching/point_map.hpp"
+
+#include "agm/core/error.hpp"
+#include "agm/matching/pose_tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace agm {
+namespace {
+
+// Points every 'spacing' metres along the segment a -> b, with Gaussian noise of 'sigma' across.
+void sampleWall(std::vector<Eigen::Vector2d>& out, Eigen::Vector2d a, Eigen::Vector2d b, double spacing, double sigma,
+                std::mt19937& random) {
+  std::normal_distribution<double> noise(0.0, sigma > 0.0 ? sigma : 1.0);
+  const Eigen::Vector2d along = (b - a).normalized();
+  const Eigen::Vector2d across(-along.y(), along.x());
+  const int n = static_cast<int>((b - a).norm() / spacing);
+  for (int i = 0; i <= n; ++i) out.push_back(a + along * (i * spacing) + across * (sigma > 0.0 ? noise(random) : 0.0));
+}
+
+// The walls of a 6 x 4 m room with its corner at the origin, sampled every 'spacing'.
+std::vector<Eigen::Vector2d> roomWalls(double spacing, double sigma, std::mt19937& random) {
+  std::vector<Eigen::Vector2d> walls;
+  const Eigen::Vector2d c[4] = {{0.0, 0.0}, {6.0, 0.0}, {6.0, 4.0}, {0.0, 4.0}};
+  for (int i = 0; i < 4; ++i) sampleWall(walls, c[i], c[(i + 1) % 4], spacing, sigma, random);
+  return walls;
+}
+
+// World points seen from 'pose', in its frame.
+std::vector<Eigen::Vector2d> inFrame(const Pose2D& pose, const std::vector<Eigen::Vector2d>& world) {
+  std::vector<Eigen::Vector2d> local;
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  for (const Eigen::Vector2d& w : world) {
+    const Eigen::Vector2d d = w - pose.position();
+    local.emplace_back(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  }
+  return local;
+}
+
+TEST(PointMap, TheLineNearAWallPointIsTheWall) {
+  std::mt19937 random(3);
+  std::vector<Eigen::Vector2d> wall;
+  sampleWall(wall, {0.0, 1.0}, {4.0, 1.0}, 0.01, 0.0, random);
+  PointMap map(0.05);
+  map.add(Pose2D{}, wall);
+  Eigen::Vector2d mean, normal;
+  ASSERT_TRUE(map.lineNear({2.0, 1.03}, 1, mean, normal));
+  EXPECT_NEAR(mean.y(), 1.0, 1e-12);
+  EXPECT_NEAR(std::abs(normal.y()), 1.0, 1e-12);
+  EXPECT_NEAR(normal.x(), 0.0, 1e-12);
+  EXPECT_FALSE(map.lineNear({2.0, 1.3}, 1, mean, normal)) << "no voxel within a voxel of it";
+  // Two walls crossing, seen together: no line.
+  std::vector<Eigen::Vector2d> cross;
+  sampleWall(cross, {3.82, 1.02}, {4.22, 1.02}, 0.01, 0.0, random);  // Through voxel centres.
+  sampleWall(cross, {4.02, 0.82}, {4.02, 1.22}, 0.01, 0.0, random);
+  PointMap crossing(0.05);
+  crossing.add(Pose2D{}, cross);
+  EXPECT_FALSE(crossing.lineNear({4.02, 1.02}, 2, mean, normal));
+  EXPECT_TRUE(crossing.lineNear({3.87, 1.02}, 1, mean, normal)) << "one arm, away from the crossing";
+  // A map made from a pose: the points are placed where that pose sees them.
+  PointMap placed(0.05);
+  placed.add(Pose2D{1.0, 2.0, kPi / 2}, std::vector<Eigen::Vector2d>(40, Eigen::Vector2d(0.5, 0.0)));
+  EXPECT_EQ(placed.voxels(), 1u);
+  ASSERT_FALSE(placed.lineNear({1.0, 2.5}, 1, mean, normal)) << "one voxel is no line";
+}
+
+TEST(RefineOnPoints, FindsThePoseTheScanWasTakenFromInARoom) {
+  std::mt19937 random(11);
+  PointMap map(0.05);
+  map.add(Pose2D{}, roomWalls(0.01, 0.005, random));
+  const Pose2D truth{2.3, 1.7, 0.4};
+  const std::vector<Eigen::Vector2d> scan = inFrame(truth, roomWalls(0.03, 0.02, random));
+  const Pose2D start{truth.x + 0.03, truth.y - 0.02, truth.theta + radians(1.0)};
+  const PointRefineResult result = refineOnPoints(map, scan, start);
+  ASSERT_TRUE(result.refined);
+  EXPECT_GT(result.points, 500u);
+  // The prior holds the pose to the start a little (its 7.5 mm against hundreds of points).
+  EXPECT_LT(std::hypot(result.pose.x - truth.x, result.pose.y - truth.y), 0.004);
+  EXPECT_LT(std::abs(Pose2D::normalizeAngle(result.pose.theta - truth.theta)), radians(0.05));
+}
+
+// Two parallel walls 2 m apart and 100 m long: the points fix y and the heading, nothing along
+// x, where the pose stays at the start (the prior).
+TEST(RefineOnPoints, KeepsTheStartAlongACorridor) {
+  std::mt19937 random(5);
+  std::vector<Eigen::Vector2d> walls;
+  sampleWall(walls, {-50.0, 0.0}, {50.0, 0.0}, 0.01, 0.005, random);
+  sampleWall(walls, {-50.0, 2.0}, {50.0, 2.0}, 0.01, 0.005, random);
+  PointMap map(0.05);
+  map.add(Pose2D{}, walls);
+  std::vector<Eigen::Vector2d> seen;
+  sampleWall(seen, {-6.0, 0.0}, {6.0, 0.0}, 0.03, 0.02, random);
+  sampleWall(seen, {-6.0, 2.0}, {6.0, 2.0}, 0.03, 0.02, random);
+  const Pose2D truth{0.0, 0.9, 0.0};
+  const Pose2D start{0.05, 0.93, radians(-0.5)};
+  const PointRefineResult result = refineOnPoints(map, inFrame(truth, seen), start);
+  ASSERT_TRUE(result.refined);
+  EXPECT_NEAR(result.pose.x, start.x, 0.005);  // Of its 5 cm offset from the truth.
+  EXPECT_NEAR(result.pose.y, truth.y, 0.003);
+  EXPECT_NEAR(result.pose.theta, truth.theta, radians(0.05));
+}
+
+TEST(RefineOnPoints, TooFewPointsOnLinesKeepTheStart) {
+  PointMap map(0.05);
+  std::mt19937 random(2);
+  std::vector<Eigen::Vector2d> wall;
+  sampleWall(wall, {0.0, 1.0}, {4.0, 1.0}, 0.01, 0.0, random);
+  map.add(Pose2D{}, wall);
+  const Pose2D start{2.0, 0.0, 0.0};
+  const std::vector<Eigen::Vector2d> few(10, Eigen::Vector2d(0.0, 1.0));  // Ten points: under min_points.
+  const PointRefineResult result = refineOnPoints(map, few, start);
+  EXPECT_FALSE(result.refined);
+  EXPECT_EQ(result.pose.x, start.x);
+  EXPECT_EQ(result.pose.y, start.y);
+  EXPECT_EQ(result.pose.theta, start.theta);
+  EXPECT_FALSE(refineOnPoints(PointMap(), wall, start).refined) << "an empty map";
+}
+
+TEST(PointRefineOptions, OutOfRangeOptionsAreNamed) {
+  EXPECT_EQ(pointRefineProblem(PointRefineOptions()), "");
+  PointRefineOptions options;
+  options.voxel = 0.0;
+  EXPECT_EQ(pointRefineProblem(options), "voxel: expected a finite number > 0, got 0");
+  options = PointRefineOptions();
+  options.prior_sigma_theta = std::nan("");
+  EXPECT_EQ(pointRefineProblem(options), "prior_sigma_theta: expected a finite number > 0, got nan");
+  options = PointRefineOptions();
+  options.reach = 6;
+  EXPECT_EQ(pointRefineProblem(options), "reach: expected 0 to 5 voxels, got 6");
+  options = PointRefineOptions();
+  options.max_iterations = -1;
+  EXPECT_EQ(pointRefineProblem(options), "max_iterations: expected 0 to 100, got -1");
+  MatchOptions match;
+  match.points.huber = -1.0;
+  try {
+    PoseTracker tracker(match);
+    FAIL() << "a tracker with a negative huber";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "PoseTracker: MatchOptions::points.huber: expected a finite number > 0, got -1");
+  }
+}
+
+}  // namespace
+}  // namespace agm
