@@ -1,10 +1,13 @@
 // Scan-to-map matching (agm::matching): one 400-beam scan matched against a map of the whole
 // tour, from a guess 0.1 m and 3 degrees off the true pose, on each map type. The map is built
 // once from the true poses; the timing covers matchScan alone (window read, pyramid, branch and
-// bound, refinement). The target: at most 10 ms a scan on one core.
+// bound, refinement); tree9_points adds what PoseTracker does after it, the refinement on the
+// points of the tour's scans (point_map.hpp; its map of points built once too). The issue's
+// target: at most 10 ms a scan on one core.
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/angle.hpp"
 #include "agm/core/uniform_grid.hpp"
+#include "agm/matching/point_map.hpp"
 #include "agm/matching/scan_matcher.hpp"
 #include "agm/sensor/scan_inserter.hpp"
 #include "map_runs.hpp"
@@ -26,7 +29,17 @@ const Map& truthMap(const Dataset& data, double resolution) {
   return map;
 }
 
-template <class Map>
+// The tour's returns at the true poses, as the tracker's point map holds them.
+const PointMap& truthPoints(const Dataset& data) {
+  static const PointMap points = [&] {
+    PointMap built;
+    for (const ScanRecord& record : data.records) built.add(record.true_pose, scanPoints(record.scan));
+    return built;
+  }();
+  return points;
+}
+
+template <class Map, bool kWithPoints = false>
 void matchScans(benchmark::State& state, const char* name, double resolution) {
   const Dataset& data = dataset(name);
   const Map& map = truthMap<Map>(data, resolution);
@@ -37,7 +50,10 @@ void matchScans(benchmark::State& state, const char* name, double resolution) {
     i = (i + 7) % data.records.size();
     const Pose2D& truth = record.true_pose;
     const Pose2D guess{truth.x + 0.1, truth.y - 0.08, truth.theta + radians(3.0)};
-    const MatchResult result = matchScan(map, record.scan, guess);
+    MatchResult result = matchScan(map, record.scan, guess);
+    if constexpr (kWithPoints) {
+      if (result.found) result.pose = refineOnPoints(truthPoints(data), scanPoints(record.scan), result.pose).pose;
+    }
     benchmark::DoNotOptimize(result.pose);
     candidates += result.candidates;
     points += result.points;
@@ -59,7 +75,11 @@ namespace {
 void matchTree9(benchmark::State& state) { agm::bench::matchScans<agm::AdaptiveGrid<9>>(state, "small_room", 0.05); }
 void matchTree4(benchmark::State& state) { agm::bench::matchScans<agm::AdaptiveGrid<4>>(state, "small_room", 0.05); }
 void matchUniform(benchmark::State& state) { agm::bench::matchScans<agm::UniformGrid>(state, "small_room", 0.05); }
+void matchTree9Points(benchmark::State& state) {
+  agm::bench::matchScans<agm::AdaptiveGrid<9>, true>(state, "small_room", 0.05);
+}
 }  // namespace
 BENCHMARK(matchTree9)->Name("match_small_room_0.05/tree9")->Unit(benchmark::kMillisecond);
 BENCHMARK(matchTree4)->Name("match_small_room_0.05/tree4")->Unit(benchmark::kMillisecond);
 BENCHMARK(matchUniform)->Name("match_small_room_0.05/uniform")->Unit(benchmark::kMillisecond);
+BENCHMARK(matchTree9Points)->Name("match_small_room_0.05/tree9_points")->Unit(benchmark::kMillisecond);

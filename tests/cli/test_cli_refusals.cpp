@@ -41,6 +41,8 @@ std::vector<BadCase> badCases() {
        "--match-score: expected 'evidence' or 'probability', got 'hits'"},
       {"map_match_information_negative", {"map", "{world}", "-o", "{out}/run", "--match-information", "-0.1"}, 2,
        "--match-information: expected a number >= 0, got '-0.1'"},
+      {"map_point_refine_unknown", {"map", "{world}", "-o", "{out}/run", "--point-refine", "yes"}, 2,
+       "--point-refine: expected 'on' or 'off', got 'yes'"},
       {"map_seed_negative", {"map", "{world}", "-o", "{out}/run", "--seed", "-3"}, 2,
        "--seed: expected a whole number from 0 to 18446744073709551615, got '-3'"},
       {"map_seed_past_64_bits", {"map", "{world}", "-o", "{out}/run", "--seed", "18446744073709551616"}, 2,

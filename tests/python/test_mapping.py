@@ -113,3 +113,15 @@ def test_bad_options_and_files_raise():
         agm.map_world(SMALL_ROOM, pose="gps")
     with pytest.raises(agm.Error, match="does not exist"):
         agm.map_world(SOURCE_DIR / "worlds" / "no_such_world.yaml")
+
+
+def test_point_refine_is_the_trackers_refinement_on_points():
+    # The CLI's figures for small_room with the paper's Q (README.md, Positioning): 0.0102 m with
+    # the refinement, 0.0199 m with --point-refine off.
+    on = agm.map_world(SMALL_ROOM, pose="matched", odometry="paper")["pose_error"]
+    off = agm.map_world(SMALL_ROOM, pose="matched", odometry="paper", point_refine=False)["pose_error"]
+    assert on["rms_position_m"] == pytest.approx(0.0102, abs=5e-5)
+    assert off["rms_position_m"] == pytest.approx(0.0199, abs=5e-5)
+    assert on["rms_heading_deg"] < off["rms_heading_deg"]
+    tracker = agm.PoseTracker(point_refine=False)
+    assert tracker.scans == 0

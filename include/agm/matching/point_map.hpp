@@ -36,7 +36,7 @@ struct PointRefineOptions {
   double voxel = 0.05;  // Side of a PointMap voxel, metres.
   // A scan point's line is fitted to the voxel means within this many voxels of its own on each
   // side (1: a 3 x 3 neighbourhood, 15 cm; 2 blurred corners and clutter into the lines and
-  // scored worse on every simulated world, 3 worse still).
+  // scored worse on every simulated world, 3 worse still on three of the four it was run on).
   int reach = 1;
   double point_sigma = 0.02;        // A return's noise across its line, metres (the lidar's R).
   // The prior's standard deviations about the grid match. 7.5 mm and 0.02 rad: with 5 mm the
