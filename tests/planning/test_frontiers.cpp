@@ -21,10 +21,16 @@ test::PlanningMaps unknownMap() {
   return maps;
 }
 
-TEST(Frontiers, AFreeRectangleInUnknownSpaceIsOneRegionAroundIt) {
+// Unknown space with a free rectangle of [5, 9] x [6, 8] m.
+test::PlanningMaps freeRectangleMap() {
   test::PlanningMaps maps = unknownMap();
-  maps.fill(50, 60, 89, 79, Occupancy::Free);  // [5, 9] x [6, 8] m.
+  maps.fill(50, 60, 89, 79, Occupancy::Free);
   maps.commit();
+  return maps;
+}
+
+TEST(Frontiers, AFreeRectangleInUnknownSpaceIsOneRegionAroundIt) {
+  const test::PlanningMaps maps = freeRectangleMap();
   FrontierOptions options;
   options.radius = 0.25;
   const auto regions = findFrontiers(maps.tree9, options);
@@ -41,9 +47,7 @@ TEST(Frontiers, AFreeRectangleInUnknownSpaceIsOneRegionAroundIt) {
 // A world's extent ends where the free rectangle's west, south and east sides do: the unknown
 // space beyond them is not there to map, so only its north side is a frontier.
 TEST(Frontiers, BordersWithUnknownSpaceBeyondTheBoundsAreNoFrontier) {
-  test::PlanningMaps maps = unknownMap();
-  maps.fill(50, 60, 89, 79, Occupancy::Free);  // [5, 9] x [6, 8] m.
-  maps.commit();
+  const test::PlanningMaps maps = freeRectangleMap();
   FrontierOptions options;
   options.radius = 0.25;
   options.unknown_bounds = Eigen::AlignedBox2d(Eigen::Vector2d(5.0, 6.0), Eigen::Vector2d(9.0, 20.0));
