@@ -2,7 +2,8 @@
 // tour, from a guess 0.1 m and 3 degrees off the true pose, on each map type. The map is built
 // once from the true poses; the timing covers matchScan alone (window read, pyramid, branch and
 // bound, refinement); tree9_points adds what PoseTracker does after it, the refinement on the
-// points of the tour's scans (point_map.hpp; its map of points built once too). The issue's
+// points of the tour's other scans (point_map.hpp; its map of points built once too, and the
+// scan's own insertion into it, a few hash updates, not timed). The issue's
 // target: at most 10 ms a scan on one core.
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/angle.hpp"
@@ -29,11 +30,15 @@ const Map& truthMap(const Dataset& data, double resolution) {
   return map;
 }
 
-// The tour's returns at the true poses, as the tracker's point map holds them.
+// The returns of every other scan of the tour (the odd ones) at the true poses, as the tracker's
+// point map holds them; the points variant refines only the even ones, so no scan is fitted to
+// its own returns. (One map, of small_room's run: the only dataset this benchmark runs.)
 const PointMap& truthPoints(const Dataset& data) {
   static const PointMap points = [&] {
     PointMap built;
-    for (const ScanRecord& record : data.records) built.add(record.true_pose, scanPoints(record.scan));
+    for (std::size_t i = 1; i < data.records.size(); i += 2) {
+      built.add(data.records[i].true_pose, scanPoints(data.records[i].scan));
+    }
     return built;
   }();
   return points;
@@ -46,7 +51,7 @@ void matchScans(benchmark::State& state, const char* name, double resolution) {
   std::size_t i = 0, candidates = 0, points = 0, scans = 0;
   double error_sq = 0.0;
   for (auto _ : state) {
-    const ScanRecord& record = data.records[i];
+    const ScanRecord& record = data.records[kWithPoints ? i - i % 2 : i];
     i = (i + 7) % data.records.size();
     const Pose2D& truth = record.true_pose;
     const Pose2D guess{truth.x + 0.1, truth.y - 0.08, truth.theta + radians(3.0)};

@@ -169,8 +169,8 @@ void bindMapping(py::module_& m) {
       "map_world",
       [](const py::object& world, const std::string& tree, bool compare, const std::string& model, double resolution,
          bool robot_size, const std::string& pose, const py::object& map_update,
-         const py::object& match_prior, const py::object& tracking_miss, bool point_refine,
-         const py::object& odometry, const py::object& seed, const py::object& out_dir) {
+         const py::object& match_prior, const py::object& tracking_miss, const py::object& odometry,
+         const py::object& seed, const py::object& out_dir, bool point_refine) {
         const mapping::MapRequest request =
             requestOf(tree, compare, model, resolution, robot_size, pose, map_update, match_prior, tracking_miss, point_refine);
         const std::optional<sim::OdometryNoise> noise = odometryArg(odometry);
@@ -189,8 +189,8 @@ void bindMapping(py::module_& m) {
       py::arg("world"), py::arg("tree") = "9", py::arg("compare") = false, py::arg("model") = "beam",
       py::arg("resolution") = 0.05, py::arg("robot_size") = false, py::arg("pose") = "truth",
       py::arg("map_update") = py::none(), py::arg("match_prior") = py::none(), py::arg("tracking_miss") = kTrackingMissProbability,
-      py::arg("point_refine") = MatchOptions{}.points.enabled, py::arg("odometry") = py::none(),
-      py::arg("seed") = py::none(), py::arg("out_dir") = py::none(),
+      py::arg("odometry") = py::none(), py::arg("seed") = py::none(), py::arg("out_dir") = py::none(),
+      py::arg("point_refine") = MatchOptions{}.points.enabled,
       "Simulates the world file and maps every scan as it is produced, as `agm map` does (no-returns "
       "cleared to the lidar's range_max). Returns a dict: scans, beams, seconds, resolution, origin, size, "
       "rows (Table 1's figures per map), chosen_row, pose_error, pose_graph, warnings, written, and maps {'uniform', "
@@ -205,8 +205,8 @@ void bindMapping(py::module_& m) {
       "map_log",
       [](const py::object& log, double margin, const std::string& tree, bool compare, const std::string& model,
          double resolution, bool robot_size, const std::string& pose, const py::object& map_update,
-         const py::object& match_prior, const py::object& tracking_miss, bool point_refine,
-         const py::object& odometry, std::uint64_t odometry_seed, const py::object& out_dir) {
+         const py::object& match_prior, const py::object& tracking_miss, const py::object& odometry,
+         std::uint64_t odometry_seed, const py::object& out_dir, bool point_refine) {
         const mapping::MapRequest request =
             requestOf(tree, compare, model, resolution, robot_size, pose, map_update, match_prior, tracking_miss, point_refine);
         if (!(margin >= 0.0 && std::isfinite(margin))) {
@@ -225,8 +225,8 @@ void bindMapping(py::module_& m) {
       py::arg("log"), py::arg("margin") = 10.0, py::arg("tree") = "9", py::arg("compare") = false,
       py::arg("model") = "beam", py::arg("resolution") = 0.05, py::arg("robot_size") = false,
       py::arg("pose") = "truth", py::arg("map_update") = py::none(), py::arg("match_prior") = py::none(),
-      py::arg("tracking_miss") = kTrackingMissProbability, py::arg("point_refine") = MatchOptions{}.points.enabled,
-      py::arg("odometry") = py::none(), py::arg("odometry_seed") = 1, py::arg("out_dir") = py::none(),
+      py::arg("tracking_miss") = kTrackingMissProbability, py::arg("odometry") = py::none(),
+      py::arg("odometry_seed") = 1, py::arg("out_dir") = py::none(), py::arg("point_refine") = MatchOptions{}.points.enabled,
       "Maps a CARMEN log as `agm log` does (the poses' box plus 'margin' metres, no-returns skipped). "
       "odometry ('paper', 'default', 'none') is --odometry: the log's poses taken as the truth, the odometry "
       "simulated along them with odometry_seed, and pose_error reported. Returns the dict map_world returns.");

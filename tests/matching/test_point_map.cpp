@@ -2,8 +2,11 @@
 // against the pose the scan was made at, and the prior where the walls constrain nothing.
 #include "agm/matching/point_map.hpp"
 
+#include "agm/core/adaptive_grid.hpp"
 #include "agm/core/error.hpp"
 #include "agm/matching/pose_tracker.hpp"
+#include "agm/sensor/scan_inserter.hpp"
+#include "../sensor/synthetic_room.hpp"
 
 #include <gtest/gtest.h>
 
@@ -63,6 +66,11 @@ TEST(PointMap, TheLineNearAWallPointIsTheWall) {
   crossing.add(Pose2D{}, cross);
   EXPECT_FALSE(crossing.lineNear({4.02, 1.02}, 2, mean, normal));
   EXPECT_TRUE(crossing.lineNear({3.87, 1.02}, 1, mean, normal)) << "one arm, away from the crossing";
+  // Points outside the bounds given are not kept (nor points that are not finite).
+  PointMap bounded(0.05);
+  bounded.add(Pose2D{}, {{0.5, 0.5}, {5.0, 0.5}, {std::nan(""), 0.5}},
+              Eigen::AlignedBox2d(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 1.0)));
+  EXPECT_EQ(bounded.voxels(), 1u);
   // A map made from a pose: the points are placed where that pose sees them.
   PointMap placed(0.05);
   placed.add(Pose2D{1.0, 2.0, kPi / 2}, std::vector<Eigen::Vector2d>(40, Eigen::Vector2d(0.5, 0.0)));
@@ -122,11 +130,48 @@ TEST(RefineOnPoints, TooFewPointsOnLinesKeepTheStart) {
   EXPECT_FALSE(refineOnPoints(PointMap(), wall, start).refined) << "an empty map";
 }
 
+// The tracker with the refinement off is the grid match alone, scan after scan; with it on,
+// its poses leave the grid match's on most scans.
+TEST(PoseTracker, WithoutThePointRefinementItsPoseIsTheGridMatch) {
+  const test::Room room = test::officeRoom();
+  GridConfig config;
+  config.size = {12.0, 8.7};
+  config.resolution = 0.05;
+  for (const bool refine : {false, true}) {
+    AdaptiveGrid<9> map(config);
+    ScanInserter<BeamModel> inserter(BeamModel(kDefaultHitProbability, kTrackingMissProbability), InsertOptions{8.0});
+    MatchOptions options;
+    options.points.enabled = refine;
+    PoseTracker tracker(options);
+    std::mt19937 random(4);
+    std::normal_distribution<double> noise(0.0, 0.01);
+    int differs = 0;
+    for (int i = 0; i < 30; ++i) {
+      const Pose2D truth{2.0 + 0.1 * i, 4.0 + 0.02 * i, 0.03 * i};
+      const Pose2D odometry{truth.x + noise(random), truth.y + noise(random), truth.theta + noise(random)};
+      const Pose2D pose = tracker.track(map, room.scan(truth, 360, 8.0), odometry);
+      (void)inserter.insertScan(map, pose, room.scan(truth, 360, 8.0));
+      if (!tracker.lastMatch().found) continue;
+      const Pose2D grid = tracker.lastMatch().pose;
+      const bool same = pose.x == grid.x && pose.y == grid.y && pose.theta == grid.theta;
+      if (!refine) {
+        EXPECT_TRUE(same) << i;
+      }
+      differs += !same;
+    }
+    if (refine) {
+      EXPECT_GT(differs, 20);
+    }
+  }
+}
+
 TEST(PointRefineOptions, OutOfRangeOptionsAreNamed) {
   EXPECT_EQ(pointRefineProblem(PointRefineOptions()), "");
   PointRefineOptions options;
   options.voxel = 0.0;
-  EXPECT_EQ(pointRefineProblem(options), "voxel: expected a finite number > 0, got 0");
+  EXPECT_EQ(pointRefineProblem(options), "voxel: expected a finite size >= 0.001 m, got 0");
+  options.voxel = 1e-300;  // Every return a voxel of its own, and 1 / voxel infinite.
+  EXPECT_EQ(pointRefineProblem(options), "voxel: expected a finite size >= 0.001 m, got 1e-300");
   options = PointRefineOptions();
   options.prior_sigma_theta = std::nan("");
   EXPECT_EQ(pointRefineProblem(options), "prior_sigma_theta: expected a finite number > 0, got nan");

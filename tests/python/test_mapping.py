@@ -118,10 +118,25 @@ def test_bad_options_and_files_raise():
 def test_point_refine_is_the_trackers_refinement_on_points():
     # The CLI's figures for small_room with the paper's Q (README.md, Positioning): 0.0102 m with
     # the refinement, 0.0199 m with --point-refine off.
+    # The runs are chaotic (a rounding moves every later pose), so the bounds are loose.
     on = agm.map_world(SMALL_ROOM, pose="matched", odometry="paper")["pose_error"]
     off = agm.map_world(SMALL_ROOM, pose="matched", odometry="paper", point_refine=False)["pose_error"]
-    assert on["rms_position_m"] == pytest.approx(0.0102, abs=5e-5)
-    assert off["rms_position_m"] == pytest.approx(0.0199, abs=5e-5)
-    assert on["rms_heading_deg"] < off["rms_heading_deg"]
-    tracker = agm.PoseTracker(point_refine=False)
-    assert tracker.scans == 0
+    assert on["rms_position_m"] < 0.015
+    assert on["rms_position_m"] < 0.8 * off["rms_position_m"]
+    assert on["rms_heading_deg"] < 0.6 * off["rms_heading_deg"]
+
+    # The tracker without it: its pose is the grid match's, scan after scan.
+    world = agm.load_world(SMALL_ROOM)
+    records = agm.Simulator(world).run()[:40]
+    grids = {flag: agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05) for flag in (True, False)}
+    differs = 0
+    for flag, grid in grids.items():
+        tracker = agm.PoseTracker(point_refine=flag)
+        for record in records:
+            pose = tracker.track(grid, record.scan, record.odometry_pose)
+            grid.insert_scan(pose, record.scan, miss_probability=agm.TRACKING_MISS_PROBABILITY)
+            if not flag:
+                assert pose == tracker.last_match["pose"]
+            elif tracker.last_match["found"] and pose != tracker.last_match["pose"]:
+                differs += 1
+    assert differs > 20

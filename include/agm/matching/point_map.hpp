@@ -5,7 +5,7 @@
 //
 // Why: the grid match (scan_matcher.hpp) refines on the bilinearly interpolated cell value,
 // whose slope is that of a wall blurred over a cell or two, so a match's heading is good to
-// 0.05 to 0.09 degrees a scan, several times what 300 returns of 2 cm noise allow; the tracked
+// 0.05 to 0.09 degrees a scan, about 2.5x what 300 returns of 2 cm noise allow; the tracked
 // heading then wanders as a random walk between those steps (Willow Garage: up to 0.66 degrees
 // within 50 scans of straight driving). The points themselves are sharper: each voxel of
 // PointMap holds the mean of the returns that fell in it, and a scan point is scored by its
@@ -20,10 +20,12 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -52,12 +54,15 @@ struct PointRefineOptions {
 };
 
 // The first option of 'options' out of range, as "voxel: expected a finite number > 0, got 0";
-// empty when all are valid. The reach is at most 5 voxels (a point's line reads (2 reach + 1)^2
+// empty when all are valid. The voxel is at least 1 mm, the reach at most 5 voxels (a point's line reads (2 reach + 1)^2
 // voxels) and the iterations at most 100.
 inline std::string pointRefineProblem(const PointRefineOptions& options) {
   const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+  // A voxel under a millimetre would give every return its own (and 1 / voxel may overflow).
+  if (!(options.voxel >= 0.001 && std::isfinite(options.voxel))) {
+    return "voxel: expected a finite size >= 0.001 m, got " + shortestNumber(options.voxel);
+  }
   const std::pair<const char*, double> lengths[] = {
-      {"voxel", options.voxel},
       {"point_sigma", options.point_sigma},
       {"prior_sigma_xy", options.prior_sigma_xy},
       {"prior_sigma_theta", options.prior_sigma_theta},
@@ -78,17 +83,24 @@ class PointMap {
  public:
   explicit PointMap(double voxel = PointRefineOptions().voxel) : inverse_(1.0 / voxel) {}
 
-  // Adds 'points' (robot frame) as seen from 'pose'.
-  void add(const Pose2D& pose, const std::vector<Eigen::Vector2d>& points) {
+  // Adds 'points' (robot frame) as seen from 'pose', those inside 'bounds' only (the map the
+  // scans are tracked on: so the voxels, like its cells, are bounded by its area).
+  void add(const Pose2D& pose, const std::vector<Eigen::Vector2d>& points,
+           const Eigen::AlignedBox2d& bounds = everywhere()) {
     for (const Eigen::Vector2d& p : points) {
       const Eigen::Vector2d w = pose.transform(p);
-      if (!std::isfinite(w.x()) || !std::isfinite(w.y())) continue;
+      if (!bounds.contains(w)) continue;  // Also every non-finite point.
       Voxel& v = voxels_[pack(cell(w.x()), cell(w.y()))];
       v.sum += w;
       ++v.count;
     }
   }
   [[nodiscard]] std::size_t voxels() const { return voxels_.size(); }
+  // The box of every finite point.
+  [[nodiscard]] static Eigen::AlignedBox2d everywhere() {
+    const double inf = std::numeric_limits<double>::infinity();
+    return Eigen::AlignedBox2d(Eigen::Vector2d(-inf, -inf), Eigen::Vector2d(inf, inf));
+  }
   void clear() { voxels_.clear(); }
 
   // The line through the voxel means within 'reach' voxels of the one holding 'p': their mean
@@ -103,7 +115,7 @@ class PointMap {
       for (std::int64_t dx = -reach; dx <= reach; ++dx) {
         const auto it = voxels_.find(pack(cx + dx, cy + dy));
         if (it == voxels_.end()) continue;
-        const Eigen::Vector2d q = it->second.sum / it->second.count;
+        const Eigen::Vector2d q = it->second.sum / static_cast<double>(it->second.count);
         sum += q;
         outer += q * q.transpose();
         ++n;
@@ -122,7 +134,7 @@ class PointMap {
  private:
   struct Voxel {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-    int count = 0;
+    std::int64_t count = 0;  // 64 bits: a hostile log can put every return of every scan in one voxel.
   };
   [[nodiscard]] std::int64_t cell(double v) const {
     // Clamped so that a point far outside any map (a hostile log) still packs into a key.
@@ -139,9 +151,9 @@ class PointMap {
 
 struct PointRefineResult {
   Pose2D pose;
-  bool refined = false;   // False: too few points on lines; 'pose' is the start.
+  bool refined = false;    // False: no step taken (too few points on lines); 'pose' is the start.
   std::size_t points = 0;  // Points on lines in the last iteration.
-  int iterations = 0;
+  int iterations = 0;      // Steps taken (0 when not refined).
 };
 
 // Refines 'start' by fitting 'points' (robot frame) to the lines of 'map', with the prior of
@@ -174,18 +186,24 @@ inline PointRefineResult refineOnPoints(const PointMap& map, const std::vector<E
       ++used;
     }
     result.points = used;
-    if (used < options.min_points) return result;
+    if (used < options.min_points) {
+      result.iterations = 0;  // The start is returned: no step of this refinement stands.
+      return result;
+    }
     const Eigen::Vector3d offset(pose.x - start.x, pose.y - start.y, Pose2D::normalizeAngle(pose.theta - start.theta));
     h += prior.asDiagonal();
     g += prior.cwiseProduct(offset);
     const Eigen::Vector3d step = -h.ldlt().solve(g);
-    if (!step.allFinite()) return result;
+    if (!step.allFinite()) {
+      result.iterations = 0;
+      return result;
+    }
     pose = Pose2D{pose.x + step.x(), pose.y + step.y(), Pose2D::normalizeAngle(pose.theta + step.z())};
     result.iterations = iteration + 1;
     if (step.head<2>().norm() < 1e-5 && std::abs(step.z()) < 1e-6) break;
   }
   result.pose = pose;
-  result.refined = true;
+  result.refined = result.iterations > 0;
   return result;
 }
 

@@ -6,8 +6,8 @@
 // Which scans go into the map matched against is a choice (MapUpdateRule). Every scan is the
 // default. Hector SLAM instead updates the map it matches against only once the robot has moved
 // or turned far enough: a scan inserted at a slightly wrong pose moves the walls the next scan
-// is matched to, so fewer insertions mean fewer such steps (worlds/maze.yaml with the paper's Q:
-// 0.137 m RMS with every scan, 0.087 m with 0.4 m / 15 degrees). It is not the default because
+// is matched to, so fewer insertions mean fewer such steps (worlds/maze.yaml with the paper's Q,
+// before the point refinement: 0.137 m RMS with every scan, 0.087 m with 0.4 m / 15 degrees). It is not the default because
 // it does not always help: office50's start, where the lidar sees only a hall's pillars, is lost
 // while the map holds one scan, and the MIT CSAIL log scores worse (README.md has the figures).
 
@@ -50,10 +50,10 @@ struct MapUpdateRule {
 // check leaves to the prediction), the last increment is no evidence: it may hold a match's
 // own correction, and taken again it is repeated scan after scan (in an experiment with another
 // matching change, office50 with perfect odometry ran 1.9 m along an aisle in 13 scans, 0.15 m a
-// scan, the first correction's size). With no margin, office50 with the paper's Q scored 0.41 m
-// RMS and the warehouse 0.18 m; with 0.1, 0.29 m and 0.13 m, the MIT CSAIL log 0.073 m instead
-// of 0.083 m, and the Intel log thinned to a scan every 0.67 m 0.65 m instead of 7.05 m
-// (README.md has every world's and log's figures).
+// scan, the first correction's size). Before the point refinement, with no margin office50 with
+// the paper's Q scored 0.41 m RMS and the warehouse 0.18 m; with 0.1, 0.29 m and 0.13 m, the
+// MIT CSAIL log 0.073 m instead of 0.083 m, and the Intel log thinned to a scan every 0.67 m
+// 0.65 m instead of 7.05 m (README.md has every world's and log's figures).
 inline constexpr double kSteadyPredictionMargin = 0.1;
 
 class PoseTracker {
@@ -102,10 +102,12 @@ class PoseTracker {
     }
     const Pose2D previous = pose_;
     pose_ = last_.found ? last_.pose : chosen_guess;
+    // The refinement on the points of the scans tracked before (point_map.hpp): pose() may then
+    // differ from lastMatch().pose, the grid match's. Against a map of 50 voxels or fewer (a
+    // scan with few returns) the grid match stands.
     const bool with_points = options_.points.enabled;
     std::vector<Eigen::Vector2d> points;
-    if (with_points) points = scanPoints(scan);
-    // Against less than a scan's worth of voxels (the first scan's map) the grid match stands.
+    if (with_points) points = scanPoints(scan, options_.max_points);
     if (with_points && last_.found && point_map_.voxels() > 50) {
       pose_ = refineOnPoints(point_map_, points, pose_, options_.points).pose;
     }
@@ -118,7 +120,7 @@ class PoseTracker {
                       (map_update_.distance > 0.0 && std::hypot(moved.x, moved.y) >= map_update_.distance) ||
                       (map_update_.angle > 0.0 && std::abs(moved.theta) >= map_update_.angle);
     if (map_update_due_) last_update_ = pose_;
-    if (with_points && map_update_due_) point_map_.add(pose_, points);
+    if (with_points && map_update_due_) point_map_.add(pose_, points, map.bounds());
     return pose_;
   }
 
