@@ -242,7 +242,7 @@ TEST(Explore, RoomWithinFindsUnknownCellsTheRobotsDiscFitsInto) {
   EXPECT_TRUE(roomWithin(map, thin, {2.0, 1.8}, 1.5)) << "a disc of 0.15 m fits the narrow one's middle";
   // In a world that ends at x = 3.75, the wide cabinet's unknown cells with room for the margin
   // (centres 0.26 m from its side at x = 3.5: from x = 3.775) are beyond it; a disc of 0.15 m
-  // still fits the cells left (x = 3.725).
+  // still fits the cells left (x = 3.675 and 3.725).
   const Eigen::AlignedBox2d world(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(3.75, 4.0));
   EXPECT_FALSE(roomWithin(map, margin, {4.0, 1.8}, 1.5, world));
   EXPECT_TRUE(roomWithin(map, thin, {4.0, 1.8}, 1.5, world));

@@ -14,7 +14,9 @@
 // points' lines constrain nothing along the aisle, and the pose stays at the grid match (which
 // the degeneracy check has already held to the odometry there).
 
+#include "agm/core/cell_key.hpp"
 #include "agm/core/error.hpp"
+#include "agm/core/lattice.hpp"
 #include "agm/sensor/pose2d.hpp"
 
 #include <Eigen/Cholesky>
@@ -26,6 +28,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -81,7 +84,8 @@ inline std::string pointRefineProblem(const PointRefineOptions& options) {
 // The scans' returns as the mean of those in each voxel of a square lattice.
 class PointMap {
  public:
-  explicit PointMap(double voxel = PointRefineOptions().voxel) : inverse_(1.0 / voxel) {}
+  // Voxels are the cells of a lattice of side 'voxel' from the origin (CellKeys).
+  explicit PointMap(double voxel = PointRefineOptions().voxel) : lattice_(Eigen::Vector2d::Zero(), voxel) {}
 
   // Adds 'points' (robot frame) as seen from 'pose', those inside 'bounds' only (the map the
   // scans are tracked on: so the voxels, like its cells, are bounded by its area).
@@ -90,7 +94,9 @@ class PointMap {
     for (const Eigen::Vector2d& p : points) {
       const Eigen::Vector2d w = pose.transform(p);
       if (!bounds.contains(w)) continue;  // Also every non-finite point.
-      Voxel& v = voxels_[pack(cell(w.x()), cell(w.y()))];
+      const std::optional<CellKey> key = lattice_.tryKeyAt(w);
+      if (!key) continue;  // Too far from the origin for a key.
+      Voxel& v = voxels_[*key];
       v.sum += w;
       ++v.count;
     }
@@ -101,19 +107,21 @@ class PointMap {
     const double inf = std::numeric_limits<double>::infinity();
     return Eigen::AlignedBox2d(Eigen::Vector2d(-inf, -inf), Eigen::Vector2d(inf, inf));
   }
-  void clear() { voxels_.clear(); }
 
   // The line through the voxel means within 'reach' voxels of the one holding 'p': their mean
   // and the unit normal of their principal direction. False when fewer than three voxels are
   // there or they are no line (the smaller spread over 0.3 of the larger: a corner, clutter).
   bool lineNear(const Eigen::Vector2d& p, int reach, Eigen::Vector2d& mean, Eigen::Vector2d& normal) const {
-    const std::int64_t cx = cell(p.x()), cy = cell(p.y());
+    const std::optional<CellKey> at = lattice_.tryKeyAt(p);
+    if (!at) return false;
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
     int n = 0;
     for (std::int64_t dy = -reach; dy <= reach; ++dy) {
       for (std::int64_t dx = -reach; dx <= reach; ++dx) {
-        const auto it = voxels_.find(pack(cx + dx, cy + dy));
+        const std::int64_t x = at->x + dx, y = at->y + dy;
+        if (x != static_cast<std::int32_t>(x) || y != static_cast<std::int32_t>(y)) continue;  // Past the keys.
+        const auto it = voxels_.find(CellKey{static_cast<std::int32_t>(x), static_cast<std::int32_t>(y)});
         if (it == voxels_.end()) continue;
         const Eigen::Vector2d q = it->second.sum / static_cast<double>(it->second.count);
         sum += q;
@@ -136,17 +144,9 @@ class PointMap {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     std::int64_t count = 0;  // 64 bits: a hostile log can put every return of every scan in one voxel.
   };
-  [[nodiscard]] std::int64_t cell(double v) const {
-    // Clamped so that a point far outside any map (a hostile log) still packs into a key.
-    const double c = std::floor(v * inverse_);
-    return static_cast<std::int64_t>(std::fmax(-2147483648.0, std::fmin(2147483647.0, c)));
-  }
-  [[nodiscard]] static std::uint64_t pack(std::int64_t x, std::int64_t y) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
-  }
 
-  double inverse_;
-  std::unordered_map<std::uint64_t, Voxel> voxels_;
+  Lattice lattice_;
+  std::unordered_map<CellKey, Voxel, CellKeyHash> voxels_;
 };
 
 struct PointRefineResult {
