@@ -37,7 +37,8 @@ const PointMap& truthPoints(const Dataset& data) {
   static const PointMap points = [&] {
     PointMap built;
     for (std::size_t i = 1; i < data.records.size(); i += 2) {
-      built.add(data.records[i].true_pose, scanPoints(data.records[i].scan));
+      const ScanRecord& record = data.records[i];
+      built.add(record.true_pose, scanPoints(record.scan), PointMap::everywhere(), record.scan.mounting.position());
     }
     return built;
   }();
@@ -57,7 +58,8 @@ void matchScans(benchmark::State& state, const char* name, double resolution) {
     const Pose2D guess{truth.x + 0.1, truth.y - 0.08, truth.theta + radians(3.0)};
     MatchResult result = matchScan(map, record.scan, guess);
     if constexpr (kWithPoints) {
-      if (result.found) result.pose = refineOnPoints(truthPoints(data), scanPoints(record.scan), result.pose).pose;
+      if (result.found) result.pose = refineOnPoints(truthPoints(data), scanPoints(record.scan), result.pose, PointRefineOptions(),
+                                     record.scan.mounting.position()).pose;
     }
     benchmark::DoNotOptimize(result.pose);
     candidates += result.candidates;

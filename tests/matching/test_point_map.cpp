@@ -78,10 +78,75 @@ TEST(PointMap, TheLineNearAWallPointIsTheWall) {
   ASSERT_FALSE(placed.lineNear({1.0, 2.5}, 1, mean, normal)) << "one voxel is no line";
 }
 
+// A wall 4 cm thick, its faces in neighbouring voxel rows (y = 0.99 and 1.03), each seen from
+// its own side: a point near it has both within reach, and their line is the wall's middle
+// unless only the voxels seen from the point's side of it count.
+TEST(PointMap, ALineIsMadeOfTheVoxelsSeenFromThePointsSide) {
+  std::mt19937 random(4);
+  std::vector<Eigen::Vector2d> below, above;
+  sampleWall(below, {0.0, 0.99}, {4.0, 0.99}, 0.01, 0.0, random);
+  sampleWall(above, {0.0, 1.03}, {4.0, 1.03}, 0.01, 0.0, random);
+  PointMap map(0.05);
+  map.add(Pose2D{2.0, 0.0, 0.0}, inFrame(Pose2D{2.0, 0.0, 0.0}, below));
+  map.add(Pose2D{2.0, 3.0, 0.0}, inFrame(Pose2D{2.0, 3.0, 0.0}, above));
+  Eigen::Vector2d mean, normal;
+  ASSERT_TRUE(map.lineNear({2.02, 1.02}, 1, mean, normal));
+  EXPECT_NEAR(mean.y(), (0.99 + 1.03) / 2, 1e-9) << "no view: both faces";
+  ASSERT_TRUE(map.lineNear({2.02, 1.02}, 1, mean, normal, {0.0, -1.0}));
+  EXPECT_NEAR(mean.y(), 0.99, 1e-9) << "seen from below";
+  ASSERT_TRUE(map.lineNear({2.02, 1.02}, 1, mean, normal, {0.3, 1.0}));
+  EXPECT_NEAR(mean.y(), 1.03, 1e-9) << "seen from above";
+  // Faces two voxel rows apart (y = 0.99 and 1.06): all six voxels are no line, but those seen
+  // from the point's side are.
+  std::vector<Eigen::Vector2d> far_above;
+  sampleWall(far_above, {0.0, 1.06}, {4.0, 1.06}, 0.01, 0.0, random);
+  PointMap thick(0.05);
+  thick.add(Pose2D{2.0, 0.0, 0.0}, inFrame(Pose2D{2.0, 0.0, 0.0}, below));
+  thick.add(Pose2D{2.0, 3.0, 0.0}, inFrame(Pose2D{2.0, 3.0, 0.0}, far_above));
+  EXPECT_FALSE(thick.lineNear({2.02, 1.02}, 1, mean, normal)) << "no view: a blob of both faces";
+  ASSERT_TRUE(thick.lineNear({2.02, 1.02}, 1, mean, normal, {0.0, -1.0}));
+  EXPECT_NEAR(mean.y(), 0.99, 1e-9);
+  ASSERT_TRUE(thick.lineNear({2.02, 1.02}, 1, mean, normal, {0.0, 1.0}));
+  EXPECT_NEAR(mean.y(), 1.06, 1e-9);
+  // A sensor off the robot's centre: the view is from where the sensor stood.
+  PointMap mounted(0.05);
+  const Eigen::Vector2d sensor(0.0, 2.0);  // Above the wall while the robot is below it.
+  mounted.add(Pose2D{2.0, 0.5, 0.0}, inFrame(Pose2D{2.0, 0.5, 0.0}, above), PointMap::everywhere(), sensor);
+  mounted.add(Pose2D{2.0, 0.5, 0.0}, inFrame(Pose2D{2.0, 0.5, 0.0}, below));
+  ASSERT_TRUE(mounted.lineNear({2.02, 1.02}, 1, mean, normal, {0.0, 1.0}));
+  EXPECT_NEAR(mean.y(), 1.03, 1e-9);
+}
+
+// The robot sees the near face of that wall (and an end wall for x); the map holds both faces.
+// Fitted to the middle, its y would come out about 2 cm off.
+TEST(RefineOnPoints, FitsAThinWallsNearFaceNotItsMiddle) {
+  std::mt19937 random(8);
+  std::vector<Eigen::Vector2d> below, above, end;
+  sampleWall(below, {0.0, 0.99}, {6.0, 0.99}, 0.01, 0.002, random);
+  sampleWall(above, {0.0, 1.03}, {6.0, 1.03}, 0.01, 0.002, random);
+  sampleWall(end, {6.0, -1.0}, {6.0, 0.99}, 0.01, 0.002, random);
+  PointMap map(0.05);
+  const Pose2D under{3.0, 0.3, 0.0}, over{3.0, 2.0, 0.0};
+  std::vector<Eigen::Vector2d> seen_under = below;
+  seen_under.insert(seen_under.end(), end.begin(), end.end());
+  map.add(under, inFrame(under, seen_under));
+  map.add(over, inFrame(over, above));
+  std::vector<Eigen::Vector2d> scan_world;
+  sampleWall(scan_world, {0.5, 0.99}, {5.5, 0.99}, 0.03, 0.01, random);
+  sampleWall(scan_world, {6.0, -0.8}, {6.0, 0.9}, 0.03, 0.01, random);
+  const Pose2D truth{3.0, 0.3, 0.0};
+  const Pose2D start{3.01, 0.32, radians(0.3)};
+  const PointRefineResult result = refineOnPoints(map, inFrame(truth, scan_world), start);
+  ASSERT_TRUE(result.refined);
+  EXPECT_NEAR(result.pose.y, truth.y, 0.004);
+  EXPECT_NEAR(result.pose.x, truth.x, 0.004);
+}
+
 TEST(RefineOnPoints, FindsThePoseTheScanWasTakenFromInARoom) {
   std::mt19937 random(11);
   PointMap map(0.05);
-  map.add(Pose2D{}, roomWalls(0.01, 0.005, random));
+  const Pose2D centre{3.0, 2.0, 0.0};  // The map's scan, seen from inside the room.
+  map.add(centre, inFrame(centre, roomWalls(0.01, 0.005, random)));
   const Pose2D truth{2.3, 1.7, 0.4};
   const std::vector<Eigen::Vector2d> scan = inFrame(truth, roomWalls(0.03, 0.02, random));
   const Pose2D start{truth.x + 0.03, truth.y - 0.02, truth.theta + radians(1.0)};
@@ -101,7 +166,7 @@ TEST(RefineOnPoints, KeepsTheStartAlongACorridor) {
   sampleWall(walls, {-50.0, 0.0}, {50.0, 0.0}, 0.01, 0.005, random);
   sampleWall(walls, {-50.0, 2.0}, {50.0, 2.0}, 0.01, 0.005, random);
   PointMap map(0.05);
-  map.add(Pose2D{}, walls);
+  map.add(Pose2D{0.0, 1.0, 0.0}, inFrame(Pose2D{0.0, 1.0, 0.0}, walls));  // From the corridor's middle.
   std::vector<Eigen::Vector2d> seen;
   sampleWall(seen, {-6.0, 0.0}, {6.0, 0.0}, 0.03, 0.02, random);
   sampleWall(seen, {-6.0, 2.0}, {6.0, 2.0}, 0.03, 0.02, random);

@@ -24,6 +24,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -36,6 +38,9 @@
 
 namespace agm {
 
+// A point's line is fitted to the voxels within at most this many of its own (PointMap::lineNear).
+inline constexpr int kMaxPointReach = 5;
+
 struct PointRefineOptions {
   bool enabled = true;
   double voxel = 0.05;  // Side of a PointMap voxel, metres.
@@ -46,8 +51,8 @@ struct PointRefineOptions {
   double point_sigma = 0.02;        // A return's noise across its line, metres (the lidar's R).
   // The prior's standard deviations about the grid match. 7.5 mm and 0.02 rad: with 5 mm the
   // prior overrode the points on office50 (0.30 m RMS against 0.23 m), with 1 cm Willow Garage
-  // drifted to 0.086 m against 0.062 m (the paper's Q, README.md); a tighter heading prior
-  // (0.005 rad) split the worlds both ways.
+  // drifted to 0.086 m against 0.062 m (the paper's Q, docs/matching/README.md; chosen before
+  // lines kept to a wall's side); a tighter heading prior (0.005 rad) split the worlds both ways.
   double prior_sigma_xy = 0.0075;
   double prior_sigma_theta = 0.02;
   int max_iterations = 10;
@@ -57,7 +62,7 @@ struct PointRefineOptions {
 };
 
 // The first option of 'options' out of range, as "voxel: expected a finite number > 0, got 0";
-// empty when all are valid. The voxel is at least 1 mm, the reach at most 5 voxels (a point's line reads (2 reach + 1)^2
+// empty when all are valid. The voxel is at least 1 mm, the reach at most kMaxPointReach (5) voxels (a point's line reads (2 reach + 1)^2
 // voxels) and the iterations at most 100.
 inline std::string pointRefineProblem(const PointRefineOptions& options) {
   const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
@@ -74,7 +79,7 @@ inline std::string pointRefineProblem(const PointRefineOptions& options) {
   for (const auto& [name, value] : lengths) {
     if (!positive(value)) return std::string(name) + ": expected a finite number > 0, got " + shortestNumber(value);
   }
-  if (options.reach < 0 || options.reach > 5) return "reach: expected 0 to 5 voxels, got " + std::to_string(options.reach);
+  if (options.reach < 0 || options.reach > kMaxPointReach) return "reach: expected 0 to " + std::to_string(kMaxPointReach) + " voxels, got " + std::to_string(options.reach);
   if (options.max_iterations < 0 || options.max_iterations > 100) {
     return "max_iterations: expected 0 to 100, got " + std::to_string(options.max_iterations);
   }
@@ -87,10 +92,12 @@ class PointMap {
   // Voxels are the cells of a lattice of side 'voxel' from the origin (CellKeys).
   explicit PointMap(double voxel = PointRefineOptions().voxel) : lattice_(Eigen::Vector2d::Zero(), voxel) {}
 
-  // Adds 'points' (robot frame) as seen from 'pose', those inside 'bounds' only (the map the
-  // scans are tracked on: so the voxels, like its cells, are bounded by its area).
+  // Adds 'points' (robot frame) as seen from 'pose' by a sensor at 'sensor' (robot frame),
+  // those inside 'bounds' only (the map the scans are tracked on: so the voxels, like its
+  // cells, are bounded by its area).
   void add(const Pose2D& pose, const std::vector<Eigen::Vector2d>& points,
-           const Eigen::AlignedBox2d& bounds = everywhere()) {
+           const Eigen::AlignedBox2d& bounds = everywhere(), const Eigen::Vector2d& sensor = Eigen::Vector2d::Zero()) {
+    const Eigen::Vector2d origin = pose.transform(sensor);
     for (const Eigen::Vector2d& p : points) {
       const Eigen::Vector2d w = pose.transform(p);
       if (!bounds.contains(w)) continue;  // Also every non-finite point.
@@ -98,6 +105,9 @@ class PointMap {
       if (!key) continue;  // Too far from the origin for a key.
       Voxel& v = voxels_[*key];
       v.sum += w;
+      const Eigen::Vector2d towards = origin - w;
+      const double length = towards.norm();
+      if (length > 0.0) v.facing += towards / length;
       ++v.count;
     }
   }
@@ -108,28 +118,71 @@ class PointMap {
     return Eigen::AlignedBox2d(Eigen::Vector2d(-inf, -inf), Eigen::Vector2d(inf, inf));
   }
 
-  // The line through the voxel means within 'reach' voxels of the one holding 'p': their mean
-  // and the unit normal of their principal direction. False when fewer than three voxels are
-  // there or they are no line (the smaller spread over 0.3 of the larger: a corner, clutter).
-  bool lineNear(const Eigen::Vector2d& p, int reach, Eigen::Vector2d& mean, Eigen::Vector2d& normal) const {
+  // The line through the voxel means within 'reach' voxels (at most kMaxPointReach) of the one
+  // holding 'p': their mean and the unit normal of their principal direction. False when fewer
+  // than three voxels are there or they are no line (the smaller spread over 0.3 of the larger:
+  // a corner, clutter).
+  //
+  // With a 'view' (the direction from 'p' towards the sensor that saw it), only voxels seen
+  // from the side of the line 'p' is seen from count: the two faces of a wall a voxel or two
+  // thick lie within reach of each other, and a line through both is the wall's middle, which
+  // pulls every return into the wall. So the line through all of them is split by the side
+  // each voxel was seen from and fitted again to 'p''s side. Where all of them are no line (the
+  // faces two voxel rows apart: a blob), the voxels seen from behind 'p' (their direction
+  // against 'view') are left out and the rest tried the same way. Not that first: a wall seen
+  // from one side at a grazing angle, from either end, has voxels whose directions oppose, and
+  // leaving those out of every line lost more on the real logs than it gained (README.md's
+  // positioning section, docs/matching/README.md).
+  bool lineNear(const Eigen::Vector2d& p, int reach, Eigen::Vector2d& mean, Eigen::Vector2d& normal,
+                const Eigen::Vector2d& view = Eigen::Vector2d::Zero()) const {
     const std::optional<CellKey> at = lattice_.tryKeyAt(p);
     if (!at) return false;
+    reach = std::clamp(reach, 0, kMaxPointReach);
+    std::array<Seen, (2 * kMaxPointReach + 1) * (2 * kMaxPointReach + 1)> seen;
+    // The voxels within reach into 'seen', those seen from behind 'p' too unless 'front_only'.
+    auto gather = [&](bool front_only) {
+      int n = 0;
+      for (std::int64_t dy = -reach; dy <= reach; ++dy) {
+        for (std::int64_t dx = -reach; dx <= reach; ++dx) {
+          const std::int64_t x = at->x + dx, y = at->y + dy;
+          if (x != static_cast<std::int32_t>(x) || y != static_cast<std::int32_t>(y)) continue;  // Past the keys.
+          const auto it = voxels_.find(CellKey{static_cast<std::int32_t>(x), static_cast<std::int32_t>(y)});
+          if (it == voxels_.end()) continue;
+          if (front_only && it->second.facing.dot(view) < 0.0) continue;
+          seen[static_cast<std::size_t>(n++)] = Seen{it->second.sum / static_cast<double>(it->second.count), it->second.facing};
+        }
+      }
+      return n;
+    };
+    int n = gather(false);
+    if (!fitLine(seen.data(), n, mean, normal)) {
+      if (view.isZero()) return false;
+      n = gather(true);
+      if (!fitLine(seen.data(), n, mean, normal)) return false;
+    }
+    const double side = view.dot(normal);
+    int kept = 0;
+    for (int i = 0; i < n; ++i) {
+      const Seen& voxel = seen[static_cast<std::size_t>(i)];
+      if (voxel.facing.dot(normal) * side >= 0.0) seen[static_cast<std::size_t>(kept++)] = voxel;
+    }
+    return kept == n || fitLine(seen.data(), kept, mean, normal);
+  }
+
+ private:
+  struct Seen {
+    Eigen::Vector2d mean;    // A voxel's mean ...
+    Eigen::Vector2d facing;  // ... and its Voxel::facing.
+  };
+  // The line through seen[0, n): see lineNear.
+  static bool fitLine(const Seen* seen, int n, Eigen::Vector2d& mean, Eigen::Vector2d& normal) {
+    if (n < 3) return false;
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
-    int n = 0;
-    for (std::int64_t dy = -reach; dy <= reach; ++dy) {
-      for (std::int64_t dx = -reach; dx <= reach; ++dx) {
-        const std::int64_t x = at->x + dx, y = at->y + dy;
-        if (x != static_cast<std::int32_t>(x) || y != static_cast<std::int32_t>(y)) continue;  // Past the keys.
-        const auto it = voxels_.find(CellKey{static_cast<std::int32_t>(x), static_cast<std::int32_t>(y)});
-        if (it == voxels_.end()) continue;
-        const Eigen::Vector2d q = it->second.sum / static_cast<double>(it->second.count);
-        sum += q;
-        outer += q * q.transpose();
-        ++n;
-      }
+    for (int i = 0; i < n; ++i) {
+      sum += seen[i].mean;
+      outer += seen[i].mean * seen[i].mean.transpose();
     }
-    if (n < 3) return false;
     mean = sum / n;
     const Eigen::Matrix2d spread = outer / n - mean * mean.transpose();
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(spread);
@@ -139,9 +192,9 @@ class PointMap {
     return true;
   }
 
- private:
   struct Voxel {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    Eigen::Vector2d facing = Eigen::Vector2d::Zero();  // The sum of the unit directions towards the sensors.
     std::int64_t count = 0;  // 64 bits: a hostile log can put every return of every scan in one voxel.
   };
 
@@ -159,7 +212,8 @@ struct PointRefineResult {
 // Refines 'start' by fitting 'points' (robot frame) to the lines of 'map', with the prior of
 // 'options' about 'start'.
 inline PointRefineResult refineOnPoints(const PointMap& map, const std::vector<Eigen::Vector2d>& points,
-                                        const Pose2D& start, const PointRefineOptions& options = PointRefineOptions()) {
+                                        const Pose2D& start, const PointRefineOptions& options = PointRefineOptions(),
+                                        const Eigen::Vector2d& sensor = Eigen::Vector2d::Zero()) {
   PointRefineResult result;
   result.pose = start;
   Pose2D pose = start;
@@ -174,8 +228,10 @@ inline PointRefineResult refineOnPoints(const PointMap& map, const std::vector<E
     std::size_t used = 0;
     for (const Eigen::Vector2d& p : points) {
       const Eigen::Vector2d w(pose.x + c * p.x() - s * p.y(), pose.y + s * p.x() + c * p.y());
+      const Eigen::Vector2d back = sensor - p;  // Towards the sensor, robot frame.
+      const Eigen::Vector2d view(c * back.x() - s * back.y(), s * back.x() + c * back.y());
       Eigen::Vector2d mean, normal;
-      if (!map.lineNear(w, options.reach, mean, normal)) continue;
+      if (!map.lineNear(w, options.reach, mean, normal, view)) continue;
       const double r = normal.dot(w - mean);
       if (!(std::abs(r) <= options.max_residual)) continue;
       const double weight = point_weight * (std::abs(r) <= options.huber ? 1.0 : options.huber / std::abs(r));

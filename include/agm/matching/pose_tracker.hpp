@@ -109,7 +109,7 @@ class PoseTracker {
     std::vector<Eigen::Vector2d> points;
     if (with_points) points = scanPoints(scan, options_.max_points);
     if (with_points && last_.found && point_map_.voxels() > 50) {
-      pose_ = refineOnPoints(point_map_, points, pose_, options_.points).pose;
+      pose_ = refineOnPoints(point_map_, points, pose_, options_.points, scan.mounting.position()).pose;
     }
     increment_ = previous_odometry_ ? relativePose(previous, pose_) : Pose2D();
     previous_odometry_ = odometry;
@@ -120,7 +120,7 @@ class PoseTracker {
                       (map_update_.distance > 0.0 && std::hypot(moved.x, moved.y) >= map_update_.distance) ||
                       (map_update_.angle > 0.0 && std::abs(moved.theta) >= map_update_.angle);
     if (map_update_due_) last_update_ = pose_;
-    if (with_points && map_update_due_) point_map_.add(pose_, points, map.bounds());
+    if (with_points && map_update_due_) point_map_.add(pose_, points, map.bounds(), scan.mounting.position());
     return pose_;
   }
 
