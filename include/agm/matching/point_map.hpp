@@ -121,7 +121,7 @@ class PointMap {
   // The line through the voxel means within 'reach' voxels (at most kMaxPointReach) of the one
   // holding 'p': their mean and the unit normal of their principal direction. False when fewer
   // than three voxels are there or they are no line (the smaller spread over 0.3 of the larger:
-  // a corner, clutter).
+  // a corner, clutter); with a 'view', the same for the voxels of 'p''s side (below).
   //
   // With a 'view' (the direction from 'p' towards the sensor that saw it), only voxels seen
   // from the side of the line 'p' is seen from count: the two faces of a wall a voxel or two
@@ -210,7 +210,8 @@ struct PointRefineResult {
 };
 
 // Refines 'start' by fitting 'points' (robot frame) to the lines of 'map', with the prior of
-// 'options' about 'start'.
+// 'options' about 'start'. 'sensor' is where the sensor sits on the robot (robot frame): each
+// point's side of a wall is the side facing it (PointMap::lineNear's view).
 inline PointRefineResult refineOnPoints(const PointMap& map, const std::vector<Eigen::Vector2d>& points,
                                         const Pose2D& start, const PointRefineOptions& options = PointRefineOptions(),
                                         const Eigen::Vector2d& sensor = Eigen::Vector2d::Zero()) {
