@@ -116,7 +116,7 @@ def test_bad_options_and_files_raise():
 
 
 def test_point_refine_is_the_trackers_refinement_on_points():
-    # The CLI's figures for small_room with the paper's Q (README.md, Positioning): 0.0102 m with
+    # The CLI's figures for small_room with the paper's Q (README.md, Positioning): 0.0097 m with
     # the refinement, 0.0199 m with --point-refine off.
     # The runs are chaotic (a rounding moves every later pose), so the bounds are loose.
     on = agm.map_world(SMALL_ROOM, pose="matched", odometry="paper")["pose_error"]

@@ -62,8 +62,8 @@ struct PointRefineOptions {
 };
 
 // The first option of 'options' out of range, as "voxel: expected a finite number > 0, got 0";
-// empty when all are valid. The voxel is at least 1 mm, the reach at most kMaxPointReach (5) voxels (a point's line reads (2 reach + 1)^2
-// voxels) and the iterations at most 100.
+// empty when all are valid. The voxel is at least 1 mm, the reach at most kMaxPointReach (5)
+// voxels (a point's line reads (2 reach + 1)^2 voxels) and the iterations at most 100.
 inline std::string pointRefineProblem(const PointRefineOptions& options) {
   const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
   // A voxel under a millimetre would give every return its own (and 1 / voxel may overflow).
@@ -79,7 +79,9 @@ inline std::string pointRefineProblem(const PointRefineOptions& options) {
   for (const auto& [name, value] : lengths) {
     if (!positive(value)) return std::string(name) + ": expected a finite number > 0, got " + shortestNumber(value);
   }
-  if (options.reach < 0 || options.reach > kMaxPointReach) return "reach: expected 0 to " + std::to_string(kMaxPointReach) + " voxels, got " + std::to_string(options.reach);
+  if (options.reach < 0 || options.reach > kMaxPointReach) {
+    return "reach: expected 0 to " + std::to_string(kMaxPointReach) + " voxels, got " + std::to_string(options.reach);
+  }
   if (options.max_iterations < 0 || options.max_iterations > 100) {
     return "max_iterations: expected 0 to 100, got " + std::to_string(options.max_iterations);
   }
@@ -139,33 +141,24 @@ class PointMap {
     if (!at) return false;
     reach = std::clamp(reach, 0, kMaxPointReach);
     std::array<Seen, (2 * kMaxPointReach + 1) * (2 * kMaxPointReach + 1)> seen;
-    // The voxels within reach into 'seen', those seen from behind 'p' too unless 'front_only'.
-    auto gather = [&](bool front_only) {
-      int n = 0;
-      for (std::int64_t dy = -reach; dy <= reach; ++dy) {
-        for (std::int64_t dx = -reach; dx <= reach; ++dx) {
-          const std::int64_t x = at->x + dx, y = at->y + dy;
-          if (x != static_cast<std::int32_t>(x) || y != static_cast<std::int32_t>(y)) continue;  // Past the keys.
-          const auto it = voxels_.find(CellKey{static_cast<std::int32_t>(x), static_cast<std::int32_t>(y)});
-          if (it == voxels_.end()) continue;
-          if (front_only && it->second.facing.dot(view) < 0.0) continue;
-          seen[static_cast<std::size_t>(n++)] = Seen{it->second.sum / static_cast<double>(it->second.count), it->second.facing};
-        }
+    int n = 0;
+    for (std::int64_t dy = -reach; dy <= reach; ++dy) {
+      for (std::int64_t dx = -reach; dx <= reach; ++dx) {
+        const std::int64_t x = at->x + dx, y = at->y + dy;
+        if (x != static_cast<std::int32_t>(x) || y != static_cast<std::int32_t>(y)) continue;  // Past the keys.
+        const auto it = voxels_.find(CellKey{static_cast<std::int32_t>(x), static_cast<std::int32_t>(y)});
+        if (it == voxels_.end()) continue;
+        seen[static_cast<std::size_t>(n++)] = Seen{it->second.sum / static_cast<double>(it->second.count), it->second.facing};
       }
-      return n;
-    };
-    int n = gather(false);
+    }
     if (!fitLine(seen.data(), n, mean, normal)) {
-      if (view.isZero()) return false;
-      n = gather(true);
-      if (!fitLine(seen.data(), n, mean, normal)) return false;
+      // No line: without the voxels seen from behind 'p' (none left out: the same blob).
+      const int front = keepIf(seen.data(), n, [&](const Seen& voxel) { return voxel.facing.dot(view) >= 0.0; });
+      if (front == n || !fitLine(seen.data(), front, mean, normal)) return false;
+      n = front;
     }
     const double side = view.dot(normal);
-    int kept = 0;
-    for (int i = 0; i < n; ++i) {
-      const Seen& voxel = seen[static_cast<std::size_t>(i)];
-      if (voxel.facing.dot(normal) * side >= 0.0) seen[static_cast<std::size_t>(kept++)] = voxel;
-    }
+    const int kept = keepIf(seen.data(), n, [&](const Seen& voxel) { return voxel.facing.dot(normal) * side >= 0.0; });
     return kept == n || fitLine(seen.data(), kept, mean, normal);
   }
 
@@ -174,6 +167,11 @@ class PointMap {
     Eigen::Vector2d mean;    // A voxel's mean ...
     Eigen::Vector2d facing;  // ... and its Voxel::facing.
   };
+  // Moves the voxels of seen[0, n) that 'keep' holds to the front, in order; returns how many.
+  template <class Keep>
+  static int keepIf(Seen* seen, int n, Keep&& keep) {
+    return static_cast<int>(std::remove_if(seen, seen + n, [&](const Seen& voxel) { return !keep(voxel); }) - seen);
+  }
   // The line through seen[0, n): see lineNear.
   static bool fitLine(const Seen* seen, int n, Eigen::Vector2d& mean, Eigen::Vector2d& normal) {
     if (n < 3) return false;

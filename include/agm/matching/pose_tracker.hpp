@@ -86,14 +86,15 @@ class PoseTracker {
   Pose2D track(const Map& map, const LaserScan& scan, const Pose2D& odometry) {
     Pose2D guess = odometry;
     if (previous_odometry_) guess = pose_.compose(relativePose(*previous_odometry_, odometry));
-    last_ = matchScan(map, scan, guess, options_);
+    const std::vector<Eigen::Vector2d> points = scanPoints(scan, options_.max_points);
+    last_ = matchPoints(map, points, guess, options_);
     Pose2D chosen_guess = guess;
     if (previous_odometry_) {
       const Pose2D steady = pose_.compose(increment_);
       const Pose2D apart = relativePose(guess, steady);
       if (std::hypot(apart.x, apart.y) > 0.5 * options_.linear_window ||
           std::abs(apart.theta) > 0.5 * options_.angular_window) {
-        const MatchResult other = matchScan(map, scan, steady, options_);
+        const MatchResult other = matchPoints(map, points, steady, options_);
         if (other.found && (!last_.found || other.score > last_.score + steady_margin_)) {
           last_ = other;
           chosen_guess = steady;
@@ -106,8 +107,6 @@ class PoseTracker {
     // differ from lastMatch().pose, the grid match's. Against a map of 50 voxels or fewer (a
     // scan with few returns) the grid match stands.
     const bool with_points = options_.points.enabled;
-    std::vector<Eigen::Vector2d> points;
-    if (with_points) points = scanPoints(scan, options_.max_points);
     if (with_points && last_.found && point_map_.voxels() > 50) {
       pose_ = refineOnPoints(point_map_, points, pose_, options_.points, scan.mounting.position()).pose;
     }

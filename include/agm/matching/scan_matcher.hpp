@@ -527,15 +527,16 @@ class MatchProblem {
   std::vector<std::vector<std::array<int, 2>>> rotated_;  // Per heading: cells, window-relative.
 };
 
-// Matches 'scan' against 'map' in the window of 'options' around 'guess' (both poses are the
-// robot's; the scan's mounting is applied). Throws agm::Error for a non-finite guess.
+// Matches a scan's returns 'points' (the robot's frame, as scanPoints gives them, at most
+// options.max_points of them) against 'map' in the window of 'options' around 'guess'. Throws
+// agm::Error for a non-finite guess.
 template <class Map>
-[[nodiscard]] MatchResult matchScan(const Map& map, const LaserScan& scan, const Pose2D& guess,
-                                    const MatchOptions& options = MatchOptions()) {
+[[nodiscard]] MatchResult matchPoints(const Map& map, const std::vector<Eigen::Vector2d>& points, const Pose2D& guess,
+                                      const MatchOptions& options = MatchOptions()) {
   MatchResult result;
   result.pose = guess;
   if (!guess.isFinite()) throw Error("matchScan: the guess pose is not finite");
-  const MatchProblem problem(map, scanPoints(scan, options.max_points), guess, options);
+  const MatchProblem problem(map, points, guess, options);
   result.points = problem.pointCount();
   result.angular_step = problem.angularStep();
   if (result.points == 0) return result;
@@ -555,6 +556,14 @@ template <class Map>
   result.pose = problem.keepGuessWhereUnconstrained(result.pose, result.information, result.degenerate_directions);
   result.refined_score = problem.smoothScore(result.pose);
   return result;
+}
+
+// Matches 'scan' against 'map' in the window of 'options' around 'guess' (both poses are the
+// robot's; the scan's mounting is applied). Throws agm::Error for a non-finite guess.
+template <class Map>
+[[nodiscard]] MatchResult matchScan(const Map& map, const LaserScan& scan, const Pose2D& guess,
+                                    const MatchOptions& options = MatchOptions()) {
+  return matchPoints(map, scanPoints(scan, options.max_points), guess, options);
 }
 
 }  // namespace agm
