@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 #include <set>
+#include <utility>
 #include <vector>
 
 namespace agm {
@@ -269,6 +270,50 @@ TEST(WalkGridCells, ReturnsHowManyCellsItVisited) {
     }
     const std::size_t visits = expectCount(from, to, all);
     if (visits > 1) expectCount(from, to, visits / 2);
+  }
+}
+
+// castRay's lean walk on the flat grid must be walkGridCells's walk: the same cells in the same
+// order, entered at the same times to the bit, and stopped where the visitor says, on rays
+// from outside the grid, of no length and through lattice corners.
+TEST(WalkGridCellsUntil, VisitsWhatWalkGridCellsVisitsAtTheSameTimes) {
+  GridConfig config;
+  config.origin = {-1.0, -2.0};
+  config.size = {6.0, 5.0};
+  config.resolution = 0.25;
+  const UniformGrid grid(config);
+  using Visits = std::vector<std::pair<CellKey, double>>;
+  auto expectSame = [&](Eigen::Vector2d from, Eigen::Vector2d to, std::size_t stop_after) {
+    const RayParam ray(grid.lattice(), from, to);
+    Visits full, lean;
+    (void)walkGridCells(grid, ray, [&](CellKey key, double t_enter, double, bool) {
+      full.emplace_back(key, t_enter);
+      return full.size() < stop_after;
+    });
+    walkGridCellsUntil(grid, ray, [&](CellKey key, double t_enter) {
+      lean.emplace_back(key, t_enter);
+      return lean.size() < stop_after;
+    });
+    EXPECT_EQ(lean, full) << Lattice::toString(from) << " -> " << Lattice::toString(to) << ", stopped after "
+                          << stop_after;
+    return full.size();
+  };
+  const std::size_t all = std::numeric_limits<std::size_t>::max();
+  EXPECT_EQ(expectSame({0.0, 0.0}, {2.0, 2.0}, all), 9u);  // Every step through a corner.
+  EXPECT_EQ(expectSame({0.3, 0.3}, {0.3, 0.3}, all), 1u);
+  EXPECT_EQ(expectSame({-3.0, -1.9}, {7.0, -1.9}, all), 24u);
+  EXPECT_EQ(expectSame({-3.0, 9.0}, {-2.0, 9.0}, all), 0u);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coord(-3.0, 7.0);
+  std::uniform_int_distribution<int> corner(-8, 24);
+  for (int i = 0; i < 2000; ++i) {
+    Eigen::Vector2d from(coord(rng), coord(rng)), to(coord(rng), coord(rng));
+    if (i % 3 == 0) {
+      from = Eigen::Vector2d(corner(rng), corner(rng)) * 0.25 + config.origin;
+      to = Eigen::Vector2d(corner(rng), corner(rng)) * 0.25 + config.origin;
+    }
+    const std::size_t visits = expectSame(from, to, all);
+    if (visits > 1) expectSame(from, to, visits / 2);
   }
 }
 

@@ -49,9 +49,10 @@ template <class Map>
   if constexpr (std::is_same_v<Map, UniformGrid>) {
     // The flat grid's cells classified as stored (UniformGrid::cellOccupancy) in the walk's own
     // loop, with no span made and no value decoded a cell: 1.03x to 1.16x faster, side by side
-    // (bench/README.md). The walk itself is the rest of its gap to the textbook grid's.
+    // (bench/README.md). Its walk (walkGridCellsUntil) times each line crossing with the
+    // formula every map's walk shares, where the textbook adds a step to the last crossing.
     const float* cells = map.cells().data();
-    walkGridCells(map, ray, [&](CellKey key, double t_enter, double, bool) {
+    walkGridCellsUntil(map, ray, [&](CellKey key, double t_enter) {
       return !stopsAt(map.cellOccupancy(cells[map.cellIndex(key)])) || hitAt(key, t_enter);
     });
   } else {

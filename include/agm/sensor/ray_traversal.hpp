@@ -68,42 +68,58 @@ AGM_ALWAYS_INLINE double leaveCell(const RayParam& ray, CellKey& key) {
   return t;
 }
 
-// The one-cell walk's state: the cell, and the next line the ray crosses on each axis (as a
-// double, see RayParam::timeAtLine). step() is leaveCell() without converting an index a step.
+// The one-cell walk's state: the cell, the next line the ray crosses on each axis (as a
+// double, see RayParam::timeAtLine) and when it crosses it. step() is leaveCell() without
+// converting an index a step, and works out an axis's next crossing only when it moves along
+// that axis, with one comparison deciding the usual step: computing both times and their
+// minimum at every step left agm's UniformGrid 1.25x (Intel) and 1.40x (ACES) the textbook
+// grid's insertion time, against 1.13x and 1.26x so (side by side, bench/README.md). The
+// times are the same formula's, so every walk still visits the same cells to the bit.
 class CellStepper {
  public:
   CellStepper(const RayParam& ray, CellKey key)
       : ray_(&ray), key_(key),
         line_x_(static_cast<double>(ray.nextLine(0, key.x))),
         line_y_(static_cast<double>(ray.nextLine(1, key.y))),
-        step_x_(ray.step(0)), step_y_(ray.step(1)), line_step_x_(step_x_), line_step_y_(step_y_) {}
+        step_x_(ray.step(0)), step_y_(ray.step(1)), line_step_x_(step_x_), line_step_y_(step_y_),
+        time_x_(ray.timeAtLine(0, line_x_)), time_y_(ray.timeAtLine(1, line_y_)) {}
 
   [[nodiscard]] CellKey key() const { return key_; }
   // Moves to the next cell; returns the time the ray leaves the current one.
   AGM_ALWAYS_INLINE double step() {
-    const double tx = ray_->timeAtLine(0, line_x_);
-    const double ty = ray_->timeAtLine(1, line_y_);
-    const double t = std::min(tx, ty);
-    if (tx <= t) {
-      key_.x += step_x_;
-      line_x_ += line_step_x_;
-    }
-    if (ty <= t) {
-      if (tx <= t) ++diagonals_;  // Rare: a corner crossed exactly.
-      key_.y += step_y_;
-      line_y_ += line_step_y_;
-    }
+    if (time_x_ < time_y_) return stepX();
+    if (time_y_ < time_x_) return stepY();
+    ++diagonals_;  // Rare: a corner crossed exactly (or no line ahead on either axis).
+    const double t = time_x_;
+    (void)stepX();
+    (void)stepY();
     return t;
   }
   // The steps so far that moved along both axes at once.
   [[nodiscard]] std::size_t diagonals() const { return diagonals_; }
 
  private:
+  AGM_ALWAYS_INLINE double stepX() {
+    const double t = time_x_;
+    key_.x += step_x_;
+    line_x_ += line_step_x_;
+    time_x_ = ray_->timeAtLine(0, line_x_);
+    return t;
+  }
+  AGM_ALWAYS_INLINE double stepY() {
+    const double t = time_y_;
+    key_.y += step_y_;
+    line_y_ += line_step_y_;
+    time_y_ = ray_->timeAtLine(1, line_y_);
+    return t;
+  }
+
   const RayParam* ray_;
   CellKey key_;
   double line_x_, line_y_;
   int step_x_, step_y_;
   double line_step_x_, line_step_y_;
+  double time_x_, time_y_;  // When the ray crosses line_x_ and line_y_: the next step's times.
   std::size_t diagonals_ = 0;
 };
 
@@ -224,6 +240,29 @@ AGM_ALWAYS_INLINE std::size_t walkGridCells(const UniformGrid& grid, const RayPa
     const CellKey next = stepper.key();
     if (!grid.contains(next)) return cellsTo(key, diagonals);  // Rounding took the walk out at the border.
     key = next;
+  }
+}
+
+// walkGridCells for a visit that needs only each cell and the time the ray enters it, until it
+// returns false (castRay): the same cells, without each cell's exit time, the last flag or the
+// count, which castRay's loop on the flat grid paid for at every step (1.75x the textbook
+// grid's time on office50 at 5 cm before, 1.5x so; bench/README.md).
+template <class Visit>
+AGM_ALWAYS_INLINE void walkGridCellsUntil(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
+  if (!ray.valid()) return;
+  const auto clipped = ray.clip(grid.bounds());
+  if (!clipped) return;
+  const auto [t0, t1] = *clipped;
+  detail::CellStepper stepper(ray, ray.keyAt(t0, ray.startKey()));
+  double t = t0;
+  while (!grid.contains(stepper.key())) {  // Rounding may start the clipped walk just outside.
+    t = stepper.step();
+    if (t > t1) return;
+  }
+  for (;;) {
+    if (!visit(stepper.key(), t)) return;
+    t = stepper.step();
+    if (t > t1 || !grid.contains(stepper.key())) return;
   }
 }
 
