@@ -73,7 +73,7 @@ AGM_ALWAYS_INLINE double leaveCell(const RayParam& ray, CellKey& key) {
 // converting an index a step, and works out an axis's next crossing only when it moves along
 // that axis, with one comparison deciding the usual step: computing both times and their
 // minimum at every step left agm's UniformGrid 1.25x (Intel) and 1.40x (ACES) the textbook
-// grid's insertion time, against 1.13x and 1.26x so (side by side, bench/README.md). The
+// grid's insertion time, against 1.13x and 1.29x so (side by side, bench/README.md). The
 // times are the same formula's, so every walk still visits the same cells to the bit.
 class CellStepper {
  public:
