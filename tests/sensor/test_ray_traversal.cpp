@@ -233,14 +233,38 @@ TEST(WalkRay, AFreeLeafOfNineCellsCostsOneStep) {
   EXPECT_EQ(sizes, (std::vector<std::int64_t>{3, 3, 3}));  // Nine finest cells, three steps.
 }
 
-// walkGridCells works out how many cells it visited from its first and last cells and its
-// diagonal steps, not by counting: the count must still be the visits, wherever the ray starts,
-// ends or is stopped.
-TEST(WalkGridCells, ReturnsHowManyCellsItVisited) {
+// A grid of 24 x 20 cells of 0.25 m whose origin is off the lattice's zero.
+GridConfig walkTestConfig() {
   GridConfig config;
   config.origin = {-1.0, -2.0};
   config.size = {6.0, 5.0};
   config.resolution = 0.25;
+  return config;
+}
+
+// 2,000 random segments over (and beyond) 'config''s grid, every third between lattice corners
+// so that some steps cross a corner exactly.
+std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> randomSegments(const GridConfig& config, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coord(-3.0, 7.0);
+  std::uniform_int_distribution<int> corner(-8, 24);
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segments;
+  for (int i = 0; i < 2000; ++i) {
+    Eigen::Vector2d from(coord(rng), coord(rng)), to(coord(rng), coord(rng));
+    if (i % 3 == 0) {
+      from = Eigen::Vector2d(corner(rng), corner(rng)) * config.resolution + config.origin;
+      to = Eigen::Vector2d(corner(rng), corner(rng)) * config.resolution + config.origin;
+    }
+    segments.emplace_back(from, to);
+  }
+  return segments;
+}
+
+// walkGridCells works out how many cells it visited from its first and last cells and its
+// diagonal steps, not by counting: the count must still be the visits, wherever the ray starts,
+// ends or is stopped.
+TEST(WalkGridCells, ReturnsHowManyCellsItVisited) {
+  const GridConfig config = walkTestConfig();
   const UniformGrid grid(config);
   auto expectCount = [&](Eigen::Vector2d from, Eigen::Vector2d to, std::size_t stop_after) {
     std::size_t visits = 0;
@@ -259,15 +283,7 @@ TEST(WalkGridCells, ReturnsHowManyCellsItVisited) {
   EXPECT_EQ(expectCount({0.3, 0.3}, {0.3, 0.3}, all), 1u);
   EXPECT_EQ(expectCount({-3.0, -1.9}, {7.0, -1.9}, all), 24u);
   EXPECT_EQ(expectCount({-3.0, 9.0}, {-2.0, 9.0}, all), 0u);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> coord(-3.0, 7.0);
-  std::uniform_int_distribution<int> corner(-8, 24);
-  for (int i = 0; i < 2000; ++i) {
-    Eigen::Vector2d from(coord(rng), coord(rng)), to(coord(rng), coord(rng));
-    if (i % 3 == 0) {  // On lattice corners, so that some steps cross a corner exactly.
-      from = Eigen::Vector2d(corner(rng), corner(rng)) * 0.25 + config.origin;
-      to = Eigen::Vector2d(corner(rng), corner(rng)) * 0.25 + config.origin;
-    }
+  for (const auto& [from, to] : randomSegments(config, 7)) {
     const std::size_t visits = expectCount(from, to, all);
     if (visits > 1) expectCount(from, to, visits / 2);
   }
@@ -277,10 +293,7 @@ TEST(WalkGridCells, ReturnsHowManyCellsItVisited) {
 // order, entered at the same times to the bit, and stopped where the visitor says, on rays
 // from outside the grid, of no length and through lattice corners.
 TEST(WalkGridCellsUntil, VisitsWhatWalkGridCellsVisitsAtTheSameTimes) {
-  GridConfig config;
-  config.origin = {-1.0, -2.0};
-  config.size = {6.0, 5.0};
-  config.resolution = 0.25;
+  const GridConfig config = walkTestConfig();
   const UniformGrid grid(config);
   using Visits = std::vector<std::pair<CellKey, double>>;
   auto expectSame = [&](Eigen::Vector2d from, Eigen::Vector2d to, std::size_t stop_after) {
@@ -303,15 +316,7 @@ TEST(WalkGridCellsUntil, VisitsWhatWalkGridCellsVisitsAtTheSameTimes) {
   EXPECT_EQ(expectSame({0.3, 0.3}, {0.3, 0.3}, all), 1u);
   EXPECT_EQ(expectSame({-3.0, -1.9}, {7.0, -1.9}, all), 24u);
   EXPECT_EQ(expectSame({-3.0, 9.0}, {-2.0, 9.0}, all), 0u);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> coord(-3.0, 7.0);
-  std::uniform_int_distribution<int> corner(-8, 24);
-  for (int i = 0; i < 2000; ++i) {
-    Eigen::Vector2d from(coord(rng), coord(rng)), to(coord(rng), coord(rng));
-    if (i % 3 == 0) {
-      from = Eigen::Vector2d(corner(rng), corner(rng)) * 0.25 + config.origin;
-      to = Eigen::Vector2d(corner(rng), corner(rng)) * 0.25 + config.origin;
-    }
+  for (const auto& [from, to] : randomSegments(config, 11)) {
     const std::size_t visits = expectSame(from, to, all);
     if (visits > 1) expectSame(from, to, visits / 2);
   }

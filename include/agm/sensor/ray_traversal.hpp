@@ -87,30 +87,27 @@ class CellStepper {
   [[nodiscard]] CellKey key() const { return key_; }
   // Moves to the next cell; returns the time the ray leaves the current one.
   AGM_ALWAYS_INLINE double step() {
-    if (time_x_ < time_y_) return stepX();
-    if (time_y_ < time_x_) return stepY();
+    if (time_x_ < time_y_) return stepAlong<0>();
+    if (time_y_ < time_x_) return stepAlong<1>();
     ++diagonals_;  // Rare: a corner crossed exactly (or no line ahead on either axis).
     const double t = time_x_;
-    (void)stepX();
-    (void)stepY();
+    (void)stepAlong<0>();
+    (void)stepAlong<1>();
     return t;
   }
   // The steps so far that moved along both axes at once.
   [[nodiscard]] std::size_t diagonals() const { return diagonals_; }
 
  private:
-  AGM_ALWAYS_INLINE double stepX() {
-    const double t = time_x_;
-    key_.x += step_x_;
-    line_x_ += line_step_x_;
-    time_x_ = ray_->timeAtLine(0, line_x_);
-    return t;
-  }
-  AGM_ALWAYS_INLINE double stepY() {
-    const double t = time_y_;
-    key_.y += step_y_;
-    line_y_ += line_step_y_;
-    time_y_ = ray_->timeAtLine(1, line_y_);
+  // One cell on along 'kAxis'; returns when the ray left the cell.
+  template <int kAxis>
+  AGM_ALWAYS_INLINE double stepAlong() {
+    double& time = kAxis == 0 ? time_x_ : time_y_;
+    double& line = kAxis == 0 ? line_x_ : line_y_;
+    const double t = time;
+    (kAxis == 0 ? key_.x : key_.y) += kAxis == 0 ? step_x_ : step_y_;
+    line += kAxis == 0 ? line_step_x_ : line_step_y_;
+    time = ray_->timeAtLine(kAxis, line);
     return t;
   }
 
