@@ -71,9 +71,9 @@ AGM_ALWAYS_INLINE double leaveCell(const RayParam& ray, CellKey& key) {
 // The one-cell walk's state: the cell, the next line the ray crosses on each axis (as a
 // double, see RayParam::timeAtLine) and when it crosses it. step() is leaveCell() without
 // converting an index a step, and works out an axis's next crossing only when it moves along
-// that axis, with one comparison deciding the usual step: computing both times and their
-// minimum at every step left agm's UniformGrid 1.25x (Intel) and 1.40x (ACES) the textbook
-// grid's insertion time, against 1.13x and 1.29x so (side by side, bench/README.md). The
+// that axis, a comparison deciding each step: computing both times and their minimum at
+// every step, UniformGrid's insertion took 1.10x to 1.15x its time now, and its castRay 1.15x
+// to 1.24x (side by side, bench/README.md). The
 // times are the same formula's, so every walk still visits the same cells to the bit.
 class CellStepper {
  public:
@@ -242,8 +242,7 @@ AGM_ALWAYS_INLINE std::size_t walkGridCells(const UniformGrid& grid, const RayPa
 
 // walkGridCells for a visit that needs only each cell and the time the ray enters it, until it
 // returns false (castRay): the same cells, without each cell's exit time, the last flag or the
-// count, which castRay's loop on the flat grid paid for at every step (1.75x the textbook
-// grid's time on office50 at 5 cm before, 1.5x so; bench/README.md).
+// count, which castRay's loop on the flat grid paid for at every step.
 template <class Visit>
 AGM_ALWAYS_INLINE void walkGridCellsUntil(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
   if (!ray.valid()) return;
