@@ -535,7 +535,7 @@ template <class Map>
                                       const MatchOptions& options = MatchOptions()) {
   MatchResult result;
   result.pose = guess;
-  if (!guess.isFinite()) throw Error("matchScan: the guess pose is not finite");
+  if (!guess.isFinite()) throw Error("matchPoints: the guess pose is not finite");
   const MatchProblem problem(map, points, guess, options);
   result.points = problem.pointCount();
   result.angular_step = problem.angularStep();

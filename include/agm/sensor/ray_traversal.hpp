@@ -73,8 +73,8 @@ AGM_ALWAYS_INLINE double leaveCell(const RayParam& ray, CellKey& key) {
 // converting an index a step, and works out an axis's next crossing only when it moves along
 // that axis, a comparison deciding each step: computing both times and their minimum at
 // every step, UniformGrid's insertion took 1.10x to 1.15x its time now, and its castRay 1.15x
-// to 1.24x (side by side, bench/README.md). The
-// times are the same formula's, so every walk still visits the same cells to the bit.
+// to 1.24x (side by side, bench/README.md). The times are the same formula's, so every walk
+// still visits the same cells to the bit.
 class CellStepper {
  public:
   CellStepper(const RayParam& ray, CellKey key)
@@ -242,7 +242,10 @@ AGM_ALWAYS_INLINE std::size_t walkGridCells(const UniformGrid& grid, const RayPa
 
 // walkGridCells for a visit that needs only each cell and the time the ray enters it, until it
 // returns false (castRay): the same cells, without each cell's exit time, the last flag or the
-// count, which castRay's loop on the flat grid paid for at every step.
+// count, which castRay's loop on the flat grid paid for at every step. Its start repeats
+// walkGridCells's on purpose: shared through a helper returning the stepper, the benchmark
+// binary's code moved and the textbook grid's own insertion loop, which calls neither, ran
+// 1.09x to 1.22x slower side by side (a baseline slowed by the layout would flatter agm).
 template <class Visit>
 AGM_ALWAYS_INLINE void walkGridCellsUntil(const UniformGrid& grid, const RayParam& ray, Visit&& visit) {
   if (!ray.valid()) return;
