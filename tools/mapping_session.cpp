@@ -10,7 +10,9 @@
 #include "progress_bar.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <ostream>
@@ -173,6 +175,11 @@ void MappingOptions::addTo(CLI::App& command) {
             "With --pose matched|graph: after the grid match, fit the scan's points to the lines of the "
             "points of the scans tracked before it (default on)",
             parsePointRefine, "on|off");
+  addParsed("--point-voxel-cap", point_voxel_cap,
+            "With --pose matched|graph and the point refinement: a voxel of the tracked points takes only "
+            "its first N returns, so later scans (tracked with their drift) no longer move it (0: every "
+            "return; default 0)",
+            parsePointVoxelCap, "N");
 }
 
 double parseNoReturn(const std::string& text) {
@@ -220,6 +227,17 @@ bool parsePointRefine(const std::string& text) {
   throw Error("--point-refine: expected 'on' or 'off', got '" + text + "'");
 }
 
+std::size_t parsePointVoxelCap(const std::string& text) {
+  constexpr std::uint64_t kMost = 1'000'000'000;
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || ptr != end || value > kMost) {
+    throw Error("--point-voxel-cap: expected a whole number from 0 to " + std::to_string(kMost) + ", got '" + text + "'");
+  }
+  return static_cast<std::size_t>(value);
+}
+
 void MappingOptions::validate() const {
   if (!no_return.empty()) (void)parseNoReturn(no_return);
   if (!map_update.empty()) (void)parseMapUpdate(map_update);
@@ -228,6 +246,7 @@ void MappingOptions::validate() const {
   if (!match_score.empty()) (void)parseMatchScore(match_score);
   if (!match_information.empty()) (void)parseMatchInformation(match_information);
   if (!point_refine.empty()) (void)parsePointRefine(point_refine);
+  if (!point_voxel_cap.empty()) (void)parsePointVoxelCap(point_voxel_cap);
   std::error_code error;
   if (fs::exists(out_dir, error) && !fs::is_directory(out_dir, error)) {
     throw Error("output folder '" + out_dir + "' is a file, expected a folder");
@@ -252,6 +271,7 @@ mapping::MapRequest MappingOptions::request() const {
   if (!match_score.empty()) request.tracking_match.value = parseMatchScore(match_score);
   if (!match_information.empty()) request.tracking_match.min_information = parseMatchInformation(match_information);
   if (!point_refine.empty()) request.tracking_match.points.enabled = parsePointRefine(point_refine);
+  if (!point_voxel_cap.empty()) request.tracking_match.points.max_voxel_points = parsePointVoxelCap(point_voxel_cap);
   return request;
 }
 

@@ -33,6 +33,7 @@ struct MappingOptions {
   std::string match_score;       // "evidence" or "probability": MatchOptions::value; empty: its default.
   std::string match_information; // "X" >= 0: MatchOptions::min_information; empty: its default.
   std::string point_refine;      // "on" or "off": MatchOptions::points.enabled; empty: its default.
+  std::string point_voxel_cap;   // "N": MatchOptions::points.max_voxel_points; empty: its default (0).
 
   // Adds these flags to 'command'.
   void addTo(CLI::App& command);
@@ -65,6 +66,8 @@ struct MappingOptions {
 [[nodiscard]] double parseMatchInformation(const std::string& text);
 // Parses --point-refine: "on" or "off". Throws agm::Error otherwise.
 [[nodiscard]] bool parsePointRefine(const std::string& text);
+// Parses --point-voxel-cap: a whole number from 0 to 10^9, digits only. Throws agm::Error otherwise.
+[[nodiscard]] std::size_t parsePointVoxelCap(const std::string& text);
 
 // Maps 'run' into OUT_DIR with the library's pipeline (mapping::mapToFolder: the set of files is
 // written all or nothing) and prints the summary to 'streams.out', the run's warnings to

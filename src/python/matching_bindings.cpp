@@ -113,17 +113,19 @@ void bindMatching(py::module_& m) {
   tracker.def(py::init([](double linear_window, double angular_window, double translation_penalty,
                           double rotation_penalty, std::size_t max_points, bool refine, const std::string& score,
                           double min_information, const py::object& map_update, double steady_margin,
-                          bool point_refine) {
+                          bool point_refine, std::size_t point_voxel_cap) {
                 if (!std::isfinite(steady_margin) || steady_margin < 0.0) {
                   throw ValueError("steady_margin: expected a finite score margin >= 0, got " + shortestNumber(steady_margin));
                 }
                 MatchOptions options = matchOptions(linear_window, angular_window, translation_penalty,
                                                     rotation_penalty, max_points, refine, score, min_information);
                 options.points.enabled = point_refine;
+                options.points.max_voxel_points = point_voxel_cap;
                 return PoseTracker(options, mapUpdateArg(map_update), steady_margin);
               }),
               py::kw_only(), AGM_MATCH_ARGS, py::arg("map_update") = py::none(),
               py::arg("steady_margin") = kSteadyPredictionMargin, py::arg("point_refine") = MatchOptions{}.points.enabled,
+              py::arg("point_voxel_cap") = MatchOptions{}.points.max_voxel_points,
               "map_update: None (every scan goes into the map tracked against) or (metres, degrees):\n"
               "map_update_due then says which scans to insert into the map passed to track().\n"
               "Track against a map of your own inserted with miss_probability=agm.TRACKING_MISS_PROBABILITY\n"
@@ -131,7 +133,9 @@ void bindMatching(py::module_& m) {
               "steady_margin: how much better the match from the constant-velocity prediction must score than\n"
               "the odometry's to be taken (agm.STEADY_PREDICTION_MARGIN, 0.1).\n"
               "point_refine: after the grid match, fit the scan's points to the lines of the points of the\n"
-              "scans tracked before it (default True; README.md, Positioning).");
+              "scans tracked before it (default True; README.md, Positioning).\n"
+              "point_voxel_cap: a voxel of those points takes only its first N returns, so later scans\n"
+              "(tracked with their drift) no longer move it (default 0: every return).");
   addTrack<AdaptiveGrid<9>>(tracker);
   addTrack<AdaptiveGrid<4>>(tracker);
   addTrack<UniformGrid>(tracker);

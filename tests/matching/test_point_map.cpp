@@ -117,6 +117,30 @@ TEST(PointMap, ALineIsMadeOfTheVoxelsSeenFromThePointsSide) {
   EXPECT_NEAR(mean.y(), 1.03, 1e-9);
 }
 
+// With a cap, a voxel's mean is that of its first returns: a wall seen again from a pose that
+// has drifted 3 cm does not move it. The sides it is seen from keep counting past the cap.
+TEST(PointMap, AVoxelsMeanIsFixedAtItsCapWhileItsSidesKeepCounting) {
+  std::mt19937 random(5);
+  std::vector<Eigen::Vector2d> wall, drifted;  // One point a voxel, in the voxel row [0.95, 1.0).
+  sampleWall(wall, {0.025, 0.99}, {3.975, 0.99}, 0.05, 0.0, random);
+  sampleWall(drifted, {0.025, 0.96}, {3.975, 0.96}, 0.05, 0.0, random);
+  const Pose2D below{2.0, 0.0, 0.0}, above{2.0, 3.0, 0.0};
+  PointMap capped(0.05, 2), every(0.05);
+  for (PointMap* map : {&capped, &every}) {
+    for (int i = 0; i < 2; ++i) map->add(below, inFrame(below, wall));
+    for (int i = 0; i < 3; ++i) map->add(below, inFrame(below, drifted));
+  }
+  Eigen::Vector2d mean, normal;
+  ASSERT_TRUE(capped.lineNear({2.025, 0.97}, 1, mean, normal, {0.0, -1.0}));
+  EXPECT_NEAR(mean.y(), 0.99, 1e-9) << "the first two returns of each voxel";
+  ASSERT_TRUE(every.lineNear({2.025, 0.97}, 1, mean, normal, {0.0, -1.0}));
+  EXPECT_NEAR(mean.y(), (2 * 0.99 + 3 * 0.96) / 5, 1e-9) << "every return";
+  EXPECT_FALSE(capped.lineNear({2.025, 1.02}, 1, mean, normal, {0.0, 1.0})) << "seen from below only";
+  for (int i = 0; i < 10; ++i) capped.add(above, inFrame(above, wall));
+  ASSERT_TRUE(capped.lineNear({2.025, 1.02}, 1, mean, normal, {0.0, 1.0})) << "now seen from above most";
+  EXPECT_NEAR(mean.y(), 0.99, 1e-9) << "the mean as it was";
+}
+
 // The robot sees the near face of that wall (and an end wall for x); the map holds both faces.
 // Fitted to the middle, its y would come out about 2 cm off.
 TEST(RefineOnPoints, FitsAThinWallsNearFaceNotItsMiddle) {

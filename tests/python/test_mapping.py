@@ -115,6 +115,21 @@ def test_bad_options_and_files_raise():
         agm.map_world(SOURCE_DIR / "worlds" / "no_such_world.yaml")
 
 
+def test_point_voxel_cap_reaches_the_tracker():
+    # 0 is the default (every return in a voxel's mean); a cap fixes the means the refinement
+    # fits to, which moves every later pose (the maze: 0.0262 m uncapped, 0.0145 m with 30 on
+    # its own draw, README.md, Positioning). The semantics are tested in C++ (PointMap).
+    default = agm.map_world(SMALL_ROOM, pose="matched", odometry="paper")["pose_error"]
+    zero = agm.map_world(SMALL_ROOM, pose="matched", odometry="paper", point_voxel_cap=0)["pose_error"]
+    capped = agm.map_world(SMALL_ROOM, pose="matched", odometry="paper", point_voxel_cap=30)["pose_error"]
+    assert zero == default
+    assert capped != default
+    assert capped["rms_position_m"] < 0.015
+    with pytest.raises(TypeError):
+        agm.map_world(SMALL_ROOM, pose="matched", point_voxel_cap=-1)
+    assert agm.PoseTracker(point_voxel_cap=30) is not None
+
+
 def test_point_refine_is_the_trackers_refinement_on_points():
     # The CLI's figures for small_room with the paper's Q (README.md, Positioning): 0.0097 m with
     # the refinement, 0.0199 m with --point-refine off.

@@ -59,6 +59,16 @@ struct PointRefineOptions {
   double max_residual = 0.15;  // Points farther from their line are not used, metres.
   double huber = 0.04;         // Residuals past this are down-weighted (Huber), metres.
   std::size_t min_points = 20;  // Fewer points on lines: the grid match is kept.
+  // A voxel's mean is fixed once it holds this many returns (0: every return counts). Every
+  // scan's returns go in at its tracked pose, drift and all, so a mean of every return follows
+  // the drift and lends it to the scans after; a fixed mean holds the points where they were
+  // first seen, and a robot back in a place it mapped is drawn to what it saw there then. 30
+  // returns of the lidar's 2 cm make a mean good to about 4 mm. Off by default: with 30, on three
+  // noise draws of each simulated world, the maze's error fell from 0.013-0.026 m to 0.012-0.015
+  // m and the TurtleBot3 house's by 10-25 %, but the MIT CSAIL log's rose from 0.078 to 0.085 m
+  // (0.073 to 0.097 m with loops closed) and the loop-closed worlds came out worse on four of six
+  // (docs/matching/README.md).
+  std::size_t max_voxel_points = 0;
 };
 
 // The first option of 'options' out of range, as "voxel: expected a finite number > 0, got 0";
@@ -92,7 +102,10 @@ inline std::string pointRefineProblem(const PointRefineOptions& options) {
 class PointMap {
  public:
   // Voxels are the cells of a lattice of side 'voxel' from the origin (CellKeys).
-  explicit PointMap(double voxel = PointRefineOptions().voxel) : lattice_(Eigen::Vector2d::Zero(), voxel) {}
+  // A voxel's mean takes its first 'max_voxel_points' returns (0: all of them;
+  // PointRefineOptions::max_voxel_points says why).
+  explicit PointMap(double voxel = PointRefineOptions().voxel, std::size_t max_voxel_points = 0)
+      : lattice_(Eigen::Vector2d::Zero(), voxel), max_voxel_points_(max_voxel_points) {}
 
   // Adds 'points' (robot frame) as seen from 'pose' by a sensor at 'sensor' (robot frame),
   // those inside 'bounds' only (the map the scans are tracked on: so the voxels, like its
@@ -106,10 +119,12 @@ class PointMap {
       const std::optional<CellKey> key = lattice_.tryKeyAt(w);
       if (!key) continue;  // Too far from the origin for a key.
       Voxel& v = voxels_[*key];
-      v.sum += w;
+      // The sides a voxel is seen from keep counting once its mean is fixed.
       const Eigen::Vector2d towards = origin - w;
       const double length = towards.norm();
       if (length > 0.0) v.facing += towards / length;
+      if (max_voxel_points_ != 0 && static_cast<std::uint64_t>(v.count) >= max_voxel_points_) continue;
+      v.sum += w;
       ++v.count;
     }
   }
@@ -197,6 +212,7 @@ class PointMap {
   };
 
   Lattice lattice_;
+  std::size_t max_voxel_points_;
   std::unordered_map<CellKey, Voxel, CellKeyHash> voxels_;
 };
 

@@ -62,7 +62,7 @@ class PoseTracker {
   // out of range (pointRefineProblem).
   explicit PoseTracker(MatchOptions options = MatchOptions(), MapUpdateRule map_update = MapUpdateRule(),
                        double steady_margin = kSteadyPredictionMargin)
-      : options_(options), map_update_(map_update), steady_margin_(steady_margin), point_map_(options.points.voxel) {
+      : options_(options), map_update_(map_update), steady_margin_(steady_margin), point_map_(options.points.voxel, options.points.max_voxel_points) {
     if (const std::string problem = pointRefineProblem(options.points); !problem.empty()) {
       throw Error("PoseTracker: MatchOptions::points." + problem);
     }
