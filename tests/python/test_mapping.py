@@ -116,18 +116,33 @@ def test_bad_options_and_files_raise():
 
 
 def test_point_voxel_cap_reaches_the_tracker():
-    # 0 is the default (every return in a voxel's mean); a cap fixes the means the refinement
-    # fits to, which moves every later pose (the maze: 0.0262 m uncapped, 0.0145 m with 30 on
-    # its own draw, README.md, Positioning). The semantics are tested in C++ (PointMap).
-    default = agm.map_world(SMALL_ROOM, pose="matched", odometry="paper")["pose_error"]
-    zero = agm.map_world(SMALL_ROOM, pose="matched", odometry="paper", point_voxel_cap=0)["pose_error"]
-    capped = agm.map_world(SMALL_ROOM, pose="matched", odometry="paper", point_voxel_cap=30)["pose_error"]
-    assert zero == default
-    assert capped != default
-    assert capped["rms_position_m"] < 0.015
+    # 0 is the default (every return in a voxel's mean), and a cap no voxel reaches is the same;
+    # a cap that some reach fixes the means the refinement fits to, which moves the later poses
+    # (small_room's own draw: 0.0097 m uncapped, 0.0085 m with 30). The semantics are tested in
+    # C++ (PointMap.AVoxelsMeanIsFixedAtItsCapWhileItsSidesKeepCounting).
+    def error(**cap):
+        return agm.map_world(SMALL_ROOM, pose="matched", odometry="paper", **cap)["pose_error"]
+    default = error()
+    assert error(point_voxel_cap=0) == default
+    assert error(point_voxel_cap=10**9) == default
+    assert error(point_voxel_cap=30) != default
     with pytest.raises(TypeError):
         agm.map_world(SMALL_ROOM, pose="matched", point_voxel_cap=-1)
-    assert agm.PoseTracker(point_voxel_cap=30) is not None
+
+    # The same through PoseTracker, on the tour's first 60 scans.
+    world = agm.load_world(SMALL_ROOM)
+    records = agm.Simulator(world).run()[:60]
+    def poses(**cap):
+        grid = agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05)
+        tracker = agm.PoseTracker(**cap)
+        out = []
+        for record in records:
+            out.append(tracker.track(grid, record.scan, record.odometry_pose))
+            grid.insert_scan(out[-1], record.scan, miss_probability=agm.TRACKING_MISS_PROBABILITY)
+        return out
+    uncapped = poses()
+    assert poses(point_voxel_cap=10**9) == uncapped
+    assert poses(point_voxel_cap=1) != uncapped
 
 
 def test_point_refine_is_the_trackers_refinement_on_points():

@@ -63,11 +63,11 @@ struct PointRefineOptions {
   // scan's returns go in at its tracked pose, drift and all, so a mean of every return follows
   // the drift and lends it to the scans after; a fixed mean holds the points where they were
   // first seen, and a robot back in a place it mapped is drawn to what it saw there then. 30
-  // returns of the lidar's 2 cm make a mean good to about 4 mm. Off by default: with 30, on three
-  // noise draws of each simulated world, the maze's error fell from 0.013-0.026 m to 0.012-0.015
-  // m and the TurtleBot3 house's by 10-25 %, but the MIT CSAIL log's rose from 0.078 to 0.085 m
-  // (0.073 to 0.097 m with loops closed) and the loop-closed worlds came out worse on four of six
-  // (docs/matching/README.md).
+  // returns of the lidar's 2 cm make a mean good to about 4 mm. Off by default: with 30, on five
+  // noise draws of each simulated world, the maze's error fell from 0.013-0.051 m to 0.012-0.016
+  // m and the TurtleBot3 house's by up to 24 %, but the MIT CSAIL log's rose from 0.078 to 0.085
+  // m (0.073 to 0.097 m with loops closed), and with loops closed three of the six worlds' own
+  // draws came out worse (docs/matching/README.md).
   std::size_t max_voxel_points = 0;
 };
 
