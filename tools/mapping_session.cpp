@@ -148,8 +148,9 @@ void MappingOptions::addTo(CLI::App& command) {
             "skip|free:METRES");
   addParsed("--map-update", map_update,
             "With --pose matched|graph: match against a tracking map that takes a scan only after "
-            "METRES or DEGREES of motion since the last one it took (default: every scan)",
-            parseMapUpdate, "METRES,DEGREES");
+            "METRES or DEGREES of motion since the last one it took, or (SHARE > 0) when at least that "
+            "share of its points fall in cells the map holds unknown (default: every scan)",
+            parseMapUpdate, "METRES,DEGREES[,SHARE]");
   addParsed("--match-prior", match_prior,
             "With --pose matched|graph: the tracker's prior on its prediction, score lost per m^2 of "
             "offset and per rad^2 of turn (default " +
@@ -190,8 +191,23 @@ double parseNoReturn(const std::string& text) {
 }
 
 MapUpdateRule parseMapUpdate(const std::string& text) {
-  const auto [metres, degrees] = parseNumberPair(text, "--map-update", "METRES,DEGREES");
-  return MapUpdateRule{metres, radians(degrees)};
+  // Two or three numbers: the third, the share of new space (MapUpdateRule::new_space), may be left out.
+  std::vector<double> numbers;
+  for (std::size_t from = 0;;) {
+    const std::size_t comma = text.find(',', from);
+    double value = 0.0;
+    if (numbers.size() == 3 || !nonNegativeNumber(text.substr(from, comma - from), value)) {
+      numbers.clear();
+      break;
+    }
+    numbers.push_back(value);
+    if (comma == std::string::npos) break;
+    from = comma + 1;
+  }
+  if (numbers.size() < 2 || (numbers.size() == 3 && numbers[2] > 1.0)) {
+    throw Error("--map-update: expected 'METRES,DEGREES[,SHARE]' (all >= 0, SHARE at most 1), got '" + text + "'");
+  }
+  return MapUpdateRule{numbers[0], radians(numbers[1]), numbers.size() == 3 ? numbers[2] : 0.0};
 }
 
 std::pair<double, double> parseMatchPrior(const std::string& text) {

@@ -27,7 +27,7 @@ struct MappingOptions {
   bool compare = false;
   bool max_likelihood = false;   // Save map.agm without log-odds.
   std::string no_return;         // "skip" or "free:METRES"; empty: the command's default.
-  std::string map_update;        // "METRES,DEGREES": the tracking map's update rule; empty: every scan.
+  std::string map_update;        // "METRES,DEGREES[,SHARE]": the tracking map's update rule; empty: every scan.
   std::string match_prior;       // "PER_M2,PER_RAD2": the tracker's prior; empty: MatchOptions' default.
   std::string tracking_miss;     // "P" or "map": the tracking map's miss probability, or none of its own; empty: the default.
   std::string match_score;       // "evidence" or "probability": MatchOptions::value; empty: its default.
@@ -49,8 +49,8 @@ struct MappingOptions {
 // Parses --no-return: "skip" -> -1, "free:METRES" -> METRES. Throws agm::Error otherwise.
 [[nodiscard]] double parseNoReturn(const std::string& text);
 
-// Parses --map-update: "METRES,DEGREES" (both >= 0, finite) -> the rule (angle in radians).
-// Throws agm::Error otherwise.
+// Parses --map-update: "METRES,DEGREES[,SHARE]" (all >= 0, finite, SHARE at most 1) -> the rule
+// (angle in radians, SHARE its new_space, 0 when left out). Throws agm::Error otherwise.
 [[nodiscard]] MapUpdateRule parseMapUpdate(const std::string& text);
 // Parses --match-prior: "PER_M2,PER_RAD2" (both >= 0, finite) -> MatchOptions'
 // (translation_penalty, rotation_penalty). Throws agm::Error otherwise.

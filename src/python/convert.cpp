@@ -126,6 +126,13 @@ std::array<double, 2> nonNegativePairArg(const py::object& object, const char* n
 
 MapUpdateRule mapUpdateArg(const py::object& object) {
   if (object.is_none()) return MapUpdateRule();
+  if (py::isinstance<py::sequence>(object) && !py::isinstance<py::str>(object) && py::len(object) == 3) {
+    const auto v = numbersArg<3>(object, "map_update", "finite (metres, degrees, share)");
+    if (v[0] < 0.0 || v[1] < 0.0 || v[2] < 0.0 || v[2] > 1.0) {
+      throw ValueError("map_update: expected (metres, degrees, share), all >= 0, share at most 1");
+    }
+    return MapUpdateRule{v[0], radians(v[1]), v[2]};
+  }
   const auto v = nonNegativePairArg(object, "map_update", "(metres, degrees)");
   return MapUpdateRule{v[0], radians(v[1])};
 }

@@ -126,7 +126,7 @@ void bindMatching(py::module_& m) {
               py::kw_only(), AGM_MATCH_ARGS, py::arg("map_update") = py::none(),
               py::arg("steady_margin") = kSteadyPredictionMargin, py::arg("point_refine") = MatchOptions{}.points.enabled,
               py::arg("point_voxel_cap") = MatchOptions{}.points.max_voxel_points,
-              "map_update: None (every scan goes into the map tracked against) or (metres, degrees):\n"
+              "map_update: None (every scan goes into the map tracked against) or (metres, degrees[, share]):\n"
               "map_update_due then says which scans to insert into the map passed to track().\n"
               "Track against a map of your own inserted with miss_probability=agm.TRACKING_MISS_PROBABILITY\n"
               "(0.49): with the default 0.4 the walls a lidar grazes erode and the pose lags along aisles.\n"

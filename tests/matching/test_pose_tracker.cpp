@@ -55,6 +55,39 @@ TEST(PoseTracker, MapUpdateRuleTakesTheFirstScanAndThenOnePerThreshold) {
   EXPECT_EQ(taken, (std::vector<int>{0, 3, 6, 9, 12, 15, 18}));
 }
 
+// With a share of new space, a scan whose returns fall in cells the map holds unknown is taken
+// whatever the thresholds (here never reached: the robot stands still). Against a map of the
+// office from where the robot stands, a fifth of its returns fall in cells classed unknown (a
+// face's cells that some of the map's scans hit and others passed are undecided: 73 of 360);
+// against a map of only what lies within 2 m of it (beams cut there) nearly all do (349).
+TEST(PoseTracker, ANewSpaceShareTakesAScanThatSeesUnmappedCells) {
+  const test::Room room = test::officeRoom();
+  const Pose2D at{5.5, 5.0, 0.3};
+  AdaptiveGrid<9> whole(officeGrid()), near(officeGrid());
+  // Scans from within 4 cm of it, so a wall's face is mapped a cell or two deep.
+  for (const double dx : {-0.04, 0.0, 0.04}) {
+    for (const double dy : {-0.04, 0.0, 0.04}) {
+      const Pose2D from{at.x + dx, at.y + dy, at.theta};
+      (void)ScanInserter<BeamModel>(BeamModel(), InsertOptions{8.0}).insertScan(whole, from, room.scan(from, 360, 8.0));
+      (void)ScanInserter<BeamModel>(BeamModel(), InsertOptions{2.0}).insertScan(near, from, room.scan(from, 360, 2.0));
+    }
+  }
+  auto secondTaken = [&](const AdaptiveGrid<9>& map, double share) {
+    PoseTracker tracker(MatchOptions(), MapUpdateRule{100.0, 3.0, share});
+    (void)tracker.track(map, room.scan(at, 360, 8.0), at);
+    EXPECT_TRUE(tracker.mapUpdateDue()) << "the first scan";
+    (void)tracker.track(map, room.scan(at, 360, 8.0), at);
+    return tracker.mapUpdateDue();
+  };
+  EXPECT_FALSE(secondTaken(whole, 0.5)) << "most of what it sees is mapped";
+  EXPECT_TRUE(secondTaken(near, 0.5)) << "its returns past 2 m are new";
+  EXPECT_TRUE(secondTaken(whole, 0.1)) << "a fifth is more than a tenth";
+  EXPECT_FALSE(secondTaken(near, 0.0)) << "no share: the thresholds alone";
+  EXPECT_FALSE(secondTaken(near, 1.0)) << "not every return is new";
+  EXPECT_THROW(PoseTracker(MatchOptions(), MapUpdateRule{0.4, 0.3, 1.5}), Error);
+  EXPECT_THROW(PoseTracker(MatchOptions(), MapUpdateRule{0.4, 0.3, std::nan("")}), Error);
+}
+
 // A tour of the room with drifting odometry: mapping at the tracked poses keeps them on the
 // truth, where the odometry strays.
 TEST(PoseTracker, TrackedPosesStayOnTheTruthWhileOdometryDrifts) {

@@ -168,6 +168,22 @@ def test_pose_tracker_map_update_rule(intel_log, intel_extent):
     assert due["first"] == [True] + [False] * 19
     with pytest.raises(ValueError, match="map_update"):
         agm.PoseTracker(map_update=(-0.1, 5.0))
+    # A share of new space, the thresholds out of reach: against the map of one scan (many of
+    # its walls' cells one hit, or hit and passed: classed unknown) the second scan has more
+    # than 1 % of its points in unknown cells, not all of them; without the share (dropped on
+    # the way) it would not be taken.
+    g = agm.AdaptiveGrid9(origin=(ox, oy), size=(a, b), resolution=0.05)
+    first, second = intel_log["records"][0], intel_log["records"][1]
+    taken = {}
+    for share in (0.01, 1.0):
+        g.clear()
+        tracker = agm.PoseTracker(map_update=(1e6, 1e6, share))
+        g.insert_scan(tracker.track(g, first.scan, first.odometry_pose), first.scan)
+        tracker.track(g, second.scan, second.odometry_pose)
+        taken[share] = tracker.map_update_due
+    assert taken == {0.01: True, 1.0: False}
+    with pytest.raises(ValueError, match="share at most 1"):
+        agm.PoseTracker(map_update=(0.4, 15.0, 1.5))
 
 
 def test_map_world_refuses_a_bad_tracking_option_by_name():

@@ -35,10 +35,19 @@ inline constexpr double kTrackingMissProbability = 0.49;
 
 // When the map the tracker matches against takes a scan: every scan (both thresholds 0), or the
 // first and then each one whose pose is at least 'distance' metres or 'angle' radians from the
-// pose of the last one taken.
+// pose of the last one taken, or, with 'new_space' > 0, whose points at its tracked pose fall
+// in cells the map classifies unknown (never seen, or neither free nor occupied yet) for at
+// least that share of them.
+//
+// Why the last: between thresholds the map lacks what the robot sees for the first time, and a
+// scan matched against a map without it can lag the robot: the warehouse with the paper's Q and
+// 0.2 m / 10 degrees came out at 1.1-1.7 m RMS on three noise draws, against 0.018-0.096 m with
+// every scan; with 0.4 m / 15 degrees and 1 % (`--map-update 0.4,15,0.01`) at 0.013-0.081 m,
+// while where everything is in view the thresholds rule (docs/matching/README.md has the runs).
 struct MapUpdateRule {
   double distance = 0.0;
   double angle = 0.0;
+  double new_space = 0.0;  // A share in [0, 1]; 0: off.
 
   [[nodiscard]] bool everyScan() const { return !(distance > 0.0) && !(angle > 0.0); }
 };
@@ -65,6 +74,10 @@ class PoseTracker {
       : options_(options), map_update_(map_update), steady_margin_(steady_margin), point_map_(options.points.voxel, options.points.max_voxel_points) {
     if (const std::string problem = pointRefineProblem(options.points); !problem.empty()) {
       throw Error("PoseTracker: MatchOptions::points." + problem);
+    }
+    if (!(map_update.new_space >= 0.0 && map_update.new_space <= 1.0)) {
+      throw Error("PoseTracker: MapUpdateRule::new_space must be a share in [0, 1], got " +
+                  shortestNumber(map_update.new_space));
     }
     if (!std::isfinite(steady_margin) || steady_margin < 0.0) {
       throw Error("PoseTracker: the steady prediction's margin must be a finite score >= 0, got " +
@@ -117,7 +130,8 @@ class PoseTracker {
     const Pose2D moved = relativePose(last_update_, pose_);
     map_update_due_ = scans_ == 1 || map_update_.everyScan() ||
                       (map_update_.distance > 0.0 && std::hypot(moved.x, moved.y) >= map_update_.distance) ||
-                      (map_update_.angle > 0.0 && std::abs(moved.theta) >= map_update_.angle);
+                      (map_update_.angle > 0.0 && std::abs(moved.theta) >= map_update_.angle) ||
+                      seesNewSpace(map, points);
     if (map_update_due_) last_update_ = pose_;
     if (with_points && map_update_due_) point_map_.add(pose_, points, map.bounds(), scan.mounting.position());
     return pose_;
@@ -135,6 +149,16 @@ class PoseTracker {
   [[nodiscard]] std::size_t matched() const { return matched_; }
 
  private:
+  // Whether MapUpdateRule::new_space makes the scan of 'points' (robot frame, at pose()) due: the
+  // share of them in cells the map's occupancy() calls Unknown.
+  template <class Map>
+  [[nodiscard]] bool seesNewSpace(const Map& map, const std::vector<Eigen::Vector2d>& points) const {
+    if (!(map_update_.new_space > 0.0) || points.empty()) return false;
+    std::size_t unknown = 0;
+    for (const Eigen::Vector2d& p : points) unknown += map.occupancy(pose_.transform(p)) == Occupancy::Unknown;
+    return static_cast<double>(unknown) >= map_update_.new_space * static_cast<double>(points.size());
+  }
+
   MatchOptions options_;
   MapUpdateRule map_update_;
   double steady_margin_;
