@@ -133,7 +133,7 @@ MapUpdateRule mapUpdateArg(const py::object& object) {
     }
     return MapUpdateRule{v[0], radians(v[1]), v[2]};
   }
-  const auto v = nonNegativePairArg(object, "map_update", "(metres, degrees)");
+  const auto v = nonNegativePairArg(object, "map_update", "(metres, degrees[, share])");
   return MapUpdateRule{v[0], radians(v[1])};
 }
 

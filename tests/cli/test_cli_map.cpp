@@ -158,6 +158,25 @@ TEST(CliMap, MatchedPosesAreWrittenAndScoredAgainstTheTruth) {
   EXPECT_EQ(readSummary(truth / "summary.json")["pose_error"]["rms_position_m"].number, 0.0);
 }
 
+// The tracker's options reach it: a voxel cap of 0 is the default's run and one of 30 is not,
+// and a share of new space changes the run of the same thresholds (small_room, the paper's Q).
+TEST(CliMap, TrackerFlagsReachTheTracker) {
+  const Scratch scratch;
+  auto rms = [&](const std::string& name, std::vector<std::string> flags) {
+    const fs::path dir = scratch.out() / name;
+    std::vector<std::string> args = {"map", "worlds/small_room.yaml", "-o", dir.string(), "--pose", "matched",
+                                     "--odometry", "paper"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    const CliRun run = runAgm(scratch, args);
+    EXPECT_EQ(run.exit_code, 0) << describe(run);
+    return readSummary(dir / "summary.json")["pose_error"]["rms_position_m"].number;
+  };
+  const double plain = rms("plain", {});
+  EXPECT_EQ(rms("cap0", {"--point-voxel-cap", "0"}), plain);
+  EXPECT_NE(rms("cap30", {"--point-voxel-cap", "30"}), plain);
+  EXPECT_NE(rms("share", {"--map-update", "0.4,15,0.01"}), rms("thresholds", {"--map-update", "0.4,15"}));
+}
+
 TEST(CliMap, QuadtreeIsTheLibrarysQuadtree) {
   const Scratch scratch;
   const fs::path dir = mapSmallRoom(scratch, {"--tree", "4"});

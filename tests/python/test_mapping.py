@@ -126,6 +126,8 @@ def test_point_voxel_cap_reaches_the_tracker():
     assert error(point_voxel_cap=0) == default
     assert error(point_voxel_cap=10**9) == default
     assert error(point_voxel_cap=30) != default
+    # A map update rule's share of new space reaches the tracker too.
+    assert error(map_update=(0.4, 15.0, 0.01)) != error(map_update=(0.4, 15.0))
     with pytest.raises(TypeError):
         agm.map_world(SMALL_ROOM, pose="matched", point_voxel_cap=-1)
 

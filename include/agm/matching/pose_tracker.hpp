@@ -42,8 +42,10 @@ inline constexpr double kTrackingMissProbability = 0.49;
 // Why the last: between thresholds the map lacks what the robot sees for the first time, and a
 // scan matched against a map without it can lag the robot: the warehouse with the paper's Q and
 // 0.2 m / 10 degrees came out at 1.1-1.7 m RMS on three noise draws, against 0.018-0.096 m with
-// every scan; with 0.4 m / 15 degrees and 1 % (`--map-update 0.4,15,0.01`) at 0.013-0.081 m,
-// while where everything is in view the thresholds rule (docs/matching/README.md has the runs).
+// every scan (0.4 m / 15 degrees alone: 2.6-3.1 m); with 0.4 m / 15 degrees and 1 %
+// (`--map-update 0.4,15,0.01`) at 0.013-0.081 m, while where everything is in view the
+// thresholds rule (docs/matching/README.md has the runs). A point outside the map counts as
+// unknown, so near the map's edge the rule may take every scan.
 struct MapUpdateRule {
   double distance = 0.0;
   double angle = 0.0;
