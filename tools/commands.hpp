@@ -50,15 +50,21 @@ inline CLI::Validator finiteNumber(bool allow_zero) {
                            allow_zero ? "NON-NEGATIVE" : "POSITIVE");
 }
 
-// A CLI11 check for a seed: a whole number from 0 to 2^64 - 1, digits only (CLI11's own
-// conversion to an unsigned type takes "-3" and wraps it, and takes an empty value as 0).
+// Whether all of 'text' is a whole number from 0 to 2^64 - 1, digits only, put in 'value'
+// (CLI11's own conversion to an unsigned type takes "-3" and wraps it, and takes an empty value
+// as 0).
+inline bool wholeNumber(const std::string& text, std::uint64_t& value) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, error] = std::from_chars(text.data(), end, value);
+  return !text.empty() && error == std::errc() && ptr == end;
+}
+
+// A CLI11 check for a seed: wholeNumber().
 inline CLI::Validator seedNumber() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         std::uint64_t value = 0;
-        const char* end = text.data() + text.size();
-        const auto [ptr, error] = std::from_chars(text.data(), end, value);
-        if (!text.empty() && error == std::errc() && ptr == end) return {};
+        if (wholeNumber(text, value)) return {};
         return "expected a whole number from 0 to " + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
                ", got '" + text + "'";
       },

@@ -10,7 +10,6 @@
 #include "progress_bar.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -81,15 +80,24 @@ bool nonNegativeNumber(const std::string& text, double& value) {
   return parseFiniteNumber(text, value) && value >= 0.0;
 }
 
+// The comma-separated numbers of 'text', each finite and >= 0; empty if any is not.
+std::vector<double> nonNegativeNumbers(const std::string& text) {
+  std::vector<double> numbers;
+  for (std::size_t from = 0;;) {
+    const std::size_t comma = text.find(',', from);
+    double value = 0.0;
+    if (!nonNegativeNumber(text.substr(from, comma - from), value)) return {};
+    numbers.push_back(value);
+    if (comma == std::string::npos) return numbers;
+    from = comma + 1;
+  }
+}
+
 // "A,B" with both finite and >= 0; throws agm::Error naming 'flag' and 'form' otherwise.
 std::pair<double, double> parseNumberPair(const std::string& text, const std::string& flag, const std::string& form) {
-  const std::size_t comma = text.find(',');
-  double a = 0.0, b = 0.0;
-  if (comma == std::string::npos || !nonNegativeNumber(text.substr(0, comma), a) ||
-      !nonNegativeNumber(text.substr(comma + 1), b)) {
-    throw Error(flag + ": expected '" + form + "' (both >= 0), got '" + text + "'");
-  }
-  return {a, b};
+  const std::vector<double> numbers = nonNegativeNumbers(text);
+  if (numbers.size() != 2) throw Error(flag + ": expected '" + form + "' (both >= 0), got '" + text + "'");
+  return {numbers[0], numbers[1]};
 }
 
 // A CLI11 check that 'parse' accepts the text; its agm::Error's message, less 'prefix', if not.
@@ -192,19 +200,8 @@ double parseNoReturn(const std::string& text) {
 
 MapUpdateRule parseMapUpdate(const std::string& text) {
   // Two or three numbers: the third, the share of new space (MapUpdateRule::new_space), may be left out.
-  std::vector<double> numbers;
-  for (std::size_t from = 0;;) {
-    const std::size_t comma = text.find(',', from);
-    double value = 0.0;
-    if (numbers.size() == 3 || !nonNegativeNumber(text.substr(from, comma - from), value)) {
-      numbers.clear();
-      break;
-    }
-    numbers.push_back(value);
-    if (comma == std::string::npos) break;
-    from = comma + 1;
-  }
-  if (numbers.size() < 2 || (numbers.size() == 3 && numbers[2] > 1.0)) {
+  const std::vector<double> numbers = nonNegativeNumbers(text);
+  if (numbers.size() < 2 || numbers.size() > 3 || (numbers.size() == 3 && numbers[2] > 1.0)) {
     throw Error("--map-update: expected 'METRES,DEGREES[,SHARE]' (all >= 0, SHARE at most 1), got '" + text + "'");
   }
   return MapUpdateRule{numbers[0], radians(numbers[1]), numbers.size() == 3 ? numbers[2] : 0.0};
@@ -246,9 +243,7 @@ bool parsePointRefine(const std::string& text) {
 std::size_t parsePointVoxelCap(const std::string& text) {
   constexpr std::uint64_t kMost = 1'000'000'000;
   std::uint64_t value = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, error] = std::from_chars(text.data(), end, value);
-  if (text.empty() || error != std::errc() || ptr != end || value > kMost) {
+  if (!wholeNumber(text, value) || value > kMost) {
     throw Error("--point-voxel-cap: expected a whole number from 0 to " + std::to_string(kMost) + ", got '" + text + "'");
   }
   return static_cast<std::size_t>(value);

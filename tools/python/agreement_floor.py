@@ -14,7 +14,6 @@ import math
 import random
 import sys
 
-ARGS_HELP = "a world file (worlds/*.yaml)"
 # (label, x, y metres, heading degrees): constant offsets of every pose.
 OFFSETS = [("offset 5 mm in x", 0.005, 0.0, 0.0), ("offset 10 mm in x", 0.01, 0.0, 0.0),
            ("offset 7 mm in x and in y", 0.007, 0.007, 0.0), ("offset 20 mm in x", 0.02, 0.0, 0.0)]
@@ -43,7 +42,7 @@ def agreement(reference, other, origin, size, resolution):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="agreement_floor", description=__doc__.split("\n\n")[0])
-    parser.add_argument("world", help=ARGS_HELP)
+    parser.add_argument("world", help="a world file (worlds/*.yaml)")
     parser.add_argument("--seeds", type=int, nargs="*", default=[101, 202],
                         help="other noise draws whose truth-pose maps to compare (default 101 202)")
     args = parser.parse_args(argv)
