@@ -157,7 +157,9 @@ void MappingOptions::addTo(CLI::App& command) {
   addParsed("--map-update", map_update,
             "With --pose matched|graph: match against a tracking map that takes a scan only after "
             "METRES or DEGREES of motion since the last one it took, or (SHARE > 0) when at least that "
-            "share of its points fall in cells the map holds unknown (default: every scan)",
+            "share of its points fall in cells the map holds unknown (default " +
+                shortestNumber(kDefaultMapUpdate.distance) + "," + shortestNumber(kDefaultMapUpdateDegrees) + "," +
+                shortestNumber(kDefaultMapUpdate.new_space) + "; 0,0: every scan)",
             parseMapUpdate, "METRES,DEGREES[,SHARE]");
   addParsed("--match-prior", match_prior,
             "With --pose matched|graph: the tracker's prior on its prediction, score lost per m^2 of "

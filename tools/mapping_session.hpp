@@ -27,7 +27,7 @@ struct MappingOptions {
   bool compare = false;
   bool max_likelihood = false;   // Save map.agm without log-odds.
   std::string no_return;         // "skip" or "free:METRES"; empty: the command's default.
-  std::string map_update;        // "METRES,DEGREES[,SHARE]": the tracking map's update rule; empty: every scan.
+  std::string map_update;        // "METRES,DEGREES[,SHARE]": the tracking map's update rule; empty: kDefaultMapUpdate.
   std::string match_prior;       // "PER_M2,PER_RAD2": the tracker's prior; empty: MatchOptions' default.
   std::string tracking_miss;     // "P" or "map": the tracking map's miss probability, or none of its own; empty: the default.
   std::string match_score;       // "evidence" or "probability": MatchOptions::value; empty: its default.

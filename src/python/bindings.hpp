@@ -118,9 +118,11 @@ py::array_t<float, py::array::c_style | py::array::forcecast> rangesArg(const py
 // A pose (x, y, theta) from any sequence of three numbers; throws ValueError naming 'name'
 // when it is not three finite numbers.
 Pose2D poseArg(const py::object& object, const char* name);
-// A tracking map's update rule from None (every scan) or (metres, degrees), both >= 0; throws
-// ValueError naming 'map_update' otherwise.
+// A tracking map's update rule from None (every scan) or (metres, degrees[, share]), all >= 0,
+// share at most 1; throws ValueError naming 'map_update' otherwise.
 MapUpdateRule mapUpdateArg(const py::object& object);
+// kDefaultMapUpdate as mapUpdateArg takes it, (metres, degrees, share): map_update's default.
+py::tuple defaultMapUpdateArg();
 // Two numbers, both finite and >= 0 ('form' names them, e.g. "(metres, degrees)"); throws
 // ValueError naming 'name' otherwise.
 std::array<double, 2> nonNegativePairArg(const py::object& object, const char* name, const char* form);

@@ -137,6 +137,10 @@ MapUpdateRule mapUpdateArg(const py::object& object) {
   return MapUpdateRule{v[0], radians(v[1])};
 }
 
+py::tuple defaultMapUpdateArg() {
+  return py::make_tuple(kDefaultMapUpdate.distance, kDefaultMapUpdateDegrees, kDefaultMapUpdate.new_space);
+}
+
 Eigen::Vector2d pointArg(const py::object& object, const char* name) {
   const auto v = numbersArg<2>(object, name, "finite (x, y)");
   return {v[0], v[1]};

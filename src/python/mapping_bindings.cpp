@@ -190,7 +190,7 @@ void bindMapping(py::module_& m) {
       },
       py::arg("world"), py::arg("tree") = "9", py::arg("compare") = false, py::arg("model") = "beam",
       py::arg("resolution") = 0.05, py::arg("robot_size") = false, py::arg("pose") = "truth",
-      py::arg("map_update") = py::none(), py::arg("match_prior") = py::none(), py::arg("tracking_miss") = kTrackingMissProbability,
+      py::arg("map_update") = defaultMapUpdateArg(), py::arg("match_prior") = py::none(), py::arg("tracking_miss") = kTrackingMissProbability,
       py::arg("odometry") = py::none(), py::arg("seed") = py::none(), py::arg("out_dir") = py::none(),
       py::arg("point_refine") = MatchOptions{}.points.enabled,
       py::arg("point_voxel_cap") = MatchOptions{}.points.max_voxel_points,
@@ -199,7 +199,8 @@ void bindMapping(py::module_& m) {
       "rows (Table 1's figures per map), chosen_row, pose_error, pose_graph, warnings, written, and maps {'uniform', "
       "'9', '4'}: the built maps (None for kinds not built; trees compacted). map_update (metres, degrees[, share]) "
       "is --map-update: with pose 'matched' or 'graph', match against a tracking map that takes a scan "
-      "only after that much motion (or when that share of its points is in unknown cells); match_prior (per m^2, per rad^2) is --match-prior; tracking_miss (a miss "
+      "only after that much motion (or when that share of its points is in unknown cells; default "
+      "(0.4, 15, 0.01), None: every scan); match_prior (per m^2, per rad^2) is --match-prior; tracking_miss (a miss "
       "probability in (0, 0.5), default 0.49, or None: against the map itself) is --tracking-miss; point_refine "
       "(default True) is --point-refine on|off; point_voxel_cap (default 0) is --point-voxel-cap; odometry "
       "('paper', 'default', 'none') is --odometry and seed (an int) --seed. With out_dir, also writes "
@@ -227,7 +228,7 @@ void bindMapping(py::module_& m) {
       },
       py::arg("log"), py::arg("margin") = 10.0, py::arg("tree") = "9", py::arg("compare") = false,
       py::arg("model") = "beam", py::arg("resolution") = 0.05, py::arg("robot_size") = false,
-      py::arg("pose") = "truth", py::arg("map_update") = py::none(), py::arg("match_prior") = py::none(),
+      py::arg("pose") = "truth", py::arg("map_update") = defaultMapUpdateArg(), py::arg("match_prior") = py::none(),
       py::arg("tracking_miss") = kTrackingMissProbability, py::arg("odometry") = py::none(),
       py::arg("odometry_seed") = 1, py::arg("out_dir") = py::none(), py::arg("point_refine") = MatchOptions{}.points.enabled,
       py::arg("point_voxel_cap") = MatchOptions{}.points.max_voxel_points,

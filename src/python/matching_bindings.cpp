@@ -123,11 +123,12 @@ void bindMatching(py::module_& m) {
                 options.points.max_voxel_points = point_voxel_cap;
                 return PoseTracker(options, mapUpdateArg(map_update), steady_margin);
               }),
-              py::kw_only(), AGM_MATCH_ARGS, py::arg("map_update") = py::none(),
+              py::kw_only(), AGM_MATCH_ARGS, py::arg("map_update") = defaultMapUpdateArg(),
               py::arg("steady_margin") = kSteadyPredictionMargin, py::arg("point_refine") = MatchOptions{}.points.enabled,
               py::arg("point_voxel_cap") = MatchOptions{}.points.max_voxel_points,
-              "map_update: None (every scan goes into the map tracked against) or (metres, degrees[, share]):\n"
-              "map_update_due then says which scans to insert into the map passed to track().\n"
+              "map_update: (metres, degrees[, share]), by default (0.4, 15, 0.01), or None (every scan goes into\n"
+              "the map tracked against): map_update_due then says which scans to insert into the map passed\n"
+              "to track().\n"
               "Track against a map of your own inserted with miss_probability=agm.TRACKING_MISS_PROBABILITY\n"
               "(0.49): with the default 0.4 the walls a lidar grazes erode and the pose lags along aisles.\n"
               "steady_margin: how much better the match from the constant-velocity prediction must score than\n"

@@ -159,7 +159,8 @@ TEST(CliMap, MatchedPosesAreWrittenAndScoredAgainstTheTruth) {
 }
 
 // The tracker's options reach it: a voxel cap of 0 is the default's run and one of 30 is not,
-// and a share of new space changes the run of the same thresholds (small_room, the paper's Q).
+// a share of new space changes the run of the same thresholds, and the default map update rule
+// is 0.4 m, 15 degrees, 1 %, not every scan (small_room, the paper's Q).
 TEST(CliMap, TrackerFlagsReachTheTracker) {
   const Scratch scratch;
   auto rms = [&](const std::string& name, std::vector<std::string> flags) {
@@ -174,7 +175,10 @@ TEST(CliMap, TrackerFlagsReachTheTracker) {
   const double plain = rms("plain", {});
   EXPECT_EQ(rms("cap0", {"--point-voxel-cap", "0"}), plain);
   EXPECT_NE(rms("cap30", {"--point-voxel-cap", "30"}), plain);
-  EXPECT_NE(rms("share", {"--map-update", "0.4,15,0.01"}), rms("thresholds", {"--map-update", "0.4,15"}));
+  const double share = rms("share", {"--map-update", "0.4,15,0.01"});
+  EXPECT_NE(share, rms("thresholds", {"--map-update", "0.4,15"}));
+  EXPECT_EQ(share, plain);
+  EXPECT_NE(rms("every", {"--map-update", "0,0"}), plain);
 }
 
 TEST(CliMap, QuadtreeIsTheLibrarysQuadtree) {

@@ -212,7 +212,7 @@ TEST(BuildMaps, GraphPosesAreTheLoopClosedTrackedPosesAndEveryMapIsBuiltAtThem) 
   LoopClosingTrajectory trajectory(request.loop_closure);
   for (const ScanRecord& record : run.records) {
     const Pose2D pose = tracker.track(scratch, record.scan, record.odometry_pose);
-    (void)tracking_inserter.insertScan(scratch, pose, record.scan);
+    if (tracker.mapUpdateDue()) (void)tracking_inserter.insertScan(scratch, pose, record.scan);
     trajectory.add(record.scan, pose);
   }
   const std::vector<Pose2D> poses = trajectory.correctedPoses();
@@ -322,13 +322,28 @@ TEST(BuildMaps, MatchedPosesWithAMapUpdateRuleComeFromATrackingMapOfTheRulesScan
   EXPECT_GT(replay.differ, 0u);
 }
 
+// By default the tracking map takes the scans of kDefaultMapUpdate: some, not all.
+TEST(BuildMaps, ByDefaultTheTrackingMapTakesTheScansOfTheDefaultMapUpdateRule) {
+  const MappingRun run = officeRun();
+  MapRequest request;
+  request.pose = PoseSource::Matched;
+  EXPECT_EQ(request.tracking_map_update.distance, 0.4);
+  EXPECT_NEAR(request.tracking_map_update.angle, 15.0 * kPi / 180.0, 1e-15);
+  EXPECT_EQ(request.tracking_map_update.new_space, 0.01);
+  const TrackingReplay replay =
+      expectTrackingMapLoop(run, request, BeamModel(kDefaultHitProbability, kTrackingMissProbability));
+  EXPECT_GT(replay.taken, 1u);
+  EXPECT_LT(replay.taken, run.records.size());
+}
+
 // With a tracking miss probability (by default kTrackingMissProbability) the scans are matched
-// against a tracking map of their own, every scan inserted with that beam model, while the map
-// built keeps the request's model.
+// against a tracking map of their own, every scan (MapUpdateRule()) inserted with that beam
+// model, while the map built keeps the request's model.
 TEST(BuildMaps, MatchedPosesWithATrackingMissComeFromATrackingMapOfThatModel) {
   const MappingRun run = officeRun();
   MapRequest request;
   request.pose = PoseSource::Matched;
+  request.tracking_map_update = MapUpdateRule();  // Every scan.
   const TrackingReplay by_default =
       expectTrackingMapLoop(run, request, BeamModel(kDefaultHitProbability, kTrackingMissProbability));
   EXPECT_EQ(by_default.taken, run.records.size());

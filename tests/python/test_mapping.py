@@ -118,7 +118,7 @@ def test_bad_options_and_files_raise():
 def test_point_voxel_cap_reaches_the_tracker():
     # 0 is the default (every return in a voxel's mean), and a cap no voxel reaches is the same;
     # a cap that some reach fixes the means the refinement fits to, which moves the later poses
-    # (small_room's own draw: 0.0097 m uncapped, 0.0085 m with 30). The semantics are tested in
+    # (small_room's own draw: 0.0053 m uncapped, 0.0046 m with 30). The semantics are tested in
     # C++ (PointMap.AVoxelsMeanIsFixedAtItsCapWhileItsSidesKeepCounting).
     def error(**cap):
         return agm.map_world(SMALL_ROOM, pose="matched", odometry="paper", **cap)["pose_error"]
@@ -126,8 +126,11 @@ def test_point_voxel_cap_reaches_the_tracker():
     assert error(point_voxel_cap=0) == default
     assert error(point_voxel_cap=10**9) == default
     assert error(point_voxel_cap=30) != default
-    # A map update rule's share of new space reaches the tracker too.
+    # A map update rule's share of new space reaches the tracker too; (0.4, 15, 0.01) is the
+    # default, and None (every scan) is not.
     assert error(map_update=(0.4, 15.0, 0.01)) != error(map_update=(0.4, 15.0))
+    assert error(map_update=(0.4, 15.0, 0.01)) == default
+    assert error(map_update=None) != default
     with pytest.raises(TypeError):
         agm.map_world(SMALL_ROOM, pose="matched", point_voxel_cap=-1)
 
@@ -148,8 +151,8 @@ def test_point_voxel_cap_reaches_the_tracker():
 
 
 def test_point_refine_is_the_trackers_refinement_on_points():
-    # The CLI's figures for small_room with the paper's Q (README.md, Positioning): 0.0097 m with
-    # the refinement, 0.0199 m with --point-refine off.
+    # The CLI's figures for small_room with the paper's Q (README.md, Positioning): 0.0053 m with
+    # the refinement, 0.0193 m with --point-refine off.
     # The runs are chaotic (a rounding moves every later pose), so the bounds are loose.
     on = agm.map_world(SMALL_ROOM, pose="matched", odometry="paper")["pose_error"]
     off = agm.map_world(SMALL_ROOM, pose="matched", odometry="paper", point_refine=False)["pose_error"]

@@ -45,9 +45,9 @@ struct MapRequest {
   PoseSource pose = PoseSource::Truth;
   std::optional<double> no_return_free_length;  // Overrides the run's InsertOptions when set.
   LoopClosureOptions loop_closure;  // With PoseSource::Graph.
-  // With Matched or Graph: which scans the map matched against takes (pose_tracker.hpp). Every
-  // scan by default; otherwise a tracking map of its own is kept beside each map.
-  MapUpdateRule tracking_map_update;
+  // With Matched or Graph: which scans the map matched against takes (pose_tracker.hpp,
+  // kDefaultMapUpdate by default; MapUpdateRule() is every scan).
+  MapUpdateRule tracking_map_update = kDefaultMapUpdate;
   MatchOptions tracking_match;  // With Matched or Graph: the tracker's matching options.
   // With Matched or Graph: the scans are matched against a tracking map of their own, inserted
   // with the beam model with this miss probability (in (0, 0.5); hit as the default's) whatever

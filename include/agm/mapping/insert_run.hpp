@@ -69,7 +69,7 @@ class RunInserter {
   // the rule's scans, inserted with 'tracking_model' when one is given (else with 'model');
   // 'map' still takes every scan, with 'model'.
   RunInserter(Map& map, const Model& model = Model(), InsertOptions insert = InsertOptions(),
-              PoseSource pose = PoseSource::Truth, MapUpdateRule map_update = MapUpdateRule(),
+              PoseSource pose = PoseSource::Truth, MapUpdateRule map_update = kDefaultMapUpdate,
               MatchOptions match = MatchOptions(), std::optional<BeamModel> tracking_model = std::nullopt)
       : map_(map), inserter_(model, insert), pose_(pose), tracker_(match, map_update) {
     if (tracking_model) tracking_inserter_.emplace(*tracking_model, insert);

@@ -3,14 +3,14 @@
 // odometry increment, then matched against the map built so far (scan_matcher.hpp). The
 // caller inserts the scan at the returned pose, so the map and the poses grow together.
 //
-// Which scans go into the map matched against is a choice (MapUpdateRule). Every scan is the
-// default. Hector SLAM instead updates the map it matches against only once the robot has moved
-// or turned far enough: a scan inserted at a slightly wrong pose moves the walls the next scan
-// is matched to, so fewer insertions mean fewer such steps (worlds/maze.yaml with the paper's Q,
-// before the point refinement: 0.137 m RMS with every scan, 0.087 m with 0.4 m / 15 degrees). It is not the default because
-// it does not always help: office50's start, where the lidar sees only a hall's pillars, is lost
-// while the map holds one scan, and the MIT CSAIL log scores worse (README.md has the figures).
+// Which scans go into the map matched against is a choice (MapUpdateRule). The default
+// (kDefaultMapUpdate) is Hector SLAM's map update thresholds with one more trigger: the map
+// takes a scan once the robot has moved 0.4 m or turned 15 degrees since the last one it took,
+// or when 1 % of the scan's points fall in cells it does not know. A scan inserted at a
+// slightly wrong pose moves the walls the next scan is matched to, so fewer insertions mean
+// fewer such steps; what the robot sees for the first time still goes in at once.
 
+#include "agm/core/angle.hpp"
 #include "agm/core/error.hpp"
 #include "agm/matching/scan_matcher.hpp"
 #include "agm/sensor/laser_scan.hpp"
@@ -54,6 +54,17 @@ struct MapUpdateRule {
   [[nodiscard]] bool everyScan() const { return !(distance > 0.0) && !(angle > 0.0); }
 };
 
+// The tracker's rule by default (PoseTracker, MapRequest, `agm map|log --pose matched|graph`,
+// Python): 0.4 m, 15 degrees, 1 %. Against every scan (MapUpdateRule(), `--map-update 0,0`), on
+// five noise draws of each of the six simulated worlds with the paper's Q (2026-12-25): better
+// by a millimetre or more on 23 of the 30, within a millimetre on 4, worse on 3 (office50's);
+// all three of issue 12's targets (0.05 m, 1 degree, 99 % agreement) met on 12 draws against 3;
+// with loops closed better on 11 of 18 draws, worse on 6; the MIT CSAIL log 0.0755 m against
+// 0.0780 m matched, 0.0888 m against 0.0733 m with loops closed. docs/matching/README.md has
+// the runs, and the thresholds without the share (which lose the warehouse and office50).
+inline constexpr double kDefaultMapUpdateDegrees = 15.0;  // kDefaultMapUpdate's angle, as written.
+inline constexpr MapUpdateRule kDefaultMapUpdate{0.4, radians(kDefaultMapUpdateDegrees), 0.01};
+
 // How much better (in the match's score, a mean in [0, 1]) the match from the constant-velocity
 // prediction must score than the match from the odometry's before it is taken (PoseTracker).
 // Where the odometry stalls or catches up, its prediction is far off and its match scores far
@@ -71,7 +82,7 @@ class PoseTracker {
  public:
   // Throws agm::Error for a steady margin that is negative or not finite, or MatchOptions::points
   // out of range (pointRefineProblem).
-  explicit PoseTracker(MatchOptions options = MatchOptions(), MapUpdateRule map_update = MapUpdateRule(),
+  explicit PoseTracker(MatchOptions options = MatchOptions(), MapUpdateRule map_update = kDefaultMapUpdate,
                        double steady_margin = kSteadyPredictionMargin)
       : options_(options), map_update_(map_update), steady_margin_(steady_margin), point_map_(options.points.voxel, options.points.max_voxel_points) {
     if (const std::string problem = pointRefineProblem(options.points); !problem.empty()) {
