@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace agm {
@@ -152,6 +154,18 @@ TEST(PoseTracker, SurvivesOdometryThatStallsAndThenJumps) {
   EXPECT_LT(worst, 2.0 * 3.14159265358979323846 / 180.0);
 }
 
+// A map (5 cm cells, origin 0) of 'room' from dense scans (4000 beams, 8 m) every 0.25 m along
+// y = 'y', heading east, from x = 0.5 m to the map's east edge: its walls whole.
+AdaptiveGrid<9> mappedBeforehand(const test::Room& room, const Eigen::Vector2d& size, double y) {
+  GridConfig config;
+  config.size = size;
+  config.resolution = 0.05;
+  AdaptiveGrid<9> map(config);
+  ScanInserter<BeamModel> inserter(BeamModel(), InsertOptions{8.0});
+  for (double x = 0.5; x < size.x(); x += 0.25) (void)inserter.insertScan(map, {x, y, 0.0}, room.scan({x, y, 0.0}, 4000, 8.0));
+  return map;
+}
+
 // Along a corridor whose ends the lidar does not see, the degeneracy check leaves the pose to
 // the prediction. The map is the whole corridor, mapped beforehand from dense scans (so its
 // walls are whole: a 400-beam scan's own hits along a far wall are a metre apart, and a map of
@@ -163,14 +177,7 @@ TEST(PoseTracker, SurvivesOdometryThatStallsAndThenJumps) {
 TEST(PoseTracker, ACorrectionIsNotRepeatedAsAVelocityAlongAnAisle) {
   test::Room corridor;
   corridor.walls = Eigen::AlignedBox2d(Eigen::Vector2d(0.0, 0.5), Eigen::Vector2d(40.0, 2.5));
-  GridConfig config;
-  config.size = {40.0, 3.0};
-  config.resolution = 0.05;
-  AdaptiveGrid<9> map(config);
-  ScanInserter<BeamModel> inserter(BeamModel(), InsertOptions{8.0});
-  for (double x = 0.5; x < 40.0; x += 0.25) {
-    (void)inserter.insertScan(map, {x, 1.5, 0.0}, corridor.scan({x, 1.5, 0.0}, 4000, 8.0));
-  }
+  const AdaptiveGrid<9> map = mappedBeforehand(corridor, {40.0, 3.0}, 1.5);
   const auto run = [&](PoseTracker tracker) {
     double worst = 0.0;
     for (int i = 0; i < 200; ++i) {
@@ -187,6 +194,50 @@ TEST(PoseTracker, ACorrectionIsNotRepeatedAsAVelocityAlongAnAisle) {
   EXPECT_GT(run(PoseTracker(MatchOptions(), MapUpdateRule(), 0.0)), 0.45);
   EXPECT_THROW(PoseTracker(MatchOptions(), MapUpdateRule(), -0.1), Error);
   EXPECT_THROW(PoseTracker(MatchOptions(), MapUpdateRule(), std::nan("")), Error);
+}
+
+// A corridor 30 m long into a hall with three pillars, mapped beforehand, and odometry 3 %
+// short. The lidar's synthetic returns lie on the crests of the map's walls, so every match in
+// the corridor keeps the prediction and the tracked pose falls behind the robot as the odometry
+// does (0.43 m by x = 22 m, about 0.6 m by the hall). The hall is then that far from where the
+// scan puts it, past the 0.3 m window: without the widening the error stays; widened by the
+// path driven so (0.3 m per square-root metre: 1.4 m after 23 m), the scans that see the hall
+// take the pose back to it.
+TEST(PoseTracker, AWindowWidenedAfterAKeptStretchTakesTheAislesDriftBack) {
+  test::Room hall;
+  hall.walls = Eigen::AlignedBox2d(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(40.0, 10.0));
+  hall.boxes = {Eigen::AlignedBox2d(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(30.0, 1.0)),
+                Eigen::AlignedBox2d(Eigen::Vector2d(0.0, 3.0), Eigen::Vector2d(30.0, 10.0)),
+                Eigen::AlignedBox2d(Eigen::Vector2d(33.0, 5.0), Eigen::Vector2d(33.4, 5.4)),
+                Eigen::AlignedBox2d(Eigen::Vector2d(35.0, 1.5), Eigen::Vector2d(35.4, 1.9)),
+                Eigen::AlignedBox2d(Eigen::Vector2d(37.0, 7.0), Eigen::Vector2d(37.4, 7.4))};
+  const AdaptiveGrid<9> map = mappedBeforehand(hall, {40.0, 10.0}, 2.0);
+  // The largest error before the hall is in the lidar's reach, and the error at the last scan.
+  const auto run = [&](PoseTracker tracker) {
+    double before = 0.0, last = 0.0;
+    for (int i = 0; i <= 280; ++i) {
+      const Pose2D truth{5.0 + 0.1 * i, 2.0, 0.0};
+      const Pose2D odometry{5.0 + 0.097 * i, 2.0, 0.0};
+      const Pose2D pose = tracker.track(map, hall.scan(truth, 400, 8.0), odometry);
+      last = std::hypot(pose.x - truth.x, pose.y - truth.y);
+      if (truth.x < 22.0) before = std::max(before, last);
+    }
+    return std::make_pair(before, last);
+  };
+  const auto [widened_before, widened_last] = run(PoseTracker());
+  EXPECT_GT(widened_before, 0.4);  // The drift is real: the corridor kept the odometry.
+  EXPECT_LT(widened_last, 0.05);
+  MatchOptions fixed;
+  fixed.kept_window_growth = 0.0;
+  const auto [fixed_before, fixed_last] = run(PoseTracker(fixed));
+  EXPECT_GT(fixed_before, 0.4);
+  EXPECT_GT(fixed_last, 0.5);
+  MatchOptions bad;
+  bad.kept_window_growth = -1.0;
+  EXPECT_THROW(PoseTracker{bad}, Error);
+  bad.kept_window_growth = 0.3;
+  bad.max_linear_window = std::nan("");
+  EXPECT_THROW(PoseTracker{bad}, Error);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "agm/sensor/laser_scan.hpp"
 #include "agm/sensor/pose2d.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -92,6 +93,11 @@ class PoseTracker {
       throw Error("PoseTracker: MapUpdateRule::new_space must be a share in [0, 1], got " +
                   shortestNumber(map_update.new_space));
     }
+    if (!(options.kept_window_growth >= 0.0 && std::isfinite(options.kept_window_growth)) ||
+        !(options.max_linear_window >= 0.0 && std::isfinite(options.max_linear_window))) {
+      throw Error("PoseTracker: MatchOptions::kept_window_growth and max_linear_window must be finite and >= 0, got " +
+                  shortestNumber(options.kept_window_growth) + " and " + shortestNumber(options.max_linear_window));
+    }
     if (!std::isfinite(steady_margin) || steady_margin < 0.0) {
       throw Error("PoseTracker: the steady prediction's margin must be a finite score >= 0, got " +
                   shortestNumber(steady_margin));
@@ -113,14 +119,17 @@ class PoseTracker {
     Pose2D guess = odometry;
     if (previous_odometry_) guess = pose_.compose(relativePose(*previous_odometry_, odometry));
     const std::vector<Eigen::Vector2d> points = scanPoints(scan, options_.max_points);
-    last_ = matchPoints(map, points, guess, options_);
+    MatchOptions options = options_;  // The window widened after a stretch of kept directions.
+    const double widened = std::min(options_.max_linear_window, options_.kept_window_growth * std::sqrt(kept_distance_));
+    if (widened > options.linear_window) options.linear_window = widened;
+    last_ = matchPoints(map, points, guess, options);
     Pose2D chosen_guess = guess;
     if (previous_odometry_) {
       const Pose2D steady = pose_.compose(increment_);
       const Pose2D apart = relativePose(guess, steady);
       if (std::hypot(apart.x, apart.y) > 0.5 * options_.linear_window ||
           std::abs(apart.theta) > 0.5 * options_.angular_window) {
-        const MatchResult other = matchPoints(map, points, steady, options_);
+        const MatchResult other = matchPoints(map, points, steady, options);
         if (other.found && (!last_.found || other.score > last_.score + steady_margin_)) {
           last_ = other;
           chosen_guess = steady;
@@ -137,6 +146,7 @@ class PoseTracker {
       pose_ = refineOnPoints(point_map_, points, pose_, options_.points, scan.mounting.position()).pose;
     }
     increment_ = previous_odometry_ ? relativePose(previous, pose_) : Pose2D();
+    if (last_.found) kept_distance_ = last_.degenerate_directions > 0 ? kept_distance_ + std::hypot(increment_.x, increment_.y) : 0.0;
     previous_odometry_ = odometry;
     ++scans_;
     matched_ += last_.found;
@@ -181,6 +191,7 @@ class PoseTracker {
   MatchResult last_;
   Pose2D last_update_;  // The pose of the last scan the matched-against map took.
   bool map_update_due_ = false;
+  double kept_distance_ = 0.0;  // Tracked since the last match that kept no direction, metres.
   std::size_t scans_ = 0;
   std::size_t matched_ = 0;
   PointMap point_map_;  // The scans the map update rule took, at their tracked poses.

@@ -112,6 +112,19 @@ struct MatchOptions {
   // PoseTracker's second refinement, against the points of the scans it has tracked
   // (point_map.hpp); matchScan itself has no such points and ignores this.
   PointRefineOptions points;
+  // PoseTracker only (matchScan ignores it): once matches have kept a direction (an aisle whose
+  // ends the lidar does not see), the prediction along it is the odometry's, off by a random
+  // walk of the path so driven, and the first scan that sees the aisle's end again must be
+  // searched wide enough to take that back. The tracker's window is then
+  // kept_window_growth * sqrt(d) (d: the metres tracked since the last match that kept no
+  // direction) where that is wider than linear_window, and at most max_linear_window. 0.3 m per
+  // square-root metre is three standard deviations of the paper's Q (0.1). On office50's
+  // `--seed 101` with the paper's Q the robot drove 4.5 m along an aisle so and gathered 0.45 m
+  // of error in x, which the match at the aisle's end, held to 0.3 m, kept: 0.53 m RMS for the
+  // tour, 0.17 m with the widening; on logs thinned to a scan a metre it can cost (Killian Court
+  // 23.4 -> 28.9 m: docs/matching/README.md). 0 turns it off.
+  double kept_window_growth = 0.3;
+  double max_linear_window = 2.0;
 };
 
 struct MatchResult {
