@@ -119,10 +119,11 @@ struct MatchOptions {
   // kept_window_growth * sqrt(d) (d: the metres tracked since the last match that kept no
   // direction) where that is wider than linear_window, and at most max_linear_window. 0.3 m per
   // square-root metre is three standard deviations of the paper's Q (0.1). On office50's
-  // `--seed 101` with the paper's Q the robot drove 4.5 m along an aisle so and gathered 0.45 m
-  // of error in x, which the match at the aisle's end, held to 0.3 m, kept: 0.53 m RMS for the
-  // tour, 0.17 m with the widening; on logs thinned to a scan a metre it can cost (Killian Court
-  // 23.4 -> 28.9 m: docs/matching/README.md). 0 turns it off.
+  // `--seed 101` with the paper's Q an aisle left the tracked pose 0.6 m off in x, beyond the
+  // 0.3 m window where its end came into view; with the widening the match at the end of another
+  // aisle, 2.8 m kept, took 0.44 m of it back (0.53 -> 0.17 m RMS for the tour). On logs thinned
+  // to a scan a metre it can cost (Killian Court 23.4 -> 28.9 m: docs/matching/README.md).
+  // 0 turns it off.
   double kept_window_growth = 0.3;
   double max_linear_window = 2.0;
 };
