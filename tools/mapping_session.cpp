@@ -191,6 +191,12 @@ void MappingOptions::addTo(CLI::App& command) {
             "its first N returns, so later scans (tracked with their drift) no longer move it (0: every "
             "return; default 0)",
             parsePointVoxelCap, "N");
+  addParsed("--match-window-growth", window_growth,
+            "With --pose matched|graph: after matches that kept a direction (an aisle), widen the search "
+            "window to X metres per square-root metre of the path so tracked, at most " +
+                shortestNumber(MatchOptions().max_linear_window) + " m (0: off; default " +
+                shortestNumber(MatchOptions().kept_window_growth) + ")",
+            parseWindowGrowth, "X");
 }
 
 double parseNoReturn(const std::string& text) {
@@ -251,6 +257,14 @@ std::size_t parsePointVoxelCap(const std::string& text) {
   return static_cast<std::size_t>(value);
 }
 
+double parseWindowGrowth(const std::string& text) {
+  double x = 0.0;
+  if (!nonNegativeNumber(text, x)) {
+    throw Error("--match-window-growth: expected a number >= 0 (metres per square-root metre), got '" + text + "'");
+  }
+  return x;
+}
+
 void MappingOptions::validate() const {
   if (!no_return.empty()) (void)parseNoReturn(no_return);
   if (!map_update.empty()) (void)parseMapUpdate(map_update);
@@ -260,6 +274,7 @@ void MappingOptions::validate() const {
   if (!match_information.empty()) (void)parseMatchInformation(match_information);
   if (!point_refine.empty()) (void)parsePointRefine(point_refine);
   if (!point_voxel_cap.empty()) (void)parsePointVoxelCap(point_voxel_cap);
+  if (!window_growth.empty()) (void)parseWindowGrowth(window_growth);
   std::error_code error;
   if (fs::exists(out_dir, error) && !fs::is_directory(out_dir, error)) {
     throw Error("output folder '" + out_dir + "' is a file, expected a folder");
@@ -285,6 +300,7 @@ mapping::MapRequest MappingOptions::request() const {
   if (!match_information.empty()) request.tracking_match.min_information = parseMatchInformation(match_information);
   if (!point_refine.empty()) request.tracking_match.points.enabled = parsePointRefine(point_refine);
   if (!point_voxel_cap.empty()) request.tracking_match.points.max_voxel_points = parsePointVoxelCap(point_voxel_cap);
+  if (!window_growth.empty()) request.tracking_match.kept_window_growth = parseWindowGrowth(window_growth);
   return request;
 }
 

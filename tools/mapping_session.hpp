@@ -34,6 +34,7 @@ struct MappingOptions {
   std::string match_information; // "X" >= 0: MatchOptions::min_information; empty: its default.
   std::string point_refine;      // "on" or "off": MatchOptions::points.enabled; empty: its default.
   std::string point_voxel_cap;   // "N": MatchOptions::points.max_voxel_points; empty: its default (0).
+  std::string window_growth;     // "X": MatchOptions::kept_window_growth; empty: its default (0.3).
 
   // Adds these flags to 'command'.
   void addTo(CLI::App& command);
@@ -68,6 +69,8 @@ struct MappingOptions {
 [[nodiscard]] bool parsePointRefine(const std::string& text);
 // Parses --point-voxel-cap: a whole number from 0 to 10^9, digits only. Throws agm::Error otherwise.
 [[nodiscard]] std::size_t parsePointVoxelCap(const std::string& text);
+// Parses --match-window-growth: a finite number >= 0 (metres per square-root metre).
+[[nodiscard]] double parseWindowGrowth(const std::string& text);
 
 // Maps 'run' into OUT_DIR with the library's pipeline (mapping::mapToFolder: the set of files is
 // written all or nothing) and prints the summary to 'streams.out', the run's warnings to

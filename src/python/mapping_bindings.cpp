@@ -25,7 +25,7 @@ namespace {
 mapping::MapRequest requestOf(const std::string& tree, bool compare, const std::string& model, double resolution,
                               bool robot_size, const std::string& pose, const py::object& map_update,
                               const py::object& match_prior, const py::object& tracking_miss, bool point_refine,
-                              std::size_t point_voxel_cap) {
+                              std::size_t point_voxel_cap, double window_growth) {
   mapping::MapRequest request;
   const std::optional<mapping::MapKind> kind = mapping::parseMapKind(tree);
   if (!kind) throw ValueError("tree: expected '9', '4' or 'uniform', got '" + tree + "'");
@@ -58,6 +58,11 @@ mapping::MapRequest requestOf(const std::string& tree, bool compare, const std::
   }
   request.tracking_match.points.enabled = point_refine;
   request.tracking_match.points.max_voxel_points = point_voxel_cap;
+  if (!(window_growth >= 0.0 && std::isfinite(window_growth))) {
+    throw ValueError("window_growth: expected a number >= 0 (metres per square-root metre), got " +
+                     shortestNumber(window_growth));
+  }
+  request.tracking_match.kept_window_growth = window_growth;
   return request;
 }
 
@@ -172,9 +177,11 @@ void bindMapping(py::module_& m) {
       [](const py::object& world, const std::string& tree, bool compare, const std::string& model, double resolution,
          bool robot_size, const std::string& pose, const py::object& map_update,
          const py::object& match_prior, const py::object& tracking_miss, const py::object& odometry,
-         const py::object& seed, const py::object& out_dir, bool point_refine, std::size_t point_voxel_cap) {
+         const py::object& seed, const py::object& out_dir, bool point_refine, std::size_t point_voxel_cap,
+         double window_growth) {
         const mapping::MapRequest request = requestOf(tree, compare, model, resolution, robot_size, pose, map_update,
-                                                      match_prior, tracking_miss, point_refine, point_voxel_cap);
+                                                      match_prior, tracking_miss, point_refine, point_voxel_cap,
+                                                      window_growth);
         const std::optional<sim::OdometryNoise> noise = odometryArg(odometry);
         const std::optional<std::uint64_t> world_seed = seedArg(seed);
         const std::string path = pathArg(world);
@@ -194,6 +201,7 @@ void bindMapping(py::module_& m) {
       py::arg("odometry") = py::none(), py::arg("seed") = py::none(), py::arg("out_dir") = py::none(),
       py::arg("point_refine") = MatchOptions{}.points.enabled,
       py::arg("point_voxel_cap") = MatchOptions{}.points.max_voxel_points,
+      py::arg("window_growth") = MatchOptions{}.kept_window_growth,
       "Simulates the world file and maps every scan as it is produced, as `agm map` does (no-returns "
       "cleared to the lidar's range_max). Returns a dict: scans, beams, seconds, resolution, origin, size, "
       "rows (Table 1's figures per map), chosen_row, pose_error, pose_graph, warnings, written, and maps {'uniform', "
@@ -202,7 +210,8 @@ void bindMapping(py::module_& m) {
       "only after that much motion (or when that share of its points is in unknown cells; default "
       "(0.4, 15, 0.01), None: every scan); match_prior (per m^2, per rad^2) is --match-prior; tracking_miss (a miss "
       "probability in (0, 0.5), default 0.49, or None: against the map itself) is --tracking-miss; point_refine "
-      "(default True) is --point-refine on|off; point_voxel_cap (default 0) is --point-voxel-cap; odometry "
+      "(default True) is --point-refine on|off; point_voxel_cap (default 0) is --point-voxel-cap; window_growth "
+      "(default 0.3) is --match-window-growth; odometry "
       "('paper', 'default', 'none') is --odometry and seed (an int) --seed. With out_dir, also writes "
       "map.agm, the pictures, summary.json and poses.csv there, all or nothing.");
   m.def(
@@ -210,9 +219,11 @@ void bindMapping(py::module_& m) {
       [](const py::object& log, double margin, const std::string& tree, bool compare, const std::string& model,
          double resolution, bool robot_size, const std::string& pose, const py::object& map_update,
          const py::object& match_prior, const py::object& tracking_miss, const py::object& odometry,
-         std::uint64_t odometry_seed, const py::object& out_dir, bool point_refine, std::size_t point_voxel_cap) {
+         std::uint64_t odometry_seed, const py::object& out_dir, bool point_refine, std::size_t point_voxel_cap,
+         double window_growth) {
         const mapping::MapRequest request = requestOf(tree, compare, model, resolution, robot_size, pose, map_update,
-                                                      match_prior, tracking_miss, point_refine, point_voxel_cap);
+                                                      match_prior, tracking_miss, point_refine, point_voxel_cap,
+                                                      window_growth);
         if (!(margin >= 0.0 && std::isfinite(margin))) {
           throw ValueError("margin: expected a number of metres >= 0, got " + shortestNumber(margin));
         }
@@ -232,6 +243,7 @@ void bindMapping(py::module_& m) {
       py::arg("tracking_miss") = kTrackingMissProbability, py::arg("odometry") = py::none(),
       py::arg("odometry_seed") = 1, py::arg("out_dir") = py::none(), py::arg("point_refine") = MatchOptions{}.points.enabled,
       py::arg("point_voxel_cap") = MatchOptions{}.points.max_voxel_points,
+      py::arg("window_growth") = MatchOptions{}.kept_window_growth,
       "Maps a CARMEN log as `agm log` does (the poses' box plus 'margin' metres, no-returns skipped). "
       "odometry ('paper', 'default', 'none') is --odometry: the log's poses taken as the truth, the odometry "
       "simulated along them with odometry_seed, and pose_error reported. Returns the dict map_world returns.");

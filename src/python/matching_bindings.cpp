@@ -113,7 +113,7 @@ void bindMatching(py::module_& m) {
   tracker.def(py::init([](double linear_window, double angular_window, double translation_penalty,
                           double rotation_penalty, std::size_t max_points, bool refine, const std::string& score,
                           double min_information, const py::object& map_update, double steady_margin,
-                          bool point_refine, std::size_t point_voxel_cap) {
+                          bool point_refine, std::size_t point_voxel_cap, double window_growth) {
                 if (!std::isfinite(steady_margin) || steady_margin < 0.0) {
                   throw ValueError("steady_margin: expected a finite score margin >= 0, got " + shortestNumber(steady_margin));
                 }
@@ -121,11 +121,17 @@ void bindMatching(py::module_& m) {
                                                     rotation_penalty, max_points, refine, score, min_information);
                 options.points.enabled = point_refine;
                 options.points.max_voxel_points = point_voxel_cap;
+                if (!(window_growth >= 0.0 && std::isfinite(window_growth))) {
+                  throw ValueError("window_growth: expected a number >= 0 (metres per square-root metre), got " +
+                                   shortestNumber(window_growth));
+                }
+                options.kept_window_growth = window_growth;
                 return PoseTracker(options, mapUpdateArg(map_update), steady_margin);
               }),
               py::kw_only(), AGM_MATCH_ARGS, py::arg("map_update") = defaultMapUpdateArg(),
               py::arg("steady_margin") = kSteadyPredictionMargin, py::arg("point_refine") = MatchOptions{}.points.enabled,
               py::arg("point_voxel_cap") = MatchOptions{}.points.max_voxel_points,
+              py::arg("window_growth") = MatchOptions{}.kept_window_growth,
               "map_update: (metres, degrees[, share]), by default (0.4, 15, 0.01), or None (every scan goes into\n"
               "the map tracked against): map_update_due then says which scans to insert into the map passed\n"
               "to track().\n"
@@ -136,7 +142,9 @@ void bindMatching(py::module_& m) {
               "point_refine: after the grid match, fit the scan's points to the lines of the points of the\n"
               "scans tracked before it (default True; README.md, Positioning).\n"
               "point_voxel_cap: a voxel of those points takes only its first N returns, so later scans\n"
-              "(tracked with their drift) no longer move it (default 0: every return).");
+              "(tracked with their drift) no longer move it (default 0: every return).\n"
+              "window_growth: after matches that kept a direction (an aisle), the search window widens to\n"
+              "this many metres per square-root metre of the path so tracked, at most 2 m (default 0.3; 0: off).");
   addTrack<AdaptiveGrid<9>>(tracker);
   addTrack<AdaptiveGrid<4>>(tracker);
   addTrack<UniformGrid>(tracker);

@@ -1,6 +1,7 @@
 // `agm map` and `agm log` as a user runs them, on small_room.yaml and the Intel Research Lab
 // log: every figure printed or written is the library's, fed the same input, or worked out by hand.
 #include "cli_test_support.hpp"
+#include "mapping_session.hpp"
 
 namespace agm {
 namespace {
@@ -179,6 +180,26 @@ TEST(CliMap, TrackerFlagsReachTheTracker) {
   EXPECT_NE(share, rms("thresholds", {"--map-update", "0.4,15"}));
   EXPECT_EQ(share, plain);
   EXPECT_NE(rms("every", {"--map-update", "0,0"}), plain);
+}
+
+// The tracker's flags land in the request the pipeline gets; absent, the library's defaults.
+TEST(CliMap, TrackerFlagsFillTheRequest) {
+  cli::MappingOptions options;
+  mapping::MapRequest request = options.request();
+  EXPECT_EQ(request.tracking_match.kept_window_growth, MatchOptions().kept_window_growth);
+  EXPECT_EQ(request.tracking_match.kept_window_growth, 0.3);
+  EXPECT_EQ(request.tracking_map_update.new_space, kDefaultMapUpdate.new_space);
+  options.window_growth = "0";
+  options.point_voxel_cap = "30";
+  options.map_update = "0,0";
+  request = options.request();
+  EXPECT_EQ(request.tracking_match.kept_window_growth, 0.0);
+  EXPECT_EQ(request.tracking_match.points.max_voxel_points, 30u);
+  EXPECT_TRUE(request.tracking_map_update.everyScan());
+  options.window_growth = "1.5";
+  EXPECT_EQ(options.request().tracking_match.kept_window_growth, 1.5);
+  options.window_growth = "-1";
+  EXPECT_THROW((void)options.request(), Error);
 }
 
 TEST(CliMap, QuadtreeIsTheLibrarysQuadtree) {

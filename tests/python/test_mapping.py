@@ -133,6 +133,13 @@ def test_point_voxel_cap_reaches_the_tracker():
     assert error(map_update=None) != default
     with pytest.raises(TypeError):
         agm.map_world(SMALL_ROOM, pose="matched", point_voxel_cap=-1)
+    # The window's widening after kept stretches (MatchOptions::kept_window_growth): small_room
+    # keeps no direction for long enough to change (README.md), and a bad value is refused.
+    assert error(window_growth=0.0) == default
+    with pytest.raises(ValueError, match="window_growth: expected a number >= 0"):
+        agm.map_world(SMALL_ROOM, pose="matched", window_growth=-1.0)
+    with pytest.raises(ValueError, match="window_growth: expected a number >= 0"):
+        agm.PoseTracker(window_growth=float("inf"))
 
     # The same through PoseTracker, on the tour's first 60 scans.
     world = agm.load_world(SMALL_ROOM)
