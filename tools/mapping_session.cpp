@@ -93,6 +93,13 @@ std::vector<double> nonNegativeNumbers(const std::string& text) {
   }
 }
 
+// 'text' as one finite number >= 0; throws agm::Error "FLAG: expected FORM, got 'TEXT'" otherwise.
+double nonNegativeFlagValue(const std::string& text, const std::string& flag, const std::string& form) {
+  double x = 0.0;
+  if (!nonNegativeNumber(text, x)) throw Error(flag + ": expected " + form + ", got '" + text + "'");
+  return x;
+}
+
 // "A,B" with both finite and >= 0; throws agm::Error naming 'flag' and 'form' otherwise.
 std::pair<double, double> parseNumberPair(const std::string& text, const std::string& flag, const std::string& form) {
   const std::vector<double> numbers = nonNegativeNumbers(text);
@@ -238,9 +245,7 @@ MatchValue parseMatchScore(const std::string& text) {
 }
 
 double parseMatchInformation(const std::string& text) {
-  double x = 0.0;
-  if (!nonNegativeNumber(text, x)) throw Error("--match-information: expected a number >= 0, got '" + text + "'");
-  return x;
+  return nonNegativeFlagValue(text, "--match-information", "a number >= 0");
 }
 
 bool parsePointRefine(const std::string& text) {
@@ -258,11 +263,7 @@ std::size_t parsePointVoxelCap(const std::string& text) {
 }
 
 double parseWindowGrowth(const std::string& text) {
-  double x = 0.0;
-  if (!nonNegativeNumber(text, x)) {
-    throw Error("--match-window-growth: expected a number >= 0 (metres per square-root metre), got '" + text + "'");
-  }
-  return x;
+  return nonNegativeFlagValue(text, "--match-window-growth", "a number >= 0 (metres per square-root metre)");
 }
 
 void MappingOptions::validate() const {

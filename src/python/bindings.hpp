@@ -123,6 +123,9 @@ Pose2D poseArg(const py::object& object, const char* name);
 MapUpdateRule mapUpdateArg(const py::object& object);
 // kDefaultMapUpdate as mapUpdateArg takes it, (metres, degrees, share): map_update's default.
 py::tuple defaultMapUpdateArg();
+// MatchOptions::kept_window_growth from 'window_growth' (finite, >= 0); throws ValueError naming it
+// otherwise.
+double windowGrowthArg(double window_growth);
 // Two numbers, both finite and >= 0 ('form' names them, e.g. "(metres, degrees)"); throws
 // ValueError naming 'name' otherwise.
 std::array<double, 2> nonNegativePairArg(const py::object& object, const char* name, const char* form);

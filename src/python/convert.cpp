@@ -141,6 +141,14 @@ py::tuple defaultMapUpdateArg() {
   return py::make_tuple(kDefaultMapUpdate.distance, kDefaultMapUpdateDegrees, kDefaultMapUpdate.new_space);
 }
 
+double windowGrowthArg(double window_growth) {
+  if (!(window_growth >= 0.0 && std::isfinite(window_growth))) {
+    throw ValueError("window_growth: expected a number >= 0 (metres per square-root metre), got " +
+                     shortestNumber(window_growth));
+  }
+  return window_growth;
+}
+
 Eigen::Vector2d pointArg(const py::object& object, const char* name) {
   const auto v = numbersArg<2>(object, name, "finite (x, y)");
   return {v[0], v[1]};

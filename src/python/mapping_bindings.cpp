@@ -58,11 +58,7 @@ mapping::MapRequest requestOf(const std::string& tree, bool compare, const std::
   }
   request.tracking_match.points.enabled = point_refine;
   request.tracking_match.points.max_voxel_points = point_voxel_cap;
-  if (!(window_growth >= 0.0 && std::isfinite(window_growth))) {
-    throw ValueError("window_growth: expected a number >= 0 (metres per square-root metre), got " +
-                     shortestNumber(window_growth));
-  }
-  request.tracking_match.kept_window_growth = window_growth;
+  request.tracking_match.kept_window_growth = windowGrowthArg(window_growth);
   return request;
 }
 

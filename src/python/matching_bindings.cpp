@@ -121,11 +121,7 @@ void bindMatching(py::module_& m) {
                                                     rotation_penalty, max_points, refine, score, min_information);
                 options.points.enabled = point_refine;
                 options.points.max_voxel_points = point_voxel_cap;
-                if (!(window_growth >= 0.0 && std::isfinite(window_growth))) {
-                  throw ValueError("window_growth: expected a number >= 0 (metres per square-root metre), got " +
-                                   shortestNumber(window_growth));
-                }
-                options.kept_window_growth = window_growth;
+                options.kept_window_growth = windowGrowthArg(window_growth);
                 return PoseTracker(options, mapUpdateArg(map_update), steady_margin);
               }),
               py::kw_only(), AGM_MATCH_ARGS, py::arg("map_update") = defaultMapUpdateArg(),
