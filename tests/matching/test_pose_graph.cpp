@@ -11,6 +11,8 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 namespace agm {
@@ -164,6 +166,68 @@ TEST(LoopClosingTrajectory, ClosingTheLoopsOfASecondLapUndoesTheDrift) {
   EXPECT_GT(trajectory.loops(), 5u);
   EXPECT_LT(corrected_rms, 0.25 * tracked_rms);
   expectPose(corrected.front(), truth.front(), 1e-9);
+}
+
+// The office's two laps with the drift of the test above: the RMS, over the loop edges kept, of
+// each edge's measured motion against the true motion between its keyframes' poses.
+double loopEdgeError(const LoopClosureOptions& options, std::size_t& loops) {
+  const test::Room room = test::officeRoom();
+  const std::vector<Pose2D> truth = officeLaps(2);
+  LoopClosingTrajectory trajectory(options);
+  Pose2D tracked = truth.front();
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (i > 0) {
+      Pose2D step = relativePose(truth[i - 1], truth[i]);
+      step.theta += radians(0.3) * std::hypot(step.x, step.y) + 1e-4;
+      tracked = tracked.compose(step);
+    }
+    trajectory.add(room.scan(truth[i], 360, 8.0), tracked);
+  }
+  double sq = 0.0;
+  loops = 0;
+  for (const PoseGraph::Edge& edge : trajectory.graph().edges()) {
+    if (edge.to == edge.from + 1) continue;  // A motion edge.
+    const Pose2D want = relativePose(truth[trajectory.keyframeScan(edge.from)], truth[trajectory.keyframeScan(edge.to)]);
+    sq += std::pow(edge.measured.x - want.x, 2) + std::pow(edge.measured.y - want.y, 2);
+    ++loops;
+  }
+  return loops > 0 ? std::sqrt(sq / static_cast<double>(loops)) : 0.0;
+}
+
+TEST(LoopClosingTrajectory, LoopEdgesRefinedOnThePointsMeasureTheMotionCloserThanTheGridMatch) {
+  std::size_t refined_loops = 0, grid_loops = 0;
+  const double refined = loopEdgeError(LoopClosureOptions(), refined_loops);
+  LoopClosureOptions grid_only;
+  grid_only.match.points.enabled = false;
+  const double grid = loopEdgeError(grid_only, grid_loops);
+  std::printf("loop edges' RMS error: refined on points %.4f m (%zu), grid match %.4f m (%zu)\n", refined,
+              refined_loops, grid, grid_loops);
+  ASSERT_GT(refined_loops, 5u);
+  ASSERT_GT(grid_loops, 5u);
+  EXPECT_LT(refined, 0.75 * grid);  // 3.4 mm against 5.7 mm when written.
+  EXPECT_LT(refined, 0.005);
+}
+
+TEST(LoopClosingTrajectory, WithoutTheGatesSecondLookTheLoopsOfALargeDriftAreDropped) {
+  // The two laps' drift, 0.3 degrees a metre, is many times the motion edges' sigmas: solved
+  // with them alone, every loop edge is beyond the gate (the test above, with the second look,
+  // keeps more than five).
+  LoopClosureOptions options;
+  options.gate_motion_scale = 1.0;
+  std::size_t loops = 0;
+  (void)loopEdgeError(options, loops);
+  EXPECT_EQ(loops, 0u);
+}
+
+TEST(LoopClosingTrajectory, RefusesPointRefineOptionsOutOfRange) {
+  LoopClosureOptions options;
+  options.match.points.voxel = 0.0;
+  try {
+    LoopClosingTrajectory trajectory(options);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("match.points.voxel"), std::string::npos) << e.what();
+  }
 }
 
 TEST(LoopClosingTrajectory, WithoutARevisitThePosesAreTheTrackedOnes) {

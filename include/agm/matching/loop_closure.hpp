@@ -5,8 +5,8 @@
 // takes each scan with its tracked pose, keeps keyframes (a scan every keyframe_distance or
 // keyframe_angle of tracked motion), joins consecutive keyframes by their tracked motion, and
 // matches each new keyframe's scan against a local map of an earlier keyframe's neighbours
-// (near in space, far back along the path): a match scoring at least min_score is a loop
-// edge. The keyframes form a pose graph (pose_graph.hpp), solved again after each loop; every
+// (near in space, far back along the path), then refines the match on their points as the
+// tracker does (point_map.hpp): a match scoring at least min_score is a loop edge. The keyframes form a pose graph (pose_graph.hpp), solved again after each loop; every
 // scan's corrected pose is its keyframe's solved pose composed with its tracked motion since.
 // This is the back end Cartographer and Karto put behind their matchers, kept small.
 
@@ -14,6 +14,7 @@
 #include "agm/core/error.hpp"
 #include "agm/core/grid_config.hpp"
 #include "agm/core/uniform_grid.hpp"
+#include "agm/matching/point_map.hpp"
 #include "agm/matching/pose_graph.hpp"
 #include "agm/matching/pose_tracker.hpp"
 #include "agm/matching/scan_matcher.hpp"
@@ -27,6 +28,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -59,15 +62,29 @@ struct LoopClosureOptions {
   MatchOptions match = loopMatchOptions();
   double min_score = 0.45;
   // Standard deviations of the edges: the tracked motion between keyframes, and a loop.
-  double motion_sigma_xy = 0.02;  // metres
-  double motion_sigma_theta = radians(0.5);
+  // The tracker drifts by a few millimetres a keyframe (office50 with perfect odometry: 2.6 mm
+  // a metre along the path), so 2.5 mm and 0.08 degrees. With the 2 cm and 0.5 degrees of
+  // before 2026-12-25 the graph bent the tracked path to fit each loop edge's error: with the
+  // loop edges refined as now, Willow Garage's own draw 0.0888 m against 0.0469 m, office50's
+  // `--seed 101` 0.4765 m against 0.1734 m (5 mm and 0.15 degrees: 0.0544 and 0.2324 m;
+  // docs/matching/README.md, "Loop closure's edges"). Tighter loop edges (2 cm, 0.5 degrees)
+  // split the worlds and cost CSAIL 5 mm and Willow Garage's own draw 13 mm.
+  double motion_sigma_xy = 0.0025;  // metres
+  double motion_sigma_theta = radians(0.08);
   double loop_sigma_xy = 0.05;
   double loop_sigma_theta = radians(1.0);
   // Huber kernel on the loop edges' whitened error, so that a wrong closure pulls with a
   // bounded force.
   double loop_huber = 3.0;
-  // A loop edge whose whitened error exceeds this after a solve is dropped as a wrong match.
+  // A loop edge whose whitened error exceeds this after a solve is dropped as a wrong match,
+  // unless it is within the gate when the motion edges' sigmas are gate_motion_scale times
+  // larger (1: no second look). A chain as stiff as the tracker's usual drift cannot bend to
+  // a right loop after a drift many times larger (the tests' two laps drifting 0.3 degrees a
+  // metre: every loop edge was dropped, 0.76 m RMS); with a second look at 4x the sigmas, 80
+  // loop edges and 0.11 m. On the simulated worlds and CSAIL no edge the second look kept
+  // changed a pose.
   double loop_gate = 5.0;
+  double gate_motion_scale = 4.0;
 
   static MatchOptions loopMatchOptions() {
     MatchOptions options;
@@ -80,7 +97,12 @@ struct LoopClosureOptions {
 
 class LoopClosingTrajectory {
  public:
-  explicit LoopClosingTrajectory(LoopClosureOptions options = LoopClosureOptions()) : options_(options) {}
+  // Throws agm::Error for LoopClosureOptions::match.points out of range (pointRefineProblem).
+  explicit LoopClosingTrajectory(LoopClosureOptions options = LoopClosureOptions()) : options_(options) {
+    if (const std::string problem = pointRefineProblem(options.match.points); !problem.empty()) {
+      throw Error("LoopClosingTrajectory: LoopClosureOptions::match.points." + problem);
+    }
+  }
 
   // The next scan, at its tracked pose. Throws agm::Error for a pose that is not finite.
   void add(const LaserScan& scan, const Pose2D& tracked) {
@@ -88,7 +110,7 @@ class LoopClosingTrajectory {
     tracked_.push_back(tracked);
     if (keyframes_.empty()) {
       graph_.addNode(tracked);
-      keyframes_.push_back({tracked, scan, 0.0});
+      keyframes_.push_back({tracked, scan, 0.0, 0});
     } else {
       const Pose2D motion = relativePose(keyframes_.back().tracked, tracked);
       if (std::hypot(motion.x, motion.y) >= options_.keyframe_distance ||
@@ -110,6 +132,8 @@ class LoopClosingTrajectory {
   }
 
   [[nodiscard]] std::size_t keyframes() const { return keyframes_.size(); }
+  // Keyframe k's scan: its place among the scans added (the graph's node k).
+  [[nodiscard]] std::size_t keyframeScan(std::size_t k) const { return keyframes_.at(k).scan_index; }
   // The loop edges kept: those between keyframes that do not follow each other (motion edges
   // join k - 1 and k).
   [[nodiscard]] std::size_t loops() const {
@@ -123,6 +147,7 @@ class LoopClosingTrajectory {
     Pose2D tracked;
     LaserScan scan;
     double path = 0.0;  // Tracked path length from the first keyframe, metres.
+    std::size_t scan_index = 0;  // Its scan's place among those added.
   };
 
   static bool isLoop(const PoseGraph::Edge& edge) { return edge.to > edge.from + 1; }
@@ -130,7 +155,7 @@ class LoopClosingTrajectory {
   // A keyframe after the first, 'motion' on from the last one.
   void addKeyframe(const LaserScan& scan, const Pose2D& tracked, const Pose2D& motion) {
     const std::size_t previous = keyframes_.size() - 1;
-    Keyframe keyframe{tracked, scan, keyframes_[previous].path + std::hypot(motion.x, motion.y)};
+    Keyframe keyframe{tracked, scan, keyframes_[previous].path + std::hypot(motion.x, motion.y), tracked_.size() - 1};
     const std::size_t node = graph_.addNode(graph_.nodes()[previous].compose(motion));
     PoseGraph::Edge edge;
     edge.from = previous;
@@ -142,9 +167,27 @@ class LoopClosingTrajectory {
     if (!closeLoops(node)) return;
     (void)graph_.optimize(10, 1e-5);
     // A loop edge the solved graph still disagrees with by more than the gate is taken for a
-    // wrong match (an aliased corridor, a repeated shelf) and dropped.
+    // wrong match (an aliased corridor, a repeated shelf) and dropped, unless the graph solved
+    // with looser motion edges takes it (gate_motion_scale).
+    const auto beyond_gate = [&](const PoseGraph& graph, const PoseGraph::Edge& edge) {
+      return isLoop(edge) && graph.whitenedError(edge) > options_.loop_gate;
+    };
+    if (std::none_of(graph_.edges().begin(), graph_.edges().end(),
+                     [&](const PoseGraph::Edge& edge) { return beyond_gate(graph_, edge); })) {
+      return;
+    }
+    std::optional<PoseGraph> loose;  // The same graph with looser motion edges.
+    if (options_.gate_motion_scale > 1.0) {
+      loose.emplace();
+      for (const Pose2D& pose : graph_.nodes()) loose->addNode(pose);
+      for (PoseGraph::Edge edge : graph_.edges()) {
+        if (!isLoop(edge)) edge.information /= options_.gate_motion_scale * options_.gate_motion_scale;
+        loose->addEdge(edge);
+      }
+      (void)loose->optimize(10, 1e-5);
+    }
     const std::size_t dropped = graph_.removeEdgesIf([&](const PoseGraph::Edge& edge) {
-      return isLoop(edge) && graph_.whitenedError(edge) > options_.loop_gate;
+      return beyond_gate(graph_, edge) && (!loose || beyond_gate(*loose, edge));
     });
     if (dropped > 0) (void)graph_.optimize(10, 1e-5);
   }
@@ -171,13 +214,24 @@ class LoopClosingTrajectory {
       });
       if (near_tried) continue;
       tried.push_back(i);
-      const UniformGrid submap = localMap(i, node > submapReach() ? node - submapReach() : 0);
+      const std::size_t limit = node > submapReach() ? node - submapReach() : 0;
+      const UniformGrid submap = localMap(i, limit);
       const MatchResult match = matchScan(submap, current.scan, estimate, options_.match);
       if (!match.found || match.score < options_.min_score || match.degenerate_directions > 0) continue;
+      // Then the tracker's second refinement (point_map.hpp) on the same keyframes' returns: the
+      // grid match alone is good to a cell or so, and a loop edge that far off bends the graph.
+      Pose2D matched = match.pose;
+      if (options_.match.points.enabled) {
+        const PointMap points = localPoints(i, limit);
+        if (points.voxels() > 50) {  // As the tracker: a near-empty map leaves the grid match.
+          matched = refineOnPoints(points, scanPoints(current.scan, options_.match.max_points), matched,
+                                   options_.match.points, current.scan.mounting.position()).pose;
+        }
+      }
       PoseGraph::Edge edge;
       edge.from = i;
       edge.to = node;
-      edge.measured = relativePose(graph_.nodes()[i], match.pose);
+      edge.measured = relativePose(graph_.nodes()[i], matched);
       edge.information = information(options_.loop_sigma_xy, options_.loop_sigma_theta);
       edge.huber = options_.loop_huber;
       graph_.addEdge(edge);
@@ -190,9 +244,21 @@ class LoopClosingTrajectory {
     return static_cast<std::size_t>(std::max(0, options_.submap_keyframes));
   }
 
-  // Keyframe 'center' and its neighbours inserted at their solved poses, those before keyframe
-  // 'limit' only: never the new keyframe or the ones its own submap would hold (keyframes far
-  // apart, from sparse scans, could otherwise put them there).
+  // Calls visit(k) for keyframe 'center' and its neighbours, those before keyframe 'limit' only:
+  // never the new keyframe or the ones its own submap would hold (keyframes far apart, from
+  // sparse scans, could otherwise put them there).
+  template <class Visit>
+  void forSubmapKeyframes(std::size_t center, std::size_t limit, Visit visit) const {
+    const std::size_t reach = submapReach();
+    const std::size_t first = center > reach ? center - reach : 0;
+    const std::size_t last = std::min(keyframes_.size() - 1, center + reach);
+    for (std::size_t k = first; k <= last; ++k) {
+      if (k == center || k < limit) visit(k);
+    }
+  }
+
+  // Those keyframes' scans inserted at their solved poses with the tracking model (a local map
+  // of the default model's eroded walls matched a cell or so off, as the tracker's would).
   [[nodiscard]] UniformGrid localMap(std::size_t center, std::size_t limit) const {
     GridConfig config;
     const Pose2D& pose = graph_.nodes()[center];
@@ -202,15 +268,22 @@ class LoopClosingTrajectory {
     UniformGrid map(config);
     InsertOptions insert;
     insert.no_return_free_length = -1.0;
-    ScanInserter<> inserter(BeamModel(), insert);
-    const std::size_t reach = submapReach();
-    const std::size_t first = center > reach ? center - reach : 0;
-    const std::size_t last = std::min(keyframes_.size() - 1, center + reach);
-    for (std::size_t k = first; k <= last; ++k) {
-      if (k != center && k >= limit) continue;
+    ScanInserter<> inserter(BeamModel(kDefaultHitProbability, kTrackingMissProbability), insert);
+    forSubmapKeyframes(center, limit, [&](std::size_t k) {
       (void)inserter.insertScan(map, graph_.nodes()[k], keyframes_[k].scan);
-    }
+    });
     return map;
+  }
+
+  // The same keyframes' returns at their solved poses, for the point refinement.
+  [[nodiscard]] PointMap localPoints(std::size_t center, std::size_t limit) const {
+    PointMap points(options_.match.points.voxel, options_.match.points.max_voxel_points);
+    forSubmapKeyframes(center, limit, [&](std::size_t k) {
+      const LaserScan& scan = keyframes_[k].scan;
+      points.add(graph_.nodes()[k], scanPoints(scan, options_.match.max_points), PointMap::everywhere(),
+                 scan.mounting.position());
+    });
+    return points;
   }
 
   static PoseGraph::Information information(double sigma_xy, double sigma_theta) {
