@@ -6,8 +6,9 @@
 // keyframe_angle of tracked motion), joins consecutive keyframes by their tracked motion, and
 // matches each new keyframe's scan against a local map of an earlier keyframe's neighbours
 // (near in space, far back along the path), then refines the match on their points as the
-// tracker does (point_map.hpp): a match scoring at least min_score is a loop edge. The keyframes form a pose graph (pose_graph.hpp), solved again after each loop; every
-// scan's corrected pose is its keyframe's solved pose composed with its tracked motion since.
+// tracker does (point_map.hpp): a match scoring at least min_score is a loop edge. The
+// keyframes form a pose graph (pose_graph.hpp), solved again after each loop; every scan's
+// corrected pose is its keyframe's solved pose composed with its tracked motion since.
 // This is the back end Cartographer and Karto put behind their matchers, kept small.
 
 #include "agm/core/angle.hpp"
@@ -56,13 +57,14 @@ struct LoopClosureOptions {
   // correction of d metres needs a raw score of min_score + 0.5 d^2). Without the prior,
   // aliased corridors gave loop edges that slid along them (CSAIL: 0.38 m instead of 0.09 m).
   // A match that leaves a direction unconstrained (MatchResult::degenerate_directions, an
-  // aisle) is no edge: it would hold the graph to the estimate along the aisle. On CSAIL,
-  // min_score 0.4, 0.45, 0.5, 0.55 and 0.6 gave 0.087, 0.081, 0.086, 0.093 and 0.090 m; at
-  // 0.5 a drift of 0.76 m (the tests' two laps of the office) kept too few loops to undo it.
+  // aisle) is no edge: it would hold the graph to the estimate along the aisle. On CSAIL (with
+  // the loop edges before 2026-12-25), min_score 0.4, 0.45, 0.5, 0.55 and 0.6 gave 0.087, 0.081,
+  // 0.086, 0.093 and 0.090 m; at 0.5 a drift of 0.76 m (the tests' two laps of the office)
+  // kept too few loops to undo it.
   MatchOptions match = loopMatchOptions();
   double min_score = 0.45;
   // Standard deviations of the edges: the tracked motion between keyframes, and a loop.
-  // The tracker drifts by a few millimetres a keyframe (office50 with perfect odometry: 2.6 mm
+  // The tracker drifts by a millimetre or two a keyframe (office50 with perfect odometry: 2.6 mm
   // a metre along the path), so 2.5 mm and 0.08 degrees. With the 2 cm and 0.5 degrees of
   // before 2026-12-25 the graph bent the tracked path to fit each loop edge's error: with the
   // loop edges refined as now, Willow Garage's own draw 0.0888 m against 0.0469 m, office50's
@@ -81,8 +83,8 @@ struct LoopClosureOptions {
   // larger (1: no second look). A chain as stiff as the tracker's usual drift cannot bend to
   // a right loop after a drift many times larger (the tests' two laps drifting 0.3 degrees a
   // metre: every loop edge was dropped, 0.76 m RMS); with a second look at 4x the sigmas, 80
-  // loop edges and 0.11 m. On the simulated worlds and CSAIL no edge the second look kept
-  // changed a pose.
+  // loop edges and 0.11 m. With the default sigmas, the simulated worlds' 18 draws and CSAIL
+  // come out the same to the digit with and without it.
   double loop_gate = 5.0;
   double gate_motion_scale = 4.0;
 

@@ -60,10 +60,11 @@ struct MapUpdateRule {
 // five noise draws of each of the six simulated worlds with the paper's Q (2026-12-25): better
 // by a millimetre or more on 23 of the 30, within a millimetre on 4, worse on 3 (office50's);
 // all three of issue 12's targets (0.05 m, 1 degree, 99 % agreement) met on 12 draws against 3;
-// with loops closed better on 11 of 18 draws, worse on 6; the MIT CSAIL log 0.0755 m against
-// 0.0780 m matched, 0.0888 m against 0.0733 m with loops closed (0.0686 m against 0.0716 m
-// with the loop edges of 2026-12-25, loop_closure.hpp). docs/matching/README.md has the runs,
-// and the thresholds without the share (which lose the warehouse and office50).
+// with loops closed (before 2026-12-25's loop edges) better on 11 of 18 draws, worse on 6; the
+// MIT CSAIL log 0.0755 m against 0.0780 m matched, 0.0888 m against 0.0733 m with loops closed
+// (0.0686 m against 0.0716 m with the loop edges of 2026-12-25, loop_closure.hpp).
+// docs/matching/README.md has the runs, and the thresholds without the share (which lose the
+// warehouse and office50).
 inline constexpr double kDefaultMapUpdateDegrees = 15.0;  // kDefaultMapUpdate's angle, as written.
 inline constexpr MapUpdateRule kDefaultMapUpdate{0.4, radians(kDefaultMapUpdateDegrees), 0.01};
 
