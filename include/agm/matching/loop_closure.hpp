@@ -112,7 +112,7 @@ class LoopClosingTrajectory {
     tracked_.push_back(tracked);
     if (keyframes_.empty()) {
       graph_.addNode(tracked);
-      keyframes_.push_back({tracked, scan, 0.0, 0});
+      keyframes_.push_back({tracked, scan, scanPoints(scan, options_.match.max_points), 0.0, 0});
     } else {
       const Pose2D motion = relativePose(keyframes_.back().tracked, tracked);
       if (std::hypot(motion.x, motion.y) >= options_.keyframe_distance ||
@@ -148,6 +148,10 @@ class LoopClosingTrajectory {
   struct Keyframe {
     Pose2D tracked;
     LaserScan scan;
+    // The scan's returns as the loop search matches them (robot frame, at most
+    // LoopClosureOptions::match.max_points): worked out once, for its own search and for every
+    // local map it is part of.
+    std::vector<Eigen::Vector2d> points;
     double path = 0.0;  // Tracked path length from the first keyframe, metres.
     std::size_t scan_index = 0;  // Its scan's place among those added.
   };
@@ -157,7 +161,8 @@ class LoopClosingTrajectory {
   // A keyframe after the first, 'motion' on from the last one.
   void addKeyframe(const LaserScan& scan, const Pose2D& tracked, const Pose2D& motion) {
     const std::size_t previous = keyframes_.size() - 1;
-    Keyframe keyframe{tracked, scan, keyframes_[previous].path + std::hypot(motion.x, motion.y), tracked_.size() - 1};
+    Keyframe keyframe{tracked, scan, scanPoints(scan, options_.match.max_points),
+                      keyframes_[previous].path + std::hypot(motion.x, motion.y), tracked_.size() - 1};
     const std::size_t node = graph_.addNode(graph_.nodes()[previous].compose(motion));
     PoseGraph::Edge edge;
     edge.from = previous;
@@ -218,7 +223,7 @@ class LoopClosingTrajectory {
       tried.push_back(i);
       const std::size_t limit = node > submapReach() ? node - submapReach() : 0;
       const UniformGrid submap = localMap(i, limit);
-      const MatchResult match = matchScan(submap, current.scan, estimate, options_.match);
+      const MatchResult match = matchPoints(submap, current.points, estimate, options_.match);
       if (!match.found || match.score < options_.min_score || match.degenerate_directions > 0) continue;
       // Then the tracker's second refinement (point_map.hpp) on the same keyframes' returns: the
       // grid match alone is good to a cell or so, and a loop edge that far off bends the graph.
@@ -226,8 +231,8 @@ class LoopClosingTrajectory {
       if (options_.match.points.enabled) {
         const PointMap points = localPoints(i, limit);
         if (points.voxels() > 50) {  // As the tracker: a near-empty map leaves the grid match.
-          matched = refineOnPoints(points, scanPoints(current.scan, options_.match.max_points), matched,
-                                   options_.match.points, current.scan.mounting.position()).pose;
+          matched = refineOnPoints(points, current.points, matched, options_.match.points,
+                                   current.scan.mounting.position()).pose;
         }
       }
       PoseGraph::Edge edge;
@@ -281,9 +286,8 @@ class LoopClosingTrajectory {
   [[nodiscard]] PointMap localPoints(std::size_t center, std::size_t limit) const {
     PointMap points(options_.match.points.voxel, options_.match.points.max_voxel_points);
     forSubmapKeyframes(center, limit, [&](std::size_t k) {
-      const LaserScan& scan = keyframes_[k].scan;
-      points.add(graph_.nodes()[k], scanPoints(scan, options_.match.max_points), PointMap::everywhere(),
-                 scan.mounting.position());
+      const Keyframe& keyframe = keyframes_[k];
+      points.add(graph_.nodes()[k], keyframe.points, PointMap::everywhere(), keyframe.scan.mounting.position());
     });
     return points;
   }
