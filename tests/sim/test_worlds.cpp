@@ -1,4 +1,5 @@
-// Every world in worlds/ loads and simulates its whole tour, reaching every waypoint.
+// Every world in worlds/ (and Willow Garage with its extended tour) loads and simulates its whole
+// tour, reaching every waypoint.
 #include "agm/sim/simulator.hpp"
 #include "agm/sim/world_file.hpp"
 
@@ -6,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -34,15 +36,11 @@ TEST(Worlds, TheIssueListIsShipped) {
 
 class EveryWorld : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(EveryWorld, SimulatesItsWholeTour) {
-#ifndef AGM_TEST_HAVE_IO
-  if (GetParam() == "turtlebot3_house" || GetParam() == "willow_garage") {
-    GTEST_SKIP() << "image worlds need agm::io, which is not built";
-  }
-#endif
-  World world = loadWorld(AGM_SOURCE_DIR "/worlds/" + GetParam() + ".yaml");
-  EXPECT_EQ(world.name, GetParam());
-  // Fewer beams keep the test short; the physics and the tour are the same.
+// Simulates 'path''s whole tour with 60 beams (fewer beams keep the test short; the physics and
+// the tour are the same), expecting every waypoint reached and the robot at the last.
+void expectWholeTour(const std::string& path, const std::string& name) {
+  World world = loadWorld(path);
+  EXPECT_EQ(world.name, name);
   world.lidar.beams = 60;
   const auto start = std::chrono::steady_clock::now();
   Simulator simulator(world);
@@ -59,11 +57,29 @@ TEST_P(EveryWorld, SimulatesItsWholeTour) {
   EXPECT_TRUE(summary.completed());
   EXPECT_EQ(records, summary.scans);
   EXPECT_LT((last.true_pose.position() - world.trajectory.waypoints.back()).norm(), 0.1);
-  RecordProperty("simulated_seconds", std::to_string(summary.duration));
-  RecordProperty("path_metres", std::to_string(summary.distance));
-  RecordProperty("cpu_seconds", std::to_string(cpu));
-  std::printf("%s: %zu scans, %.0f s simulated, %.0f m, %.2f s CPU with %d beams\n",
-              GetParam().c_str(), records, summary.duration, summary.distance, cpu, world.lidar.beams);
+  ::testing::Test::RecordProperty("simulated_seconds", std::to_string(summary.duration));
+  ::testing::Test::RecordProperty("path_metres", std::to_string(summary.distance));
+  ::testing::Test::RecordProperty("cpu_seconds", std::to_string(cpu));
+  std::printf("%s: %zu scans, %.0f s simulated, %.0f m, %.2f s CPU with %d beams\n", path.c_str(), records,
+              summary.duration, summary.distance, cpu, world.lidar.beams);
+}
+
+TEST_P(EveryWorld, SimulatesItsWholeTour) {
+#ifndef AGM_TEST_HAVE_IO
+  if (GetParam() == "turtlebot3_house" || GetParam() == "willow_garage") {
+    GTEST_SKIP() << "image worlds need agm::io, which is not built";
+  }
+#endif
+  expectWholeTour(AGM_SOURCE_DIR "/worlds/" + GetParam() + ".yaml", GetParam());
+}
+
+// Willow Garage with its tour extended to map 99 % (tools/python/extend_tour.py), which
+// bench/README.md measures agm explore against.
+TEST(Worlds, WillowGaragesExtendedTourIsSimulatedWhole) {
+#ifndef AGM_TEST_HAVE_IO
+  GTEST_SKIP() << "image worlds need agm::io, which is not built";
+#endif
+  expectWholeTour(AGM_SOURCE_DIR "/docs/explore/tours/willow_garage_99.yaml", "willow_garage");
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, EveryWorld, ::testing::ValuesIn(worldFiles()),

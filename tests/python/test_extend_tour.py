@@ -1,0 +1,95 @@
+"""tools/python/extend_tour.py on a two-room world: a tour that stays in the first room, mapped
+with agm.map_world, is extended into the second, and the extended tour maps it."""
+
+import importlib.util
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import agm
+from conftest import SOURCE_DIR
+
+pytest.importorskip("scipy")
+pytest.importorskip("yaml")
+Image = pytest.importorskip("PIL.Image")
+
+TOOL = SOURCE_DIR / "tools" / "python" / "extend_tour.py"
+SPEC = importlib.util.spec_from_file_location("extend_tour", TOOL)
+extend_tour = importlib.util.module_from_spec(SPEC)
+SPEC.loader.exec_module(extend_tour)
+
+RESOLUTION = 0.05
+WIDTH, HEIGHT = 160, 60  # 8 m x 3 m
+
+
+def two_rooms(folder):
+    """Two 4 m x 3 m rooms side by side, a 1 m door in the wall between them near its south end;
+    a tour of the west room only."""
+    pixels = np.full((HEIGHT, WIDTH), 254, np.uint8)
+    pixels[:2, :] = pixels[-2:, :] = 0
+    pixels[:, :2] = pixels[:, -2:] = 0
+    pixels[:, 79:81] = 0
+    pixels[HEIGHT - 2 - 20:HEIGHT - 2, 79:81] = 254  # The door: y from 0.1 to 1.1 m.
+    Image.fromarray(pixels).save(folder / "rooms.pgm")
+    (folder / "rooms.yaml").write_text("image: rooms.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+                                       "occupied_thresh: 0.65\nfree_thresh: 0.196\n")
+    world = folder / "world.yaml"
+    world.write_text("# Two rooms.\nname: two_rooms\nimage: rooms.yaml\nrobot:\n  start: [1.0, 2.0, 0.0]\n"
+                     "trajectory:\n  waypoints:\n    - [2.0, 2.0]\n    - [1.0, 1.0]\nseed: 3\n")
+    return world
+
+
+def free_in_east_room(map_dir):
+    picture = np.array(Image.open(map_dir / "map.png").convert("L"))
+    assert picture.shape == (HEIGHT, WIDTH)
+    return int(np.count_nonzero(picture[2:-2, 81:-2] > 250))
+
+
+def test_the_tour_goes_on_into_the_room_its_map_missed(tmp_path):
+    world = two_rooms(tmp_path)
+    agm.map_world(str(world), out_dir=str(tmp_path / "tour"))
+    before = free_in_east_room(tmp_path / "tour")
+    out = tmp_path / "tours" / "extended.yaml"
+    result = subprocess.run([sys.executable, str(TOOL), str(world), str(tmp_path / "tour"), str(out),
+                             "--min-gain", "1"], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    text = out.read_text()
+    assert text.startswith("# Written by tools/python/extend_tour.py (--clearance 0.3 --view 8 --min-gain 1)")
+    assert "image: ../rooms.yaml" in text, "the image named relative to the written world's folder"
+    import yaml
+    extended = yaml.safe_load(text)
+    waypoints = extended["trajectory"]["waypoints"]
+    assert waypoints[:2] == [[2.0, 2.0], [1.0, 1.0]], "the tour as it was, first"
+    added = waypoints[2:]
+    assert added and max(x for x, _ in added) > 4.3, "a viewpoint in the east room"
+    # Every added leg keeps the clearance: sampled every 2.5 cm against the occupied pixels.
+    grid = extend_tour.Grid(str(tmp_path / "rooms.yaml"))
+    for a, b in zip(waypoints[1:], added):
+        assert extend_tour.segment_clear(grid, a, b, 0.3), (a, b)
+    agm.map_world(str(out), out_dir=str(tmp_path / "extended"))
+    assert free_in_east_room(tmp_path / "extended") > before + 0.5 * (76 * 56 - before)
+
+
+def test_a_clearance_the_door_does_not_pass_leaves_the_far_room_unreached(tmp_path):
+    world = two_rooms(tmp_path)
+    agm.map_world(str(world), out_dir=str(tmp_path / "tour"))
+    out = tmp_path / "narrow.yaml"
+    result = subprocess.run([sys.executable, str(TOOL), str(world), str(tmp_path / "tour"), str(out),
+                             "--min-gain", "1", "--clearance", "0.6"], capture_output=True, text=True)
+    # The last waypoint (1, 1) is 0.9 m from the walls, the door 0.5 m from its posts: the east
+    # room's pixels clear by 0.6 m are not joined to the tour, so no path leads there.
+    assert result.returncode != 0
+    assert "no path" in result.stderr or "not clear" in result.stderr, result.stderr
+
+
+def test_refuses_to_write_over_the_world_it_reads(tmp_path):
+    world = two_rooms(tmp_path)
+    agm.map_world(str(world), out_dir=str(tmp_path / "tour"))
+    before = world.read_text()
+    result = subprocess.run([sys.executable, str(TOOL), str(world), str(tmp_path / "tour"), str(world)],
+                            capture_output=True, text=True)
+    assert result.returncode != 0
+    assert "is the world read" in result.stderr
+    assert world.read_text() == before
