@@ -9,6 +9,7 @@ AGM_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  python3-scipy python3-yaml python3-pil
 )
 
 agm_install_deps() {

@@ -52,12 +52,11 @@ def test_the_tour_goes_on_into_the_room_its_map_missed(tmp_path):
     agm.map_world(str(world), out_dir=str(tmp_path / "tour"))
     before = free_in_east_room(tmp_path / "tour")
     out = tmp_path / "tours" / "extended.yaml"
-    result = subprocess.run([sys.executable, str(TOOL), str(world), str(tmp_path / "tour"), str(out),
-                             "--min-gain", "1"], capture_output=True, text=True)
+    result = run_tool(world, tmp_path / "tour", out, "--min-gain", "1")
     assert result.returncode == 0, result.stderr
     text = out.read_text()
     assert text.startswith("# Written by tools/python/extend_tour.py (--clearance 0.3 --view 8 --min-gain 1)")
-    assert "image: ../rooms.yaml" in text, "the image named relative to the written world's folder"
+    assert 'image: "../rooms.yaml"' in text, "the image named relative to the written world's folder"
     import yaml
     extended = yaml.safe_load(text)
     waypoints = extended["trajectory"]["waypoints"]
@@ -69,27 +68,78 @@ def test_the_tour_goes_on_into_the_room_its_map_missed(tmp_path):
     for a, b in zip(waypoints[1:], added):
         assert extend_tour.segment_clear(grid, a, b, 0.3), (a, b)
     agm.map_world(str(out), out_dir=str(tmp_path / "extended"))
-    assert free_in_east_room(tmp_path / "extended") > before + 0.5 * (76 * 56 - before)
+    assert free_in_east_room(tmp_path / "extended") > before + 0.5 * (56 * 77 - before)
 
 
-def test_a_clearance_the_door_does_not_pass_leaves_the_far_room_unreached(tmp_path):
+def test_a_clearance_the_door_does_not_pass_leaves_nothing_to_add(tmp_path):
     world = two_rooms(tmp_path)
     agm.map_world(str(world), out_dir=str(tmp_path / "tour"))
     out = tmp_path / "narrow.yaml"
-    result = subprocess.run([sys.executable, str(TOOL), str(world), str(tmp_path / "tour"), str(out),
-                             "--min-gain", "1", "--clearance", "0.6"], capture_output=True, text=True)
-    # The last waypoint (1, 1) is 0.9 m from the walls, the door 0.5 m from its posts: the east
-    # room's pixels clear by 0.6 m are not joined to the tour, so no path leads there.
+    result = run_tool(world, tmp_path / "tour", out, "--min-gain", "1", "--clearance", "0.6")
+    # The last waypoint (1, 1) is 0.9 m from the walls, the door's middle 0.5 m from its posts:
+    # no viewpoint 0.6 m clear in the east room is joined to it, and the west room is mapped.
     assert result.returncode != 0
-    assert "no path" in result.stderr or "not clear" in result.stderr, result.stderr
+    assert "nothing to add" in result.stderr, result.stderr
+    assert not out.exists()
+
+
+def run_tool(*args):
+    return subprocess.run([sys.executable, str(TOOL), *map(str, args)], capture_output=True, text=True)
+
+
+@pytest.mark.parametrize("option, value", [("--min-gain", "0"), ("--min-gain", "nan"), ("--clearance", "-1"),
+                                           ("--view", "inf")])
+def test_refuses_options_out_of_range(tmp_path, option, value):
+    world = two_rooms(tmp_path)
+    result = run_tool(world, tmp_path / "no_tour_needed", tmp_path / "out.yaml", option, value)
+    assert result.returncode != 0
+    assert f"extend_tour: {option}: expected a finite number above 0" in result.stderr, result.stderr
+    assert "Traceback" not in result.stderr
+
+
+def test_names_the_file_and_what_was_expected_for_bad_input(tmp_path):
+    world = two_rooms(tmp_path)
+    missing = run_tool(world, tmp_path / "no_such_folder", tmp_path / "out.yaml")
+    assert "no_such_folder: cannot read the tour's map" in missing.stderr, missing.stderr
+    no_start = tmp_path / "no_start.yaml"
+    no_start.write_text("name: x\nimage: rooms.yaml\nrobot: {}\ntrajectory:\n  waypoints:\n    - [1, 1]\n")
+    refused = run_tool(no_start, tmp_path, tmp_path / "out.yaml")
+    assert f"{no_start}: no robot.start" in refused.stderr, refused.stderr
+    walled = tmp_path / "walled.yaml"
+    walled.write_text(world.read_text().replace("start: [1.0, 2.0, 0.0]", "start: [4.0, 2.0, 0.0]"))
+    refused = run_tool(walled, tmp_path, tmp_path / "out.yaml")
+    assert "robot.start (4, 2) is not clear" in refused.stderr, refused.stderr
+    for result in (missing, refused):
+        assert result.returncode != 0 and "Traceback" not in result.stderr
+    assert not (tmp_path / "out.yaml").exists()
+
+
+def test_rewrites_waypoints_written_as_a_flow_list_or_indented_two_spaces(tmp_path):
+    world = two_rooms(tmp_path)
+    agm.map_world(str(world), out_dir=str(tmp_path / "tour"))
+    import yaml
+    for name, trajectory in (("flow", "trajectory:\n  waypoints: [[2.0, 2.0], [1.0, 1.0]]\n"),
+                             ("two", "trajectory:\n  waypoints:\n  - [2.0, 2.0]\n  - [1.0, 1.0]\n")):
+        variant = tmp_path / f"{name}.yaml"
+        variant.write_text(world.read_text().replace("trajectory:\n  waypoints:\n    - [2.0, 2.0]\n    - [1.0, 1.0]\n",
+                                                     trajectory))
+        out = tmp_path / f"{name}_out.yaml"
+        result = run_tool(variant, tmp_path / "tour", out, "--min-gain", "1")
+        assert result.returncode == 0, result.stderr
+        written = yaml.safe_load(out.read_text())
+        assert written["trajectory"]["waypoints"][:2] == [[2.0, 2.0], [1.0, 1.0]]
+        assert len(written["trajectory"]["waypoints"]) > 2
+        assert written["seed"] == 3
 
 
 def test_refuses_to_write_over_the_world_it_reads(tmp_path):
     world = two_rooms(tmp_path)
     agm.map_world(str(world), out_dir=str(tmp_path / "tour"))
     before = world.read_text()
-    result = subprocess.run([sys.executable, str(TOOL), str(world), str(tmp_path / "tour"), str(world)],
-                            capture_output=True, text=True)
-    assert result.returncode != 0
-    assert "is the world read" in result.stderr
+    link = tmp_path / "link.yaml"
+    link.symlink_to(world)
+    for out in (world, link, tmp_path / "rooms.pgm"):
+        result = run_tool(world, tmp_path / "tour", out)
+        assert result.returncode != 0
+        assert "is an input" in result.stderr, result.stderr
     assert world.read_text() == before

@@ -1,6 +1,7 @@
 # Written by tools/python/extend_tour.py (--clearance 0.3 --view 8 --min-gain 12) from
 # worlds/willow_garage.yaml and the map of its tour: that tour's 67 waypoints, then 14 viewpoints
-# that see what its map missed. The world file as it was follows.
+# that see what its map missed. The world file as it was, whose own comment is about those first
+# waypoints, follows.
 #
 # The Willow Garage office (a real laser map, 58 m x 47 m) from maps/willow-full-0.05.{pgm,yaml}
 # (source in README.md). Its occupied pixels are the static geometry; the many unknown (grey)
@@ -9,7 +10,7 @@
 # and through the large rooms; its waypoints were planned on the map's clearance (at least
 # 0.4 m from any occupied pixel) and checked by simulation.
 name: willow_garage
-image: ../../../worlds/maps/willow-full-0.05.yaml
+image: "../../../worlds/maps/willow-full-0.05.yaml"
 robot:
   start: [10, -11, 3.141592653589793]
 trajectory:
