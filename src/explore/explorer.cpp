@@ -76,7 +76,8 @@ ReachableSpace::ReachableSpace(const sim::World& world, double resolution, doubl
 std::string remnantOptionsProblem(const ExploreOptions& options) {
   for (const auto& [name, value] : {std::pair{"remnant_length", options.remnant_length},
                                     std::pair{"remnant_unknown_area", options.remnant_unknown_area},
-                                    std::pair{"remnant_reach", options.remnant_reach}}) {
+                                    std::pair{"remnant_reach", options.remnant_reach},
+                                    std::pair{"narrow_goal_unknown_area", options.narrow_goal_unknown_area}}) {
     if (!(value >= 0.0 && std::isfinite(value))) {
       return std::string(name) + ": expected a finite number >= 0, got " + shortestNumber(value);
     }
@@ -437,14 +438,14 @@ ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const Explo
     bool through_narrow = false;
     if (!best_plan && options.retry_narrow_goals) {
       // Passed over: a goal no frontier borders any more (the map has filled it in since), and
-      // one with less unknown space near it than a remnant (ExploreOptions::remnant_*), which
-      // is not worth a trip through a narrow place.
+      // one with less unknown space near it than ExploreOptions::narrow_goal_unknown_area,
+      // which is not worth a trip through a narrow place.
       auto worthIt = [&](const Eigen::Vector2d& g) {
         const bool bordered = std::any_of(regions.begin(), regions.end(), [&](const planning::FrontierRegion& region) {
           return std::any_of(region.pieces.begin(), region.pieces.end(),
                              [&](const planning::FrontierPiece& piece) { return (piece.midpoint() - g).norm() < 1.0; });
         });
-        return bordered && unknownAreaWithin(map, g, options.remnant_reach, extent) >= options.remnant_unknown_area;
+        return bordered && unknownAreaWithin(map, g, options.remnant_reach, extent) >= options.narrow_goal_unknown_area;
       };
       std::vector<std::pair<double, Eigen::Vector2d>> narrow;  // Straight-line distance, goal.
       for (const Eigen::Vector2d& g : narrow_goals) {

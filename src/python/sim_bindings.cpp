@@ -198,10 +198,11 @@ void bindPlanning(py::module_& m) {
       "explore",
       [](const sim::World& world, G& g, double max_time, double min_frontier, double lookahead, double turn_in_place,
          double speed_gain, double turn_gain, double corner_cut, double remnant_length, double remnant_unknown_area,
-         double remnant_reach, bool remnant_without_room, bool retry_narrow_goals, std::size_t reverse_probe,
-         bool rule_out_unreached_goals) {
+         double remnant_reach, bool remnant_without_room, bool retry_narrow_goals, double narrow_goal_unknown_area,
+         std::size_t reverse_probe, bool rule_out_unreached_goals) {
         explore::ExploreOptions options;
         options.retry_narrow_goals = retry_narrow_goals;
+        options.narrow_goal_unknown_area = narrow_goal_unknown_area;
         options.reverse_probe = reverse_probe;
         options.rule_out_unreached_goals = rule_out_unreached_goals;
         options.remnant_without_room = remnant_without_room;
@@ -269,6 +270,7 @@ void bindPlanning(py::module_& m) {
       py::arg("remnant_reach") = explore::ExploreOptions{}.remnant_reach,
       py::arg("remnant_without_room") = explore::ExploreOptions{}.remnant_without_room,
       py::arg("retry_narrow_goals") = explore::ExploreOptions{}.retry_narrow_goals,
+      py::arg("narrow_goal_unknown_area") = explore::ExploreOptions{}.narrow_goal_unknown_area,
       py::arg("reverse_probe") = explore::ExploreOptions{}.reverse_probe,
       py::arg("rule_out_unreached_goals") = explore::ExploreOptions{}.rule_out_unreached_goals,
       "Lets the robot map 'world' by itself into 'grid' (frontier goals planned and driven on the tree).\n"
@@ -283,7 +285,8 @@ void bindPlanning(py::module_& m) {
       "remnant_without_room: nor is such a short border with no unknown cell within remnant_reach that\n"
       "has room for the robot (clear of every known obstacle by its planning radius).\n"
       "retry_narrow_goals: when nothing else is reachable, plan with the bare radius to the goals no margin\n"
-      "reached earlier (doors a few cm wider than the robot).\n"
+      "reached earlier (doors a few cm wider than the robot), with at least narrow_goal_unknown_area (m^2)\n"
+      "unknown within remnant_reach of them.\n"
       "reverse_probe: each search first searches this many nodes from the goal's side (0: off), so a goal\n"
       "in a pocket the robot cannot reach costs the pocket. rule_out_unreached_goals: within one choice of\n"
       "goal, goals outside what a failed search reached are unreachable without a search (same answers).\n"

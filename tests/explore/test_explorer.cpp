@@ -92,6 +92,8 @@ TEST(Explore, AFollowLookaheadOrTurnInPlaceOutsideItsRangeIsRefusedByName) {
   expectRefused(&ExploreOptions::remnant_unknown_area, {std::numeric_limits<double>::quiet_NaN()},
                 "ExploreOptions::remnant_unknown_area: expected a finite number >= 0, got ");
   expectRefused(&ExploreOptions::remnant_reach, {11.0}, "ExploreOptions::remnant_reach: expected at most 10 m, got 11");
+  expectRefused(&ExploreOptions::narrow_goal_unknown_area, {-0.5, std::numeric_limits<double>::infinity()},
+                "ExploreOptions::narrow_goal_unknown_area: expected a finite number >= 0, got ");
   EXPECT_EQ(map.leafCount(), 1u) << "nothing was mapped";
 }
 

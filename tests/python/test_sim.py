@@ -162,6 +162,9 @@ def test_the_robot_explores_the_small_room():
                     remnant_unknown_area=-1.0)
     with pytest.raises(ValueError, match=r"remnant_reach: expected at most 10 m, got 20"):
         agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05), remnant_reach=20.0)
+    with pytest.raises(ValueError, match=r"narrow_goal_unknown_area: expected a finite number >= 0, got -1"):
+        agm.explore(world, agm.AdaptiveGrid9(origin=world.origin, size=world.size, resolution=0.05),
+                    narrow_goal_unknown_area=-1.0)
 
 
 def test_a_world_without_a_tour_is_explored_and_not_mapped(tmp_path):

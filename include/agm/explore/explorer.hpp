@@ -95,6 +95,13 @@ struct ExploreOptions {
   // such a goal with it too. Doors a few centimetres wider than the robot need it
   // (docs/explore/apartment_doors_058.yaml); false is the explorer as it was before.
   bool retry_narrow_goals = true;
+  // The fallback above goes through a narrow place only to a goal with at least this much
+  // unknown space (m^2) within remnant_reach of it: a room behind a door, not the slivers a
+  // map's last borders leave (Willow Garage's last seven such trips had 0.27 to 0.91 m^2). With
+  // remnant_unknown_area's 0.25 (the rule before 2026-12-25) Willow Garage's three draws took
+  // 32 to 39 s longer and the apartment of docs/explore 404 s against 372 s; 2 m^2 left one of
+  // that apartment's rooms unmapped (bench/README.md, "Exploration").
+  double narrow_goal_unknown_area = 1.0;
   // Within one choice of goal, answer "unreachable" without a search for the goals outside what
   // a failed search from the robot reached (PlanOptions::keep_reached): the same answers, fewer
   // nodes (Willow Garage 23.7 M -> 10.1 M with a reverse_probe of 3000; with 30,000 the probe
@@ -166,9 +173,10 @@ class ReachableSpace {
   std::vector<Eigen::Vector2d> centres_;
 };
 
-// The first of the remnant_ options out of range, as "remnant_reach: expected at most 10 m, got
-// 20" (each finite and >= 0; remnant_reach at most 10 m, since the rule counts the cells of a
-// disc that wide for each short region); empty when they are all valid.
+// The first of the remnant_ options and narrow_goal_unknown_area out of range, as
+// "remnant_reach: expected at most 10 m, got 20" (each finite and >= 0; remnant_reach at most
+// 10 m, since the rule counts the cells of a disc that wide for each short region); empty when
+// they are all valid.
 [[nodiscard]] std::string remnantOptionsProblem(const ExploreOptions& options);
 
 // The unknown area (m^2) of 'map' within 'reach' of 'centre': its finest cells whose centres
@@ -198,8 +206,8 @@ template <int N>
 // poses' scans with the beam model. 'progress', when set, is called at every coverage sample.
 // Throws agm::Error for a world the simulator refuses, options.follow_lookahead outside
 // [0, 10000] m, options.follow_turn_in_place outside (0, pi], options.follow_speed_gain or
-// follow_turn_gain outside (0, 10000] 1/s, or a remnant_ option negative or not finite (or
-// remnant_reach above 10 m).
+// follow_turn_gain outside (0, 10000] 1/s, or a remnant_ option or narrow_goal_unknown_area
+// negative or not finite (or remnant_reach above 10 m).
 template <int N>
 ExploreResult explore(const sim::World& world, AdaptiveGrid<N>& map, const ExploreOptions& options = ExploreOptions(),
                       const std::function<void(const ExploreProgress&)>& progress = {});
