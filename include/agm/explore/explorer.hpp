@@ -97,10 +97,10 @@ struct ExploreOptions {
   bool retry_narrow_goals = true;
   // The fallback above goes through a narrow place only to a goal with at least this much
   // unknown space (m^2) within remnant_reach of it: a room behind a door, not the slivers a
-  // map's last borders leave (Willow Garage's last seven such trips had 0.27 to 0.91 m^2). With
-  // remnant_unknown_area's 0.25 (the rule before 2026-12-25) Willow Garage's three draws took
-  // 32 to 39 s longer and the apartment of docs/explore 404 s against 372 s; 2 m^2 left one of
-  // that apartment's rooms unmapped (bench/README.md, "Exploration").
+  // map's last borders leave (the last seven such trips of Willow Garage's --seed 202 had 0.27
+  // to 0.91 m^2). With remnant_unknown_area's 0.25 (the rule before 2026-12-25) Willow Garage's
+  // three draws took 32 to 39 s longer and the apartment of docs/explore 404 s against 372 s;
+  // 2 m^2 left one of that apartment's rooms unmapped (bench/README.md, "Exploration").
   double narrow_goal_unknown_area = 1.0;
   // Within one choice of goal, answer "unreachable" without a search for the goals outside what
   // a failed search from the robot reached (PlanOptions::keep_reached): the same answers, fewer
