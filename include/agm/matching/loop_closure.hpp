@@ -229,11 +229,8 @@ class LoopClosingTrajectory {
       // grid match alone is good to a cell or so, and a loop edge that far off bends the graph.
       Pose2D matched = match.pose;
       if (options_.match.points.enabled) {
-        const PointMap points = localPoints(i, limit);
-        if (points.voxels() > 50) {  // As the tracker: a near-empty map leaves the grid match.
-          matched = refineOnPoints(points, current.points, matched, options_.match.points,
-                                   current.scan.mounting.position()).pose;
-        }
+        matched = refinedWhereMapped(localPoints(i, limit), current.points, matched, options_.match.points,
+                                     current.scan.mounting.position());
       }
       PoseGraph::Edge edge;
       edge.from = i;

@@ -278,4 +278,14 @@ inline PointRefineResult refineOnPoints(const PointMap& map, const std::vector<E
   return result;
 }
 
+// The second refinement as the tracker and the loop closure run it: 'start' refined on 'map'
+// when the map holds more than kMinRefineVoxels voxels, else 'start' as it is (against a map of
+// a scan or two with few returns the grid match stands).
+inline constexpr std::size_t kMinRefineVoxels = 50;
+[[nodiscard]] inline Pose2D refinedWhereMapped(const PointMap& map, const std::vector<Eigen::Vector2d>& points,
+                                               const Pose2D& start, const PointRefineOptions& options,
+                                               const Eigen::Vector2d& sensor) {
+  return map.voxels() > kMinRefineVoxels ? refineOnPoints(map, points, start, options, sensor).pose : start;
+}
+
 }  // namespace agm

@@ -141,11 +141,10 @@ class PoseTracker {
     const Pose2D previous = pose_;
     pose_ = last_.found ? last_.pose : chosen_guess;
     // The refinement on the points of the scans tracked before (point_map.hpp): pose() may then
-    // differ from lastMatch().pose, the grid match's. Against a map of 50 voxels or fewer (a
-    // scan with few returns) the grid match stands.
+    // differ from lastMatch().pose, the grid match's.
     const bool with_points = options_.points.enabled;
-    if (with_points && last_.found && point_map_.voxels() > 50) {
-      pose_ = refineOnPoints(point_map_, points, pose_, options_.points, scan.mounting.position()).pose;
+    if (with_points && last_.found) {
+      pose_ = refinedWhereMapped(point_map_, points, pose_, options_.points, scan.mounting.position());
     }
     increment_ = previous_odometry_ ? relativePose(previous, pose_) : Pose2D();
     if (last_.found) kept_distance_ = last_.degenerate_directions > 0 ? kept_distance_ + std::hypot(increment_.x, increment_.y) : 0.0;
