@@ -170,10 +170,10 @@ CommandRunner addExploreCommand(CLI::App& app) {
     if (std::filesystem::exists(state->out_dir, error) && !std::filesystem::is_directory(state->out_dir, error)) {
       throw Error("output folder '" + state->out_dir + "' is a file, expected a folder");
     }
-    for (const char* name : {"map.agm", "map.png", "map_cells.png", "explore.json", "explore.avi"}) {
-      io::checkWritableOutput((std::filesystem::path(state->out_dir) / name).string(), {state->world});
-    }
     sim::World world = sim::loadWorld(state->world);
+    for (const char* name : {"map.agm", "map.png", "map_cells.png", "explore.json", "explore.avi"}) {
+      io::checkWritableOutput((std::filesystem::path(state->out_dir) / name).string(), world.files());  // An image world's map too.
+    }
     if (state->seed_given) world.seed = state->seed;
     explore::ExploreOptions options;
     options.max_time = state->max_time;

@@ -108,7 +108,8 @@ MappedFolder mapToFolder(const MappingRun& run, const MapRequest& request, const
                          bool max_likelihood, const MappingProgress& progress) {
   (void)mapConfig(run, request);  // A map that cannot be made fails before the folder is.
   const fs::path dir(out_dir);
-  const std::vector<std::string> inputs{run.source, run.reference_source};
+  std::vector<std::string> inputs{run.source, run.reference_source};
+  inputs.insert(inputs.end(), run.read_files.begin(), run.read_files.end());
   for (const char* name :
        {"map.agm", "map.png", "map_cells.png", "side_by_side.png", "summary.json", "poses.csv", "table1.txt"}) {
     io::checkWritableOutput((dir / name).string(), inputs);

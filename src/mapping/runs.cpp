@@ -24,6 +24,7 @@ MappingRun simulatedRun(const sim::World& world, const std::string& source) {
   }
   MappingRun run;
   run.source = source;
+  run.read_files = world.files();
   run.origin = world.map.origin;
   run.size = world.map.size;
   run.robot_size = world.robot.diameter;

@@ -61,6 +61,8 @@ std::vector<BadCase> badCases() {
        "--seed: expected a whole number from 0 to 18446744073709551615, got '-3'"},
       {"map_seed_past_64_bits", {"map", "{world}", "-o", "{out}/run", "--seed", "18446744073709551616"}, 2,
        "got '18446744073709551616'"},
+      {"explore_output_is_its_worlds_image", {"explore", "{in}/img/world.yaml", "-o", "{in}/img"}, 1,
+       "output '{in}/img/map.png' is the input '{in}/img/map.png'"},
       {"explore_seed_empty", {"explore", "{world}", "-o", "{out}/run", "--seed", ""}, 2,
        "--seed: expected a whole number from 0 to 18446744073709551615, got ''"},
       {"log_odometry_seed_negative", {"log", "{log}", "-o", "{out}/run", "--odometry-seed", "-1"}, 2,
@@ -80,6 +82,9 @@ std::vector<BadCase> badCases() {
       {"map_robot_size_and_resolution",
        {"map", "{world}", "-o", "{out}/run", "--robot-size", "--resolution", "0.1"}, 2, "--robot-size"},
       {"map_output_is_a_file", {"map", "{world}", "-o", "{out}/existing_file"}, 1, "is a file"},
+      // An image world's map is an input too: writing the folder it lies in would replace it.
+      {"map_output_is_its_worlds_image", {"map", "{in}/img/world.yaml", "-o", "{in}/img"}, 1,
+       "output '{in}/img/map.png' is the input '{in}/img/map.png'"},
       {"map_world_without_a_tour", {"map", "{in}/no_tour.yaml", "-o", "{out}/run"}, 1,
        "{in}/no_tour.yaml: the world has no trajectory, and mapping a simulated world follows its tour; expected a "
        "'trajectory' with waypoints, or let the robot map the world by itself: agm explore {in}/no_tour.yaml -o DIR"},
@@ -238,6 +243,21 @@ void makeBadInputs(const Scratch& scratch) {
   fs::create_directories(scratch.in() / "ros");
   fs::copy_file(kTurtlebotMap, scratch.in() / "ros/map.yaml");
   fs::copy_file(kTurtlebotPgm, scratch.in() / "ros/map.pgm");
+  // An image world whose map image is named as agm's picture of a map is (map.png): a room of
+  // 6 x 4 m at 0.1 m, its walls one pixel thick.
+  fs::create_directories(scratch.in() / "img");
+  cv::Mat picture(40, 60, CV_8UC1, cv::Scalar(254));
+  picture.row(0).setTo(0);
+  picture.row(39).setTo(0);
+  picture.col(0).setTo(0);
+  picture.col(59).setTo(0);
+  ASSERT_TRUE(cv::imwrite((scratch.in() / "img/map.png").string(), picture));
+  writeText(scratch.in() / "img/map.yaml",
+            "image: map.png\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
+            "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  writeText(scratch.in() / "img/world.yaml",
+            "name: img\nimage: map.yaml\nrobot:\n  start: [1.5, 2.0, 0.0]\n"
+            "trajectory:\n  waypoints:\n    - [1.5, 2.0]\n    - [4.5, 2.0]\nseed: 1\n");
 }
 
 void resetBadOutputs(const Scratch& scratch) {
@@ -258,6 +278,7 @@ void checkBadCases(const std::string& command) {
   const Scratch scratch;
   makeBadInputs(scratch);
   const std::string good = readText(scratch.in() / "good.agm");
+  const std::string image = readText(scratch.in() / "img/map.png");
   const std::set<std::string> inputs = filesUnder(scratch.in());
   std::size_t cases = 0;
   for (const BadCase& c : badCases()) {
@@ -284,6 +305,7 @@ void checkBadCases(const std::string& command) {
     EXPECT_EQ(readText(scratch.out() / "existing_file"), "precious");
     EXPECT_EQ(filesUnder(scratch.in()), inputs);
     EXPECT_EQ(readText(scratch.in() / "good.agm"), good);
+    EXPECT_EQ(readText(scratch.in() / "img/map.png"), image);
     EXPECT_EQ(readText(scratch.in() / "ros/map.yaml"), readText(kTurtlebotMap));
     EXPECT_EQ(readText(scratch.in() / "ros/map.pgm"), readText(kTurtlebotPgm));
     EXPECT_TRUE(fs::is_symlink(scratch.out() / "link"));

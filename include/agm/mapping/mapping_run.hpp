@@ -30,6 +30,7 @@ struct RunEnd {
 
 struct MappingRun {
   std::string source;                // The world or log file (or a dataset's name).
+  std::vector<std::string> read_files;  // Every file the source was read from (no output may be one).
   Eigen::Vector2d origin{0.0, 0.0};  // The map's a x b.
   Eigen::Vector2d size{0.0, 0.0};
   double robot_size = 0.42;          // Metres; the paper's cell-size rule stops at half of it.

@@ -198,6 +198,18 @@ struct World {
   Trajectory trajectory;
   std::uint64_t seed = 1;
   double physics_rate = 100.0;  // Physics steps a second; a multiple of lidar.rate.
+
+  // The files the world was read from: the world file and, for an image world, the map YAML and
+  // the image it names (none of which an output may overwrite).
+  [[nodiscard]] std::vector<std::string> files() const {
+    std::vector<std::string> read;
+    if (!source.empty()) read.push_back(source);
+    if (image) {
+      read.push_back(image->yaml_path);
+      read.push_back(image->image_path);
+    }
+    return read;
+  }
 };
 
 // "wall", "box", "circle" or "polygon".
