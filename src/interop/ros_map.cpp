@@ -273,6 +273,7 @@ cv::Mat decodePgm(std::string_view bytes, const PgmHeader& h, Fail&& fail) {
 // the end, fails its CRC, a first chunk that is not IHDR, or no IEND.
 template <class Fail>
 void checkPngChunks(const std::string& bytes, Fail&& fail) {
+  constexpr std::uint64_t kMaxPngPixels = std::uint64_t{1} << 26;  // 8192 x 8192, 410 m square at 5 cm.
   auto be32 = [&](std::size_t at) {
     std::uint32_t v = 0;
     for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
@@ -304,6 +305,15 @@ void checkPngChunks(const std::string& bytes, Fail&& fail) {
            "') does not match its CRC-32; expected a whole PNG file");
     }
     if (index == 1 && type != "IHDR") fail("is not a valid PNG: its first chunk is '" + type + "', expected 'IHDR'");
+    if (index == 1 && length >= 8) {
+      // A PNG compresses a map of one colour a thousandfold: refused before it is decoded, so
+      // a small file cannot make agm allocate gigabytes (a PGM holds a byte a pixel).
+      const std::uint64_t pixels = std::uint64_t{be32(at + 8)} * be32(at + 12);
+      if (pixels > kMaxPngPixels) {
+        fail("is a PNG of " + std::to_string(be32(at + 8)) + " x " + std::to_string(be32(at + 12)) +
+             " pixels, more than the 2^26 (67108864) a PNG map may have; expected a smaller map image");
+      }
+    }
     if (type == "IEND") return;
     at += 12 + length;
   }
