@@ -135,7 +135,7 @@ CommandRunner addExploreCommand(CLI::App& app) {
   command->add_option("-o,--out", state->out_dir, "Output folder")->required();
   command->add_option("--tree", state->tree, "Branching of the tree: 9 (the paper's) or 4 (a quadtree)")
       ->check(CLI::IsMember({"9", "4"}));
-  command->add_option("--resolution", state->resolution, "Finest cell size, metres")->check(finiteNumber(false));
+  command->add_option("--resolution", state->resolution, "Finest cell size, metres")->check(cellSize());
   command->add_option("--max-time", state->max_time, "Simulated seconds before the run is stopped")
       ->check(finiteNumber(false));
   command->add_option("--lookahead", state->lookahead,

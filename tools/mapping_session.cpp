@@ -142,7 +142,7 @@ void MappingOptions::addTo(CLI::App& command) {
       ->check(CLI::IsMember({"beam", "paper"}))
       ->capture_default_str();
   auto* res = command.add_option("--resolution", resolution, "Finest cell size, metres")
-                  ->check(finiteNumber(false))
+                  ->check(cellSize())
                   ->capture_default_str();
   command.add_flag("--robot-size", robot_size_rule,
                    "Cells stop splitting at half the robot's size (the paper's rule) instead of --resolution")

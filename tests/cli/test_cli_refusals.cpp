@@ -69,6 +69,13 @@ std::vector<BadCase> badCases() {
        "--odometry-seed: expected a whole number from 0 to 18446744073709551615, got '-1'"},
       {"log_odometry_unknown", {"log", "{log}", "-o", "{out}/run", "--odometry", "wheels"}, 2, "--odometry"},
       {"map_negative_resolution", {"map", "{world}", "-o", "{out}/run", "--resolution", "-1"}, 2, "--resolution"},
+      // A cell finer than 5 mm: rays of thousands of cells each, gigabytes for a small room.
+      {"map_resolution_too_fine", {"map", "{world}", "-o", "{out}/run", "--resolution", "1e-4"}, 2,
+       "--resolution: expected a cell size of at least 0.005 m, got '1e-4'"},
+      {"log_resolution_too_fine", {"log", "{log}", "-o", "{out}/run", "--resolution", "0.001"}, 2,
+       "--resolution: expected a cell size of at least 0.005 m, got '0.001'"},
+      {"explore_resolution_too_fine", {"explore", "{world}", "-o", "{out}/run", "--resolution", "1e-4"}, 2,
+       "--resolution: expected a cell size of at least 0.005 m, got '1e-4'"},
       {"explore_negative_lookahead", {"explore", "{world}", "-o", "{out}/run", "--lookahead", "-0.1"}, 2,
        "--lookahead: expected a non-negative number, got '-0.1'"},
       {"explore_turn_in_place_past_pi", {"explore", "{world}", "-o", "{out}/run", "--turn-in-place", "4"}, 2,
