@@ -230,12 +230,17 @@ OdometryNoise parseOdometry(const YamlValue& value) {
   OdometryNoise noise;
   if (auto v = fields.optional("sigma")) {
     const std::vector<double> sigma = v->numbers(3);
-    if (sigma[0] < 0.0 || sigma[1] < 0.0 || sigma[2] < 0.0) v->expected("three numbers >= 0");
+    const auto bounded = [](double s) { return s >= 0.0 && s <= limits::kMaxOdometrySigma; };
+    if (!bounded(sigma[0]) || !bounded(sigma[1]) || !bounded(sigma[2])) {
+      v->expected("three numbers in [0, " + shortestNumber(limits::kMaxOdometrySigma) + "] per square-root metre");
+    }
     noise.sigma_along = sigma[0];
     noise.sigma_across = sigma[1];
     noise.sigma_theta = sigma[2];
   }
-  if (auto v = fields.optional("scale")) noise.scale = v->nonNegative();
+  if (auto v = fields.optional("scale")) {
+    noise.scale = within(*v, v->nonNegative(), 0.0, limits::kMaxOdometryScale, "a scale", "(1: the paper's Q)");
+  }
   fields.finish();
   return noise;
 }

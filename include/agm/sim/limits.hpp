@@ -32,6 +32,10 @@ inline constexpr int kMaxBeams = 10000;             // A scan; real 2D lidars ha
 // infinite (found by fuzz_simulation); more range noise than the longest range is no reading.
 inline constexpr double kMaxBearingNoise = kPi;  // Radians.
 inline constexpr double kMaxRangeNoise = kMaxRange;            // Metres.
+// Odometry noise: the paper's Q is 0.1 m (0.02 rad) per square-root metre at scale 1; a
+// scale of 1e300 drove positions to infinity.
+inline constexpr double kMaxOdometrySigma = 100.0;  // m or rad per square-root metre.
+inline constexpr double kMaxOdometryScale = 1000.0;
 inline constexpr double kMinLidarRate = 0.1;        // Hz.
 inline constexpr double kMaxLidarRate = 100.0;      // Hz.
 inline constexpr double kMaxPhysicsRate = 10000.0;  // Hz.
