@@ -151,7 +151,7 @@ inline std::string YamlValue::describe() const {
   if (node_.IsMap()) return "a mapping";
   if (node_.IsSequence()) return "a list of " + std::to_string(node_.size());
   if (node_.IsNull()) return "nothing";
-  return "'" + node_.Scalar() + "'";
+  return "'" + shownValue(node_.Scalar()) + "'";
 }
 
 inline std::optional<double> YamlValue::tryNumber() const {
@@ -292,7 +292,7 @@ inline YamlMap::YamlMap(const YamlValue& value, YAML::Node node) : self_(value) 
 }
 
 inline std::string YamlMap::childPath(const std::string& key) const {
-  return self_.path().empty() ? key : self_.path() + "." + key;
+  return self_.path().empty() ? shownValue(key) : self_.path() + "." + shownValue(key);
 }
 
 inline std::optional<YamlValue> YamlMap::optional(const std::string& key) {

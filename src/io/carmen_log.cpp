@@ -68,7 +68,7 @@ class LineParser {
   }
 
   [[nodiscard]] std::string got(std::size_t index) const {
-    return "got '" + std::string((*fields_)[index]) + "'";
+    return "got '" + shownValue((*fields_)[index]) + "'";
   }
 
   // Fails unless the line has at least 'needed' fields, saying why that many are needed.

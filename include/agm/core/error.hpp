@@ -3,8 +3,10 @@
 // offending value (and, for files, the file, line and field) and what was expected.
 
 #include <charconv>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace agm {
 
@@ -26,6 +28,14 @@ class Error : public std::runtime_error {
   char buffer[32];
   const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::string(buffer, result.ptr);
+}
+
+// 'text' for a message that repeats it: as it is up to 64 bytes, else its first 60 and its
+// length, so that a 10 MB token in a file does not make a 10 MB error line.
+[[nodiscard]] inline std::string shownValue(std::string_view text) {
+  constexpr std::size_t kShown = 60;
+  if (text.size() <= kShown + 4) return std::string(text);
+  return std::string(text.substr(0, kShown)) + "... (" + std::to_string(text.size()) + " bytes)";
 }
 
 }  // namespace agm
