@@ -115,7 +115,7 @@ class LineParser {
     const std::string_view text = (*fields_)[index];
     long value = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    const std::string kind = minimum > 0 ? "a positive integer" : "a non-negative integer";
+    const std::string kind = std::string(minimum > 0 ? "a positive integer" : "a non-negative integer") + " up to 1000000";
     if (ec != std::errc() || end != text.data() + text.size() || value < minimum ||
         value > 1'000'000) {
       fail(field, "expected " + kind + ", " + got(index));
@@ -201,6 +201,18 @@ class LineParser {
     (void)number(6, kConfig[5]);
     (void)integer(7, kConfig[6]);
     const std::size_t n = count(8, "n (the beam count)", 1);
+    // The sweep's angles: a bearing within a turn, a field of view and a sweep of at most one
+    // (a resolution of -1 rad or a field of view of 1e300 had been taken as they were).
+    constexpr double kTurn = 2.0 * kPi + 1e-9;
+    if (!(std::abs(start_angle) <= kTurn)) fail(kConfig[1], "expected a bearing within 2 pi of 0 radians, " + got(2));
+    if (!(fov >= 0.0 && fov <= kTurn)) fail(kConfig[2], "expected a field of view in [0, 2 pi] radians, " + got(3));
+    if (!(resolution >= 0.0 && resolution * static_cast<double>(n - 1) <= kTurn)) {
+      fail(kConfig[3], "expected an angle >= 0 radians whose " + std::to_string(n - 1) +
+                           " steps sweep at most 2 pi (0: the field of view over the beams), " + got(4));
+    }
+    if (n > 1 && resolution == 0.0 && fov == 0.0) {
+      fail(kConfig[3], "expected a positive angle, or a positive fov to divide over the beams, " + got(4));
+    }
     const std::size_t remissions_at = 9 + n;
     requireFields(remissions_at + 1, "num_remissions",
                   "n = " + std::to_string(n) + " ranges followed by num_remissions");
@@ -507,13 +519,17 @@ class Survey {
     // them, or printed them with too few digits).
     const std::size_t steps = count_ - 1;
     if (steps > 0 && (duration == 0.0 || 2 * repeated_ > steps)) {
-      const bool all_equal = repeated_ == steps;
-      log.warnings.push_back(name + ": timestamps stand still: " +
-                             (all_equal ? "all " + std::to_string(count_) + " scans have the timestamp " +
-                                              shortestNumber(first_time_) + " s"
-                                        : std::to_string(repeated_) + " of " + std::to_string(count_) +
-                                              " scans have the timestamp of the scan before them") +
-                             "; the log gives no duration");
+      // No duration either way; when no timestamp repeats, every step went back or jumped
+      // forward, and the warnings above say so.
+      if (repeated_ > 0) {
+        const bool all_equal = repeated_ == steps;
+        log.warnings.push_back(name + ": timestamps stand still: " +
+                               (all_equal ? "all " + std::to_string(count_) + " scans have the timestamp " +
+                                                shortestNumber(first_time_) + " s"
+                                          : std::to_string(repeated_) + " of " + std::to_string(count_) +
+                                                " scans have the timestamp of the scan before them") +
+                               "; the log gives no duration");
+      }
     } else {
       log.duration = duration;
     }

@@ -394,6 +394,12 @@ TEST(CarmenSanity, TimestampsThatStandStillGiveNoDuration) {
   const CarmenLog single = parseCarmenLog(flaserAt(1, 7), "m");
   EXPECT_TRUE(single.warnings.empty());
   EXPECT_DOUBLE_EQ(single.duration.value_or(-1), 0.0);
+  // Every step back (a log written in reverse): the steps back are the one warning, not a
+  // stand-still of "0 of 3 scans".
+  const CarmenLog reversed = parseCarmenLog(flaserAt(1, 30) + flaserAt(2, 20) + flaserAt(3, 10), "m");
+  ASSERT_EQ(reversed.warnings.size(), 1u) << reversed.warnings.back();
+  EXPECT_NE(reversed.warnings[0].find("m: timestamps step back by more than"), std::string::npos) << reversed.warnings[0];
+  EXPECT_FALSE(reversed.duration.has_value());
 }
 
 TEST(CarmenSanity, RawOdometryPosesAreNamed) {
@@ -563,7 +569,7 @@ TEST_F(CarmenErrors, BeamCountMustBeAPositiveInteger) {
   for (const std::string n : {"0", "-3", "abc", "1.5", "3x"}) {
     SCOPED_TRACE(n);
     expectContains(errorFor("\n\nFLASER " + n + " 1 2 3 0 0 0 0 0 0 1 host 1\n"),
-                   {file() + ":3: FLASER n (the beam count): expected a positive integer, got '" +
+                   {file() + ":3: FLASER n (the beam count): expected a positive integer up to 1000000, got '" +
                     n + "'"});
   }
 }
@@ -583,13 +589,36 @@ TEST_F(CarmenErrors, NonFiniteAndNonNumericPoseFields) {
                  {":1: FLASER logger_timestamp: expected a number, got '-'"});
 }
 
+// The sweep's angles are checked against a turn: a start bearing, a field of view and the
+// resolution's n - 1 steps (the line's 5 beams: 4 steps).
+TEST_F(CarmenErrors, Robotlaser1SweepMustFitATurn) {
+  const std::string head = "ROBOTLASER1 0 -1.5 3.0 0.75 ";
+  auto with = [&](const std::string& angles) {
+    std::string line = robotlaser1();
+    line.replace(0, head.size(), "ROBOTLASER1 0 " + angles + " ");
+    return errorFor(line);
+  };
+  expectContains(with("-1.5 1e300 0.75"), {":1: ROBOTLASER1 fov: expected a field of view in [0, 2 pi] radians, got '1e300'"});
+  expectContains(with("-1.5 3.0 -1"), {":1: ROBOTLASER1 angular_resolution: expected an angle >= 0 radians whose 4 steps "
+                                       "sweep at most 2 pi (0: the field of view over the beams), got '-1'"});
+  expectContains(with("-1.5 3.0 2"), {"whose 4 steps sweep at most 2 pi", "got '2'"});
+  expectContains(with("100 3.0 0.75"), {":1: ROBOTLASER1 start_angle: expected a bearing within 2 pi of 0 radians, got '100'"});
+  expectContains(with("-1.5 0 0"), {":1: ROBOTLASER1 angular_resolution: expected a positive angle, or a positive fov"});
+  // A resolution of 0 takes the field of view over the beams, as before.
+  std::string zero = robotlaser1();
+  zero.replace(0, head.size(), "ROBOTLASER1 0 -1.5 3.0 0 ");
+  const CarmenLog log = parseCarmenLog(zero, "mem");
+  ASSERT_EQ(log.records.size(), 1u);
+  EXPECT_DOUBLE_EQ(log.records[0].scan.angle_increment, 0.75);
+}
+
 TEST_F(CarmenErrors, Robotlaser1Fields) {
   std::string line = robotlaser1();
   // num_remissions (field 15: after the 9 leading fields and 5 ranges) becomes "two".
   const std::string good_counts = " 20 2 0.5";
   line.replace(line.find(good_counts), good_counts.size(), " 20 two 0.5");
   expectContains(errorFor(robotlaser1() + line),
-                 {file() + ":2: ROBOTLASER1 num_remissions: expected a non-negative integer, "
+                 {file() + ":2: ROBOTLASER1 num_remissions: expected a non-negative integer up to 1000000, "
                            "got 'two'"});
   expectContains(errorFor("ROBOTLASER1 0 -1.5 3.0 0.75 20.0 0.01 0 5 1 2\n"),
                  {":1: ROBOTLASER1 num_remissions: the line ends after 11 fields"});
