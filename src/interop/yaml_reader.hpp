@@ -330,7 +330,14 @@ inline void YamlMap::finish() const {
 inline YamlValue parseYaml(const std::string& text, const std::string& file) {
   auto name = std::make_shared<const std::string>(file);
   try {
-    const YAML::Node root = YAML::Load(text);
+    // Every document is parsed: one of them is the file, and text after a second '---' or a
+    // '...' would otherwise be ignored unread (garbage or a second world alike).
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      const YamlValue second(documents[1], documents[1].Mark(), "", name);
+      throw Error(second.where() + ": a second YAML document (after '---' or '...'); expected the file to hold one");
+    }
+    const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
     return YamlValue(root, root.Mark(), "", name);
   } catch (const YAML::ParserException& e) {
     const YamlValue at(YAML::Node(), e.mark, "", name);
