@@ -140,7 +140,8 @@ CommandRunner addExploreCommand(CLI::App& app) {
       ->check(finiteNumber(false));
   command->add_option("--lookahead", state->lookahead,
                       "The follower steers for the point this far (metres) ahead on the planned path's segment; 0 heads straight for each waypoint")
-      ->check(finiteNumber(true))
+      ->check(finiteNumberWhere([](double value) { return value >= 0.0 && value <= sim::limits::kMaxLookahead; },
+                                "a distance in [0, " + shortestNumber(sim::limits::kMaxLookahead) + "] m", "METRES"))
       ->capture_default_str();
   command->add_option("--turn-in-place", state->turn_in_place,
                       "The follower turns on the spot while its heading is more than this (radians, at most pi) off the path")
