@@ -1,6 +1,7 @@
 #include "agm/io/ros_map.hpp"
 
 #include "agm/core/error.hpp"
+#include "agm/core/grid_config.hpp"
 #include "agm/io/atomic_file.hpp"
 #include "crc32.hpp"
 #include "read_file.hpp"
@@ -448,6 +449,12 @@ RosMap readRosMap(const std::string& yaml_path) {
   map.origin_x = xyz[0];
   map.origin_y = xyz[1];
   map.origin_yaw = xyz[2];
+  for (int i = 0; i < 2; ++i) {
+    if (!(std::abs(xyz[static_cast<std::size_t>(i)]) <= GridConfig::kMaxOrigin)) {
+      origin.list()[static_cast<std::size_t>(i)].fail("expected a coordinate within 1e9 m of 0, got " +
+                                                      shortestNumber(xyz[static_cast<std::size_t>(i)]));
+    }
+  }
   if (std::abs(map.origin_yaw) > 1e-9) {
     origin.list()[2].fail("expected a yaw of 0 (agm grids are axis-aligned), got " + shortestNumber(map.origin_yaw));
   }

@@ -46,14 +46,19 @@ struct GridConfig {
     return config;
   }
 
+  static constexpr double kMaxOrigin = 1e9;  // Metres, each coordinate.
+
   // Throws agm::Error naming the field and value when the config cannot make a map.
   void validate() const {
     auto bad = [](const std::string& field, const std::string& expected, double value) {
       return Error("GridConfig." + field + ": expected " + expected + ", got " +
                    shortestNumber(value));
     };
-    if (!std::isfinite(origin.x()) || !std::isfinite(origin.y())) {
-      throw bad("origin", "finite coordinates", std::isfinite(origin.x()) ? origin.y() : origin.x());
+    // Within 10^9 m of 0 (the Earth is 4e7 m round): past that a map's far corner rounds back
+    // onto its origin (1e300 + 50 == 1e300) and the map has no extent to draw or export.
+    if (!(std::abs(origin.x()) <= kMaxOrigin) || !(std::abs(origin.y()) <= kMaxOrigin)) {
+      throw bad("origin", "finite coordinates within 1e9 m of 0",
+                std::abs(origin.x()) <= kMaxOrigin ? origin.y() : origin.x());
     }
     for (int i = 0; i < 2; ++i) {
       if (!(size[i] > 0.0) || !std::isfinite(size[i])) {

@@ -18,7 +18,7 @@ import zlib
 HERE = os.path.dirname(os.path.abspath(__file__))
 HEADER = 139
 VERSION, BRANCHING, MODE, DEPTH, FLAGS = 4, 6, 7, 8, 10
-ROOT_X, RESOLUTION, SIZE_X, MAX_NODES = 11, 19, 43, 99
+ROOT_X, RESOLUTION, ORIGIN_X, SIZE_X, MAX_NODES = 11, 19, 27, 43, 99
 NODES, UNKNOWN, VALUES = 115, 123, 131
 
 
@@ -70,6 +70,7 @@ def main():
         'agm_nan_resolution.agm': patched(ok, RESOLUTION, '<d', float('nan')),
         'agm_negative_size.agm': patched(ok, SIZE_X, '<d', -0.8),
         'agm_huge_extent.agm': patched(ok, SIZE_X, '<d', 1e9),
+        'agm_far_origin.agm': patched(ok, ORIGIN_X, '<d', 1e300),
         'agm_root_corner_overflow.agm': patched(ok, ROOT_X, '<i', 2**31 - 10),
         'agm_huge_node_count.agm': patched(ok, NODES, '<Q', 2**60 + 1),
         'agm_wrong_node_count.agm': patched(ok, NODES, '<Q', nodes - 9),
