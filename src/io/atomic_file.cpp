@@ -187,6 +187,7 @@ void syncFolder(const std::string& path) {
 }  // namespace
 
 void checkWritableOutput(const std::string& path, const std::vector<std::string>& inputs) {
+  if (path.empty()) throw Error("the output path is empty; expected a file name");
   std::error_code error;
   if ((!path.empty() && path.back() == '/') ||
       (!std::filesystem::is_symlink(path, error) && std::filesystem::is_directory(path, error))) {

@@ -145,6 +145,7 @@ std::vector<BadCase> badCases() {
       {"render_output_is_a_device", {"render", "{in}/good.agm", "-o", "/dev/null"}, 1,
        "output '/dev/null' is a character device"},
       {"render_output_ends_in_slash", {"render", "{in}/good.agm", "-o", "{out}/run/"}, 1, "is a folder"},
+      {"render_output_empty", {"render", "{in}/good.agm", "-o", ""}, 1, "the output path is empty; expected a file name"},
       // A missing folder is made (as map -o makes its folder); a file in its place is an error.
       {"render_output_under_a_file", {"render", "{in}/good.agm", "-o", "{out}/existing_file/map.png"}, 1,
        "existing_file' is a file, expected a folder"},
