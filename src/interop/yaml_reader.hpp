@@ -10,11 +10,13 @@
 #include "agm/core/error.hpp"
 
 #include <Eigen/Core>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <utility>
 
 #include <cstddef>
@@ -330,14 +332,30 @@ inline void YamlMap::finish() const {
 inline YamlValue parseYaml(const std::string& text, const std::string& file) {
   auto name = std::make_shared<const std::string>(file);
   try {
-    // Every document is parsed: one of them is the file, and text after a second '---' or a
-    // '...' would otherwise be ignored unread (garbage or a second world alike).
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      const YamlValue second(documents[1], documents[1].Mark(), "", name);
+    const YAML::Node root = YAML::Load(text);  // The first document.
+    // Text after a second '---' or a '...' is parsed too (it had been ignored unread, garbage
+    // or a second world alike), by a parser that only notes where documents start: yaml-cpp's
+    // LoadAll never returns on some input (a lone ','), whose "next document" starts where the
+    // last one did.
+    struct DocumentStarts : YAML::EventHandler {
+      std::vector<YAML::Mark> marks;
+      void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+      void OnDocumentEnd() override {}
+      void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+      void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+      void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+      void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+      void OnSequenceEnd() override {}
+      void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+      void OnMapEnd() override {}
+    } starts;
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    if (parser.HandleNextDocument(starts) && parser.HandleNextDocument(starts) && starts.marks.size() >= 2 &&
+        starts.marks[1].pos > starts.marks[0].pos) {
+      const YamlValue second(YAML::Node(), starts.marks[1], "", name);
       throw Error(second.where() + ": a second YAML document (after '---' or '...'); expected the file to hold one");
     }
-    const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
     return YamlValue(root, root.Mark(), "", name);
   } catch (const YAML::ParserException& e) {
     const YamlValue at(YAML::Node(), e.mark, "", name);
