@@ -306,6 +306,7 @@ void AtomicFileSet::commit() {
 
 OutputFolder::OutputFolder(const std::string& dir) {
   namespace fs = std::filesystem;
+  if (dir.empty()) throw Error("the output folder path is empty; expected a folder name");
   std::error_code error;
   if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
     throw Error("output folder '" + dir + "' is a file, expected a folder");

@@ -91,6 +91,8 @@ std::vector<BadCase> badCases() {
       {"map_robot_size_and_resolution",
        {"map", "{world}", "-o", "{out}/run", "--robot-size", "--resolution", "0.1"}, 2, "--robot-size"},
       {"map_output_is_a_file", {"map", "{world}", "-o", "{out}/existing_file"}, 1, "is a file"},
+      {"map_output_empty", {"map", "{world}", "-o", ""}, 1, "the output folder path is empty; expected a folder name"},
+      {"explore_output_empty", {"explore", "{world}", "-o", ""}, 1, "the output folder path is empty; expected a folder name"},
       // An image world's map is an input too: writing the folder it lies in would replace it.
       {"map_output_is_its_worlds_image", {"map", "{in}/img/world.yaml", "-o", "{in}/img"}, 1,
        "output '{in}/img/map.png' is the input '{in}/img/map.png'"},
