@@ -167,10 +167,7 @@ CommandRunner addExploreCommand(CLI::App& app) {
       ->capture_default_str();
   addSeedOption(*command, state->seed, state->seed_given);
   return [state](const Streams& streams) {
-    std::error_code error;
-    if (std::filesystem::exists(state->out_dir, error) && !std::filesystem::is_directory(state->out_dir, error)) {
-      throw Error("output folder '" + state->out_dir + "' is a file, expected a folder");
-    }
+    io::checkOutputFolder(state->out_dir);
     sim::World world = sim::loadWorld(state->world);
     for (const char* name : {"map.agm", "map.png", "map_cells.png", "explore.json", "explore.avi"}) {
       io::checkWritableOutput((std::filesystem::path(state->out_dir) / name).string(), world.files());  // An image world's map too.

@@ -4,6 +4,7 @@
 
 #include "agm/core/error.hpp"
 #include "agm/io/atomic_file.hpp"
+#include "agm/mapping/build_maps.hpp"
 #include "streams.hpp"
 
 #include <CLI/CLI.hpp>
@@ -50,15 +51,11 @@ inline CLI::Validator finiteNumber(bool allow_zero) {
                            allow_zero ? "NON-NEGATIVE" : "POSITIVE");
 }
 
-// --resolution's floor: 5 mm, finer than any lidar's range noise. Below it a scan's 8 m rays
-// cross thousands of cells each, and a run on a room of 8 x 6 m at 0.1 mm had not finished in a
-// minute, holding 4.7 GB, where the same room maps in seconds at 5 cm.
-inline constexpr double kMinCellSize = 0.005;
-
-// A CLI11 check for --resolution: a finite number of metres, at least kMinCellSize.
+// A CLI11 check for --resolution: a finite number of metres, at least the library's floor
+// (mapping::kMinMapResolution, 5 mm; explore's map is held to it too).
 inline CLI::Validator cellSize() {
-  return finiteNumberWhere([](double value) { return value >= kMinCellSize; },
-                           "a cell size of at least " + shortestNumber(kMinCellSize) + " m", "METRES");
+  return finiteNumberWhere([](double value) { return value >= mapping::kMinMapResolution; },
+                           "a cell size of at least " + shortestNumber(mapping::kMinMapResolution) + " m", "METRES");
 }
 
 // Whether all of 'text' is a whole number from 0 to 2^64 - 1, digits only, put in 'value'

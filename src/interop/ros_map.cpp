@@ -274,7 +274,7 @@ cv::Mat decodePgm(std::string_view bytes, const PgmHeader& h, Fail&& fail) {
 // the end, fails its CRC, a first chunk that is not IHDR, or no IEND.
 template <class Fail>
 void checkPngChunks(const std::string& bytes, Fail&& fail) {
-  constexpr std::uint64_t kMaxPngPixels = std::uint64_t{1} << 26;  // 8192 x 8192, 410 m square at 5 cm.
+  constexpr std::uint64_t kMaxPngBytes = std::uint64_t{1} << 26;  // 8192 x 8192 grey, 410 m square at 5 cm.
   auto be32 = [&](std::size_t at) {
     std::uint32_t v = 0;
     for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
@@ -306,13 +306,22 @@ void checkPngChunks(const std::string& bytes, Fail&& fail) {
            "') does not match its CRC-32; expected a whole PNG file");
     }
     if (index == 1 && type != "IHDR") fail("is not a valid PNG: its first chunk is '" + type + "', expected 'IHDR'");
-    if (index == 1 && length >= 8) {
-      // A PNG compresses a map of one colour a thousandfold: refused before it is decoded, so
-      // a small file cannot make agm allocate gigabytes (a PGM holds a byte a pixel).
-      const std::uint64_t pixels = std::uint64_t{be32(at + 8)} * be32(at + 12);
-      if (pixels > kMaxPngPixels) {
-        fail("is a PNG of " + std::to_string(be32(at + 8)) + " x " + std::to_string(be32(at + 12)) +
-             " pixels, more than the 2^26 (67108864) a PNG map may have; expected a smaller map image");
+    if (index == 1 && length != 13) {
+      fail("is not a valid PNG: its IHDR chunk holds " + std::to_string(length) + " bytes, expected 13");
+    }
+    if (index == 1) {
+      // A PNG compresses a map of one colour a thousandfold: what it decodes to is refused
+      // before it is decoded, so a small file cannot make agm allocate gigabytes (a PGM holds
+      // its bytes). OpenCV decodes a palette to three channels, 16-bit samples to two bytes.
+      const std::uint64_t width = be32(at + 8), height = be32(at + 12);
+      const auto depth = static_cast<unsigned char>(bytes[at + 16]);
+      const auto colour = static_cast<unsigned char>(bytes[at + 17]);
+      const std::uint64_t channels = colour == 2 || colour == 3 ? 3 : colour == 4 ? 2 : colour == 6 ? 4 : 1;
+      const std::uint64_t decoded = width * height * channels * (depth > 8 ? 2 : 1);
+      if (decoded > kMaxPngBytes) {
+        fail("is a PNG of " + std::to_string(width) + " x " + std::to_string(height) + " pixels (" +
+             std::to_string(decoded) + " bytes decoded), more than the 2^26 (67108864) bytes a PNG map may "
+             "decode to; expected a smaller map image");
       }
     }
     if (type == "IEND") return;
@@ -324,18 +333,20 @@ void checkPngChunks(const std::string& bytes, Fail&& fail) {
 cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_field,
                       const std::string& image_path, int& maxval) {
   std::error_code ec;
-  const std::string context = yaml_path + ": field 'image' ('" + image_field + "')";
+  // The field and the path as messages show them (a 10 MB name is not repeated whole).
+  const std::string context = yaml_path + ": field 'image' ('" + shownValue(image_field, kShownPath) + "')";
+  const std::string shown_path = shownValue(image_path, kShownPath);
   if (!fs::exists(image_path, ec)) {
-    std::string message = context + ": image file '" + image_path + "' does not exist";
+    std::string message = context + ": image file '" + shown_path + "' does not exist";
     if (fs::path(image_field).is_absolute()) {
       message += " (nor does '" +
-                 (fs::path(yaml_path).parent_path() / fs::path(image_field).filename()).string() +
+                 shownValue((fs::path(yaml_path).parent_path() / fs::path(image_field).filename()).string(), kShownPath) +
                  "' beside the YAML)";
     }
     throw Error(message);
   }
   const std::string bytes = readText(image_path, "image", detail::kMaxInputBytes);
-  auto fail = [&](const std::string& problem) { throw Error(context + ": '" + image_path + "' " + problem); };
+  auto fail = [&](const std::string& problem) { throw Error(context + ": '" + shown_path + "' " + problem); };
   if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
     fail("is larger than 2 GiB; expected a map image OpenCV can decode");
   }
@@ -345,7 +356,12 @@ cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_fie
     maxval = static_cast<int>(pgm->maxval);
     return decodePgm(bytes, *pgm, fail);
   }
-  if (bytes.compare(0, 8, std::string("\x89PNG\r\n\x1a\n", 8)) == 0) checkPngChunks(bytes, fail);
+  // Only PGM and PNG are read: OpenCV would take JPEG, TIFF or WebP too, whose headers are not
+  // checked here, so a small file of another kind could still claim gigapixels.
+  if (bytes.compare(0, 8, std::string("\x89PNG\r\n\x1a\n", 8)) != 0) {
+    throw Error(context + ": cannot decode '" + shown_path + "'; expected an 8-bit grey PGM or PNG image");
+  }
+  checkPngChunks(bytes, fail);
   cv::Mat image;
   std::string decoder_reason;
   {
@@ -378,12 +394,12 @@ cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_fie
     StderrCapture::replay(image.empty() ? withoutLibpngErrors(text) : text);
   }
   if (image.empty()) {
-    throw Error(context + ": cannot decode '" + image_path + "'" +
+    throw Error(context + ": cannot decode '" + shown_path + "'" +
                 (decoder_reason.empty() ? "" : " (libpng: " + decoder_reason + ")") +
                 "; expected an 8-bit grey PGM or PNG image");
   }
   if (image.depth() != CV_8U || image.channels() != 1) {
-    throw Error(context + ": '" + image_path + "' has " + std::to_string(image.channels()) +
+    throw Error(context + ": '" + shown_path + "' has " + std::to_string(image.channels()) +
                 " channel(s) of " + std::to_string(8 * image.elemSize1()) +
                 " bit(s); expected an 8-bit grey (single-channel) PGM or PNG image");
   }

@@ -304,13 +304,18 @@ void AtomicFileSet::commit() {
   files_.clear();
 }
 
-OutputFolder::OutputFolder(const std::string& dir) {
-  namespace fs = std::filesystem;
+void checkOutputFolder(const std::string& dir) {
   if (dir.empty()) throw Error("the output folder path is empty; expected a folder name");
   std::error_code error;
-  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
+  if (std::filesystem::exists(dir, error) && !std::filesystem::is_directory(dir, error)) {
     throw Error("output folder '" + dir + "' is a file, expected a folder");
   }
+}
+
+OutputFolder::OutputFolder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  checkOutputFolder(dir);
+  std::error_code error;
   // The folders that are missing, outermost first, so that they are removed innermost first.
   fs::path at = fs::path(dir).lexically_normal();
   if (!at.has_filename()) at = at.parent_path();  // "out/" is the folder "out".

@@ -329,6 +329,10 @@ void build(const MappingRun& run, const MapRequest& request, const Model& model,
 
 GridConfig mapConfig(const MappingRun& run, const MapRequest& request) {
   if (!run.produce && run.records.empty()) throw Error(run.source + ": no scans to map");
+  if (!request.robot_size_rule && !(request.resolution >= kMinMapResolution)) {
+    throw Error("MapRequest::resolution: expected a cell size of at least " + shortestNumber(kMinMapResolution) +
+                " m, got " + shortestNumber(request.resolution));
+  }
   GridConfig config = run.config(request.robot_size_rule ? 0.0 : request.resolution, splitSide(request.kind));
   config.validate();
   return config;

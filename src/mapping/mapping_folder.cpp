@@ -107,6 +107,7 @@ void writeTree(const AdaptiveGrid<N>& tree, const BuiltMaps& maps, const fs::pat
 MappedFolder mapToFolder(const MappingRun& run, const MapRequest& request, const std::string& out_dir,
                          bool max_likelihood, const MappingProgress& progress) {
   (void)mapConfig(run, request);  // A map that cannot be made fails before the folder is.
+  io::checkOutputFolder(out_dir);  // Before its files' names are checked inside it.
   const fs::path dir(out_dir);
   std::vector<std::string> inputs{run.source, run.reference_source};
   inputs.insert(inputs.end(), run.read_files.begin(), run.read_files.end());

@@ -208,8 +208,9 @@ void bindPlanning(py::module_& m) {
         options.remnant_without_room = remnant_without_room;
         options.max_time = max_time;
         options.min_frontier = min_frontier;
-        if (!(lookahead >= 0.0 && std::isfinite(lookahead))) {
-          throw ValueError("lookahead: expected a number of metres >= 0, got " + shortestNumber(lookahead));
+        if (!(lookahead >= 0.0 && lookahead <= sim::limits::kMaxLookahead)) {
+          throw ValueError("lookahead: expected a distance in [0, " + shortestNumber(sim::limits::kMaxLookahead) +
+                           "] m, got " + shortestNumber(lookahead));
         }
         options.follow_lookahead = lookahead;
         if (!(turn_in_place > 0.0 && turn_in_place <= sim::limits::kMaxTurnInPlace)) {

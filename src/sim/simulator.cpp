@@ -3,8 +3,10 @@
 #include "agm/core/error.hpp"
 #include "agm/sim/limits.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace agm::sim {
 namespace {
@@ -53,6 +55,18 @@ void checkLimits(const World& world) {
   }
   if (!(lidar.bearing_noise >= 0.0 && lidar.bearing_noise <= limits::kMaxBearingNoise)) {
     fail("lidar.bearing_noise", lidar.bearing_noise, "a sigma in [0, pi] radians");
+  }
+  const OdometryNoise& odometry = world.odometry;
+  const std::array<std::pair<const char*, double>, 3> sigmas = {
+      {{"odometry.sigma_along", odometry.sigma_along}, {"odometry.sigma_across", odometry.sigma_across},
+       {"odometry.sigma_theta", odometry.sigma_theta}}};
+  for (const auto& [field, sigma] : sigmas) {
+    if (!(sigma >= 0.0 && sigma <= limits::kMaxOdometrySigma)) {
+      fail(field, sigma, range(0, limits::kMaxOdometrySigma, "per square-root metre"));
+    }
+  }
+  if (!(odometry.scale >= 0.0 && odometry.scale <= limits::kMaxOdometryScale)) {
+    fail("odometry.scale", odometry.scale, range(0, limits::kMaxOdometryScale, "(1: the paper's Q)"));
   }
   if (!(lidar.rate >= limits::kMinLidarRate && lidar.rate <= limits::kMaxLidarRate)) {
     fail("lidar.rate", lidar.rate, range(limits::kMinLidarRate, limits::kMaxLidarRate, "Hz"));

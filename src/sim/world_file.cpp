@@ -230,9 +230,10 @@ OdometryNoise parseOdometry(const YamlValue& value) {
   OdometryNoise noise;
   if (auto v = fields.optional("sigma")) {
     const std::vector<double> sigma = v->numbers(3);
-    const auto bounded = [](double s) { return s >= 0.0 && s <= limits::kMaxOdometrySigma; };
-    if (!bounded(sigma[0]) || !bounded(sigma[1]) || !bounded(sigma[2])) {
-      v->expected("three numbers in [0, " + shortestNumber(limits::kMaxOdometrySigma) + "] per square-root metre");
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (!(sigma[i] >= 0.0 && sigma[i] <= limits::kMaxOdometrySigma)) {
+        v->list()[i].expected("a sigma in [0, " + shortestNumber(limits::kMaxOdometrySigma) + "] per square-root metre");
+      }
     }
     noise.sigma_along = sigma[0];
     noise.sigma_across = sigma[1];
@@ -297,7 +298,7 @@ ImageObstacles parseImage(const YamlValue& value, const std::string& base_dir, b
   }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    value.fail("cannot open the map '" + path.string() + "', expected an existing ROS map YAML");
+    value.fail("cannot open the map '" + shownValue(path.string(), kShownPath) + "', expected an existing ROS map YAML");
   }
   try {
     return loadImageObstacles(path.string(), unknown_is_occupied);

@@ -397,7 +397,7 @@ TEST(CarmenSanity, TimestampsThatStandStillGiveNoDuration) {
   // Every step back (a log written in reverse): the steps back are the one warning, not a
   // stand-still of "0 of 3 scans".
   const CarmenLog reversed = parseCarmenLog(flaserAt(1, 30) + flaserAt(2, 20) + flaserAt(3, 10), "m");
-  ASSERT_EQ(reversed.warnings.size(), 1u) << reversed.warnings.back();
+  ASSERT_EQ(reversed.warnings.size(), 1u);
   EXPECT_NE(reversed.warnings[0].find("m: timestamps step back by more than"), std::string::npos) << reversed.warnings[0];
   EXPECT_FALSE(reversed.duration.has_value());
 }

@@ -113,6 +113,9 @@ def test_bad_options_and_files_raise():
         agm.map_world(SMALL_ROOM, pose="gps")
     with pytest.raises(agm.Error, match="does not exist"):
         agm.map_world(SOURCE_DIR / "worlds" / "no_such_world.yaml")
+    # The library's floor on a cell, as agm map's --resolution has it (0.1 mm held gigabytes).
+    with pytest.raises(agm.Error, match=r"^MapRequest::resolution: expected a cell size of at least 0.005 m, got 1e-04$"):
+        agm.map_world(SMALL_ROOM, resolution=1e-4)
 
 
 def test_point_voxel_cap_reaches_the_tracker():

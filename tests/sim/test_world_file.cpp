@@ -513,8 +513,9 @@ TEST_F(ImageWorldFile, ImageThatIsNeitherPgmNorPng) {
   const std::vector<std::string> lines = imageWorld("image: jpeg.yaml");
   const std::string message = errorOf(lines, dir_.string());
   EXPECT_STARTS_WITH(message, at(lines, 2, "jpeg") + ": field 'image': cannot load the map: ");
-  EXPECT_CONTAINS(message, "expected a PGM or PNG image, got '");
-  EXPECT_CONTAINS(message, "block.jpg'");
+  // Refused before OpenCV decodes it: only PGM and PNG headers are checked for their size.
+  EXPECT_CONTAINS(message, "cannot decode '");
+  EXPECT_CONTAINS(message, "block.jpg'; expected an 8-bit grey PGM or PNG image");
 }
 
 TEST_F(ImageWorldFile, ExplicitMapMustHoldTheImage) {

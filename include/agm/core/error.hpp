@@ -30,12 +30,13 @@ class Error : public std::runtime_error {
   return std::string(buffer, result.ptr);
 }
 
-// 'text' for a message that repeats it: as it is up to 64 bytes, else its first 60 and its
-// length, so that a 10 MB token in a file does not make a 10 MB error line.
-[[nodiscard]] inline std::string shownValue(std::string_view text) {
-  constexpr std::size_t kShown = 60;
-  if (text.size() <= kShown + 4) return std::string(text);
-  return std::string(text.substr(0, kShown)) + "... (" + std::to_string(text.size()) + " bytes)";
+// 'text' for a message that repeats it: as it is up to 'most' + 4 bytes, else its first 'most'
+// and its length, so that a 10 MB token in a file does not make a 10 MB error line. Values are
+// shown by 60 bytes; paths by kShownPath, as long as a path can be (PATH_MAX).
+inline constexpr std::size_t kShownPath = 4096;
+[[nodiscard]] inline std::string shownValue(std::string_view text, std::size_t most = 60) {
+  if (text.size() <= most + 4) return std::string(text);
+  return std::string(text.substr(0, most)) + "... (" + std::to_string(text.size()) + " bytes)";
 }
 
 }  // namespace agm

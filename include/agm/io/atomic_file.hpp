@@ -91,6 +91,10 @@ class AtomicFileSet {
   std::vector<std::unique_ptr<AtomicFile>> files_;
 };
 
+// Throws agm::Error when 'dir' cannot be an output folder: an empty path, or an existing file.
+// (OutputFolder checks it too; a command checks it before its outputs' names inside it.)
+void checkOutputFolder(const std::string& dir);
+
 // The folder a command writes its outputs in, made with its parents when missing; the folders
 // it made are removed again (each only if empty) when it is destroyed, unless keep() was called,
 // so that a command that fails leaves no empty folder behind. Throws agm::Error naming 'dir' when

@@ -35,12 +35,18 @@ enum class SensorModelKind {
   return model == SensorModelKind::Paper ? "paper" : "beam";
 }
 
+// MapRequest::resolution's floor: 5 mm, finer than any lidar's range noise. Below it a scan's
+// 8 m rays cross thousands of cells each: small_room (8 x 6 m) at 0.1 mm held 4.7 GB past a
+// minute of exploring, where it maps in seconds at 5 cm. (The paper's rule, robot_size_rule,
+// is not held to it: its cell follows from the robot.)
+inline constexpr double kMinMapResolution = 0.005;
+
 // What to build.
 struct MapRequest {
   MapKind kind = MapKind::Tree9;  // The map reported, saved and drawn.
   bool compare = false;           // Also build every other kind from the same scans (Table 1).
   SensorModelKind model = SensorModelKind::Beam;
-  double resolution = 0.05;       // Finest cell, metres; ignored with robot_size_rule.
+  double resolution = 0.05;       // Finest cell, metres, at least kMinMapResolution; ignored with robot_size_rule.
   bool robot_size_rule = false;   // The paper's rule: cells stop at half the robot's size.
   PoseSource pose = PoseSource::Truth;
   std::optional<double> no_return_free_length;  // Overrides the run's InsertOptions when set.
