@@ -189,7 +189,7 @@ void syncFolder(const std::string& path) {
 void checkWritableOutput(const std::string& path, const std::vector<std::string>& inputs) {
   if (path.empty()) throw Error("the output path is empty; expected a file name");
   std::error_code error;
-  if ((!path.empty() && path.back() == '/') ||
+  if (path.back() == '/' ||
       (!std::filesystem::is_symlink(path, error) && std::filesystem::is_directory(path, error))) {
     throw Error("output '" + path + "' is a folder, expected a file");
   }

@@ -115,9 +115,10 @@ class LineParser {
     const std::string_view text = (*fields_)[index];
     long value = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    const std::string kind = std::string(minimum > 0 ? "a positive integer" : "a non-negative integer") + " up to 1000000";
-    if (ec != std::errc() || end != text.data() + text.size() || value < minimum ||
-        value > 1'000'000) {
+    constexpr long kMaxCount = 1'000'000;
+    const std::string kind = std::string(minimum > 0 ? "a positive integer" : "a non-negative integer") +
+                             " up to " + std::to_string(kMaxCount);
+    if (ec != std::errc() || end != text.data() + text.size() || value < minimum || value > kMaxCount) {
       fail(field, "expected " + kind + ", " + got(index));
     }
     return static_cast<std::size_t>(value);
