@@ -148,8 +148,8 @@ class PointMap {
   // faces two voxel rows apart: a blob), the voxels seen from behind 'p' (their direction
   // against 'view') are left out and the rest tried the same way. Not that first: a wall seen
   // from one side at a grazing angle, from either end, has voxels whose directions oppose, and
-  // leaving those out of every line lost more on the real logs than it gained (README.md's
-  // positioning section, docs/matching/README.md).
+  // leaving those out of every line lost more on the real logs than it gained (docs/matching/README.md,
+  // "A wall's two faces").
   bool lineNear(const Eigen::Vector2d& p, int reach, Eigen::Vector2d& mean, Eigen::Vector2d& normal,
                 const Eigen::Vector2d& view = Eigen::Vector2d::Zero()) const {
     const std::optional<CellKey> at = lattice_.tryKeyAt(p);

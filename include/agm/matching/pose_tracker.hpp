@@ -78,7 +78,7 @@ inline constexpr MapUpdateRule kDefaultMapUpdate{0.4, radians(kDefaultMapUpdateD
 // scan, the first correction's size). Before the point refinement, with no margin office50 with
 // the paper's Q scored 0.41 m RMS and the warehouse 0.18 m; with 0.1, 0.29 m and 0.13 m, the
 // MIT CSAIL log 0.073 m instead of 0.083 m, and the Intel log thinned to a scan every 0.67 m
-// 0.65 m instead of 7.05 m (README.md has every world's and log's figures).
+// 0.65 m instead of 7.05 m (docs/matching/README.md has every run).
 inline constexpr double kSteadyPredictionMargin = 0.1;
 
 class PoseTracker {
