@@ -203,7 +203,8 @@ TEST(PlanPath, AReverseProbeClosesAnEnclosedGoalAtThePocketsCost) {
   // exactly as the search without it, and never past the caller's max_expansions.
   std::uniform_real_distribution<double> anywhere(0.2, 19.8);
   int unreachable = 0;
-  for (int i = 0; i < 200; ++i) {
+  const int pairs = test::kSanitizedBuild ? 80 : 200;  // 800 plans took most of 29 s under the sanitizers.
+  for (int i = 0; i < pairs; ++i) {
     const Eigen::Vector2d a = i % 4 == 0 ? inside : Eigen::Vector2d(anywhere(rng), anywhere(rng));
     const Eigen::Vector2d b(anywhere(rng), anywhere(rng));
     const PlanResult without9 = planPath(maps.tree9, a, b, plain), with9 = planPath(maps.tree9, a, b, probed);
@@ -212,7 +213,7 @@ TEST(PlanPath, AReverseProbeClosesAnEnclosedGoalAtThePocketsCost) {
     ASSERT_EQ(with4.status, without4.status) << i;
     unreachable += without9.status == PlanStatus::Unreachable;
   }
-  EXPECT_GT(unreachable, 20);  // The pairs really include goals the start cannot reach.
+  EXPECT_GT(unreachable, pairs / 10);  // The pairs really include goals the start cannot reach.
   PlanOptions capped = probed;
   capped.max_expansions = 50;
   EXPECT_LE(planPath(maps.tree9, outside, Eigen::Vector2d(17.0, 17.0), capped).expanded, 50u + 50u);
@@ -410,7 +411,9 @@ TEST(PlanPathToNearest, AGoalInTheStartsOwnSquareLosesOnlyToAShorterPath) {
 
 // PlanOptions::keep_reached and clearNodeAt: a failed search keeps the start's whole part of
 // the graph, and a goal in a wholly clear square is reachable exactly when its square is in
-// it, against a search to each of 150 random goals from both sides of a closed room's wall.
+// it, against a search to each of 150 random goals (60 under the sanitizers, where 600 searches
+// took 18 s) from both sides of a closed room's wall.
+constexpr int kReachedGoals = test::kSanitizedBuild ? 60 : 150;
 template <int N>
 void checkReachedAgainstSearches(const AdaptiveGrid<N>& tree, const Eigen::Vector2d& start,
                                  const Eigen::Vector2d& unreachable_goal, int& inside, int& outside) {
@@ -425,7 +428,7 @@ void checkReachedAgainstSearches(const AdaptiveGrid<N>& tree, const Eigen::Vecto
   std::uniform_real_distribution<double> u(0.2, 19.8);
   PlanOptions plain;
   plain.radius = kRadius;
-  for (int i = 0; i < 150; ++i) {
+  for (int i = 0; i < kReachedGoals; ++i) {
     const Eigen::Vector2d goal = i % 3 == 0 ? Eigen::Vector2d(2.3 + 1.4 * u(rng) / 20.0, 2.3 + 1.4 * u(rng) / 20.0)
                                             : Eigen::Vector2d(u(rng), u(rng));
     const std::optional<Square> node = clearNodeAt(tree, goal, plain);
@@ -454,8 +457,8 @@ TEST(PlanPath, AFailedSearchKeepsAllTheStartReachesAndRulesOutGoalsOutsideIt) {
   checkReachedAgainstSearches(maps.tree9, floor, room, inside, outside);
   checkReachedAgainstSearches(maps.tree4, room, floor, inside, outside);
   checkReachedAgainstSearches(maps.tree4, floor, room, inside, outside);
-  EXPECT_GT(inside, 100);
-  EXPECT_GT(outside, 100);
+  EXPECT_GT(inside, 2 * kReachedGoals / 3);
+  EXPECT_GT(outside, 2 * kReachedGoals / 3);
   // The node of a point that is not free, or not clear of a wall, is none.
   PlanOptions plain;
   plain.radius = kRadius;
