@@ -32,12 +32,16 @@ UniformGrid flatten(const AdaptiveGrid<N>& tree) {
   }
   config.max_nodes = std::max<std::size_t>(config.max_nodes, std::size_t{1} << 24);
   UniformGrid grid(config);
+  // Each leaf's cells clipped to the grid's first: a leaf may stand for far more cells than the
+  // grid holds (a root leaf at depth 18, 3^36 cells, in a 146-byte file).
   tree.forEachLeaf([&](const LeafInfo<N>& leaf) {
     if (leaf.value.isUnknown()) return;
-    for (std::int64_t y = 0; y < leaf.cells; ++y) {
-      for (std::int64_t x = 0; x < leaf.cells; ++x) {
-        const CellKey key{static_cast<std::int32_t>(leaf.min_key.x + x), static_cast<std::int32_t>(leaf.min_key.y + y)};
-        if (grid.contains(key)) grid.set(key, leaf.value);
+    const std::int64_t x0 = std::max<std::int64_t>(leaf.min_key.x, 0), y0 = std::max<std::int64_t>(leaf.min_key.y, 0);
+    const std::int64_t x1 = std::min<std::int64_t>(std::int64_t{leaf.min_key.x} + leaf.cells, grid.width());
+    const std::int64_t y1 = std::min<std::int64_t>(std::int64_t{leaf.min_key.y} + leaf.cells, grid.height());
+    for (std::int64_t y = y0; y < y1; ++y) {
+      for (std::int64_t x = x0; x < x1; ++x) {
+        grid.set(CellKey{static_cast<std::int32_t>(x), static_cast<std::int32_t>(y)}, leaf.value);
       }
     }
   });

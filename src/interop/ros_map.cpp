@@ -318,6 +318,10 @@ void checkPngChunks(const std::string& bytes, Fail&& fail) {
       const auto colour = static_cast<unsigned char>(bytes[at + 17]);
       const std::uint64_t channels = colour == 2 || colour == 3 ? 3 : colour == 4 ? 2 : colour == 6 ? 4 : 1;
       const std::uint64_t decoded = width * height * channels * (depth > 8 ? 2 : 1);
+      if (width == 0 || height == 0) {
+        fail("is a PNG of " + std::to_string(width) + " x " + std::to_string(height) +
+             " pixels; expected a map image with pixels");
+      }
       if (decoded > kMaxPngBytes) {
         fail("is a PNG of " + std::to_string(width) + " x " + std::to_string(height) + " pixels (" +
              std::to_string(decoded) + " bytes decoded), more than the 2^26 (67108864) bytes a PNG map may "
@@ -334,7 +338,7 @@ cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_fie
                       const std::string& image_path, int& maxval) {
   std::error_code ec;
   // The field and the path as messages show them (a 10 MB name is not repeated whole).
-  const std::string context = yaml_path + ": field 'image' ('" + shownValue(image_field, kShownPath) + "')";
+  const std::string context = yaml_path + ": field 'image' ('" + shownValue(image_field) + "')";
   const std::string shown_path = shownValue(image_path, kShownPath);
   if (!fs::exists(image_path, ec)) {
     std::string message = context + ": image file '" + shown_path + "' does not exist";
@@ -345,7 +349,15 @@ cv::Mat readGreyImage(const std::string& yaml_path, const std::string& image_fie
     }
     throw Error(message);
   }
-  const std::string bytes = readText(image_path, "image", detail::kMaxInputBytes);
+  // readText refuses a folder, a FIFO or a device by the image's path; the message says which
+  // YAML and field named it.
+  const std::string bytes = [&] {
+    try {
+      return readText(image_path, "image", detail::kMaxInputBytes);
+    } catch (const Error& e) {
+      throw Error(context + ": " + e.what());
+    }
+  }();
   auto fail = [&](const std::string& problem) { throw Error(context + ": '" + shown_path + "' " + problem); };
   if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
     fail("is larger than 2 GiB; expected a map image OpenCV can decode");
@@ -458,6 +470,10 @@ RosMap readRosMap(const std::string& yaml_path) {
   if (!resolution.present()) resolution.expected("metres per pixel, e.g. 0.05");
   map.resolution = resolution.number();
   if (!(map.resolution > 0.0)) resolution.expected("a positive number of metres per pixel");
+  // A millimetre to 1000 km a pixel (GridConfig::kMaxResolution): 1e-300 or 1e300 were taken.
+  if (!(map.resolution >= 0.001 && map.resolution <= GridConfig::kMaxResolution)) {
+    resolution.expected("0.001 to 1e6 metres per pixel");
+  }
 
   const agm::detail::YamlValue origin = fields.required("origin");
   if (!origin.present()) origin.expected("[x, y, yaw] in metres and radians");
@@ -504,6 +520,11 @@ RosMap readRosMap(const std::string& yaml_path) {
 }
 
 void writeRosMap(const RosMap& map, const std::string& out_base) {
+  // A base of "" or "dir/" would write the hidden files ".pgm" and ".yaml".
+  const std::string name = fs::path(out_base).filename().string();
+  if (name.empty() || name == "." || name == "..") {
+    throw Error("writeRosMap('" + out_base + "'): expected a base path that ends in a name (OUT/NAME, for NAME.pgm and NAME.yaml)");
+  }
   if (map.image.empty() || map.image.type() != CV_8UC1) {
     throw Error("writeRosMap('" + out_base +
                 "'): expected a non-empty 8-bit single-channel image in the map");

@@ -29,6 +29,11 @@
 
 namespace agm::detail {
 
+// The most nodes a world or ROS map YAML may hold (scalars, lists, mappings, aliases; about
+// 95 MB of yaml-cpp's tree at most): a world's tour of 60,000 waypoints fits, and a file of
+// millions of numbers is refused before its tree is built.
+inline constexpr std::size_t kMaxYamlNodes = 200000;
+
 class YamlMap;
 
 class YamlValue {
@@ -332,30 +337,44 @@ inline void YamlMap::finish() const {
 inline YamlValue parseYaml(const std::string& text, const std::string& file) {
   auto name = std::make_shared<const std::string>(file);
   try {
-    const YAML::Node root = YAML::Load(text);  // The first document.
-    // Text after a second '---' or a '...' is parsed too (it had been ignored unread, garbage
-    // or a second world alike), by a parser that only notes where documents start: yaml-cpp's
-    // LoadAll never returns on some input (a lone ','), whose "next document" starts where the
-    // last one did.
-    struct DocumentStarts : YAML::EventHandler {
+    // First a parser that only counts nodes and notes where documents start, so that nothing is
+    // built for a file of too many nodes (yaml-cpp's tree takes about 470 bytes a node: a 30 MB
+    // list of 15 M numbers took 7 GB), and text after a second '---' or a '...' is parsed too
+    // (it had been ignored unread, garbage or a second world alike). yaml-cpp's LoadAll never
+    // returns on some input (a lone ','), whose "next document" starts where the last one did.
+    struct NodeCounter : YAML::EventHandler {
+      std::shared_ptr<const std::string> file;
       std::vector<YAML::Mark> marks;
+      std::size_t nodes = 0;
+      void count(const YAML::Mark& mark) {
+        if (++nodes > kMaxYamlNodes) {
+          throw Error(YamlValue(YAML::Node(), mark, "", file).where() + ": more than " + std::to_string(kMaxYamlNodes) +
+                      " YAML nodes (scalars, lists and mappings); expected a file of at most that many");
+        }
+      }
       void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
       void OnDocumentEnd() override {}
-      void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-      void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-      void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-      void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+      void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { count(mark); }
+      void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { count(mark); }
+      void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { count(mark); }
+      void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+        count(mark);
+      }
       void OnSequenceEnd() override {}
-      void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+      void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+        count(mark);
+      }
       void OnMapEnd() override {}
-    } starts;
+    } counter;
+    counter.file = name;
     std::istringstream in(text);
     YAML::Parser parser(in);
-    if (parser.HandleNextDocument(starts) && parser.HandleNextDocument(starts) && starts.marks.size() >= 2 &&
-        starts.marks[1].pos > starts.marks[0].pos) {
-      const YamlValue second(YAML::Node(), starts.marks[1], "", name);
+    if (parser.HandleNextDocument(counter) && parser.HandleNextDocument(counter) && counter.marks.size() >= 2 &&
+        counter.marks[1].pos > counter.marks[0].pos) {
+      const YamlValue second(YAML::Node(), counter.marks[1], "", name);
       throw Error(second.where() + ": a second YAML document (after '---' or '...'); expected the file to hold one");
     }
+    const YAML::Node root = YAML::Load(text);  // The first document.
     return YamlValue(root, root.Mark(), "", name);
   } catch (const YAML::ParserException& e) {
     const YamlValue at(YAML::Node(), e.mark, "", name);

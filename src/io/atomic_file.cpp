@@ -139,7 +139,13 @@ const char* nonRegularKind(const std::string& path) {
   return "not a regular file";
 }
 
+// The empty path: a temporary '.XXXXXX' would be made, then renamed to ''.
+void refuseEmpty(const std::string& path) {
+  if (path.empty()) throw Error("the output path is empty; expected a file name");
+}
+
 void refuseNonRegular(const std::string& path) {
+  refuseEmpty(path);
   if (const char* kind = nonRegularKind(path)) {
     if (std::strcmp(kind, "a folder") == 0) {
       throw Error("output '" + path + "' is a folder; expected a file name");
@@ -187,7 +193,7 @@ void syncFolder(const std::string& path) {
 }  // namespace
 
 void checkWritableOutput(const std::string& path, const std::vector<std::string>& inputs) {
-  if (path.empty()) throw Error("the output path is empty; expected a file name");
+  refuseEmpty(path);
   std::error_code error;
   if (path.back() == '/' ||
       (!std::filesystem::is_symlink(path, error) && std::filesystem::is_directory(path, error))) {

@@ -276,15 +276,16 @@ void checkOptions(const CarmenOptions& options, const std::string& name) {
     throw Error("reading CARMEN log '" + name + "': option " + option + " = " +
                 shortestNumber(value) + "; expected " + expected);
   };
-  if (options.angle_min && !std::isfinite(*options.angle_min)) {
-    bad("angle_min", *options.angle_min, "a finite angle in radians");
+  // Within a turn, as the CLI's --angle-min and --fov (1e300 was taken from Python).
+  constexpr double kTurn = 2.0 * kPi;
+  if (options.angle_min && !(std::abs(*options.angle_min) <= kTurn)) {
+    bad("angle_min", *options.angle_min, "a finite angle in radians, within a turn of 0");
   }
-  if (options.fov && !(std::isfinite(*options.fov) && *options.fov > 0.0)) {
-    bad("fov", *options.fov, "a positive angle in radians");
+  if (options.fov && !(*options.fov > 0.0 && *options.fov <= kTurn)) {
+    bad("fov", *options.fov, "a positive angle in radians, at most a turn");
   }
-  if (options.angle_increment &&
-      !(std::isfinite(*options.angle_increment) && *options.angle_increment > 0.0)) {
-    bad("angle_increment", *options.angle_increment, "a positive angle in radians");
+  if (options.angle_increment && !(*options.angle_increment > 0.0 && *options.angle_increment <= kTurn)) {
+    bad("angle_increment", *options.angle_increment, "a positive angle in radians, at most a turn");
   }
   if (options.max_range && !(std::isfinite(*options.max_range) && *options.max_range > 0.0 &&
                              *options.max_range > options.min_range)) {

@@ -131,7 +131,7 @@ double windowGrowthArg(double window_growth);
 std::array<double, 2> nonNegativePairArg(const py::object& object, const char* name, const char* form);
 // A point (x, y); same rules.
 Eigen::Vector2d pointArg(const py::object& object, const char* name);
-// A file path from a str or an os.PathLike.
+// A file path from a str, bytes or an os.PathLike (ValueError for one with a NUL character).
 std::string pathArg(const py::object& object);
 
 // The scan of insert_scan's (and LaserScan's) arguments: 'ranges' an agm.LaserScan (the other

@@ -155,7 +155,11 @@ Eigen::Vector2d pointArg(const py::object& object, const char* name) {
 }
 
 std::string pathArg(const py::object& object) {
-  return py::str(py::module_::import("os").attr("fspath")(object));
+  // os.fsencode: a str path in the file system's encoding, a bytes path as it is (py::str of a
+  // bytes object would be its repr, "b'...'").
+  const std::string path = py::bytes(py::module_::import("os").attr("fsencode")(object));
+  if (path.find('\0') != std::string::npos) throw ValueError("path: expected no NUL character, got " + std::string(py::repr(object)));
+  return path;
 }
 
 // The scan of insert_scan's arguments: an agm.LaserScan, or the ranges and LaserScan's fields.

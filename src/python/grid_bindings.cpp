@@ -193,10 +193,21 @@ void bindGrid(py::module_& m, const char* doc) {
     const double* v = values.data();
     py::gil_scoped_release release;
     const auto lock = g.writing();
+    // Every row checked before any is written, so that a bad row leaves the map as it was.
+    std::vector<CellKey> keys(static_cast<std::size_t>(points.shape(0)));
     for (py::ssize_t i = 0; i < points.shape(0); ++i) {
       const Eigen::Vector2d point(p[2 * i], p[2 * i + 1]);
+      const auto key = g.map.lattice().tryKeyAt(point);
+      if (!key || !g.map.contains(*key)) {
+        throw ValueError("points: row " + std::to_string(i) + ", " + Lattice::toString(point) + ", is outside the map " +
+                         Lattice::toString(g.map.bounds().min()) + " .. " + Lattice::toString(g.map.bounds().max()) +
+                         "; nothing was set");
+      }
+      keys[static_cast<std::size_t>(i)] = *key;
+    }
+    for (py::ssize_t i = 0; i < points.shape(0); ++i) {
       const LogOdds value = std::isnan(v[i]) ? LogOdds::unknown() : LogOdds::fromValue(v[i]);
-      g.map.set(g.map.lattice().keyAt(point), value);
+      g.map.set(keys[static_cast<std::size_t>(i)], value);
     }
   }, py::arg("points"), py::arg("values"),
      "Sets the finest cell of each point to a log-odds value (rounded to agm's 1/1024 steps, saturated at +-8191 of them; NaN: unknown).");

@@ -30,6 +30,8 @@ MatchOptions matchOptions(double linear_window, double angular_window, double tr
   options.rotation_penalty = rotation_penalty;
   options.max_points = max_points;
   options.refine = refine;
+  // The keyword arguments are MatchOptions' fields by name.
+  if (const std::string problem = matchOptionsProblem(options); !problem.empty()) throw ValueError(problem);
   return options;
 }
 

@@ -87,7 +87,9 @@ py::array_t<std::int8_t> toNumpy(const Grid<Map>& grid, const py::object& box_ob
     y1 = static_cast<std::int64_t>(std::ceil(config.size.y() / res * (1.0 - 1e-12)));
   }
   const std::int64_t width = x1 - x0, height = y1 - y0;
-  if (width * height > kMaxPictureCells) {
+  // Each side first: the product of 2^34 and 2^30 cells wraps to 0 in 64 bits (and an overflow
+  // later in the function let the compiler assume the product fits, whatever type this test used).
+  if (width > kMaxPictureCells || height > kMaxPictureCells || width * height > kMaxPictureCells) {
     throw ValueError("box: " + std::to_string(width) + " x " + std::to_string(height) +
                      " cells, more than the " + std::to_string(kMaxPictureCells) + " cells to_numpy() draws");
   }
@@ -177,6 +179,13 @@ py::array_t<T> bulk(const Grid<Map>& grid, const py::object& points_object, Quer
   return out;
 }
 
+// A ray's max_range: finite and >= 0 (ValueError otherwise; 'which' names the ray, or is empty).
+void requireMaxRange(double range, const std::string& which) {
+  if (!(range >= 0.0) || !std::isfinite(range)) {
+    throw ValueError("max_range: expected finite ranges >= 0 in metres, got " + shortestNumber(range) + which);
+  }
+}
+
 template <class Map>
 py::tuple castRays(const Grid<Map>& grid, const py::object& origins_object, const py::object& directions_object,
                    const py::object& max_range_object, bool unknown_is_occupied) {
@@ -202,11 +211,7 @@ py::tuple castRays(const Grid<Map>& grid, const py::object& origins_object, cons
     one_range = true;
   }
   for (py::ssize_t i = 0; i < n; ++i) {
-    const double r = ranges[static_cast<std::size_t>(i)];
-    if (!(r >= 0.0) || !std::isfinite(r)) {
-      throw ValueError("max_range: expected finite ranges >= 0 in metres, got " + shortestNumber(r) +
-                       (!one_range ? " for ray " + std::to_string(i) : std::string()));
-    }
+    requireMaxRange(ranges[static_cast<std::size_t>(i)], !one_range ? " for ray " + std::to_string(i) : std::string());
   }
   py::array_t<double> distances(n);
   py::array_t<double> hits({static_cast<py::ssize_t>(n), py::ssize_t{2}});
@@ -266,6 +271,7 @@ void bindQueriesOf(py::module_& m) {
                          double max_range, bool unknown_is_occupied) -> py::object {
     const Eigen::Vector2d origin = pointArg(origin_object, "origin");
     const Eigen::Vector2d direction = pointArg(direction_object, "direction");
+    requireMaxRange(max_range, "");
     CastOptions options;
     options.unknown_is_occupied = unknown_is_occupied;
     const auto hit = [&] {

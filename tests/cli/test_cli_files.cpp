@@ -2,6 +2,8 @@
 // folders, units, counts, log warnings), checked against the library or by hand.
 #include "cli_test_support.hpp"
 
+#include "agm/io/map_image.hpp"
+
 #include <opencv2/videoio.hpp>
 
 namespace agm {
@@ -122,6 +124,38 @@ TEST(CliRender, PlainCellsSideBySideAndScale) {
   ASSERT_EQ(from_map.size(), plain.size());
   EXPECT_EQ(cv::norm(from_map, plain, cv::NORM_L1), 0.0);
   EXPECT_EQ(temporariesUnder(scratch.out()), std::vector<std::string>{});
+}
+
+// A file may hold a tree far deeper than its extent needs: here one free leaf at depth 18
+// (3^18 cells a side) over a 0.8 x 0.6 m extent. --side-by-side draws the flat grid of the
+// extent (16 x 12 cells), filled from the leaf's cells clipped to it; filled cell by cell over
+// the whole leaf it took 1.5e17 steps (a hang, found by a probe of hostile files).
+TEST(CliRender, SideBySideOfADeepLeafDrawsOnlyTheExtentsCells) {
+  const Scratch scratch;
+  GridConfig config;
+  config.size = {0.8, 0.6};
+  config.resolution = 0.05;
+  const AdaptiveGrid<9> probe(config);
+  const AdaptiveGrid<9> tree = AdaptiveGrid<9>::fromPreorder(config, 18, probe.rootMinKey(), [&] {
+    return std::make_pair(false, probe.rules().clampMin());
+  });
+  ASSERT_EQ(tree.depth(), 18);
+  const fs::path map = scratch.out() / "deep.agm";
+  io::saveMap(tree, map.string());
+  const fs::path picture = scratch.out() / "both.png";
+  const CliRun run = runAgm(scratch, {"render", map.string(), "--side-by-side", "-o", picture.string()});
+  ASSERT_EQ(run.exit_code, 0) << describe(run);
+  const cv::Mat both = readImage(picture);
+  ASSERT_FALSE(both.empty());
+  ASSERT_GE(both.cols, 10 + 16);
+  ASSERT_GE(both.rows, 10 + 12);
+  // The flat grid's picture (16 x 12 pixels, 10 from the top left corner): its cells free (the
+  // leaf's), none left unknown.
+  int unknown = 0;
+  for (int row = 10; row < 10 + 12; ++row) {
+    for (int col = 10; col < 10 + 16; ++col) unknown += both.at<cv::Vec3b>(row, col) == cv::Vec3b(io::kUnknownGrey, io::kUnknownGrey, io::kUnknownGrey);
+  }
+  EXPECT_EQ(unknown, 0);
 }
 
 // ---- agm export ---------------------------------------------------------------------------

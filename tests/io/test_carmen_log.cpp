@@ -218,6 +218,19 @@ TEST(CarmenParse, BadOptionsAreRejected) {
   options = {};
   options.fov = std::numeric_limits<double>::quiet_NaN();
   expectContains(errorOf([&] { (void)parseCarmenLog(flaser(3), "mem", options); }), {"fov"});
+  // Angles past a turn (taken until a probe of Python's read_carmen_log gave 1e300).
+  options = {};
+  options.fov = 1e300;
+  expectContains(errorOf([&] { (void)parseCarmenLog(flaser(3), "mem", options); }),
+                 {"option fov = 1e", "at most a turn"});
+  options = {};
+  options.angle_min = -7.0;
+  expectContains(errorOf([&] { (void)parseCarmenLog(flaser(3), "mem", options); }),
+                 {"option angle_min = -7", "within a turn of 0"});
+  options = {};
+  options.angle_min = -kPi;
+  options.fov = 2.0 * kPi;
+  EXPECT_NO_THROW((void)parseCarmenLog(flaser(3), "mem", options));
 }
 
 TEST(CarmenParse, SkippedLinesAreCountedByType) {

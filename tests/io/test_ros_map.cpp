@@ -4,6 +4,7 @@
 
 #include "agm/io/ros_map.hpp"
 
+#include "crc32.hpp"
 #include "io_test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -362,6 +363,45 @@ TEST_F(RosMapErrors, ResolutionMustBePositive) {
                  {":2:13: field 'resolution'", "positive", "got '0'"});
   expectContains(errorFor("image: good.pgm\nresolution: -0.05\norigin: [0, 0, 0]\n"),
                  {"field 'resolution'", "positive", "got '-0.05'"});
+}
+
+// A millimetre to 1000 km a pixel: 1e300 made a map whose figures ran to hundreds of digits.
+TEST_F(RosMapErrors, ResolutionIsAMillimetreTo1000KilometresAPixel) {
+  expectContains(errorFor("image: good.pgm\nresolution: 1e300\norigin: [0, 0, 0]\n"),
+                 {":2:13: field 'resolution'", "expected 0.001 to 1e6 metres per pixel", "got '1e300'"});
+  expectContains(errorFor("image: good.pgm\nresolution: 1e-300\norigin: [0, 0, 0]\n"),
+                 {":2:13: field 'resolution'", "expected 0.001 to 1e6 metres per pixel", "got '1e-300'"});
+  EXPECT_NO_THROW((void)readRosMap(yaml("image: good.pgm\nresolution: 0.001\norigin: [0, 0, 0]\n")));
+}
+
+// A YAML of more nodes than the reader's 200,000 (kMaxYamlNodes, src/interop/yaml_reader.hpp) is
+// refused before yaml-cpp builds its tree (a 30 MB list of 15 M numbers took 7 GB and 50 s),
+// naming where the limit was passed. This list and the map's other 12 nodes are 200,012.
+TEST_F(RosMapErrors, AYamlOfTooManyNodesIsRefusedBeforeItIsBuilt) {
+  std::string list = "x: [0";
+  for (int i = 1; i < 200000; ++i) list += ",0";
+  expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n" + list + "]\n"),
+                 {dir / "bad.yaml" + ":4:", "more than 200000 YAML nodes", "expected a file of at most that many"});
+  // A list 20 shorter is read (and its key ignored, as map_server ignores keys it does not know).
+  EXPECT_NO_THROW((void)readRosMap(yaml("image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n" +
+                                        list.substr(0, list.size() - 40) + "]\n")));
+}
+
+// The image: a device or a folder is refused by the YAML and field that name it; a PNG of no
+// pixels is refused from its header, before libpng prints its warnings.
+TEST_F(RosMapErrors, AnImageThatIsADeviceOrHasNoPixelsNamesTheYamlAndTheField) {
+  expectContains(errorFor("image: /dev/zero\nresolution: 0.05\norigin: [0, 0, 0]\n"),
+                 {dir / "bad.yaml" + ": field 'image' ('/dev/zero'): ", "character device"});
+  const auto be32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+  };
+  const auto chunk = [&](const std::string& type, const std::string& data) {
+    return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc32(type + data));
+  };
+  const std::string ihdr = be32(0) + be32(0) + std::string{8, 0, 0, 0, 0};
+  dir.write("empty.png", std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IEND", ""));
+  expectContains(errorFor("image: empty.png\nresolution: 0.05\norigin: [0, 0, 0]\n"),
+                 {"field 'image' ('empty.png')", "is a PNG of 0 x 0 pixels; expected a map image with pixels"});
 }
 
 TEST_F(RosMapErrors, NonZeroYawIsRejected) {

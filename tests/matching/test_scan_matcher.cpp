@@ -1,4 +1,5 @@
 #include "agm/matching/scan_matcher.hpp"
+#include "agm/matching/pose_tracker.hpp"
 #include "agm/core/adaptive_grid.hpp"
 #include "agm/core/uniform_grid.hpp"
 #include "agm/sensor/scan_inserter.hpp"
@@ -244,6 +245,63 @@ TEST(ScanMatcher, AnEmptyMapOrScanLeavesTheGuess) {
   empty.range_max = 8.0;
   EXPECT_FALSE(matchScan(map, empty, guess).found);
   EXPECT_THROW((void)matchScan(map, empty, Pose2D{NAN, 0, 0}), Error);
+}
+
+// The message of the agm::Error 'call' throws ("" when it returns).
+template <class Call>
+std::string errorOf(Call&& call) {
+  try {
+    call();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Options out of range and windows too large for memory are errors naming them, before
+// anything is allocated (a probe of hostile arguments: angular_window 1e6 or linear_window 300
+// took 3.5 GB and more); per-beam angles that are not one a range (read past their end before)
+// are an error too.
+TEST(ScanMatcher, OptionsOutOfRangeAndWindowsPastTheCapAreErrorsNamingThem) {
+  const test::Room room = officeRoom();
+  const auto map = mappedRoom<AdaptiveGrid<9>>(room, 0.05);
+  const Pose2D truth{6.0, 4.0, 0.3};
+  const LaserScan scan = room.scan(truth, 400, 8.0);
+  const auto problemWith = [&](auto change) {
+    MatchOptions options;
+    change(options);
+    return errorOf([&] { (void)matchScan(map, scan, truth, options); });
+  };
+  EXPECT_EQ(problemWith([](MatchOptions&) {}), "");
+  EXPECT_EQ(problemWith([](MatchOptions& o) { o.linear_window = std::nan(""); }),
+            "matchPoints: MatchOptions::linear_window: expected a finite number >= 0, got nan");
+  EXPECT_EQ(problemWith([](MatchOptions& o) { o.angular_window = 1e6; }),
+            "matchPoints: MatchOptions::angular_window: expected 0 to pi radians, got 1e+06");
+  EXPECT_EQ(problemWith([](MatchOptions& o) { o.translation_penalty = -1.0; }),
+            "matchPoints: MatchOptions::translation_penalty: expected a finite number >= 0, got -1");
+  EXPECT_EQ(problemWith([](MatchOptions& o) { o.unknown_value = 2.0; }),
+            "matchPoints: MatchOptions::unknown_value: expected a score in [0, 1], got 2");
+  EXPECT_EQ(problemWith([](MatchOptions& o) { o.max_height = 40; }),
+            "matchPoints: MatchOptions::max_height: expected -1 (automatic) to 16 levels, got 40");
+  EXPECT_EQ(problemWith([](MatchOptions& o) { o.max_iterations = -2; }),
+            "matchPoints: MatchOptions::max_iterations: expected 0 to 1000, got -2");
+  // The window: returns up to 7.5 m away and 96 m each way at 5 cm are over 4,100 cells a side,
+  // past the 4,096 of 2^24 cells.
+  const std::string wide = problemWith([](MatchOptions& o) { o.linear_window = 96.0; });
+  EXPECT_EQ(wide.rfind("matchPoints: the window would be 41", 0), 0u) << wide;
+  EXPECT_NE(wide.find("more than the 2^24 cells a match reads"), std::string::npos) << wide;
+  EXPECT_EQ(problemWith([](MatchOptions& o) { o.linear_window = 1.0; o.angular_window = kPi; }), "");
+  // The tracker checks its options when it is made.
+  MatchOptions bad;
+  bad.angular_window = -0.1;
+  EXPECT_EQ(errorOf([&] { PoseTracker tracker(bad); }),
+            "PoseTracker: MatchOptions::angular_window: expected 0 to pi radians, got -0.1");
+  // Angles that are not one a range.
+  LaserScan mismatched = scan;
+  mismatched.angles = {0.0f};
+  EXPECT_EQ(errorOf([&] { (void)matchScan(map, mismatched, truth); }), "scanPoints: the scan has 400 ranges but 1 angles");
+  PoseTracker tracker;
+  EXPECT_EQ(errorOf([&] { (void)tracker.track(map, mismatched, truth); }), "scanPoints: the scan has 400 ranges but 1 angles");
 }
 
 }  // namespace

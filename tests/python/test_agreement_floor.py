@@ -39,3 +39,16 @@ def test_a_run_on_small_room_prints_each_offset_noise_and_draw():
     assert [line.split(":")[0].strip() for line in lines[1:]] == labels
     shares = [float(line.split(":")[1].strip(" %")) for line in lines[1:]]
     assert all(0.0 < share < 100.0 for share in shares)  # Every pose error costs some cells.
+
+
+def test_refuses_a_world_too_large_to_compare_and_negative_seeds(tmp_path):
+    # 2 km square is 1.6e9 cells at 5 cm: a day of the Python comparison.
+    world = tmp_path / "big.yaml"
+    room = (SOURCE_DIR / "worlds" / "small_room.yaml").read_text()
+    assert "size: [8, 6]" in room
+    world.write_text(room.replace("size: [8, 6]", "size: [2000, 2000]"))
+    run = subprocess.run([sys.executable, str(TOOL), str(world), "--seeds"], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 1 and "Traceback" not in run.stderr
+    assert "the world is 2000 x 2000 m, 1600000000 cells at 0.05 m; expected at most 4000000" in run.stderr, run.stderr
+    seeds = subprocess.run([sys.executable, str(TOOL), str(world), "--seeds", "-1"], capture_output=True, text=True)
+    assert seeds.returncode == 2 and "--seeds: expected seeds >= 0, got -1" in seeds.stderr, seeds.stderr

@@ -101,3 +101,55 @@ def test_files_and_worlds_name_the_file(tmp_path):
         agm.load_world(tmp_path / "w.yaml")
     with pytest.raises(ValueError, match="^time: expected 'logger' or 'ipc', got 'wall'$"):
         agm.read_carmen_log(tmp_path / "nope.log", time="wall")
+
+
+def test_match_options_and_scans_are_checked_before_matching(g):
+    # A probe of hostile arguments: angular_window=1e6 or linear_window=300 took 3.5 GB and
+    # more, and per-beam angles shorter than the ranges crashed the matcher.
+    g.insert_scan((10.0, 10.0, 0.0), **ring_scan())
+    scan = agm.LaserScan(np.full(360, 4.0, np.float32), angle_min=-np.pi, angle_increment=2 * np.pi / 360,
+                         range_max=8.0)
+    assert g.match_scan(scan, (10.0, 10.0, 0.0))["found"]
+    with pytest.raises(ValueError, match=r"^linear_window: expected a finite number >= 0, got nan$"):
+        g.match_scan(scan, (10.0, 10.0, 0.0), linear_window=float("nan"))
+    with pytest.raises(ValueError, match=r"^angular_window: expected 0 to pi radians, got 1e\+06$"):
+        g.match_scan(scan, (10.0, 10.0, 0.0), angular_window=1e6)
+    with pytest.raises(ValueError, match=r"^rotation_penalty: expected a finite number >= 0, got -1$"):
+        agm.PoseTracker(rotation_penalty=-1.0)
+    with pytest.raises(agm.Error, match=r"^matchPoints: the window would be .* more than the 2\^24 cells a match reads"):
+        g.match_scan(scan, (10.0, 10.0, 0.0), linear_window=300.0)
+    scan.angles = np.zeros(3)  # Not one a range.
+    with pytest.raises(agm.Error, match=r"^scanPoints: the scan has 360 ranges but 3 angles$"):
+        g.match_scan(scan, (10.0, 10.0, 0.0))
+    with pytest.raises(agm.Error, match=r"^scanPoints: the scan has 360 ranges but 3 angles$"):
+        agm.PoseTracker().track(g, scan, (10.0, 10.0, 0.0))
+
+
+def test_paths_rays_and_cells_are_checked(g, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    # A bytes path names the file it spells (it had been written as "b'map.agm'").
+    g.save(b"map.agm")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["map.agm"]
+    assert agm.load(b"map.agm").leaf_count == g.leaf_count
+    with pytest.raises(ValueError, match=r"^path: expected no NUL character"):
+        g.save("nul\0.agm")
+    with pytest.raises(agm.Error, match=r"^the output path is empty; expected a file name$"):
+        g.save("")
+    # A ROS map's base must end in a name (it had written the hidden '.pgm' and '.yaml').
+    (tmp_path / "dir").mkdir()
+    for base in ("", "dir/"):
+        with pytest.raises(agm.Error, match=r"expected a base path that ends in a name"):
+            g.write_ros_map(base)
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["dir", "map.agm"]
+    # cast_ray's max_range as cast_rays's (an infinite range had answered None, hit or not).
+    for bad in (float("inf"), float("nan"), -1.0):
+        with pytest.raises(ValueError, match=r"^max_range: expected finite ranges >= 0 in metres"):
+            g.cast_ray((10.0, 10.0), (1.0, 0.0), bad)
+    # set() checks every row before it writes one.
+    before = g.log_odds(np.array([[10.0, 10.0], [11.0, 11.0]]))
+    with pytest.raises(ValueError, match=r"^points: row 1, \(1e\+06, 0\), is outside the map .*; nothing was set$"):
+        g.set(np.array([[10.0, 10.0], [1e6, 0.0]]), np.array([3.0, 3.0]))
+    np.testing.assert_array_equal(g.log_odds(np.array([[10.0, 10.0], [11.0, 11.0]])), before)
+    # A box of 2^34 x 2^30 cells (whose count wrapped to 0 in 64 bits) is refused by size.
+    with pytest.raises(ValueError, match=r"cells to_numpy\(\) draws$"):
+        g.to_numpy(box=((0.0, 0.0), (2.0**34 * 0.05, 2.0**30 * 0.05)))

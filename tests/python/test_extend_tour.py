@@ -2,6 +2,7 @@
 with agm.map_world, is extended into the second, and the extended tour maps it."""
 
 import importlib.util
+import os
 import subprocess
 import sys
 
@@ -143,3 +144,20 @@ def test_refuses_to_write_over_the_world_it_reads(tmp_path):
         assert result.returncode != 0
         assert "is an input" in result.stderr, result.stderr
     assert world.read_text() == before
+
+
+def test_refuses_special_files_as_inputs_and_outputs(tmp_path):
+    # A probe of hostile files: a FIFO as the world hung the tool in open(), and a FIFO or a
+    # device as the output was replaced by a regular file.
+    world = two_rooms(tmp_path)
+    agm.map_world(str(world), out_dir=str(tmp_path / "tour"))
+    fifo = tmp_path / "fifo.yaml"
+    os.mkfifo(fifo)
+    read = run_tool(fifo, tmp_path / "tour", tmp_path / "out.yaml")
+    assert read.returncode != 0 and "Traceback" not in read.stderr
+    assert f"extend_tour: {fifo}: the world file is a FIFO; expected a regular file" in read.stderr, read.stderr
+    written = run_tool(world, tmp_path / "tour", fifo, "--min-gain", "1")
+    assert written.returncode != 0 and "Traceback" not in written.stderr
+    assert f"extend_tour: {fifo}: is a FIFO; expected a regular file or a new name" in written.stderr, written.stderr
+    assert fifo.is_fifo()
+    assert not (tmp_path / "out.yaml").exists()

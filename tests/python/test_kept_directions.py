@@ -2,6 +2,7 @@
 hand-made poses.csv, and against a matched run's own file."""
 
 import importlib.util
+import os
 import subprocess
 import sys
 
@@ -66,3 +67,24 @@ def test_a_matched_run_and_files_without_the_columns(tmp_path):
     assert bad.returncode == 1
     assert bad.stderr == (f"kept_directions: error: {truth / 'poses.csv'}: no column match_found, "
                           "match_kept_directions; expected the poses.csv of a run with --pose matched or graph\n")
+
+
+def test_refuses_special_files_and_values_that_are_not_finite_numbers(tmp_path):
+    # A FIFO hung the tool and /dev/zero filled its memory; a NaN coordinate was printed as a
+    # path of inf m.
+    fifo = tmp_path / "fifo.csv"
+    os.mkfifo(fifo)
+    for path, said in ((fifo, "the poses.csv is a FIFO"), ("/dev/zero", "the poses.csv is a character device")):
+        run = subprocess.run([sys.executable, str(TOOL), str(path)], capture_output=True, text=True, timeout=60)
+        assert run.returncode == 1 and "Traceback" not in run.stderr
+        assert f"kept_directions: error: {path}: {said}; expected a regular file" in run.stderr, run.stderr
+    poses = tmp_path / "poses.csv"
+    poses.write_text(HEADER + "0,0,0,0,0,1,0.5,0.01,0\n1,0.1,nan,0,0,1,0.5,0.01,0\n")
+    with pytest.raises(ValueError, match=r"poses\.csv:3: expected finite numbers in x, y"):
+        kept_directions.read_rows(poses)
+    poses.write_bytes(HEADER.encode() + b"0,0,\xff,0,0,1,0.5,0.01,0\n")
+    with pytest.raises(kept_directions.Refused, match=r"poses\.csv: the poses\.csv is not UTF-8 text"):
+        kept_directions.read_rows(poses)
+    poses.write_text(HEADER + "0,0," + "1" * 200_000 + ",0,0,1,0.5,0.01,0\n")
+    with pytest.raises(ValueError, match=r"poses\.csv:2: not CSV"):
+        kept_directions.read_rows(poses)

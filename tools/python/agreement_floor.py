@@ -17,6 +17,9 @@ import sys
 # (label, x, y metres, heading degrees): constant offsets of every pose.
 OFFSETS = [("offset 5 mm in x", 0.005, 0.0, 0.0), ("offset 10 mm in x", 0.01, 0.0, 0.0),
            ("offset 7 mm in x and in y", 0.007, 0.007, 0.0), ("offset 20 mm in x", 0.02, 0.0, 0.0)]
+# The most cells a world may have at the maps' 5 cm (small_room has 19,200, the warehouse 160,000):
+# each map is compared cell by cell in Python, about a microsecond a cell.
+MAX_CELLS = 4_000_000
 # (label, sigma metres an axis, sigma degrees): independent noise a scan.
 NOISE = [("noise 1 mm an axis", 0.001, 0.0), ("noise 2 mm an axis", 0.002, 0.0),
          ("noise 5 mm an axis", 0.005, 0.0), ("noise 10 mm an axis", 0.01, 0.0),
@@ -46,11 +49,26 @@ def main(argv=None):
     parser.add_argument("--seeds", type=int, nargs="*", default=[101, 202],
                         help="other noise draws whose truth-pose maps to compare (default 101 202)")
     args = parser.parse_args(argv)
+    for seed in args.seeds:
+        if seed < 0:
+            parser.error(f"--seeds: expected seeds >= 0, got {seed}")
     import agm  # Here, so that --help works without the module.
 
-    world = agm.load_world(args.world)
-    records = agm.Simulator(world).run()
     resolution = 0.05
+    try:
+        return compare(agm, args, resolution)
+    except (agm.Error, OSError, ValueError) as error:
+        print(f"agreement_floor: error: {error}", file=sys.stderr)
+        return 1
+
+
+def compare(agm, args, resolution):
+    world = agm.load_world(args.world)
+    cells = (world.size[0] / resolution) * (world.size[1] / resolution)
+    if not cells <= MAX_CELLS:
+        raise ValueError(f"{args.world}: the world is {world.size[0]:g} x {world.size[1]:g} m, {cells:.0f} cells at "
+                         f"{resolution} m; expected at most {MAX_CELLS} (each map is compared cell by cell in Python)")
+    records = agm.Simulator(world).run()
     no_return = world.lidar_range_max  # As `agm map`: no-returns clear free space that far.
 
     def mapped(move):

@@ -33,8 +33,10 @@ import json
 import math
 import os
 import sys
-import tempfile
 import textwrap
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tool_files import Refused, check_input, check_output, read_text, write_atomically  # noqa: E402
 
 try:
     import numpy as np
@@ -48,16 +50,10 @@ except ImportError as missing:
              "(Debian: apt-get install python3-numpy python3-scipy python3-pil python3-yaml)")
 
 
-class Refused(Exception):
-    """Bad input: the message names the file or option and what was expected."""
-
-
 def read_yaml(path, what):
+    text = read_text(path, what)
     try:
-        with open(path) as f:
-            value = yaml.safe_load(f)
-    except OSError as error:
-        raise Refused(f"{path}: cannot read the {what} ({error.strerror})")
+        value = yaml.safe_load(text)
     except yaml.YAMLError as error:
         raise Refused(f"{path}: not YAML ({str(error).splitlines()[0]}); expected the {what}")
     if not isinstance(value, dict):
@@ -88,6 +84,7 @@ class Grid:
             if key not in meta:
                 raise Refused(f"{image_yaml}: no '{key}'; expected a ROS map YAML (image, resolution, origin)")
         path = os.path.join(os.path.dirname(image_yaml), str(meta["image"]))
+        check_input(path, "map image")
         try:
             pixels = np.array(Image.open(path).convert("L"), dtype=np.float64)
         except (OSError, ValueError) as error:
@@ -128,12 +125,12 @@ def seen_by_tour(grid, tour_dir):
     """The pixels the tour's map calls free (map.png's white), on the image's pixels."""
     summary_path, picture_path = os.path.join(tour_dir, "summary.json"), os.path.join(tour_dir, "map.png")
     try:
-        with open(summary_path) as f:
-            summary = json.load(f)
+        check_input(picture_path, "tour's map picture")
+        summary = json.loads(read_text(summary_path, "tour's summary"))
         scale = number(summary["pictures"]["map_png_pixels_per_metre"], f"{summary_path}: pictures.map_png_pixels_per_metre", 1e-6)
         extent = {k: number(summary["extent"][k], f"{summary_path}: extent.{k}") for k in ("origin_x", "origin_y")}
         picture = np.array(Image.open(picture_path).convert("L"))
-    except (OSError, ValueError) as error:
+    except (OSError, ValueError, Refused) as error:
         raise Refused(f"{tour_dir}: cannot read the tour's map ({error}); expected the folder `agm map WORLD -o DIR` wrote")
     except (KeyError, TypeError) as error:
         raise Refused(f"{summary_path}: no {error}; expected the summary.json `agm map` writes")
@@ -244,8 +241,7 @@ def write_world(world_path, out_path, image, waypoints, note):
     'waypoints:' key, in place of the key's list whatever its layout), its image named relative
     to out_path's folder and 'note' as a comment first; every other line as it was. The file is
     read back before it replaces out_path."""
-    with open(world_path) as f:
-        lines = f.read().split("\n")
+    lines = read_text(world_path, "world file").split("\n")
     image_path = os.path.relpath(os.path.join(os.path.dirname(world_path), image),
                                  os.path.dirname(os.path.abspath(out_path)))
     out = [f"# {line}".rstrip() for line in note]
@@ -280,19 +276,7 @@ def write_world(world_path, out_path, image, waypoints, note):
     if got != [[float(coordinate(x)), float(coordinate(y))] for x, y in waypoints]:
         raise Refused(f"{world_path}: could not rewrite its trajectory's waypoints; expected them under a "
                       "'waypoints:' key of 'trajectory:', one list item a line or a flow list on the key's line")
-    folder = os.path.dirname(os.path.abspath(out_path))
-    os.makedirs(folder, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(prefix=".extend_tour.", dir=folder)
-    try:
-        with os.fdopen(handle, "w") as f:
-            f.write(text)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(temporary, 0o666 & ~umask)
-        os.replace(temporary, out_path)
-    except BaseException:
-        os.unlink(temporary)
-        raise
+    write_atomically(out_path, lambda f: f.write(text), inputs=[world_path])
 
 
 def main():
@@ -339,6 +323,7 @@ def extend(args):
     inputs = [args.world, *grid.files, os.path.join(args.tour_map, "map.png"), os.path.join(args.tour_map, "summary.json")]
     if any(same_file(args.out, f) or os.path.abspath(args.out) == os.path.abspath(f) for f in inputs):
         raise Refused(f"{args.out}: is an input (the world read, its image or the tour's map); expected another file")
+    check_output(args.out)
 
     start_pixel = grid.pixel(*start)
     if not grid.inside(*start_pixel) or grid.clearance[start_pixel] < radius:

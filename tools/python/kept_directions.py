@@ -13,16 +13,22 @@ Standard library only.
 
 import argparse
 import csv
+import io
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tool_files import Refused, read_text  # noqa: E402
 
 MATCH_COLUMNS = ("match_found", "match_kept_directions")
 
 
 def read_rows(path):
     """The rows of a poses.csv as dicts; raises ValueError naming the file when the match columns
-    are missing (a run with --pose truth or odometry has none)."""
-    with open(path, newline="") as f:
+    are missing (a run with --pose truth or odometry has none), a value is not a finite number, or
+    the file is not a regular file of text (tool_files.Refused)."""
+    with io.StringIO(read_text(path, "poses.csv", newline="")) as f:
         reader = csv.DictReader(f)
         missing = [c for c in ("x", "y") + MATCH_COLUMNS if c not in (reader.fieldnames or [])]
         if missing:
@@ -31,13 +37,20 @@ def read_rows(path):
         # Distances along the true path when the file has it (simulation), else the mapped one.
         x, y = ("true_x", "true_y") if "true_x" in reader.fieldnames else ("x", "y")
         rows = []
-        for line, row in enumerate(reader, start=2):
-            try:
-                rows.append((float(row[x]), float(row[y]), row["match_found"] == "1",
-                             int(row["match_kept_directions"])))
-            except (TypeError, ValueError):
-                raise ValueError(f"{path}:{line}: expected numbers in {x}, {y}, match_found and "
-                                 f"match_kept_directions, got {row}") from None
+        line = 1
+        try:
+            for line, row in enumerate(reader, start=2):
+                try:
+                    row_x, row_y = float(row[x]), float(row[y])
+                    if not (math.isfinite(row_x) and math.isfinite(row_y)):
+                        raise ValueError
+                    rows.append((row_x, row_y, row["match_found"] == "1", int(row["match_kept_directions"])))
+                except (TypeError, ValueError):
+                    shown = str(row) if len(str(row)) <= 200 else str(row)[:200] + "..."
+                    raise ValueError(f"{path}:{line}: expected finite numbers in {x}, {y}, match_found and "
+                                     f"match_kept_directions, got {shown}") from None
+        except csv.Error as error:
+            raise ValueError(f"{path}:{line + 1}: not CSV ({error}); expected the poses.csv agm writes") from None
     return rows
 
 
@@ -86,7 +99,7 @@ def main():
         parser.error(f"--sigma: expected a number >= 0, got {args.sigma}")
     try:
         figures = kept_stretches(read_rows(args.poses), args.sigma)
-    except (OSError, ValueError) as error:
+    except (OSError, ValueError, Refused) as error:
         print(f"kept_directions: error: {error}", file=sys.stderr)
         return 1
     n, path = max(figures["scans"], 1), max(figures["path_m"], 1e-12)

@@ -7,13 +7,18 @@ picture to --output and shows it too when there is a display (unless --no-show).
       ../shared/datasets/intel_research_lab/intel.gfs.log -o out/intel_python.png"""
 
 import argparse
+import math
 import os
 import pathlib
+import sys
 import time
 
 import numpy as np
 
 import agm
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tool_files import Refused, check_output, write_atomically  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -25,7 +30,18 @@ def main():
     parser.add_argument("--resolution", type=float, default=0.05, help="finest cell, metres")
     parser.add_argument("--no-show", action="store_true", help="only save the picture")
     args = parser.parse_args()
+    if not (math.isfinite(args.resolution) and args.resolution >= 0.005):
+        parser.error(f"--resolution: expected a finite cell of at least 0.005 m, got {args.resolution:g}")
+    try:
+        check_output(args.output, [args.log])
+        draw(args)
+    except (agm.Error, OSError, ValueError, Refused) as error:
+        print(f"map_intel: error: {error}", file=sys.stderr)
+        return 1
+    return 0
 
+
+def draw(args):
     import matplotlib
     if args.no_show or not os.environ.get("DISPLAY"):
         matplotlib.use("Agg")
@@ -66,13 +82,11 @@ def main():
     axes.set_xlabel("x (m)")
     axes.set_ylabel("y (m)")
     figure.tight_layout()
-    output = pathlib.Path(args.output)
-    output.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(output)
-    print(f"wrote {output}")
+    write_atomically(args.output, lambda f: figure.savefig(f, format="png"), inputs=[args.log], binary=True)
+    print(f"wrote {args.output}")
     if not args.no_show and os.environ.get("DISPLAY"):
         plt.show()
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -47,6 +47,9 @@ struct GridConfig {
   }
 
   static constexpr double kMaxOrigin = 1e9;  // Metres, each coordinate.
+  // The coarsest cell, metres (1000 km): past it a map's figures are hundreds of digits long
+  // (a file's header said 1e300) and nothing a robot maps needs it.
+  static constexpr double kMaxResolution = 1e6;
 
   // Throws agm::Error naming the field and value when the config cannot make a map.
   void validate() const {
@@ -69,8 +72,12 @@ struct GridConfig {
       throw bad("resolution", "a positive finite cell size in metres (or 0 to use robot_size)",
                 resolution);
     }
+    if (resolution > kMaxResolution) throw bad("resolution", "a cell size of at most 1e6 m", resolution);
     if (resolution == 0.0 && !(robot_size > 0.0 && std::isfinite(robot_size))) {
       throw bad("robot_size", "a positive robot size in metres when resolution is 0", robot_size);
+    }
+    if (!(robot_size >= 0.0) || !std::isfinite(robot_size)) {
+      throw bad("robot_size", "0 (none given) or a positive finite robot size in metres", robot_size);
     }
     if (max_depth < 0) throw bad("max_depth", "0 (no limit) or a positive depth", max_depth);
     if (max_nodes == 0) throw bad("max_nodes", "a positive node budget", 0.0);

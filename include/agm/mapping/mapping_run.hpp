@@ -97,6 +97,7 @@ enum class BoxOf { Poses, PosesAndReturns };
   for (const ScanRecord& record : records) {
     box.extend(record.true_pose.position());
     if (what == BoxOf::Poses) continue;
+    record.scan.requireAnglesMatchRanges("recordsBox");
     const Pose2D sensor = record.true_pose.compose(record.scan.mounting);
     for (std::size_t i = 0; i < record.scan.size(); ++i) {
       const double range = record.scan.ranges[i];

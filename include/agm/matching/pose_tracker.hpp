@@ -95,10 +95,8 @@ class PoseTracker {
       throw Error("PoseTracker: MapUpdateRule::new_space must be a share in [0, 1], got " +
                   shortestNumber(map_update.new_space));
     }
-    if (!(options.kept_window_growth >= 0.0 && std::isfinite(options.kept_window_growth)) ||
-        !(options.max_linear_window >= 0.0 && std::isfinite(options.max_linear_window))) {
-      throw Error("PoseTracker: MatchOptions::kept_window_growth and max_linear_window must be finite and >= 0, got " +
-                  shortestNumber(options.kept_window_growth) + " and " + shortestNumber(options.max_linear_window));
+    if (const std::string problem = matchOptionsProblem(options); !problem.empty()) {
+      throw Error("PoseTracker: MatchOptions::" + problem);
     }
     if (!std::isfinite(steady_margin) || steady_margin < 0.0) {
       throw Error("PoseTracker: the steady prediction's margin must be a finite score >= 0, got " +

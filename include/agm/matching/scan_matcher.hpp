@@ -53,6 +53,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <type_traits>
 #include <utility>
@@ -127,6 +128,44 @@ struct MatchOptions {
   double kept_window_growth = 0.3;
   double max_linear_window = 2.0;
 };
+
+// The first option of 'options' out of range, as "linear_window: expected a finite number >= 0,
+// got nan"; empty when all are valid. The angular window is at most pi (a half-turn each way
+// is every heading), the pyramid at most 16 levels, the refinement at most 1000 iterations.
+inline std::string matchOptionsProblem(const MatchOptions& options) {
+  const auto shown = [](double v) { return shortestNumber(v); };
+  const std::pair<const char*, double> non_negative[] = {
+      {"linear_window", options.linear_window},
+      {"angular_step", options.angular_step},
+      {"translation_penalty", options.translation_penalty},
+      {"rotation_penalty", options.rotation_penalty},
+      {"stop_translation", options.stop_translation},
+      {"stop_rotation", options.stop_rotation},
+      {"min_information", options.min_information},
+      {"kept_window_growth", options.kept_window_growth},
+      {"max_linear_window", options.max_linear_window}};
+  for (const auto& [name, value] : non_negative) {
+    if (!(value >= 0.0 && std::isfinite(value))) return std::string(name) + ": expected a finite number >= 0, got " + shown(value);
+  }
+  if (!(options.angular_window >= 0.0 && options.angular_window <= kPi)) {
+    return "angular_window: expected 0 to pi radians, got " + shown(options.angular_window);
+  }
+  if (!(options.unknown_value >= 0.0 && options.unknown_value <= 1.0)) {
+    return "unknown_value: expected a score in [0, 1], got " + shown(options.unknown_value);
+  }
+  if (!std::isfinite(options.min_score)) return "min_score: expected a finite score, got " + shown(options.min_score);
+  if (options.max_height < -1 || options.max_height > 16) {
+    return "max_height: expected -1 (automatic) to 16 levels, got " + std::to_string(options.max_height);
+  }
+  if (options.max_iterations < 0 || options.max_iterations > 1000) {
+    return "max_iterations: expected 0 to 1000, got " + std::to_string(options.max_iterations);
+  }
+  return {};
+}
+
+// The most cells a match's window may read (2^24: 64 MiB a pyramid level): the scan's reach and
+// the linear window at the map's resolution, checked before anything is allocated.
+inline constexpr double kMaxMatchWindowCells = double(std::int64_t{1} << 24);
 
 struct MatchResult {
   Pose2D pose;                 // The matched pose (the guess when !found).
@@ -204,6 +243,13 @@ class MatchProblem {
     }
     // The window of cells: every point at every candidate, plus a margin of one cell.
     const double margin = reach + options.linear_window + 2.0 * res;
+    const double side = 2.0 * margin / res + 1.0;
+    if (!(side * side <= kMaxMatchWindowCells)) {
+      throw Error("matchPoints: the window would be " + shortestNumber(std::ceil(side)) + " cells square (returns up to " +
+                  shortestNumber(reach) + " m away and a linear window of " + shortestNumber(options.linear_window) +
+                  " m, at " + shortestNumber(res) + " m cells), more than the 2^24 cells a match reads; expected a "
+                  "smaller window, nearer returns or coarser cells");
+    }
     const CellKey lo = lattice_.keyAt(guess.position() - Eigen::Vector2d::Constant(margin));
     const CellKey hi = lattice_.keyAt(guess.position() + Eigen::Vector2d::Constant(margin));
     min_ = lo;
@@ -550,6 +596,9 @@ template <class Map>
   MatchResult result;
   result.pose = guess;
   if (!guess.isFinite()) throw Error("matchPoints: the guess pose is not finite");
+  if (const std::string problem = matchOptionsProblem(options); !problem.empty()) {
+    throw Error("matchPoints: MatchOptions::" + problem);
+  }
   const MatchProblem problem(map, points, guess, options);
   result.points = problem.pointCount();
   result.angular_step = problem.angularStep();

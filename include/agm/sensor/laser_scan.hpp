@@ -1,12 +1,14 @@
 #pragma once
 // One sweep of a planar laser range finder, shaped like ROS sensor_msgs/LaserScan.
 
+#include "agm/core/error.hpp"
 #include "agm/sensor/pose2d.hpp"
 
 #include <Eigen/Core>
 
 #include <cmath>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace agm {
@@ -25,6 +27,15 @@ struct LaserScan {
 
   [[nodiscard]] std::size_t size() const { return ranges.size(); }
 
+  // Throws agm::Error, the message starting with 'who', when 'angles' is neither empty nor one
+  // a range (angle(i) would read past its end).
+  void requireAnglesMatchRanges(const char* who) const {
+    if (!angles.empty() && angles.size() != ranges.size()) {
+      throw Error(std::string(who) + ": the scan has " + std::to_string(ranges.size()) + " ranges but " +
+                  std::to_string(angles.size()) + " angles");
+    }
+  }
+
   // Bearing of beam 'i' in the sensor frame.
   [[nodiscard]] double angle(std::size_t i) const {
     return angles.empty() ? angle_min + static_cast<double>(i) * angle_increment
@@ -33,8 +44,10 @@ struct LaserScan {
 };
 
 // The scan's returns in the robot frame (mounting applied): finite readings with
-// range_min <= r < range_max, at a stride so at most 'max_points' remain (0: all).
+// range_min <= r < range_max, at a stride so at most 'max_points' remain (0: all). Throws
+// agm::Error when the scan has per-beam angles, but not one a range.
 inline std::vector<Eigen::Vector2d> scanPoints(const LaserScan& scan, std::size_t max_points = 0) {
+  scan.requireAnglesMatchRanges("scanPoints");
   std::vector<Eigen::Vector2d> points;
   std::size_t valid = 0;
   for (float r : scan.ranges) valid += std::isfinite(r) && r >= scan.range_min && r < scan.range_max;

@@ -110,10 +110,7 @@ class ScanInserter {
                   ", " + shortestNumber(pose.theta) + ") is not finite");
     }
     if (!scan.mounting.isFinite()) throw Error("insertScan: the scan's mounting pose is not finite");
-    if (!scan.angles.empty() && scan.angles.size() != scan.ranges.size()) {
-      throw Error("insertScan: the scan has " + std::to_string(scan.ranges.size()) +
-                  " ranges but " + std::to_string(scan.angles.size()) + " angles");
-    }
+    scan.requireAnglesMatchRanges("insertScan");
     if (scan.angles.empty() && (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_increment))) {
       throw Error("insertScan: angle_min and angle_increment must be finite");
     }
