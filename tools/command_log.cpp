@@ -37,7 +37,8 @@ CommandRunner addLogCommand(CLI::App& app) {
       "n = 180 or 360, pi/(n-1) for 181 or 361); --fov and --angle-min override it. Readings at the\n"
       "sensor's ceiling (detected per log: 81.83 / 81.91 m, 50 m, about 51.1 m) are no-returns and\n"
       "are skipped by default: clearing free space along them erases walls other scans see.\n"
-      "Writes OUT/map.agm, map.png, map_cells.png, summary.json and poses.csv (a pose a scan).");
+      "Writes OUT/map.agm, map.png, map_cells.png, summary.json and poses.csv (a pose a scan);\n"
+      "with --compare or --tree uniform also side_by_side.png, with --compare table1.txt.");
   command->add_option("log", state->log, "CARMEN log file")->required()->check(CLI::ExistingFile);
   state->options.addTo(*command);
   // Checked here, in the degrees the user gave, before they become radians.

@@ -21,7 +21,8 @@ CommandRunner addMapCommand(CLI::App& app) {
   auto state = std::make_shared<State>();
   CLI::App* command = app.add_subcommand(
       "map", "Simulate WORLD.yaml (a Turtlebot2 with an RPLIDAR A2 on its tour) and map every scan.\n"
-             "Writes OUT/map.agm, map.png, map_cells.png, summary.json and poses.csv (a pose a scan).\n"
+             "Writes OUT/map.agm, map.png, map_cells.png, summary.json and poses.csv (a pose a scan);\n"
+             "with --compare or --tree uniform also side_by_side.png, with --compare table1.txt.\n"
              "No-return beams clear free space to the lidar's range_max (the simulated lidar has no\n"
              "false no-returns).");
   command->add_option("world", state->world, "World file (worlds/*.yaml)")->required()->check(CLI::ExistingFile);

@@ -26,7 +26,7 @@ never one of its inputs.
 The written world names its image relative to where it is, and says in a comment how it was made:
 
   ./build/tools/agm map worlds/willow_garage.yaml -o out/willow_tour
-  python3 tools/python/extend_tour.py worlds/willow_garage.yaml out/willow_tour docs/explore/tours/willow_garage_99.yaml"""
+  /usr/bin/python3 tools/python/extend_tour.py worlds/willow_garage.yaml out/willow_tour docs/explore/tours/willow_garage_99.yaml"""
 
 import argparse
 import json

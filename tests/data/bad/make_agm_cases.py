@@ -40,7 +40,7 @@ def flipped(ok, offset, bit=0):
 
 
 def main():
-    agm = sys.argv[1]
+    agm = os.path.abspath(sys.argv[1])  # The import below runs in this folder.
     ok_path = os.path.join(HERE, 'agm_ok.agm')
     subprocess.run([agm, 'import', 'ros_map_ok.yaml', '-o', 'agm_ok.agm'], cwd=HERE, check=True,
                    stdout=subprocess.DEVNULL)
