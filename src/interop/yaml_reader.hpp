@@ -342,29 +342,55 @@ inline YamlValue parseYaml(const std::string& text, const std::string& file) {
     // list of 15 M numbers took 7 GB), and text after a second '---' or a '...' is parsed too
     // (it had been ignored unread, garbage or a second world alike). yaml-cpp's LoadAll never
     // returns on some input (a lone ','), whose "next document" starts where the last one did.
+    // An alias counts as the nodes of what it names (the reader walks each alias's copy: a
+    // list of 100,000 aliases of a 100,000-node anchor is 10^10 nodes to read).
     struct NodeCounter : YAML::EventHandler {
       std::shared_ptr<const std::string> file;
       std::vector<YAML::Mark> marks;
       std::size_t nodes = 0;
-      void count(const YAML::Mark& mark) {
-        if (++nodes > kMaxYamlNodes) {
+      std::unordered_map<YAML::anchor_t, std::size_t> anchored;     // Anchor -> its nodes.
+      std::vector<std::pair<YAML::anchor_t, std::size_t>> open;     // Lists and maps: anchor, nodes before.
+      void count(const YAML::Mark& mark, std::size_t added = 1) {
+        nodes += added;
+        if (nodes > kMaxYamlNodes) {
           throw Error(YamlValue(YAML::Node(), mark, "", file).where() + ": more than " + std::to_string(kMaxYamlNodes) +
-                      " YAML nodes (scalars, lists and mappings); expected a file of at most that many");
+                      " YAML nodes (scalars, lists and mappings, aliases counted as what they name); expected a file of "
+                      "at most that many");
         }
+      }
+      void leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
+        count(mark);
+        if (anchor != YAML::NullAnchor) anchored[anchor] = 1;
+      }
+      void start(const YAML::Mark& mark, YAML::anchor_t anchor) {
+        open.emplace_back(anchor, nodes);
+        count(mark);
+      }
+      void end() {
+        if (open.empty()) return;
+        const auto [anchor, before] = open.back();
+        open.pop_back();
+        if (anchor != YAML::NullAnchor) anchored[anchor] = nodes - before;
       }
       void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
       void OnDocumentEnd() override {}
-      void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { count(mark); }
-      void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { count(mark); }
-      void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { count(mark); }
-      void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-        count(mark);
+      void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
+      void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+        const auto found = anchored.find(anchor);
+        count(mark, found == anchored.end() ? 1 : found->second);
       }
-      void OnSequenceEnd() override {}
-      void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-        count(mark);
+      void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string&) override {
+        leaf(mark, anchor);
       }
-      void OnMapEnd() override {}
+      void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                           YAML::EmitterStyle::value) override {
+        start(mark, anchor);
+      }
+      void OnSequenceEnd() override { end(); }
+      void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+        start(mark, anchor);
+      }
+      void OnMapEnd() override { end(); }
     } counter;
     counter.file = name;
     std::istringstream in(text);

@@ -193,15 +193,23 @@ void bindGrid(py::module_& m, const char* doc) {
     const double* v = values.data();
     py::gil_scoped_release release;
     const auto lock = g.writing();
-    // Every row checked before any is written, so that a bad row leaves the map as it was.
+    // Every row checked before any is written, so that a bad row leaves the values as they were
+    // (a tree grows to hold the points first, as set() would; growing changes no value).
     std::vector<CellKey> keys(static_cast<std::size_t>(points.shape(0)));
     for (py::ssize_t i = 0; i < points.shape(0); ++i) {
       const Eigen::Vector2d point(p[2 * i], p[2 * i + 1]);
       const auto key = g.map.lattice().tryKeyAt(point);
-      if (!key || !g.map.contains(*key)) {
-        throw ValueError("points: row " + std::to_string(i) + ", " + Lattice::toString(point) + ", is outside the map " +
+      bool held = key.has_value();
+      if constexpr (kIsTree<Map>) {
+        held = held && g.map.tryGrowToContain(*key);
+      } else {
+        held = held && g.map.contains(*key);
+      }
+      if (!held) {
+        throw ValueError("points: row " + std::to_string(i) + ", " + Lattice::toString(point) +
+                         ", is not a point the map holds or can grow to (it spans " +
                          Lattice::toString(g.map.bounds().min()) + " .. " + Lattice::toString(g.map.bounds().max()) +
-                         "; nothing was set");
+                         "); nothing was set");
       }
       keys[static_cast<std::size_t>(i)] = *key;
     }

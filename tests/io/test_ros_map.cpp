@@ -387,6 +387,20 @@ TEST_F(RosMapErrors, AYamlOfTooManyNodesIsRefusedBeforeItIsBuilt) {
                                         list.substr(0, list.size() - 40) + "]\n")));
 }
 
+// An alias counts as the nodes it names: 300 aliases of a list of 1,000 are 301,000 nodes to read.
+TEST_F(RosMapErrors, AliasesCountAsTheNodesTheyName) {
+  std::string anchor = "x: &a [0";
+  for (int i = 1; i < 1000; ++i) anchor += ",0";
+  std::string aliases = "y: [*a";
+  for (int i = 1; i < 300; ++i) aliases += ", *a";
+  expectContains(errorFor("image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n" + anchor + "]\n" + aliases + "]\n"),
+                 {dir / "bad.yaml" + ":5:", "more than 200000 YAML nodes", "aliases counted as what they name"});
+  // 100 of them are 101,000.
+  std::string fewer = "y: [*a";
+  for (int i = 1; i < 100; ++i) fewer += ", *a";
+  EXPECT_NO_THROW((void)readRosMap(yaml("image: good.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n" + anchor + "]\n" + fewer + "]\n")));
+}
+
 // The image: a device or a folder is refused by the YAML and field that name it; a PNG of no
 // pixels is refused from its header, before libpng prints its warnings.
 TEST_F(RosMapErrors, AnImageThatIsADeviceOrHasNoPixelsNamesTheYamlAndTheField) {

@@ -258,10 +258,10 @@ std::string errorOf(Call&& call) {
   return "";
 }
 
-// Options out of range and windows too large for memory are errors naming them, before
-// anything is allocated (a probe of hostile arguments: angular_window 1e6 or linear_window 300
-// took 3.5 GB and more); per-beam angles that are not one a range (read past their end before)
-// are an error too.
+// Options out of range, and windows the options make too large for memory, are errors naming
+// them, before anything is allocated (a probe of hostile arguments: angular_window 1e6 or
+// linear_window 300 took 3.5 GB and more); per-beam angles that are not one a range (read past
+// their end before) are an error too.
 TEST(ScanMatcher, OptionsOutOfRangeAndWindowsPastTheCapAreErrorsNamingThem) {
   const test::Room room = officeRoom();
   const auto map = mappedRoom<AdaptiveGrid<9>>(room, 0.05);
@@ -282,14 +282,17 @@ TEST(ScanMatcher, OptionsOutOfRangeAndWindowsPastTheCapAreErrorsNamingThem) {
   EXPECT_EQ(problemWith([](MatchOptions& o) { o.unknown_value = 2.0; }),
             "matchPoints: MatchOptions::unknown_value: expected a score in [0, 1], got 2");
   EXPECT_EQ(problemWith([](MatchOptions& o) { o.max_height = 40; }),
-            "matchPoints: MatchOptions::max_height: expected -1 (automatic) to 16 levels, got 40");
+            "matchPoints: MatchOptions::max_height: expected -1 (automatic) to 8 levels, got 40");
   EXPECT_EQ(problemWith([](MatchOptions& o) { o.max_iterations = -2; }),
             "matchPoints: MatchOptions::max_iterations: expected 0 to 1000, got -2");
-  // The window: returns up to 7.5 m away and 96 m each way at 5 cm are over 4,100 cells a side,
-  // past the 4,096 of 2^24 cells.
-  const std::string wide = problemWith([](MatchOptions& o) { o.linear_window = 96.0; });
-  EXPECT_EQ(wide.rfind("matchPoints: the window would be 41", 0), 0u) << wide;
-  EXPECT_NE(wide.find("more than the 2^24 cells a match reads"), std::string::npos) << wide;
+  // What the options ask of the map: at most 2048 cells of linear window each way (110 m at 5 cm
+  // is 2200), at most 2^25 rotated returns (pi each way in steps of 1e-7 rad is 6.3e7 headings).
+  EXPECT_EQ(problemWith([](MatchOptions& o) { o.linear_window = 110.0; }),
+            "matchPoints: MatchOptions::linear_window: expected at most 2048 cells of the map (102.4 m at 0.05 m), got 110 m");
+  const std::string fine = problemWith([](MatchOptions& o) { o.angular_window = kPi; o.angular_step = 1e-7; });
+  EXPECT_EQ(fine.rfind("matchPoints: 62831853", 0), 0u) << fine;
+  EXPECT_NE(fine.find("headings (an angular window of 3.14159"), std::string::npos) << fine;
+  EXPECT_NE(fine.find("more than the 2^25 rotated returns a match holds"), std::string::npos) << fine;
   EXPECT_EQ(problemWith([](MatchOptions& o) { o.linear_window = 1.0; o.angular_window = kPi; }), "");
   // The tracker checks its options when it is made.
   MatchOptions bad;

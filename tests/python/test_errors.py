@@ -116,7 +116,7 @@ def test_match_options_and_scans_are_checked_before_matching(g):
         g.match_scan(scan, (10.0, 10.0, 0.0), angular_window=1e6)
     with pytest.raises(ValueError, match=r"^rotation_penalty: expected a finite number >= 0, got -1$"):
         agm.PoseTracker(rotation_penalty=-1.0)
-    with pytest.raises(agm.Error, match=r"^matchPoints: the window would be .* more than the 2\^24 cells a match reads"):
+    with pytest.raises(agm.Error, match=r"^matchPoints: MatchOptions::linear_window: expected at most 2048 cells"):
         g.match_scan(scan, (10.0, 10.0, 0.0), linear_window=300.0)
     scan.angles = np.zeros(3)  # Not one a range.
     with pytest.raises(agm.Error, match=r"^scanPoints: the scan has 360 ranges but 3 angles$"):
@@ -145,11 +145,16 @@ def test_paths_rays_and_cells_are_checked(g, tmp_path, monkeypatch):
     for bad in (float("inf"), float("nan"), -1.0):
         with pytest.raises(ValueError, match=r"^max_range: expected finite ranges >= 0 in metres"):
             g.cast_ray((10.0, 10.0), (1.0, 0.0), bad)
-    # set() checks every row before it writes one.
+    # set() checks every row before it writes one; a tree grows to hold a point outside it.
     before = g.log_odds(np.array([[10.0, 10.0], [11.0, 11.0]]))
-    with pytest.raises(ValueError, match=r"^points: row 1, \(1e\+06, 0\), is outside the map .*; nothing was set$"):
+    with pytest.raises(ValueError, match=r"^points: row 1, \(1e\+06, 0\), is not a point the map holds or can grow to .*; nothing was set$"):
         g.set(np.array([[10.0, 10.0], [1e6, 0.0]]), np.array([3.0, 3.0]))
     np.testing.assert_array_equal(g.log_odds(np.array([[10.0, 10.0], [11.0, 11.0]])), before)
+    g.set(np.array([[50.0, 50.0]]), np.array([1.0]))
+    assert g.log_odds(np.array([[50.0, 50.0]]))[0] == 1.0
+    flat = agm.UniformGrid(size=(20.0, 20.0), resolution=0.05)
+    with pytest.raises(ValueError, match=r"^points: row 0, \(50, 50\), is not a point the map holds"):
+        flat.set(np.array([[50.0, 50.0]]), np.array([1.0]))
     # A box of 2^34 x 2^30 cells (whose count wrapped to 0 in 64 bits) is refused by size.
     with pytest.raises(ValueError, match=r"cells to_numpy\(\) draws$"):
         g.to_numpy(box=((0.0, 0.0), (2.0**34 * 0.05, 2.0**30 * 0.05)))

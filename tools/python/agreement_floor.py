@@ -17,7 +17,7 @@ import sys
 # (label, x, y metres, heading degrees): constant offsets of every pose.
 OFFSETS = [("offset 5 mm in x", 0.005, 0.0, 0.0), ("offset 10 mm in x", 0.01, 0.0, 0.0),
            ("offset 7 mm in x and in y", 0.007, 0.007, 0.0), ("offset 20 mm in x", 0.02, 0.0, 0.0)]
-# The most cells a world may have at the maps' 5 cm (small_room has 19,200, the warehouse 160,000):
+# The most cells a world may have at the maps' 5 cm (small_room has 19,200, the warehouse 480,000):
 # each map is compared cell by cell in Python, about a microsecond a cell.
 MAX_CELLS = 4_000_000
 # (label, sigma metres an axis, sigma degrees): independent noise a scan.

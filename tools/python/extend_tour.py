@@ -87,7 +87,7 @@ class Grid:
         check_input(path, "map image")
         try:
             pixels = np.array(Image.open(path).convert("L"), dtype=np.float64)
-        except (OSError, ValueError) as error:
+        except (OSError, ValueError, Image.DecompressionBombError) as error:
             raise Refused(f"{path}: cannot read the map image ({error}); expected a PGM or PNG")
         p = pixels / 255.0 if meta.get("negate", 0) else (255.0 - pixels) / 255.0
         occupied_thresh = number(meta.get("occupied_thresh", 0.65), f"{image_yaml}: occupied_thresh")
@@ -130,7 +130,7 @@ def seen_by_tour(grid, tour_dir):
         scale = number(summary["pictures"]["map_png_pixels_per_metre"], f"{summary_path}: pictures.map_png_pixels_per_metre", 1e-6)
         extent = {k: number(summary["extent"][k], f"{summary_path}: extent.{k}") for k in ("origin_x", "origin_y")}
         picture = np.array(Image.open(picture_path).convert("L"))
-    except (OSError, ValueError, Refused) as error:
+    except (OSError, ValueError, Refused, Image.DecompressionBombError) as error:
         raise Refused(f"{tour_dir}: cannot read the tour's map ({error}); expected the folder `agm map WORLD -o DIR` wrote")
     except (KeyError, TypeError) as error:
         raise Refused(f"{summary_path}: no {error}; expected the summary.json `agm map` writes")

@@ -99,8 +99,9 @@ def main():
         parser.error(f"--sigma: expected a number >= 0, got {args.sigma}")
     try:
         figures = kept_stretches(read_rows(args.poses), args.sigma)
-    except (OSError, ValueError, Refused) as error:
-        print(f"kept_directions: error: {error}", file=sys.stderr)
+    except (OSError, ValueError, Refused, csv.Error) as error:
+        print(f"kept_directions: error: {args.poses}: {error}" if isinstance(error, csv.Error) else
+              f"kept_directions: error: {error}", file=sys.stderr)
         return 1
     n, path = max(figures["scans"], 1), max(figures["path_m"], 1e-12)
     count = len(figures["stretches"])

@@ -101,9 +101,11 @@ struct ExploreOptions {
   // to 0.91 m^2). With remnant_unknown_area's 0.25 (the rule before 2026-12-25) Willow Garage's
   // three draws took 32 to 39 s longer and the apartment of docs/explore 404 s against 372 s;
   // 2 m^2 left one of that apartment's rooms unmapped, and so did 1 m^2 for the quadtree
-  // (98.79 %); with 0.75 m^2 (2026-12-25, sixteenth session) every world, both trees, is mapped
-  // whole, the apartment in 357 s, and of the other 45 runs only Willow Garage's --seed 202
-  // changes, 2884 s -> 2899 s (bench/README.md, "Exploration").
+  // (98.79 %); with 0.75 m^2 (2026-12-25, sixteenth session) all 34 runs tried (the 9-ary tree
+  // on the six worlds' three draws and the eight of docs/explore, the quadtree on the six worlds,
+  // office_legs and that apartment) map everything, the quadtree the apartment in 420 s and the
+  // 9-ary tree in 357 s (372 s), and of the other 31 only Willow Garage's --seed 202 changes,
+  // 2884 s -> 2899 s (bench/README.md, "Exploration").
   double narrow_goal_unknown_area = 0.75;
   // Within one choice of goal, answer "unreachable" without a search for the goals outside what
   // a failed search from the robot reached (PlanOptions::keep_reached): the same answers, fewer

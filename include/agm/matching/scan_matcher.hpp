@@ -131,7 +131,8 @@ struct MatchOptions {
 
 // The first option of 'options' out of range, as "linear_window: expected a finite number >= 0,
 // got nan"; empty when all are valid. The angular window is at most pi (a half-turn each way
-// is every heading), the pyramid at most 16 levels, the refinement at most 1000 iterations.
+// is every heading), the pyramid at most 8 levels (the automatic rule takes at most 6), the
+// refinement at most 1000 iterations.
 inline std::string matchOptionsProblem(const MatchOptions& options) {
   const auto shown = [](double v) { return shortestNumber(v); };
   const std::pair<const char*, double> non_negative[] = {
@@ -154,8 +155,8 @@ inline std::string matchOptionsProblem(const MatchOptions& options) {
     return "unknown_value: expected a score in [0, 1], got " + shown(options.unknown_value);
   }
   if (!std::isfinite(options.min_score)) return "min_score: expected a finite score, got " + shown(options.min_score);
-  if (options.max_height < -1 || options.max_height > 16) {
-    return "max_height: expected -1 (automatic) to 16 levels, got " + std::to_string(options.max_height);
+  if (options.max_height < -1 || options.max_height > 8) {
+    return "max_height: expected -1 (automatic) to 8 levels, got " + std::to_string(options.max_height);
   }
   if (options.max_iterations < 0 || options.max_iterations > 1000) {
     return "max_iterations: expected 0 to 1000, got " + std::to_string(options.max_iterations);
@@ -163,9 +164,11 @@ inline std::string matchOptionsProblem(const MatchOptions& options) {
   return {};
 }
 
-// The most cells a match's window may read (2^24: 64 MiB a pyramid level): the scan's reach and
-// the linear window at the map's resolution, checked before anything is allocated.
-inline constexpr double kMaxMatchWindowCells = double(std::int64_t{1} << 24);
+// The most the options may ask of a match, checked before anything is allocated: the linear
+// window in cells of the map each way (2048: 102.4 m at 5 cm; the tracker widens to at most
+// 2 m), and the headings times the scan's returns (2^25 rotated returns, 256 MiB).
+inline constexpr int kMaxLinearWindowCells = 2048;
+inline constexpr double kMaxRotatedPoints = double(std::int64_t{1} << 25);
 
 struct MatchResult {
   Pose2D pose;                 // The matched pose (the guess when !found).
@@ -232,24 +235,32 @@ class MatchProblem {
     angular_step_ = options.angular_step > 0.0 ? options.angular_step
                     : reach > res ? std::acos(1.0 - res * res / (2.0 * reach * reach))
                                   : options.angular_window;
-    angles_ = angular_step_ > 0.0
-                  ? static_cast<int>(std::floor(options.angular_window / angular_step_ + 1e-9))
-                  : 0;
-    linear_cells_ = std::max(0, static_cast<int>(std::ceil(options.linear_window / res - 1e-9)));
+    // The options' share of the work, checked in doubles before anything is cast or allocated:
+    // the linear window in cells, and the headings times the points (the rotated scans held).
+    const double linear_cells = std::ceil(options.linear_window / res - 1e-9);
+    if (!(linear_cells <= kMaxLinearWindowCells)) {
+      throw Error("matchPoints: MatchOptions::linear_window: expected at most " + std::to_string(kMaxLinearWindowCells) +
+                  " cells of the map (" + shortestNumber(kMaxLinearWindowCells * res) + " m at " + shortestNumber(res) +
+                  " m), got " + shortestNumber(options.linear_window) + " m");
+    }
+    const double headings = angular_step_ > 0.0 ? 2.0 * std::floor(options.angular_window / angular_step_ + 1e-9) + 1.0 : 1.0;
+    if (!(headings * static_cast<double>(std::max<std::size_t>(points_.size(), 1)) <= kMaxRotatedPoints)) {
+      throw Error("matchPoints: " + shortestNumber(headings) + " headings (an angular window of " +
+                  shortestNumber(options.angular_window) + " rad in steps of " + shortestNumber(angular_step_) + ") of " +
+                  std::to_string(points_.size()) + " returns are more than the 2^25 rotated returns a match holds; "
+                  "expected a coarser MatchOptions::angular_step or a narrower angular_window");
+    }
+    angles_ = static_cast<int>((headings - 1.0) / 2.0);
+    linear_cells_ = std::max(0, static_cast<int>(linear_cells));
     height_ = options.max_height;
     if (height_ < 0) {
       height_ = 0;
       while ((1 << height_) < 2 * linear_cells_ + 1 && height_ < 6) ++height_;
     }
-    // The window of cells: every point at every candidate, plus a margin of one cell.
+    // The window of cells: every point at every candidate, plus a margin of one cell. Its size
+    // follows the scan's farthest return (a log's 80 m at 2 cm: 8,200 cells a side, a few
+    // hundred MB a pyramid), which the input decides; the options' part is bounded above.
     const double margin = reach + options.linear_window + 2.0 * res;
-    const double side = 2.0 * margin / res + 1.0;
-    if (!(side * side <= kMaxMatchWindowCells)) {
-      throw Error("matchPoints: the window would be " + shortestNumber(std::ceil(side)) + " cells square (returns up to " +
-                  shortestNumber(reach) + " m away and a linear window of " + shortestNumber(options.linear_window) +
-                  " m, at " + shortestNumber(res) + " m cells), more than the 2^24 cells a match reads; expected a "
-                  "smaller window, nearer returns or coarser cells");
-    }
     const CellKey lo = lattice_.keyAt(guess.position() - Eigen::Vector2d::Constant(margin));
     const CellKey hi = lattice_.keyAt(guess.position() + Eigen::Vector2d::Constant(margin));
     min_ = lo;
