@@ -1,4 +1,4 @@
-# The agm command-line mapper: agm map | log | info | render | export | import.
+# The agm command-line mapper: agm map | log | info | render | export | import | explore | plan.
 find_package(CLI11 REQUIRED)
 
 # The commands as a library (agm::cli::run in cli.hpp), so that the tests run them in their own
@@ -13,7 +13,8 @@ add_library(agm_cli_lib STATIC
   command_render.cpp
   command_export.cpp
   command_import.cpp
-  command_explore.cpp)
+  command_explore.cpp
+  command_plan.cpp)
 # `agm --version` prints the project's version, from project(agm VERSION ...).
 target_compile_definitions(agm_cli_lib PRIVATE AGM_VERSION="${PROJECT_VERSION}")
 target_include_directories(agm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

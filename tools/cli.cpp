@@ -72,6 +72,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   add(addExportCommand);
   add(addImportCommand);
   add(addExploreCommand);
+  add(addPlanCommand);
   // CLI11 parses argv's form (its vector overload wants the arguments reversed).
   std::vector<const char*> argv{"agm"};
   for (const std::string& arg : args) argv.push_back(arg.c_str());

@@ -116,5 +116,6 @@ CommandRunner addRenderCommand(CLI::App& app);
 CommandRunner addExportCommand(CLI::App& app);
 CommandRunner addImportCommand(CLI::App& app);
 CommandRunner addExploreCommand(CLI::App& app);
+CommandRunner addPlanCommand(CLI::App& app);
 
 }  // namespace agm::cli

@@ -3,8 +3,11 @@
 #include "cli_test_support.hpp"
 
 #include "agm/io/map_image.hpp"
+#include "agm/planning/plan_path.hpp"
 
 #include <opencv2/videoio.hpp>
+
+#include <sstream>
 
 namespace agm {
 namespace {
@@ -156,6 +159,47 @@ TEST(CliRender, SideBySideOfADeepLeafDrawsOnlyTheExtentsCells) {
     for (int col = 10; col < 10 + 16; ++col) unknown += both.at<cv::Vec3b>(row, col) == cv::Vec3b(io::kUnknownGrey, io::kUnknownGrey, io::kUnknownGrey);
   }
   EXPECT_EQ(unknown, 0);
+}
+
+// ---- agm plan -----------------------------------------------------------------------------
+
+// The path is the library's planPath on the map file, printed and written as CSV (x,y, every
+// waypoint's shortest digits, so it reads back exactly).
+TEST(CliPlan, PathIsTheLibrarysAndItsCsvHoldsItsWaypoints) {
+  const Scratch scratch;
+  const fs::path map = mapSmallRoom(scratch) / "map.agm";
+  const fs::path csv = scratch.out() / "path.csv";
+  const CliRun run = runAgm(scratch, {"plan", map.string(), "--from", "1,1", "--to", "7,5", "--radius", "0.21", "-o", csv.string()});
+  ASSERT_EQ(run.exit_code, 0) << describe(run);
+  EXPECT_EQ(run.err, "");
+  planning::PlanOptions options;
+  options.radius = 0.21;
+  const planning::PlanResult plan = planning::planPath(io::loadMapAs<9>(map.string()), {1.0, 1.0}, {7.0, 5.0}, options);
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  EXPECT_EQ(run.out.rfind("a path of " + io::formatFixed(plan.length, 3) + " m through " + std::to_string(plan.waypoints.size()) +
+                              " waypoints (" + std::to_string(plan.expanded) + " nodes expanded):\n", 0), 0u) << run.out;
+  EXPECT_NE(run.out.find("wrote " + csv.string() + "\n"), std::string::npos) << run.out;
+  std::istringstream lines(readText(csv));
+  std::string line;
+  ASSERT_TRUE(std::getline(lines, line));
+  EXPECT_EQ(line, "x,y");
+  std::size_t rows = 0;
+  for (; std::getline(lines, line); ++rows) {
+    ASSERT_LT(rows, plan.waypoints.size());
+    const std::size_t comma = line.find(',');
+    ASSERT_NE(comma, std::string::npos) << line;
+    EXPECT_EQ(std::stod(line.substr(0, comma)), plan.waypoints[rows].x()) << line;
+    EXPECT_EQ(std::stod(line.substr(comma + 1)), plan.waypoints[rows].y()) << line;
+  }
+  EXPECT_EQ(rows, plan.waypoints.size());
+  EXPECT_EQ(plan.waypoints.front(), Eigen::Vector2d(1.0, 1.0));
+  EXPECT_EQ(plan.waypoints.back(), Eigen::Vector2d(7.0, 5.0));
+  // Into the wall the room's tour maps at x = 8 m: the goal is blocked, said in one line, no CSV.
+  fs::remove(csv);
+  const CliRun blocked = runAgm(scratch, {"plan", map.string(), "--from", "1,1", "--to", "7.99,3", "-o", csv.string()});
+  EXPECT_EQ(blocked.exit_code, 1) << describe(blocked);
+  EXPECT_NE(blocked.err.find("no path from (1, 1) to (7.99, 3) (goal blocked)"), std::string::npos) << blocked.err;
+  EXPECT_FALSE(fs::exists(csv));
 }
 
 // ---- agm export ---------------------------------------------------------------------------

@@ -148,6 +148,20 @@ std::vector<BadCase> badCases() {
        "output '/dev/null' is a character device"},
       {"render_output_ends_in_slash", {"render", "{in}/good.agm", "-o", "{out}/run/"}, 1, "is a folder"},
       {"render_output_empty", {"render", "{in}/good.agm", "-o", ""}, 1, "the output path is empty; expected a file name"},
+      // agm plan
+      {"plan_from_not_a_point", {"plan", "{in}/good.agm", "--from", "1,x", "--to", "2,2"}, 2,
+       "--from: expected 'X,Y' in metres, got '1,x'"},
+      {"plan_to_three_numbers", {"plan", "{in}/good.agm", "--from", "1,1", "--to", "2,2,2"}, 2,
+       "--to: expected 'X,Y' in metres, got '2,2,2'"},
+      {"plan_negative_radius", {"plan", "{in}/good.agm", "--from", "1,1", "--to", "2,2", "--radius", "-1"}, 2,
+       "--radius: expected a radius in [0, 100] m, got '-1'"},
+      {"plan_garbage_map", {"plan", "{in}/garbage.agm", "--from", "1,1", "--to", "2,2"}, 1, "not an .agm map file"},
+      {"plan_goal_outside_the_map", {"plan", "{in}/good.agm", "--from", "1,1", "--to", "100,5", "-o", "{out}/path.csv"}, 1,
+       "{in}/good.agm: no path from (1, 1) to (100, 5)"},
+      {"plan_output_is_its_map", {"plan", "{in}/good.agm", "--from", "1,1", "--to", "2,2", "-o", "{in}/good.agm"}, 1,
+       "output '{in}/good.agm' is the input '{in}/good.agm'"},
+      {"plan_output_is_a_folder", {"plan", "{in}/good.agm", "--from", "1,1", "--to", "2,2", "-o", "{out}/existing_folder"},
+       1, "is a folder"},
       // A missing folder is made (as map -o makes its folder); a file in its place is an error.
       {"render_output_under_a_file", {"render", "{in}/good.agm", "-o", "{out}/existing_file/map.png"}, 1,
        "existing_file' is a file, expected a folder"},
@@ -336,6 +350,7 @@ TEST(CliBadInput, Info) { checkBadCases("info"); }
 TEST(CliBadInput, Render) { checkBadCases("render"); }
 TEST(CliBadInput, Export) { checkBadCases("export"); }
 TEST(CliBadInput, Import) { checkBadCases("import"); }
+TEST(CliBadInput, Plan) { checkBadCases("plan"); }
 TEST(CliBadInput, Command) { checkBadCases("command"); }
 
 }  // namespace
