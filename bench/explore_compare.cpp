@@ -135,7 +135,7 @@ int run(int argc, char** argv) {
     const std::string arg = argv[i];
     auto value = [&]() -> double {
       if (i + 1 >= argc) throw agm::Error(arg + ": expected a number");
-      return std::stod(argv[++i]);
+      return agm::bench::numberArg(arg, argv[++i]);
     };
     if (arg == "--resolution") resolution = value();
     else if (arg == "--max-time") options.max_time = value();
@@ -203,4 +203,11 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return agm::bench::runProgram("agm_explore_compare", argc, argv, run); }
+constexpr const char* kUsage =
+    "agm_explore_compare: the tree-guided explorer against a nearest-frontier explorer on a flat grid, and the\n"
+    "world's tour, in the same simulator; one Markdown row per explorer and world.\n\n"
+    "  agm_explore_compare [--resolution 0.05] [--max-time 6000] [--lookahead 0.25] [--turn-in-place 0.1]\n"
+    "                      [--speed-gain 3] [--turn-gain 5] [--corner-cut 0.03] [--seed N]\n"
+    "                      [--explorer tree|flat|tour|both|all] WORLD.yaml...\n";
+
+int main(int argc, char** argv) { return agm::bench::runProgram("agm_explore_compare", kUsage, argc, argv, run); }

@@ -74,8 +74,8 @@ int run(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "--world") world = value();
-    else if (arg == "--resolution") resolution = std::stod(value());
-    else if (arg == "--repeats") repeats = std::max(1, std::stoi(value()));
+    else if (arg == "--resolution") resolution = agm::bench::numberArg(arg, value());
+    else if (arg == "--repeats") repeats = static_cast<int>(std::clamp(agm::bench::numberArg(arg, value()), 1.0, 1000.0));
     else if (arg == "--out") out_dir = value();
     else throw agm::Error("unknown option '" + arg + "' (expected --world, --resolution, --repeats, --out)");
   }
@@ -141,4 +141,9 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return agm::bench::runProgram("agm_table1", argc, argv, run); }
+constexpr const char* kUsage =
+    "agm_table1: the paper's Table 1 for a world (storage and build time), the textbook flat grid, agm's maps\n"
+    "and OctoMap's slice fed the same scans, timed side by side (median of --repeats runs each).\n\n"
+    "  agm_table1 [--world worlds/office50.yaml] [--resolution 0.05] [--repeats 3] [--out DIR]\n";
+
+int main(int argc, char** argv) { return agm::bench::runProgram("agm_table1", kUsage, argc, argv, run); }
