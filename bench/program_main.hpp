@@ -5,8 +5,6 @@
 
 #include "agm/core/error.hpp"
 
-#include <cmath>
-#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -16,11 +14,8 @@ namespace agm::bench {
 // The number an option was given, or agm::Error naming it ("--resolution: expected a number,
 // got 'x'"; std::stod's own message would be "stod").
 inline double numberArg(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value)) {
-    throw Error(flag + ": expected a number, got '" + shownValue(text) + "'");
-  }
+  double value = 0.0;
+  if (!parseFiniteNumber(text, value)) throw Error(flag + ": expected a number, got '" + shownValue(text) + "'");
   return value;
 }
 

@@ -23,13 +23,6 @@ namespace agm::cli {
 
 using CommandRunner = std::function<void(const Streams& streams)>;
 
-// Whether all of 'text' is one finite number, put in 'value'.
-inline bool parseFiniteNumber(const std::string& text, double& value) {
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(value);
-}
-
 // A CLI11 check for a finite number that 'accepts' takes; otherwise the message is "expected
 // 'expected', got 'TEXT'". 'form' names the value in the help.
 template <class Accepts>

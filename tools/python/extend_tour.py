@@ -294,10 +294,6 @@ def main():
         sys.exit(f"extend_tour: {refused}")
 
 
-def same_file(a, b):
-    return os.path.exists(a) and os.path.exists(b) and os.path.samefile(a, b)
-
-
 def extend(args):
     for name, value, low in (("--clearance", args.clearance, 0.0), ("--view", args.view, 0.0), ("--min-gain", args.min_gain, 0.0)):
         if not (math.isfinite(value) and value > low):
@@ -318,12 +314,8 @@ def extend(args):
     waypoints = [point(p, f"{args.world}: trajectory.waypoints[{i}]") for i, p in enumerate(world["trajectory"]["waypoints"])]
     grid = Grid(os.path.join(os.path.dirname(args.world), str(world["image"])),
                 unknown_is_occupied=world.get("image_unknown") == "occupied")
-    if os.path.isdir(args.out):
-        raise Refused(f"{args.out}: is a folder; expected the world file to write")
     inputs = [args.world, *grid.files, os.path.join(args.tour_map, "map.png"), os.path.join(args.tour_map, "summary.json")]
-    if any(same_file(args.out, f) or os.path.abspath(args.out) == os.path.abspath(f) for f in inputs):
-        raise Refused(f"{args.out}: is an input (the world read, its image or the tour's map); expected another file")
-    check_output(args.out)
+    check_output(args.out, inputs)
 
     start_pixel = grid.pixel(*start)
     if not grid.inside(*start_pixel) or grid.clearance[start_pixel] < radius:

@@ -26,19 +26,18 @@ MATCH_COLUMNS = ("match_found", "match_kept_directions")
 
 def read_rows(path):
     """The rows of a poses.csv as dicts; raises ValueError naming the file when the match columns
-    are missing (a run with --pose truth or odometry has none), a value is not a finite number, or
-    the file is not a regular file of text (tool_files.Refused)."""
+    are missing (a run with --pose truth or odometry has none), a value is not a finite number or
+    the text is not CSV, and tool_files.Refused when the file is not a regular file of text."""
     with io.StringIO(read_text(path, "poses.csv", newline="")) as f:
         reader = csv.DictReader(f)
-        missing = [c for c in ("x", "y") + MATCH_COLUMNS if c not in (reader.fieldnames or [])]
-        if missing:
-            raise ValueError(f"{path}: no column {', '.join(missing)}; expected the poses.csv of a run "
-                             "with --pose matched or graph")
-        # Distances along the true path when the file has it (simulation), else the mapped one.
-        x, y = ("true_x", "true_y") if "true_x" in reader.fieldnames else ("x", "y")
-        rows = []
-        line = 1
         try:
+            missing = [c for c in ("x", "y") + MATCH_COLUMNS if c not in (reader.fieldnames or [])]
+            if missing:
+                raise ValueError(f"{path}: no column {', '.join(missing)}; expected the poses.csv of a run "
+                                 "with --pose matched or graph")
+            # Distances along the true path when the file has it (simulation), else the mapped one.
+            x, y = ("true_x", "true_y") if "true_x" in reader.fieldnames else ("x", "y")
+            rows = []
             for line, row in enumerate(reader, start=2):
                 try:
                     row_x, row_y = float(row[x]), float(row[y])
@@ -49,8 +48,8 @@ def read_rows(path):
                     shown = str(row) if len(str(row)) <= 200 else str(row)[:200] + "..."
                     raise ValueError(f"{path}:{line}: expected finite numbers in {x}, {y}, match_found and "
                                      f"match_kept_directions, got {shown}") from None
-        except csv.Error as error:
-            raise ValueError(f"{path}:{line + 1}: not CSV ({error}); expected the poses.csv agm writes") from None
+        except csv.Error as error:  # line_num counts the lines read whole: the bad one is the next.
+            raise ValueError(f"{path}:{reader.line_num + 1}: not CSV ({error}); expected the poses.csv agm writes") from None
     return rows
 
 
@@ -99,9 +98,8 @@ def main():
         parser.error(f"--sigma: expected a number >= 0, got {args.sigma}")
     try:
         figures = kept_stretches(read_rows(args.poses), args.sigma)
-    except (OSError, ValueError, Refused, csv.Error) as error:
-        print(f"kept_directions: error: {args.poses}: {error}" if isinstance(error, csv.Error) else
-              f"kept_directions: error: {error}", file=sys.stderr)
+    except (OSError, ValueError, Refused) as error:
+        print(f"kept_directions: error: {error}", file=sys.stderr)
         return 1
     n, path = max(figures["scans"], 1), max(figures["path_m"], 1e-12)
     count = len(figures["stretches"])

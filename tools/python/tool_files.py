@@ -49,20 +49,21 @@ def read_text(path, what, limit=MAX_INPUT_BYTES, newline=None):
 
 
 def check_output(path, inputs=()):
-    """Raises Refused when 'path' cannot be an output: empty, a folder (or ending in '/'), an
-    existing file that is not a regular one (a link, a device, a FIFO), or one of 'inputs'."""
+    """Raises Refused when 'path' cannot be an output: empty, a folder (or ending in '/'), one of
+    'inputs' (links followed: the input named, not the link, is what would be lost), or an
+    existing file that is not a regular one (a link, a device, a FIFO)."""
     if not path:
         raise Refused("the output path is empty; expected a file name")
     if path.endswith("/") or (os.path.isdir(path) and not os.path.islink(path)):
         raise Refused(f"{path}: is a folder; expected the name of a file to write")
+    for source in inputs:
+        if source and os.path.exists(source) and os.path.exists(path) and os.path.samefile(path, source):
+            raise Refused(f"{path}: is an input ({source}); expected another file")
     if os.path.lexists(path):
         mode = os.lstat(path).st_mode
         if not stat.S_ISREG(mode):
             raise Refused(f"{path}: is {_kind(mode)}; expected a regular file or a new name "
                           "(outputs replace files by rename, never through a link or onto a device)")
-    for source in inputs:
-        if source and os.path.exists(source) and os.path.exists(path) and os.path.samefile(path, source):
-            raise Refused(f"{path}: is an input ({source}); expected another file")
 
 
 def write_atomically(path, write, inputs=(), binary=False):

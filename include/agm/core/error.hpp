@@ -3,7 +3,9 @@
 // offending value (and, for files, the file, line and field) and what was expected.
 
 #include <charconv>
+#include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -28,6 +30,14 @@ class Error : public std::runtime_error {
   char buffer[32];
   const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::string(buffer, result.ptr);
+}
+
+// Whether all of 'text' is one finite number (as strtod reads it), put in 'value': the reading
+// of an option or a field that shortestNumber's counterpart would print.
+[[nodiscard]] inline bool parseFiniteNumber(const std::string& text, double& value) {
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(value);
 }
 
 // 'text' for a message that repeats it: as it is up to 'most' + 4 bytes, else its first 'most'

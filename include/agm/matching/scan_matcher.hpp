@@ -145,8 +145,10 @@ inline std::string matchOptionsProblem(const MatchOptions& options) {
       {"min_information", options.min_information},
       {"kept_window_growth", options.kept_window_growth},
       {"max_linear_window", options.max_linear_window}};
-  for (const auto& [name, value] : non_negative) {
-    if (!(value >= 0.0 && std::isfinite(value))) return std::string(name) + ": expected a finite number >= 0, got " + shown(value);
+  if (std::string problem = detail::firstRefused(non_negative, [](double v) { return v >= 0.0 && std::isfinite(v); },
+                                                  "a finite number >= 0");
+      !problem.empty()) {
+    return problem;
   }
   if (!(options.angular_window >= 0.0 && options.angular_window <= kPi)) {
     return "angular_window: expected 0 to pi radians, got " + shown(options.angular_window);
