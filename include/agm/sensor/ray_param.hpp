@@ -27,12 +27,16 @@ class RayParam {
   static constexpr double kNever = std::numeric_limits<double>::infinity();
 
   RayParam(const Lattice& lattice, const Eigen::Vector2d& from, const Eigen::Vector2d& to)
+      : RayParam(lattice, from, to, lattice.tryKeyAt(from)) {}
+  // The same, for a caller that already holds the start's key (a scan's rays all start in one
+  // cell): 'start' must be lattice.tryKeyAt(from).
+  RayParam(const Lattice& lattice, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+           std::optional<CellKey> start)
       : origin_(lattice.origin()),
         resolution_(lattice.resolution()),
         inverse_resolution_(1.0 / lattice.resolution()),
         from_(from),
         delta_(to - from) {
-    const auto start = lattice.tryKeyAt(from);
     start_ = start ? *start : CellKey{};
     valid_ = start.has_value() && std::isfinite(to.x()) && std::isfinite(to.y());
     for (int axis = 0; axis < 2; ++axis) {
@@ -89,8 +93,13 @@ class RayParam {
   [[nodiscard]] std::int64_t indexAt(int axis, double t, std::int64_t hint) const {
     const int s = step_[axis];
     if (s == 0) return hint;
-    const double position = from_[axis] + t * delta_[axis];
-    auto index = static_cast<std::int64_t>(std::floor((position - origin_[axis]) * inverse_resolution_));
+    // At t = 0 the position is 'from' to the bit, whose floor() the start key already holds
+    // (Lattice::tryKeyAt's formula): a walk starting inside the map begins there.
+    std::int64_t index = axis == 0 ? start_.x : start_.y;
+    if (t != 0.0) {
+      const double position = from_[axis] + t * delta_[axis];
+      index = static_cast<std::int64_t>(std::floor((position - origin_[axis]) * inverse_resolution_));
+    }
     // Never behind the hint.
     if ((index - hint) * s < 0) index = hint;
     // Forward while the next line is crossed by time t; back while this cell's entry line is not.

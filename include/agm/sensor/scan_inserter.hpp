@@ -29,6 +29,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -238,8 +240,14 @@ class ScanInserter {
       const auto hi = lattice.tryKeyAt(box.max());
       all_inside = !beams_.empty() && lo && hi && map.tryGrowToContain(*lo) && map.tryGrowToContain(*hi);
     }
+    // A scan's beams share their origin: its key is worked out once.
+    Eigen::Vector2d last_origin(std::numeric_limits<double>::quiet_NaN(), 0.0);
+    std::optional<CellKey> from;
     for (const Beam& beam : beams_) {
-      const auto from = lattice.tryKeyAt(beam.origin);
+      if (!(beam.origin == last_origin)) {
+        last_origin = beam.origin;
+        from = lattice.tryKeyAt(beam.origin);
+      }
       const auto to = lattice.tryKeyAt(beam.end);
       bool held = from && to;
       if constexpr (!std::is_same_v<Map, UniformGrid>) {
@@ -300,7 +308,7 @@ class ScanInserter {
       std::uint64_t steps = 0, updates = 0, changed = 0;
       for (const PlacedBeam& placed : placed_) {
         const UniformGrid::CellUpdate miss = map.cellUpdate(model_.freeCell(placed.beam, centre_unused));
-        steps += walkGridCells(map, RayParam(lattice, placed.beam.origin, placed.beam.end), [&](CellKey key, double, double, bool) {
+        steps += walkGridCells(map, RayParam(lattice, placed.beam.origin, placed.beam.end, placed.from), [&](CellKey key, double, double, bool) {
           float& cell = cells[map.cellIndex(key)];
           // A miss cannot lower a cell clamped at the minimum, which no cell this scan hit is.
           if (cell != floor && marks.mark(key)) {
@@ -332,7 +340,7 @@ class ScanInserter {
           if (next != old) ++changed;
           return next;
         };
-        stats.ray_steps += updater.update(RayParam(lattice, placed.beam.origin, placed.beam.end), affects, update);
+        stats.ray_steps += updater.update(RayParam(lattice, placed.beam.origin, placed.beam.end, placed.from), affects, update);
       }
       stats.cell_updates += updates;
       stats.cells_updated += changed;
@@ -368,7 +376,7 @@ class ScanInserter {
     const Beam& beam = placed.beam;
     const Lattice& lattice = map.lattice();
     const LogOdds floor = map.rules().clampMin();
-    const RayParam ray(lattice, beam.origin, beam.end);
+    const RayParam ray(lattice, beam.origin, beam.end, placed.from);
     // The hit goes to the cell that holds the end point, as Lattice::keyAt() says; when the
     // end lies on a cell boundary, the walk may end in the neighbour, which then gets a miss.
     const CellKey end_key = placed.to;
