@@ -3,13 +3,24 @@
 find_package(benchmark REQUIRED)
 find_package(octomap REQUIRED)
 
+# The textbook grid's insertion, compiled apart from everything agm: its object never changes
+# with agm's headers, and aligning its functions to cache lines keeps its loops where they
+# were however the link moves it (textbook_grid.cpp says why).
+add_library(agm_bench_textbook STATIC textbook_grid.cpp)
+target_include_directories(agm_bench_textbook PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(agm_bench_textbook PUBLIC agm_sensor PRIVATE agm_warnings)
+set_target_properties(agm_bench_textbook PROPERTIES UNITY_BUILD OFF)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(agm_bench_textbook PRIVATE -falign-functions=4096)
+endif()
+
 add_library(agm_bench_support STATIC
   datasets.cpp
   octomap_slice.cpp
   map_runs.cpp)
 target_include_directories(agm_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(agm_bench_support PUBLIC agm_mapping ${OCTOMAP_LIBRARIES}
+target_link_libraries(agm_bench_support PUBLIC agm_mapping agm_bench_textbook ${OCTOMAP_LIBRARIES}
                       PRIVATE agm_warnings)
 target_compile_definitions(agm_bench_support PUBLIC
   AGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AGM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -38,32 +38,9 @@ class TextbookGrid {
 
   // Inserts one scan taken at 'pose' (the mounting composed on top). Readings that are NaN,
   // negative or below range_min are skipped; a no-return (>= range_max) clears free space up to
-  // 'no_return_free_length' when that is >= 0, else it is skipped.
-  void insertScan(const Pose2D& pose, const LaserScan& scan, double no_return_free_length) {
-    const Pose2D sensor = pose.compose(scan.mounting);
-    const double ox = sensor.x, oy = sensor.y;
-    touched_.clear();
-    ends_.clear();
-    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-      double range = scan.ranges[i];
-      if (std::isnan(range) || range < 0.0 || range < scan.range_min) continue;
-      const bool hit = range < scan.range_max;
-      if (!hit) {
-        if (no_return_free_length < 0.0) continue;
-        range = std::min(no_return_free_length, scan.range_max);
-      }
-      const double angle = sensor.theta + scan.angle(i);
-      ends_.push_back({ox + range * std::cos(angle), oy + range * std::sin(angle), hit});
-    }
-    // Hits first, so a hit wins over any miss of the same scan.
-    for (const End& end : ends_) {
-      if (!end.hit) continue;
-      const int x = cellX(end.x), y = cellY(end.y);
-      if (inside(x, y)) touch(index(x, y), hit_);
-    }
-    for (const End& end : ends_) traceMisses(ox, oy, end.x, end.y);
-    for (const std::size_t i : touched_) marks_[i] = 0;
-  }
+  // 'no_return_free_length' when that is >= 0, else it is skipped. Compiled in textbook_grid.cpp,
+  // apart from agm's code (see there).
+  void insertScan(const Pose2D& pose, const LaserScan& scan, double no_return_free_length);
 
   [[nodiscard]] float logOdds(int x, int y) const { return cells_[index(x, y)]; }
 
@@ -132,43 +109,9 @@ class TextbookGrid {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
   }
 
-  void touch(std::size_t i, float delta) {
-    if (marks_[i]) return;
-    marks_[i] = 1;
-    touched_.push_back(i);
-    float& cell = cells_[i];
-    const float base = std::isnan(cell) ? 0.0f : cell;
-    cell = std::clamp(base + delta, clamp_min_, clamp_max_);
-  }
-
+  void touch(std::size_t i, float delta);
   // Amanatides & Woo (1987): every cell from the origin's to the end's, each a miss.
-  void traceMisses(double x0, double y0, double x1, double y1) {
-    int x = cellX(x0), y = cellY(y0);
-    const int end_x = cellX(x1), end_y = cellY(y1);
-    const double dx = x1 - x0, dy = y1 - y0;
-    const int step_x = dx > 0 ? 1 : (dx < 0 ? -1 : 0);
-    const int step_y = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
-    const double inf = std::numeric_limits<double>::infinity();
-    const double delta_x = step_x != 0 ? resolution_ / std::abs(dx) : inf;
-    const double delta_y = step_y != 0 ? resolution_ / std::abs(dy) : inf;
-    const double edge_x = origin_x_ + (x + (step_x > 0 ? 1 : 0)) * resolution_;
-    const double edge_y = origin_y_ + (y + (step_y > 0 ? 1 : 0)) * resolution_;
-    double t_max_x = step_x != 0 ? (edge_x - x0) / dx : inf;
-    double t_max_y = step_y != 0 ? (edge_y - y0) / dy : inf;
-    for (;;) {
-      if (inside(x, y)) touch(index(x, y), miss_);
-      if (x == end_x && y == end_y) return;
-      if (t_max_x < t_max_y) {
-        if (t_max_x > 1.0) return;
-        x += step_x;
-        t_max_x += delta_x;
-      } else {
-        if (t_max_y > 1.0) return;
-        y += step_y;
-        t_max_y += delta_y;
-      }
-    }
-  }
+  void traceMisses(double x0, double y0, double x1, double y1);
 
   // OctoMap's defaults: hit 0.7, miss 0.4, clamped to [0.1192, 0.971].
   const float hit_ = static_cast<float>(std::log(0.7 / 0.3));
