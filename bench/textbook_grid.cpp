@@ -1,39 +1,15 @@
-// The textbook grid's insertion, in a translation unit and a library of its own
-// (bench/CMakeLists.txt): its machine code no longer changes, nor moves against the cache
-// lines, when agm's headers change. Inlined into the benchmark's code beside agm's, it ran
-// up to 5% faster or slower from one agm change to the next with its own code unchanged, and
-// every ratio moved with it.
+// The textbook grid's insertion, in a translation unit and a library of its own, its
+// functions page-aligned (bench/CMakeLists.txt): its machine code no longer changes, nor moves
+// against cache sets and branch predictors, when agm's headers change. Inlined into the
+// benchmarks' code beside agm's, it ran up to 5% faster or slower from one agm change to the
+// next with its own code unchanged, and every ratio moved with it; page-aligned, two such
+// binaries gave it the same time within 0.6%.
 #include "textbook_grid.hpp"
 
 namespace agm::bench {
 
-void TextbookGrid::insertScan(const Pose2D& pose, const LaserScan& scan, double no_return_free_length) {
-  const Pose2D sensor = pose.compose(scan.mounting);
-  const double ox = sensor.x, oy = sensor.y;
-  touched_.clear();
-  ends_.clear();
-  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    double range = scan.ranges[i];
-    if (std::isnan(range) || range < 0.0 || range < scan.range_min) continue;
-    const bool hit = range < scan.range_max;
-    if (!hit) {
-      if (no_return_free_length < 0.0) continue;
-      range = std::min(no_return_free_length, scan.range_max);
-    }
-    const double angle = sensor.theta + scan.angle(i);
-    ends_.push_back({ox + range * std::cos(angle), oy + range * std::sin(angle), hit});
-  }
-  // Hits first, so a hit wins over any miss of the same scan.
-  for (const End& end : ends_) {
-    if (!end.hit) continue;
-    const int x = cellX(end.x), y = cellY(end.y);
-    if (inside(x, y)) touch(index(x, y), hit_);
-  }
-  for (const End& end : ends_) traceMisses(ox, oy, end.x, end.y);
-  for (const std::size_t i : touched_) marks_[i] = 0;
-}
-
-void TextbookGrid::touch(std::size_t i, float delta) {
+// Inlined into insertScan, as the header-only version was.
+inline void TextbookGrid::touch(std::size_t i, float delta) {
   if (marks_[i]) return;
   marks_[i] = 1;
   touched_.push_back(i);
@@ -42,7 +18,7 @@ void TextbookGrid::touch(std::size_t i, float delta) {
   cell = std::clamp(base + delta, clamp_min_, clamp_max_);
 }
 
-void TextbookGrid::traceMisses(double x0, double y0, double x1, double y1) {
+inline void TextbookGrid::traceMisses(double x0, double y0, double x1, double y1) {
   int x = cellX(x0), y = cellY(y0);
   const int end_x = cellX(x1), end_y = cellY(y1);
   const double dx = x1 - x0, dy = y1 - y0;
@@ -68,6 +44,32 @@ void TextbookGrid::traceMisses(double x0, double y0, double x1, double y1) {
       t_max_y += delta_y;
     }
   }
+}
+
+void TextbookGrid::insertScan(const Pose2D& pose, const LaserScan& scan, double no_return_free_length) {
+  const Pose2D sensor = pose.compose(scan.mounting);
+  const double ox = sensor.x, oy = sensor.y;
+  touched_.clear();
+  ends_.clear();
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    double range = scan.ranges[i];
+    if (std::isnan(range) || range < 0.0 || range < scan.range_min) continue;
+    const bool hit = range < scan.range_max;
+    if (!hit) {
+      if (no_return_free_length < 0.0) continue;
+      range = std::min(no_return_free_length, scan.range_max);
+    }
+    const double angle = sensor.theta + scan.angle(i);
+    ends_.push_back({ox + range * std::cos(angle), oy + range * std::sin(angle), hit});
+  }
+  // Hits first, so a hit wins over any miss of the same scan.
+  for (const End& end : ends_) {
+    if (!end.hit) continue;
+    const int x = cellX(end.x), y = cellY(end.y);
+    if (inside(x, y)) touch(index(x, y), hit_);
+  }
+  for (const End& end : ends_) traceMisses(ox, oy, end.x, end.y);
+  for (const std::size_t i : touched_) marks_[i] = 0;
 }
 
 }  // namespace agm::bench
