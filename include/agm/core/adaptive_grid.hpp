@@ -11,6 +11,7 @@
 // a cell for N = 9, 2 bytes otherwise). On a mapped floor three quarters of all nodes are finest
 // cells, so this makes most of the tree a half or less of 4-byte nodes.
 
+#include "agm/core/always_inline.hpp"
 #include "agm/core/block_arena.hpp"
 #include "agm/core/branching.hpp"
 #include "agm/core/cell_code.hpp"
@@ -258,7 +259,8 @@ class AdaptiveGrid {
   // ---- Structure, for walks that descend the tree themselves (walkRay) -------------------
   [[nodiscard]] Node rootNode() const { return root_; }
   // Child 'i' (a digit) of the inner node 'node' at 'level'; a finest cell comes back as a leaf.
-  [[nodiscard]] Node childOf(Node node, int level, int i) const {
+  // Forced inline: the tree's ray walk calls it a step, and g++ 12 made it a call.
+  [[nodiscard]] AGM_MEMBER_INLINE Node childOf(Node node, int level, int i) const {
     return level + 1 == depth_ ? Node::leaf(finest(node.block(), i)) : inners_.at(node.block(), i);
   }
   // The side of a node at 'level' in finest cells: k^(depth - level).

@@ -17,6 +17,7 @@
 // clipped to it; zero-length rays visit the one cell that holds them.
 
 #include "agm/core/adaptive_grid.hpp"
+#include "agm/core/always_inline.hpp"
 #include "agm/core/uniform_grid.hpp"
 #include "agm/sensor/ray_param.hpp"
 
@@ -47,14 +48,6 @@ struct RaySpan {
 };
 
 namespace detail {
-
-#if defined(__GNUC__)
-#define AGM_ALWAYS_INLINE inline __attribute__((always_inline))
-#define AGM_LAMBDA_INLINE __attribute__((always_inline))  // For a lambda's body (ray_update.hpp).
-#else
-#define AGM_ALWAYS_INLINE inline
-#define AGM_LAMBDA_INLINE
-#endif
 
 // The one-cell step of every walk: leaves the cell 'key' at the first line the ray crosses.
 AGM_ALWAYS_INLINE double leaveCell(const RayParam& ray, CellKey& key) {

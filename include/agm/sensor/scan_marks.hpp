@@ -5,6 +5,7 @@
 // so the tree's values, and so its merges, never see it. A window of 16 m x 16 m at 5 cm is
 // 12.8 kB, which stays in the first-level caches while the scan is inserted.
 
+#include "agm/core/always_inline.hpp"
 #include "agm/core/cell_key.hpp"
 
 #include <algorithm>
@@ -44,7 +45,9 @@ class ScanMarks {
     // Marks 'key'. Returns true when it was not marked yet in this scan.
     // Precondition: 'key' is inside the window given to reset() (checked: a key outside is a
     // bug in the caller, reported as std::logic_error).
-    bool mark(CellKey key) {
+    // Forced inline: as a call (g++ 12 made one in the tree's ray walk) it cost the 9-ary
+    // tree's insertion a few percent (bench/README.md).
+    AGM_MEMBER_INLINE bool mark(CellKey key) {
       const auto x = static_cast<std::uint64_t>(std::int64_t{key.x} - min_.x);
       const auto y = static_cast<std::uint64_t>(std::int64_t{key.y} - min_.y);
       if (x >= width_ || y >= height_) outside();
