@@ -3,8 +3,8 @@
 find_package(benchmark REQUIRED)
 find_package(octomap REQUIRED)
 
-# The textbook grid's insertion, compiled apart from everything agm: its object never changes
-# with agm's headers, and its functions start on a page, so the low twelve bits of its code's
+# The textbook grid's insertion, compiled apart from agm's code: its object changes only with
+# the two small headers it reads, and its functions start on a page, so the low twelve bits of its code's
 # addresses (what cache sets and branch predictors index by) stay put however the link moves
 # it. Aligned to 64 bytes only, it still ran 3% slower in one of two binaries whose agm code
 # differed (textbook_grid.cpp).

@@ -1,9 +1,11 @@
 // The textbook grid's insertion, in a translation unit and a library of its own, its
-// functions page-aligned (bench/CMakeLists.txt): its machine code no longer changes, nor moves
-// against cache sets and branch predictors, when agm's headers change. Inlined into the
-// benchmarks' code beside agm's, it ran up to 5% faster or slower from one agm change to the
-// next with its own code unchanged, and every ratio moved with it; page-aligned, two such
-// binaries gave it the same time within 0.6%.
+// functions page-aligned (bench/CMakeLists.txt): its machine code changes only with the two
+// small agm headers it reads (pose2d.hpp, laser_scan.hpp), and no longer moves against cache
+// sets and branch predictors when agm's other code changes. Inlined into the benchmarks' code
+// beside agm's, it ran up to 5% faster or slower from one agm change to the next with its own
+// code unchanged, and every ratio moved with it; page-aligned, two such binaries gave it the
+// same time within 0.6% (bench/README.md). One cold path still moves: the linker may take the
+// copy of std::vector's growth that another file made.
 #include "textbook_grid.hpp"
 
 namespace agm::bench {

@@ -109,9 +109,10 @@ class TextbookGrid {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
   }
 
-  void touch(std::size_t i, float delta);
+  // Inline, defined in textbook_grid.cpp, the one file that calls them.
+  inline void touch(std::size_t i, float delta);
   // Amanatides & Woo (1987): every cell from the origin's to the end's, each a miss.
-  void traceMisses(double x0, double y0, double x1, double y1);
+  inline void traceMisses(double x0, double y0, double x1, double y1);
 
   // OctoMap's defaults: hit 0.7, miss 0.4, clamped to [0.1192, 0.971].
   const float hit_ = static_cast<float>(std::log(0.7 / 0.3));

@@ -89,12 +89,14 @@ class RayParam {
 
   // The cell index along 'axis' at time 't': the start index moved once per line crossed at a
   // time <= t. 'hint' is an index the walk has already reached by time t (the start index
-  // always qualifies); the search starts from a floor() estimate and corrects it.
+  // always qualifies); the search starts from an estimate (the start index at t = 0, else a
+  // floor()) and corrects it.
   [[nodiscard]] std::int64_t indexAt(int axis, double t, std::int64_t hint) const {
     const int s = step_[axis];
     if (s == 0) return hint;
-    // At t = 0 the position is 'from' to the bit, whose floor() the start key already holds
-    // (Lattice::tryKeyAt's formula): a walk starting inside the map begins there.
+    // At t = 0 the position is 'from' (a -0 may come back +0, which floors the same), whose
+    // floor() the start key already holds (Lattice::tryKeyAt's formula): a walk starting
+    // inside the map begins there without one.
     std::int64_t index = axis == 0 ? start_.x : start_.y;
     if (t != 0.0) {
       const double position = from_[axis] + t * delta_[axis];
