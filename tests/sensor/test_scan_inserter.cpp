@@ -72,6 +72,31 @@ TEST(ScanInserter, MarkedInsertionEqualsGatheredInsertionOnEveryMap) {
   expectSameCells(quad, quad_ref, domain);
 }
 
+// One inserter for two flat grids of one size, in turns, for 320 scans: its marks (a stamp a
+// cell, cell_stamps.hpp) are shared between the grids and their scan number wraps at 255, and
+// neither may leave a cell marked for the other or for a later scan. Each grid must come out as
+// the gathered reference, whose updates go through a hash set instead.
+TEST(ScanInserter, OneInserterForTwoFlatGridsInTurnsAcrossTheStampsWrapMatchesTheReference) {
+  const test::Room room = officeRoom();
+  const GridConfig config = roomConfig(0.1);
+  UniformGrid a(config), b(config), a_ref(config), b_ref(config);
+  ScanInserter<> inserter(BeamModel(), InsertOptions{8.0});
+  ScanInserter<GatheredBeamModel> reference(GatheredBeamModel(), InsertOptions{8.0});
+  const std::vector<Pose2D> poses = tour();
+  for (int scan = 0; scan < 320; ++scan) {
+    const Pose2D& pose = poses[static_cast<std::size_t>(scan * 7) % poses.size()];
+    const LaserScan reading = room.scan(pose, 90, 8.0);
+    UniformGrid& map = scan % 2 == 0 ? a : b;
+    UniformGrid& ref = scan % 2 == 0 ? a_ref : b_ref;
+    const InsertStats marked = inserter.insertScan(map, pose, reading);
+    const InsertStats gathered = reference.insertScan(ref, pose, reading);
+    ASSERT_EQ(marked.cell_updates, gathered.cell_updates) << "scan " << scan;
+  }
+  const UniformGrid domain(config);
+  expectSameCells(a, a_ref, domain);
+  expectSameCells(b, b_ref, domain);
+}
+
 TEST(ScanInserter, TreeMemoryAsBuiltStaysNearItsCompactedSize) {
   const test::Room room = officeRoom();
   AdaptiveGrid<9> tree(roomConfig(0.05));

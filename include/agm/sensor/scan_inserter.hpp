@@ -7,7 +7,8 @@
 // Per scan, each cell changes at most once, from its value before the scan, and a hit beats a
 // miss in the same cell. With a model whose updates are the same for every cell (BeamModel),
 // that is Cartographer's order: the hits are applied first, then each ray's misses as the ray
-// is walked, a cell at a time, skipping cells the scan already marked (ScanMarks); on a tree
+// is walked, a cell at a time, skipping cells the scan already marked (a flat grid's marks are a
+// byte a cell, CellStamps; a tree's a bit a cell of the scan's window, ScanMarks); on a tree
 // the walk edits the tree as it goes (ray_update.hpp: leaves split where the ray enters them,
 // finest cells written in place, nodes settled as the walk leaves them), so no cell is looked
 // up twice. Other models (PaperModel) gather the scan's updates in a hash
@@ -20,6 +21,7 @@
 #include "agm/core/uniform_grid.hpp"
 #include "agm/sensor/beam.hpp"
 #include "agm/sensor/beam_model.hpp"
+#include "agm/sensor/cell_stamps.hpp"
 #include "agm/sensor/cell_update_set.hpp"
 #include "agm/sensor/laser_scan.hpp"
 #include "agm/sensor/pose2d.hpp"
@@ -266,6 +268,10 @@ class ScanInserter {
   // ending on a cell boundary may finish), clipped to the map. False when it is too large.
   template <class Map>
   bool resetMarks(const Map& map) {
+    if constexpr (std::is_same_v<Map, UniformGrid>) {
+      stamps_.reset(map.cellCount());
+      return true;
+    }
     CellKey lo = placed_.front().from, hi = lo;
     for (const PlacedBeam& placed : placed_) {
       for (const CellKey key : {placed.from, placed.to}) {
@@ -298,20 +304,21 @@ class ScanInserter {
     const OccupancyRules& rules = map.rules();
     const Eigen::Vector2d centre_unused = Eigen::Vector2d::Zero();
     if constexpr (std::is_same_v<Map, UniformGrid>) {
-      applyHits(map, stats, detail::UniformGridWriter{&map});
+      CellStamps::Window marks = stamps_.window();
+      applyHits(map, stats, detail::UniformGridWriter{&map}, [&](CellKey key) { return marks.mark(map.cellIndex(key)); });
       // Each cell read and written once, in float arithmetic (UniformGrid::cellUpdate).
       float* cells = map.cellData();
       const float floor = UniformGrid::cellValue(rules.clampMin());
       // The counts and the marks in locals: kept in registers, not stored and loaded again
       // around each cell's writes, which could alias them.
-      ScanMarks::Window marks = marks_.window();
       std::uint64_t steps = 0, updates = 0, changed = 0;
       for (const PlacedBeam& placed : placed_) {
         const UniformGrid::CellUpdate miss = map.cellUpdate(model_.freeCell(placed.beam, centre_unused));
         steps += walkGridCells(map, RayParam(lattice, placed.beam.origin, placed.beam.end, placed.from), [&](CellKey key, double, double, bool) {
-          float& cell = cells[map.cellIndex(key)];
+          const std::size_t index = map.cellIndex(key);
+          float& cell = cells[index];
           // A miss cannot lower a cell clamped at the minimum, which no cell this scan hit is.
-          if (cell != floor && marks.mark(key)) {
+          if (cell != floor && marks.mark(index)) {
             ++updates;
             const float next = miss(cell);
             // NaN (unknown) differs from every value, so an unknown cell counts as changed.
@@ -325,10 +332,10 @@ class ScanInserter {
       stats.cell_updates += updates;
       stats.cells_updated += changed;
     } else {
-      applyHits(map, stats, map.cursor());
+      ScanMarks::Window marks = marks_.window();  // As above: locals, not reloaded each cell.
+      applyHits(map, stats, map.cursor(), [&](CellKey key) { return marks.mark(key); });
       // The tree is edited as each ray is walked (ray_update.hpp).
       TreeRayUpdater<Map::kBranching> updater(map);
-      ScanMarks::Window marks = marks_.window();  // As above: locals, not reloaded each cell.
       std::uint64_t updates = 0, changed = 0;
       for (const PlacedBeam& placed : placed_) {
         const LogOddsDelta miss = model_.freeCell(placed.beam, centre_unused);
@@ -347,11 +354,11 @@ class ScanInserter {
     }
   }
   // The scan's hits, each cell once, through 'writer' (a flat grid's or a tree's cursor).
-  template <class Map, class Writer>
-  void applyHits(const Map& map, InsertStats& stats, Writer writer) {
+  template <class Map, class Writer, class Mark>
+  void applyHits(const Map& map, InsertStats& stats, Writer writer, Mark&& mark) {
     const Eigen::Vector2d centre_unused = Eigen::Vector2d::Zero();
     for (const PlacedBeam& placed : placed_) {
-      if (!placed.beam.has_return || !map.contains(placed.to) || !marks_.mark(placed.to)) continue;
+      if (!placed.beam.has_return || !map.contains(placed.to) || !mark(placed.to)) continue;
       ++stats.cell_updates;
       if (writer.update(placed.to, model_.hitCell(placed.beam, centre_unused))) ++stats.cells_updated;
     }
@@ -419,7 +426,8 @@ class ScanInserter {
   // Buffers reused from scan to scan.
   std::vector<Beam> beams_;
   std::vector<PlacedBeam> placed_;
-  ScanMarks marks_;
+  ScanMarks marks_;    // A tree's.
+  CellStamps stamps_;  // A flat grid's.
   CellUpdateSet updates_;
 };
 
