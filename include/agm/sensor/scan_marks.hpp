@@ -1,5 +1,6 @@
 #pragma once
-// The cells one scan has already updated: one bit per finest cell of the scan's window (the
+// The cells one scan has already updated in a tree (a flat grid's are CellStamps, a byte a
+// cell at the cell's own index): one bit per finest cell of the scan's window (the
 // box of finest cells its beams can reach), reused from scan to scan. This is Cartographer's
 // update marker (kUpdateMarker in grid_2d.cc) kept beside the map instead of inside each cell,
 // so the tree's values, and so its merges, never see it. A window of 16 m x 16 m at 5 cm is
