@@ -95,6 +95,9 @@ struct UniformGridWriter {
 };
 }  // namespace detail
 
+// Keep one per map (or per thread) and reuse it: it keeps its buffers from scan to scan. For a
+// flat grid those include its marks, a byte a cell of the largest grid it filled (a tree's are
+// a bit a cell of one scan's box).
 template <class Model = BeamModel>
 class ScanInserter {
  public:
