@@ -6,8 +6,8 @@ find_package(octomap REQUIRED)
 # The textbook grid's insertion, compiled apart from agm's code: its object changes only with
 # the two small headers it reads, and its functions start on a page, so the low twelve bits of its code's
 # addresses (what cache sets and branch predictors index by) stay put however the link moves
-# it. Aligned to 64 bytes only, it still ran 3% slower in one of two binaries whose agm code
-# differed (textbook_grid.cpp).
+# it. Aligned to 64 bytes only, it still ran 3% to 4% slower in one of two binaries whose agm
+# code differed (textbook_grid.cpp).
 add_library(agm_bench_textbook STATIC textbook_grid.cpp)
 target_include_directories(agm_bench_textbook PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(agm_bench_textbook PUBLIC agm_sensor PRIVATE agm_warnings)

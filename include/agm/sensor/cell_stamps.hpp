@@ -3,7 +3,7 @@
 // cell's own index, holding the number of the scan that last updated it (Cartographer's update
 // marker kept beside the map). A scan starts by counting on, not by clearing, so marking a cell
 // is a load, a comparison and a store, with no index of its own and no bounds of its own to
-// keep in registers; every 255th scan clears the bytes once. The textbook grid of bench/ keeps
+// keep in registers; the bytes are cleared once every 255 scans, when the number wraps. The textbook grid of bench/ keeps
 // the same byte a cell.
 
 #include "agm/core/always_inline.hpp"
