@@ -180,9 +180,12 @@ py::array_t<T> bulk(const Grid<Map>& grid, const py::object& points_object, Quer
 }
 
 // A ray's max_range: finite and >= 0 (ValueError otherwise; 'which' names the ray, or is empty).
-void requireMaxRange(double range, const std::string& which) {
-  if (!(range >= 0.0) || !std::isfinite(range)) {
-    throw ValueError("max_range: expected finite ranges >= 0 in metres, got " + shortestNumber(range) + which);
+bool isMaxRange(double range) { return range >= 0.0 && std::isfinite(range); }
+// 'ray': the ray's index when each ray has its own range.
+void requireMaxRange(double range, std::optional<py::ssize_t> ray = std::nullopt) {
+  if (!isMaxRange(range)) {
+    throw ValueError("max_range: expected finite ranges >= 0 in metres, got " + shortestNumber(range) +
+                     (ray ? " for ray " + std::to_string(*ray) : std::string()));
   }
 }
 
@@ -210,8 +213,12 @@ py::tuple castRays(const Grid<Map>& grid, const py::object& origins_object, cons
     ranges.assign(static_cast<std::size_t>(n), max_range_object.cast<double>());
     one_range = true;
   }
-  for (py::ssize_t i = 0; i < n; ++i) {
-    requireMaxRange(ranges[static_cast<std::size_t>(i)], !one_range ? " for ray " + std::to_string(i) : std::string());
+  if (one_range) {
+    requireMaxRange(ranges.empty() ? 0.0 : ranges.front());
+  } else {
+    for (py::ssize_t i = 0; i < n; ++i) {
+      if (!isMaxRange(ranges[static_cast<std::size_t>(i)])) requireMaxRange(ranges[static_cast<std::size_t>(i)], i);
+    }
   }
   py::array_t<double> distances(n);
   py::array_t<double> hits({static_cast<py::ssize_t>(n), py::ssize_t{2}});
@@ -271,7 +278,7 @@ void bindQueriesOf(py::module_& m) {
                          double max_range, bool unknown_is_occupied) -> py::object {
     const Eigen::Vector2d origin = pointArg(origin_object, "origin");
     const Eigen::Vector2d direction = pointArg(direction_object, "direction");
-    requireMaxRange(max_range, "");
+    requireMaxRange(max_range);
     CastOptions options;
     options.unknown_is_occupied = unknown_is_occupied;
     const auto hit = [&] {
