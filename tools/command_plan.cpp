@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace agm::cli {
 
@@ -16,11 +17,9 @@ namespace {
 
 // "X,Y" as two finite numbers (metres), or nothing.
 std::optional<Eigen::Vector2d> parsePoint(const std::string& text) {
-  const std::size_t comma = text.find(',');
-  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) return std::nullopt;
-  double x = 0.0, y = 0.0;
-  if (!parseFiniteNumber(text.substr(0, comma), x) || !parseFiniteNumber(text.substr(comma + 1), y)) return std::nullopt;
-  return Eigen::Vector2d(x, y);
+  const std::vector<double> numbers = finiteNumbers(text);
+  if (numbers.size() != 2) return std::nullopt;
+  return Eigen::Vector2d(numbers[0], numbers[1]);
 }
 
 // CLI11 names the flag in front of the message.
@@ -77,6 +76,7 @@ CommandRunner addPlanCommand(CLI::App& app) {
             streams.out << "  " << io::formatFixed(p.x(), 3) << ", " << io::formatFixed(p.y(), 3) << "\n";
           }
           if (!state->out.empty()) {
+            makeParentFolder(state->out);
             io::writeFileAtomically(state->out, csv);
             streams.out << "wrote " << state->out << "\n";
           }

@@ -18,6 +18,7 @@
 #include <limits>
 #include <string>
 #include <system_error>
+#include <vector>
 
 namespace agm::cli {
 
@@ -85,6 +86,19 @@ inline void addSeedOption(CLI::App& command, std::uint64_t& seed, bool& given) {
           },
           "The simulator's seed (its lidar and odometry noise), overriding the world's seed:")
       ->check(seedNumber());
+}
+
+// The comma-separated numbers of 'text', each finite; empty if any is not ("1,-2.5" -> 1, -2.5).
+inline std::vector<double> finiteNumbers(const std::string& text) {
+  std::vector<double> numbers;
+  for (std::size_t from = 0;;) {
+    const std::size_t comma = text.find(',', from);
+    double value = 0.0;
+    if (!parseFiniteNumber(text.substr(from, comma - from), value)) return {};
+    numbers.push_back(value);
+    if (comma == std::string::npos) return numbers;
+    from = comma + 1;
+  }
 }
 
 // Makes the folder that holds the output file 'path' (and its parents) when it is missing.

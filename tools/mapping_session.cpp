@@ -82,15 +82,11 @@ bool nonNegativeNumber(const std::string& text, double& value) {
 
 // The comma-separated numbers of 'text', each finite and >= 0; empty if any is not.
 std::vector<double> nonNegativeNumbers(const std::string& text) {
-  std::vector<double> numbers;
-  for (std::size_t from = 0;;) {
-    const std::size_t comma = text.find(',', from);
-    double value = 0.0;
-    if (!nonNegativeNumber(text.substr(from, comma - from), value)) return {};
-    numbers.push_back(value);
-    if (comma == std::string::npos) return numbers;
-    from = comma + 1;
+  std::vector<double> numbers = finiteNumbers(text);
+  for (const double value : numbers) {
+    if (value < 0.0) return {};
   }
+  return numbers;
 }
 
 // 'text' as one finite number >= 0; throws agm::Error "FLAG: expected FORM, got 'TEXT'" otherwise.
