@@ -74,13 +74,14 @@ ReachableSpace::ReachableSpace(const sim::World& world, double resolution, doubl
 }
 
 std::string remnantOptionsProblem(const ExploreOptions& options) {
-  for (const auto& [name, value] : {std::pair{"remnant_length", options.remnant_length},
-                                    std::pair{"remnant_unknown_area", options.remnant_unknown_area},
-                                    std::pair{"remnant_reach", options.remnant_reach},
-                                    std::pair{"narrow_goal_unknown_area", options.narrow_goal_unknown_area}}) {
-    if (!(value >= 0.0 && std::isfinite(value))) {
-      return std::string(name) + ": expected a finite number >= 0, got " + shortestNumber(value);
-    }
+  const std::pair<const char*, double> fields[] = {{"remnant_length", options.remnant_length},
+                                                   {"remnant_unknown_area", options.remnant_unknown_area},
+                                                   {"remnant_reach", options.remnant_reach},
+                                                   {"narrow_goal_unknown_area", options.narrow_goal_unknown_area}};
+  if (std::string problem = firstRefused(fields, [](double v) { return v >= 0.0 && std::isfinite(v); },
+                                         "a finite number >= 0");
+      !problem.empty()) {
+    return problem;
   }
   if (options.remnant_reach > 10.0) return "remnant_reach: expected at most 10 m, got " + shortestNumber(options.remnant_reach);
   return {};

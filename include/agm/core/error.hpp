@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace agm {
 
@@ -47,6 +48,17 @@ inline constexpr std::size_t kShownPath = 4096;
 [[nodiscard]] inline std::string shownValue(std::string_view text, std::size_t most = 60) {
   if (text.size() <= most + 4) return std::string(text);
   return std::string(text.substr(0, most)) + "... (" + std::to_string(text.size()) + " bytes)";
+}
+
+// The first of the named 'fields' that 'accepts' refuses, as "NAME: expected EXPECTED, got
+// VALUE"; empty when it takes them all (the options' checks: "...Problem(options)").
+template <std::size_t K, class Accepts>
+[[nodiscard]] std::string firstRefused(const std::pair<const char*, double> (&fields)[K], Accepts accepts,
+                                       const char* expected) {
+  for (const auto& [name, value] : fields) {
+    if (!accepts(value)) return std::string(name) + ": expected " + expected + ", got " + shortestNumber(value);
+  }
+  return {};
 }
 
 }  // namespace agm

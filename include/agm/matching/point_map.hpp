@@ -74,19 +74,6 @@ struct PointRefineOptions {
 // The first option of 'options' out of range, as "voxel: expected a finite number > 0, got 0";
 // empty when all are valid. The voxel is at least 1 mm, the reach at most kMaxPointReach (5)
 // voxels (a point's line reads (2 reach + 1)^2 voxels) and the iterations at most 100.
-namespace detail {
-// The first of the named 'fields' that 'accepts' refuses, as "NAME: expected EXPECTED, got
-// VALUE"; empty when it takes them all (the options' checks of this folder).
-template <std::size_t K, class Accepts>
-[[nodiscard]] std::string firstRefused(const std::pair<const char*, double> (&fields)[K], Accepts accepts,
-                                       const char* expected) {
-  for (const auto& [name, value] : fields) {
-    if (!accepts(value)) return std::string(name) + ": expected " + expected + ", got " + shortestNumber(value);
-  }
-  return {};
-}
-}  // namespace detail
-
 inline std::string pointRefineProblem(const PointRefineOptions& options) {
   // A voxel under a millimetre would give every return its own (and 1 / voxel may overflow).
   if (!(options.voxel >= 0.001 && std::isfinite(options.voxel))) {
@@ -98,7 +85,7 @@ inline std::string pointRefineProblem(const PointRefineOptions& options) {
       {"prior_sigma_theta", options.prior_sigma_theta},
       {"max_residual", options.max_residual},
       {"huber", options.huber}};
-  if (std::string problem = detail::firstRefused(lengths, [](double v) { return v > 0.0 && std::isfinite(v); },
+  if (std::string problem = firstRefused(lengths, [](double v) { return v > 0.0 && std::isfinite(v); },
                                                   "a finite number > 0");
       !problem.empty()) {
     return problem;

@@ -145,7 +145,7 @@ inline std::string matchOptionsProblem(const MatchOptions& options) {
       {"min_information", options.min_information},
       {"kept_window_growth", options.kept_window_growth},
       {"max_linear_window", options.max_linear_window}};
-  if (std::string problem = detail::firstRefused(non_negative, [](double v) { return v >= 0.0 && std::isfinite(v); },
+  if (std::string problem = firstRefused(non_negative, [](double v) { return v >= 0.0 && std::isfinite(v); },
                                                   "a finite number >= 0");
       !problem.empty()) {
     return problem;
