@@ -199,13 +199,8 @@ void bindGrid(py::module_& m, const char* doc) {
     for (py::ssize_t i = 0; i < points.shape(0); ++i) {
       const Eigen::Vector2d point(p[2 * i], p[2 * i + 1]);
       const auto key = g.map.lattice().tryKeyAt(point);
-      bool held = key.has_value();
-      if constexpr (kIsTree<Map>) {
-        held = held && g.map.tryGrowToContain(*key);
-      } else {
-        held = held && g.map.contains(*key);
-      }
-      if (!held) {
+      // A flat grid's tryGrowToContain is contains().
+      if (!key || !g.map.tryGrowToContain(*key)) {
         throw ValueError("points: row " + std::to_string(i) + ", " + Lattice::toString(point) +
                          ", is not a point the map holds or can grow to (it spans " +
                          Lattice::toString(g.map.bounds().min()) + " .. " + Lattice::toString(g.map.bounds().max()) +

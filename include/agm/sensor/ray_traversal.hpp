@@ -79,7 +79,7 @@ class CellStepper {
 
   [[nodiscard]] CellKey key() const { return key_; }
   // Moves to the next cell; returns the time the ray leaves the current one.
-  AGM_ALWAYS_INLINE double step() {
+  AGM_MEMBER_INLINE double step() {
     if (time_x_ < time_y_) return stepAlong<0>();
     if (time_y_ < time_x_) return stepAlong<1>();
     ++diagonals_;  // Rare: a corner crossed exactly (or no line ahead on either axis).
@@ -94,7 +94,7 @@ class CellStepper {
  private:
   // One cell on along 'kAxis'; returns when the ray left the cell.
   template <int kAxis>
-  AGM_ALWAYS_INLINE double stepAlong() {
+  AGM_MEMBER_INLINE double stepAlong() {
     double& time = kAxis == 0 ? time_x_ : time_y_;
     double& line = kAxis == 0 ? line_x_ : line_y_;
     const double t = time;
