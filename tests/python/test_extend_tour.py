@@ -85,7 +85,8 @@ def test_a_clearance_the_door_does_not_pass_leaves_nothing_to_add(tmp_path):
 
 
 def run_tool(*args):
-    return subprocess.run([sys.executable, str(TOOL), *map(str, args)], capture_output=True, text=True)
+    # A timeout, so that a hang come back (a FIFO as the world) fails the test, not the suite.
+    return subprocess.run([sys.executable, str(TOOL), *map(str, args)], capture_output=True, text=True, timeout=60)
 
 
 @pytest.mark.parametrize("option, value", [("--min-gain", "0"), ("--min-gain", "nan"), ("--clearance", "-1"),

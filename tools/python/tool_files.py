@@ -72,17 +72,22 @@ def write_atomically(path, write, inputs=(), binary=False):
     check_output, again just before the rename); the temporary is removed on any failure."""
     check_output(path, inputs)
     folder = os.path.dirname(os.path.abspath(path))
-    os.makedirs(folder, exist_ok=True)
     name = os.path.basename(path)
-    handle, temporary = tempfile.mkstemp(prefix=f".{name}.", suffix=os.path.splitext(name)[1], dir=folder)
     try:
-        with os.fdopen(handle, "wb" if binary else "w") as f:
+        os.makedirs(folder, exist_ok=True)
+        handle, temporary = tempfile.mkstemp(prefix=f".{name}.", suffix=os.path.splitext(name)[1], dir=folder)
+    except OSError as error:  # One error line, as every refusal: an unwritable folder, a file in its place.
+        raise Refused(f"{path}: cannot write a temporary in {folder} ({error.strerror or error})") from None
+    try:
+        with (os.fdopen(handle, "wb") if binary else os.fdopen(handle, "w", encoding="utf-8")) as f:
             write(f)
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(temporary, 0o666 & ~umask)
         check_output(path, inputs)
         os.replace(temporary, path)
-    except BaseException:
+    except BaseException as error:
         os.unlink(temporary)
+        if isinstance(error, OSError):
+            raise Refused(f"{path}: cannot write ({error.strerror or error})") from None
         raise
