@@ -73,10 +73,11 @@ TEST(ScanInserter, MarkedInsertionEqualsGatheredInsertionOnEveryMap) {
 }
 
 // One inserter for two flat grids of one size, in turns, for 320 scans: its marks (a stamp a
-// cell, cell_stamps.hpp) are shared between the grids and their scan number wraps at 255, and
-// neither may leave a cell marked for the other or for a later scan. Each grid must come out as
-// the gathered reference, whose updates go through a hash set instead.
-TEST(ScanInserter, OneInserterForTwoFlatGridsInTurnsAcrossTheStampsWrapMatchesTheReference) {
+// cell, cell_stamps.hpp) are shared between the grids, and neither grid's scans may leave a
+// cell marked for the other's. Each grid must come out as the gathered reference, whose updates
+// go through a hash set instead. The run passes the stamps' wrap at 255 scans, but marks too
+// densely to see a stale stamp there: test_cell_stamps.cpp's sparse marks do.
+TEST(ScanInserter, OneInserterForTwoFlatGridsInTurnsMatchesTheReference) {
   const test::Room room = officeRoom();
   const GridConfig config = roomConfig(0.1);
   UniformGrid a(config), b(config), a_ref(config), b_ref(config);
